@@ -49,10 +49,11 @@ std::string loadParam(const std::string& target, const ParamMember& m, const std
     return "    " + target + " = " + readFloats(buf, base, offset, c, t) + ";\n";
 }
 
-constexpr const char* kSceneBuffers = R"(layout(std430, set = 0, binding = 3) readonly buffer RslObjects { mat4 rsl_objects[]; };
+constexpr const char* kSceneBufferDecls = R"(layout(std430, set = 0, binding = 3) readonly buffer RslObjects { mat4 rsl_objects[]; };
 layout(std430, set = 0, binding = 4) readonly buffer RslMatrices { mat4 rsl_matrices[]; };
 layout(std430, set = 0, binding = 5) readonly buffer RslTables { int rsl_tables[]; };
 )";
+std::string sceneBuffers() { return "#define RSL_FRAME_CONSTANTS " + std::to_string(kFrameConstants) + "\n" + kSceneBufferDecls; }
 
 // Spaces from the scene (docs/renderer.md): fixed spaces by their predefined
 // ids, "object" from the object's matrices, "shader" from the running
@@ -75,6 +76,8 @@ mat4 rsl_space(int space, bool toCurrent)
 }
 mat4 rsl_toCurrent(int space) { return rsl_space(space, true); }
 mat4 rsl_fromCurrent(int space) { return rsl_space(space, false); }
+// The frame's constants (rsl_matrices[kFrameConstants]): column 0 is (near, far).
+vec2 rsl_clipping() { return rsl_matrices[RSL_FRAME_CONSTANTS][0].xy; }
 )";
 
 // Textures (docs/renderer.md): the running module's texture row maps a string
@@ -139,6 +142,15 @@ float rsl_shadowSample(int name, vec3 P, vec3 dPdx, vec3 dPdy, rsl_textureOption
 )";
     return s;
 }
+
+// Passes without lights: the G-buffer pass (docs/abi.md) and the screen passes.
+constexpr const char* kNoLights = R"(int rsl_lightCount() { return 0; }
+bool rsl_evalLight(int light, vec3 Ps, vec3 Ns, out vec3 L, out vec3 Cl, out vec3 Ol) { L = Cl = Ol = vec3(0.0); return false; }
+bool rsl_lightInCategory(int light, int category) { return false; }
+vec3 rsl_ambientLight(vec3 Ps, vec3 Ns) { return vec3(0.0); }
+float rsl_lightNonDiffuse(int light) { return 0.0; }
+float rsl_lightNonSpecular(int light) { return 0.0; }
+)";
 
 std::string messageDefaults(const std::vector<MessageHook>& hooks, const std::string& skip) {
     std::string s;
@@ -267,7 +279,7 @@ std::string rendererGBufferStage(const EmittedShader& m, const MaterialLayout& m
     s += "layout(std430, set = 0, binding = 0) readonly buffer RslVertices { float rsl_vertices[]; };\n";
     s += "layout(std430, set = 0, binding = 1) readonly buffer RslIndices { uint rsl_indices[]; };\n";
     s += "layout(std430, set = 0, binding = 2) buffer RslGBuffer { float rsl_gbuffer[]; };\n";
-    s += kSceneBuffers;
+    s += sceneBuffers();
     s += "layout(push_constant) uniform RslPush\n{\n    mat4 cameraToClip;\n"
          "    int width, firstVertex, firstIndex, objectId, materialId, vertexStride, shaderMatrix, stringTableBase, oneSided;\n"
          "} rsl_push;\n";
@@ -275,14 +287,7 @@ std::string rendererGBufferStage(const EmittedShader& m, const MaterialLayout& m
     s += preludeAndModules({&m});
     s += "#line 1 \"<renderer>\"\n";
     s += kSceneSpaceHooks;
-    s += R"(vec2 rsl_clipping() { return vec2(0.1, 10000.0); }
-int rsl_lightCount() { return 0; }  // no lights in the G-buffer pass (docs/abi.md)
-bool rsl_evalLight(int light, vec3 Ps, vec3 Ns, out vec3 L, out vec3 Cl, out vec3 Ol) { L = Cl = Ol = vec3(0.0); return false; }
-bool rsl_lightInCategory(int light, int category) { return false; }
-vec3 rsl_ambientLight(vec3 Ps, vec3 Ns) { return vec3(0.0); }
-float rsl_lightNonDiffuse(int light) { return 0.0; }
-float rsl_lightNonSpecular(int light) { return 0.0; }
-)";
+    s += kNoLights;
     if (hasPrelude(m, BuiltinFamily::Texture)) s += textureHooks(textureCount);
     s += messageDefaults(m.messageHooks, "");
     s += uniformBlock(m);
@@ -369,7 +374,7 @@ std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& 
     s += "layout(std430, set = 0, binding = 0) readonly buffer RslGBuffer { float rsl_gbuffer[]; };\n";
     s += "layout(std430, set = 0, binding = 1) readonly buffer RslLists { uint rsl_lists[]; };\n";
     s += "layout(std430, set = 0, binding = 2) buffer RslColor { vec4 rsl_color[]; };\n";
-    s += kSceneBuffers;
+    s += sceneBuffers();
     s += "layout(std430, set = 0, binding = 6) readonly buffer RslLights { vec4 rsl_lights[]; };\n";
     s += "layout(std430, set = 0, binding = 7) readonly buffer RslLightParams { float rsl_lightParams[]; };\n";
     s += "layout(push_constant) uniform RslPush\n{\n"
@@ -378,7 +383,6 @@ std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& 
     s += preludeAndModules(modules);
     s += "#line 1 \"<renderer>\"\n";
     s += kSceneSpaceHooks;
-    s += "vec2 rsl_clipping() { return vec2(0.1, 10000.0); }\n";
     s += "int rsl_lightCount() { return rsl_push.lightCount; }\n";
     // Light records: (module, parameter base, ambient, __nondiffuse), (__nonspecular, shader matrix, -, -).
     s += "bool rsl_lightInCategory(int light, int category)\n{\n"
@@ -475,6 +479,82 @@ std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& 
     s += std::string("    vec3 Ci = ") + (hasCi ? "g.Ci" : "vec3(0.0)") + ";\n";
     s += std::string("    vec3 Oi = ") + (hasOi ? "g.Oi" : "vec3(1.0)") + ";\n";
     s += "    rsl_color[pixel] = vec4(Ci, (Oi.x + Oi.y + Oi.z) / 3.0);\n}\n";
+    return s;
+}
+
+namespace {
+
+// The declarations every screen pass shares: the scene buffers and spaces,
+// the module's hooks with no lights, its uniform block.
+std::string screenPassCommon(const EmittedShader& m, int textureCount) {
+    std::string s = sceneBuffers();
+    s += preludeAndModules({&m});
+    s += "#line 1 \"<renderer>\"\n";
+    s += kSceneSpaceHooks;
+    s += kNoLights;
+    if (hasPrelude(m, BuiltinFamily::Texture)) s += textureHooks(textureCount);
+    s += messageDefaults(m.messageHooks, "");
+    s += uniformBlock(m);
+    return s;
+}
+
+std::string setGlobals(const EmittedShader& m, const std::vector<std::pair<std::string, std::string>>& values) {
+    std::string s = "    " + m.prefix + "Globals g;\n    " + m.prefix + "Params p;\n";
+    for (const std::string& g : m.globals) {
+        std::string value = components(findGlobal(g)->type) == 3 ? "vec3(0.0)" : "0.0";
+        if (g == "ncomps") value = "3.0";
+        for (const auto& [name, v] : values)
+            if (name == g) value = v;
+        s += "    g." + g + " = " + value + ";\n";
+    }
+    for (const ParamMember& pm : m.params) s += "    p." + pm.glslName + " = " + m.prefix + "u." + pm.glslName + ";\n";
+    return s;
+}
+
+bool readsGlobal(const EmittedShader& m, const char* g) { return std::find(m.globals.begin(), m.globals.end(), g) != m.globals.end(); }
+
+}  // namespace
+
+std::string rendererVolumeStage(const EmittedShader& m, const GBufferLayout& layout, int textureCount) {
+    std::string s = header(false);
+    s += "layout(local_size_x = 64) in;\n";
+    s += "layout(std430, set = 0, binding = 0) readonly buffer RslGBuffer { float rsl_gbuffer[]; };\n";
+    s += "layout(std430, set = 0, binding = 1) buffer RslColor { vec4 rsl_color[]; };\n";
+    s += "layout(push_constant) uniform RslPush\n{\n    int count, objectTableBase, instance, stringTableBase, shaderMatrix;\n} rsl_push;\n";
+    s += screenPassCommon(m, textureCount);
+    const RecordField* P = layout.common.find("P");
+    const std::string at = P ? readFloats("rsl_gbuffer", "base", P->offset, 3, BaseType::Float) : "vec3(0.0)";
+    s += "void main()\n{\n    int i = int(gl_GlobalInvocationID.x);\n    if (i >= rsl_push.count) return;\n";
+    s += "    int base = i * " + std::to_string(layout.stride()) + ";\n";
+    // Samples with no surface keep their colour: the atmosphere lies between the eye and a surface.
+    s += "    if (rsl_gbuffer[base] < 0.0) return;\n";
+    s += "    rsl_objectId = int(rsl_gbuffer[base + 1]);\n";
+    s += "    if (rsl_tables[rsl_push.objectTableBase + rsl_objectId] != rsl_push.instance) return;\n";
+    s += "    rsl_spaceRow = rsl_push.stringTableBase;\n    rsl_shaderMatrix = rsl_push.shaderMatrix;\n";
+    s += "    vec4 c = rsl_color[i];\n    vec3 surfaceP = " + at + ";\n";
+    s += setGlobals(m, {{"P", "surfaceP"}, {"I", "surfaceP"}, {"Ci", "c.rgb"}, {"Oi", "vec3(c.a)"}});
+    s += "    " + m.prefix + "shade(g, p);\n";
+    s += std::string("    rsl_color[i] = vec4(") + (readsGlobal(m, "Ci") ? "g.Ci" : "c.rgb") + ", " +
+         (readsGlobal(m, "Oi") ? "(g.Oi.x + g.Oi.y + g.Oi.z) / 3.0" : "c.a") + ");\n}\n";
+    return s;
+}
+
+std::string rendererImagerStage(const EmittedShader& m, int textureCount) {
+    std::string s = header(false);
+    s += "layout(local_size_x = 8, local_size_y = 8) in;\n";
+    s += "layout(std430, set = 0, binding = 0) buffer RslPixels { vec4 rsl_pixels[]; };\n";
+    s += "layout(push_constant) uniform RslPush\n{\n    int width, height, stringTableBase, shaderMatrix;\n} rsl_push;\n";
+    s += screenPassCommon(m, textureCount);
+    s += "void main()\n{\n    ivec2 xy = ivec2(gl_GlobalInvocationID.xy);\n"
+         "    if (xy.x >= rsl_push.width || xy.y >= rsl_push.height) return;\n"
+         "    int i = xy.y * rsl_push.width + xy.x;\n"
+         "    rsl_spaceRow = rsl_push.stringTableBase;\n    rsl_shaderMatrix = rsl_push.shaderMatrix;\n"
+         "    vec4 c = rsl_pixels[i];\n";
+    // P is the pixel's centre in raster space; Ci is premultiplied, alpha its coverage.
+    s += setGlobals(m, {{"P", "vec3(vec2(xy) + 0.5, 0.0)"}, {"Ci", "c.rgb"}, {"Oi", "vec3(c.a)"}, {"alpha", "c.a"}});
+    s += "    " + m.prefix + "shade(g, p);\n";
+    s += std::string("    rsl_pixels[i] = vec4(") + (readsGlobal(m, "Ci") ? "g.Ci" : "c.rgb") + ", " +
+         (readsGlobal(m, "alpha") ? "g.alpha" : "c.a") + ");\n}\n";
     return s;
 }
 

@@ -97,6 +97,30 @@ std::string rendererLightingStage(const EmittedShader& lighting, const MaterialL
                                   const GBufferLayout& layout, const std::vector<const EmittedShader*>& lights,
                                   int textureCount = 0);
 
+// The screen passes (docs/renderer.md).
+// Atmosphere: a volume shader over the G-buffer samples whose object's entry
+// (rsl_tables[objectTableBase + object]) names this instance; P and I from
+// the sample, Ci and Oi the lit colour. Bindings: 0 G-buffer, 1 colour, 3-5 scene.
+struct VolumePush {
+    int count;            // samples
+    int objectTableBase;  // per object: its atmosphere instance (-1: none)
+    int instance;
+    int stringTableBase;
+    int shaderMatrix;
+};
+std::string rendererVolumeStage(const EmittedShader& volume, const GBufferLayout& layout, int textureCount = 0);
+// Imager: over the filtered pixels (binding 0, premultiplied RGBA), P the
+// pixel centre in raster space. Bindings 3-5: the scene buffers.
+struct ImagerPush {
+    int width, height;
+    int stringTableBase;
+    int shaderMatrix;
+};
+std::string rendererImagerStage(const EmittedShader& imager, int textureCount = 0);
+
+// rsl_matrices[kFrameConstants]: the frame's constants, column 0 (near, far clipping).
+inline constexpr int kFrameConstants = 8;
+
 // Light records in the lights buffer (vec4 pairs): see rendererLightingStage.
 inline constexpr int kLightRecordFloats = 8;
 

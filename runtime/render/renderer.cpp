@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -225,13 +226,32 @@ struct LightProgram {
     int tableBase = 0;
 };
 
+// A volume (atmosphere) or imager shader's screen pass, and its instances.
+struct ScreenProgram {
+    const CompiledShader* shader = nullptr;
+    sl::EmittedShader module;
+    std::vector<uint32_t> spirv;
+    vk::ComputePipeline pipeline;
+};
+
+struct ScreenInstance {
+    int program = 0;
+    const scene::ShaderInstance* instance = nullptr;
+    sl::StringTable strings;
+    std::vector<std::byte> uniforms;
+    int shaderMatrix = 0;
+    int tableBase = 0;
+    vk::Buffer* ubo = nullptr;
+    size_t set = 0;
+};
+
 // Every Vulkan object of a frame, freed in reverse whatever happens.
 struct FrameObjects {
     const vk::Device& device;
-    std::vector<vk::Buffer> buffers;
+    std::deque<vk::Buffer> buffers;  // a deque: pointers to its buffers stay valid as it grows
     std::vector<vk::GraphicsPipeline*> graphics;
     std::vector<vk::ComputePipeline*> compute;
-    std::vector<vk::DescriptorSet> sets;
+    std::deque<vk::DescriptorSet> sets;
     std::vector<vk::SampledImage> images;
     vk::DepthTarget depth;
     explicit FrameObjects(const vk::Device& d) : device(d) {}
@@ -336,6 +356,7 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
     if (!options.projectShaderDir.empty()) searchPath.push_back(options.projectShaderDir);
     ShaderLibrary library(searchPath, options.includeDirs);
 
+    std::string error;
     std::vector<SurfaceProgram> programs;
     std::map<std::string, int> programByName;
     std::vector<SurfaceInstance> instances;
@@ -424,6 +445,56 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
     std::vector<const sl::EmittedShader*> lightModules;
     for (const LightProgram& lp : lightPrograms) lightModules.push_back(&lp.module);
 
+    // Screen passes: each object's atmosphere, then the frame's imager.
+    std::vector<ScreenProgram> screenPrograms;
+    std::map<std::string, int> screenProgramByName;
+    auto screenProgram = [&](const scene::ShaderInstance& si, sl::ShaderType type) -> int {
+        auto it = screenProgramByName.find(si.name);
+        if (it != screenProgramByName.end()) {
+            if (screenPrograms[it->second].shader->shader->shaderType == type) return it->second;
+        }
+        const CompiledShader* c = library.find(si.name, error);
+        if (!c) {
+            error = where(si.origin) + error;
+            return -1;
+        }
+        if (c->shader->shaderType != type) {
+            error = where(si.origin) + "'" + si.name + "' is a " + sl::shaderTypeName(c->shader->shaderType) +
+                    " shader, not " + (type == sl::ShaderType::Volume ? "a volume" : "an imager") + " shader";
+            return -1;
+        }
+        ScreenProgram sp;
+        sp.shader = c;
+        sp.module = emitModule(*c, sl::EmitMode::NoDerivatives);
+        screenProgramByName[si.name] = int(screenPrograms.size());
+        screenPrograms.push_back(std::move(sp));
+        return int(screenPrograms.size()) - 1;
+    };
+    std::vector<ScreenInstance> atmospheres;
+    std::map<const scene::ShaderInstance*, int> atmosphereOf;
+    std::vector<int> objectAtmosphere(frame.primitives.size(), -1);
+    for (size_t i = 0; i < frame.primitives.size(); ++i) {
+        const scene::ShaderInstance* a = frame.primitives[i].attributes ? frame.primitives[i].attributes->atmosphere.get() : nullptr;
+        if (!a) continue;
+        auto it = atmosphereOf.find(a);
+        if (it == atmosphereOf.end()) {
+            ScreenInstance si;
+            si.program = screenProgram(*a, sl::ShaderType::Volume);
+            if (si.program < 0) return fail(error);
+            si.instance = a;
+            it = atmosphereOf.emplace(a, int(atmospheres.size())).first;
+            atmospheres.push_back(std::move(si));
+        }
+        objectAtmosphere[i] = it->second;
+    }
+    std::optional<ScreenInstance> imager;
+    if (frame.imager) {
+        imager.emplace();
+        imager->program = screenProgram(*frame.imager, sl::ShaderType::Imager);
+        if (imager->program < 0) return fail(error);
+        imager->instance = frame.imager.get();
+    }
+
     // ---- layouts
     std::vector<std::string> gbufferGlobals;
     int maxExtras = 0;
@@ -447,7 +518,6 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
     stats.materials = int(instances.size());
     stats.lights = int(frame.lights.size());
 
-    std::string error;
     const DiskCache cache;
     const auto setupStart = Clock::now();
     const double frontMs = msSince(start);  // parsing and emitting the modules
@@ -459,6 +529,12 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
     for (const scene::Matrix& toScreenLike : {proj.cameraToScreen, proj.cameraToRaster, proj.cameraToNdc}) {
         putMatrix(matrices, glm::inverse(toScreenLike));
         putMatrix(matrices, toScreenLike);
+    }
+    {
+        scene::Matrix constants(0.0);
+        constants[0][0] = cam.nearClip;
+        constants[0][1] = cam.farClip;
+        putMatrix(matrices, constants);  // the GLSL mat4's column 0 is (near, far, 0, 0)
     }
     auto addSpace = [&](const scene::Matrix& toCamera) {
         int index = int(matrices.size() / 16);
@@ -623,6 +699,26 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
             }
         textureRow(inst.tableBase, inst.strings, textureIds, p.shader->shader->name);
     }
+    // Screen-pass instances: parameters, string and texture rows.
+    auto bindScreen = [&](ScreenInstance& si) {
+        const ScreenProgram& sp = screenPrograms[si.program];
+        si.strings = sl::StringTable(sp.module.strings);
+        BoundParams b = bindParams(*sp.shader, sp.module, si.instance, worldToCamera, si.strings, result.warnings);
+        std::map<int, std::pair<std::string, std::string>> textureIds;
+        textureNames(*sp.shader, sp.module, si.instance, b, si.strings, textureIds);
+        si.uniforms = uniformBlockBytes(sp.module, b);
+        si.shaderMatrix = addSpace(si.instance->shaderToWorld * worldToCamera);
+        si.tableBase = spaceRow(si.strings);
+        textureRow(si.tableBase, si.strings, textureIds, sp.shader->shader->name);
+    };
+    std::vector<ScreenInstance*> screenInstances;
+    for (ScreenInstance& si : atmospheres) screenInstances.push_back(&si);
+    if (imager) screenInstances.push_back(&*imager);
+    for (ScreenInstance* si : screenInstances) {
+        bindScreen(*si);
+        const bool volume = screenPrograms[si->program].shader->shader->shaderType == sl::ShaderType::Volume;
+        stats.screenPasses.push_back(std::string(volume ? "atmosphere '" : "imager '") + si->instance->name + "'");
+    }
     const int textureCount = int(textures.size());
 
     // Illuminate: which lights are on for each object (RISpec 4.2.1).
@@ -633,6 +729,10 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
             const bool on = a && li < a->lightsOn.size() ? bool(a->lightsOn[li]) : frame.lights[li].onByDefault;
             tables.push_back(on ? 1 : 0);
         }
+
+    // Each object's atmosphere instance (-1: none).
+    const int objectAtmosphereBase = int(tables.size());
+    tables.insert(tables.end(), objectAtmosphere.begin(), objectAtmosphere.end());
 
     // ---- stages (after binding: they declare the frame's textures)
     const auto compileStart = Clock::now();
@@ -649,6 +749,15 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
             return fail(error);
     }
 
+    for (ScreenProgram& sp : screenPrograms) {
+        const bool volume = sp.shader->shader->shaderType == sl::ShaderType::Volume;
+        const std::string glsl = volume ? sl::rendererVolumeStage(sp.module, gbLayout, textureCount)
+                                        : sl::rendererImagerStage(sp.module, textureCount);
+        if (!compileStage(glsl, sl::ShaderStage::Compute,
+                          std::string(volume ? "atmosphere" : "imager") + " stage of '" + sp.shader->shader->name + "'",
+                          sp.spirv, error, cache))
+            return fail(error);
+    }
     const double stageMs = msSince(compileStart);
     stats.compileMs = frontMs + stageMs;
 
@@ -754,7 +863,6 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
         if (data && bytes) std::memcpy(b.mapped, data, bytes);
         return &b;
     };
-    fo.buffers.reserve(32 + instances.size());
     const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
     vk::Buffer* vbuf = buffer(vertices.size() * 4, storage, vertices.data());
     vk::Buffer* ibuf = buffer(indices.size() * 4, storage, indices.data());
@@ -773,6 +881,13 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
         if (!u) return fail(error);
         inst.ubo = *u;
     }
+    for (ScreenInstance* si : screenInstances) {
+        si->ubo = buffer(si->uniforms.size(), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, si->uniforms.data());
+        if (!si->ubo) return fail(error);
+    }
+    // The filtered pixels, for the imager.
+    vk::Buffer* pixbuf = imager ? buffer(size_t(xres) * yres * 16, storage, nullptr) : nullptr;
+    if (imager && !pixbuf) return fail(error);
     if (!vk::createDepthTarget(device, uint32_t(W), uint32_t(H), fo.depth, error)) return fail(error);
     fo.images.reserve(textures.size());
     auto addressMode = [](const std::string& wrap) {
@@ -851,6 +966,15 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
             return fail(error);
         fo.compute.push_back(&p.lightingPipeline);
     }
+    vk::ComputeLayout screenResources(6);
+    screenResources.uniformBuffer = true;
+    screenResources.pushConstantSize = uint32_t(std::max(sizeof(sl::VolumePush), sizeof(sl::ImagerPush)));
+    screenResources.sampledImageCount = uint32_t(textureCount);
+    for (ScreenProgram& sp : screenPrograms) {
+        if (!vk::createComputePipeline(device, sp.spirv, screenResources, sp.pipeline, error, "main", pipelineCache.cache))
+            return fail(error);
+        fo.compute.push_back(&sp.pipeline);
+    }
     stats.graphicsPipelines = 2 * int(programs.size());
     if (pipelineCache.cache) {
         size_t size = 0;
@@ -862,13 +986,12 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
             }
         }
     }
-    stats.computePipelines = int(programs.size());
+    stats.computePipelines = int(programs.size() + screenPrograms.size());
 
     // Descriptor sets: one per surface instance for each pass (its uniform block differs).
     const vk::Buffer* gbufferBindings[6] = {vbuf, ibuf, gbuf, obuf, mbuf, tbuf};
     const vk::Buffer* lightingBindings[8] = {gbuf, listbuf, cbuf, obuf, mbuf, tbuf, lbuf, lpbuf};
     std::vector<size_t> gbufferSet(instances.size()), lightingSet(instances.size());
-    fo.sets.reserve(2 * instances.size() + 1);
     for (size_t k = 0; k < instances.size(); ++k) {
         const SurfaceProgram& p = programs[instances[k].program];
         fo.sets.emplace_back();
@@ -879,6 +1002,16 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
         if (!vk::createStorageBufferSet(device, p.lightingPipeline, lightingBindings, fo.sets.back(), error, &instances[k].ubo, imagePtrs))
             return fail(error);
         lightingSet[k] = fo.sets.size() - 1;
+    }
+    for (ScreenInstance* si : screenInstances) {
+        const bool volume = screenPrograms[si->program].shader->shader->shaderType == sl::ShaderType::Volume;
+        const vk::Buffer* atmosphereBindings[6] = {gbuf, cbuf, cbuf, obuf, mbuf, tbuf};
+        const vk::Buffer* imagerBindings[6] = {pixbuf, pixbuf, pixbuf, obuf, mbuf, tbuf};
+        fo.sets.emplace_back();
+        if (!vk::createStorageBufferSet(device, screenPrograms[si->program].pipeline, volume ? atmosphereBindings : imagerBindings,
+                                        fo.sets.back(), error, si->ubo, imagePtrs))
+            return fail(error);
+        si->set = fo.sets.size() - 1;
     }
     // The depth pipeline shares the G-buffer layout; any instance's set fits it.
     stats.setupMs = msSince(setupStart) - stageMs;
@@ -1000,6 +1133,33 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
         return fail(error);
     stats.lightingMs = msSince(t0);
 
+    // One screen pass: instance `si` with its push constants over a grid of groups.
+    auto screenPass = [&](const ScreenInstance& si, const void* pushData, uint32_t pushSize, uint32_t groupsX, uint32_t groupsY) {
+        const vk::ComputePipeline& pipe = screenPrograms[si.program].pipeline;
+        return vk::submitAndWait(device, [&](VkCommandBuffer cmd) {
+            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipe.pipeline);
+            const vk::DescriptorSet& ds = fo.sets[si.set];
+            const VkDescriptorSet sets[3] = {ds.set, ds.uniformSet, ds.imageSet};
+            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipe.layout, 0, textureCount ? 3 : 2, sets, 0, nullptr);
+            vkCmdPushConstants(cmd, pipe.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, pushSize, pushData);
+            vkCmdDispatch(cmd, groupsX, groupsY, 1);
+            VkMemoryBarrier done{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+            done.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+            done.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+            vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &done, 0,
+                                 nullptr, 0, nullptr);
+        }, error);
+    };
+
+    // ---- atmosphere: each object's volume shader over its lit samples
+    t0 = Clock::now();
+    for (size_t k = 0; k < atmospheres.size(); ++k) {
+        const ScreenInstance& si = atmospheres[k];
+        sl::VolumePush vp{W * H, objectAtmosphereBase, int(k), si.tableBase, si.shaderMatrix};
+        if (!screenPass(si, &vp, sizeof vp, uint32_t((W * H + 63) / 64), 1)) return fail(error);
+    }
+    stats.atmosphereMs = msSince(t0);
+
     // ---- reconstruction: the pixel filter over the samples
     t0 = Clock::now();
     const float* color = static_cast<const float*>(cbuf->mapped);
@@ -1036,6 +1196,16 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
                 }
         }
     stats.resolveMs = msSince(t0);
+
+    // ---- imager: over the filtered pixels, before exposure (as Aqsis)
+    if (imager) {
+        t0 = Clock::now();
+        std::memcpy(pixbuf->mapped, img.rgba.data(), img.rgba.size() * 4);
+        sl::ImagerPush ip{xres, yres, imager->tableBase, imager->shaderMatrix};
+        if (!screenPass(*imager, &ip, sizeof ip, uint32_t((xres + 7) / 8), uint32_t((yres + 7) / 8))) return fail(error);
+        std::memcpy(img.rgba.data(), pixbuf->mapped, img.rgba.size() * 4);
+        stats.imagerMs = msSince(t0);
+    }
     result.ok = true;
     return result;
 }

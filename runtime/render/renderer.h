@@ -3,7 +3,9 @@
 //   depth pre-pass -> G-buffer pass (per surface shader: derivative sites,
 //   the globals its lighting reads) -> per-sample pixel lists -> lighting
 //   pass (per surface shader, over its samples only, with the scene's light
-//   shaders linked in) -> reconstruction filter -> exposure, quantize.
+//   shaders linked in) -> atmosphere screen pass (per object's volume
+//   shader, over the lit samples) -> reconstruction filter -> imager screen
+//   pass -> exposure, quantize.
 #pragma once
 
 #include <optional>
@@ -22,13 +24,14 @@ struct RenderOptions {
 };
 
 struct RenderStats {
-    double compileMs = 0, setupMs = 0, depthMs = 0, gbufferMs = 0, lightingMs = 0, resolveMs = 0;
+    double compileMs = 0, setupMs = 0, depthMs = 0, gbufferMs = 0, lightingMs = 0, atmosphereMs = 0, resolveMs = 0, imagerMs = 0;
     int gbufferFloatsPerSample = 0;
     std::vector<std::string> gbufferFields;  // what the G-buffer holds
     int graphicsPipelines = 0, computePipelines = 0;
     int samplesX = 0, samplesY = 0;          // the sample grid
     size_t triangles = 0;
     int materials = 0, lights = 0;
+    std::vector<std::string> screenPasses;  // "atmosphere 'fog'", "imager 'background'"
 };
 
 // A rendered image: premultiplied RGBA per pixel, top row first, and the

@@ -22,8 +22,14 @@ void printStats(const shadetree::render::RenderStats& s, int frame) {
     std::printf("  G-buffer: %d bytes per sample:", s.gbufferFloatsPerSample * 4);
     for (const std::string& f : s.gbufferFields) std::printf(" %s", f.c_str());
     std::printf("\n  pipelines: %d graphics, %d compute\n", s.graphicsPipelines, s.computePipelines);
-    std::printf("  times (ms): compile %.1f, setup %.1f, depth %.1f, G-buffer %.1f, lighting %.1f, resolve %.1f\n",
-                s.compileMs, s.setupMs, s.depthMs, s.gbufferMs, s.lightingMs, s.resolveMs);
+    if (!s.screenPasses.empty()) {
+        std::printf("  screen passes:");
+        for (size_t k = 0; k < s.screenPasses.size(); ++k) std::printf("%s %s", k ? "," : "", s.screenPasses[k].c_str());
+        std::printf("\n");
+    }
+    std::printf("  times (ms): compile %.1f, setup %.1f, depth %.1f, G-buffer %.1f, lighting %.1f, atmosphere %.1f, "
+                "resolve %.1f, imager %.1f\n",
+                s.compileMs, s.setupMs, s.depthMs, s.gbufferMs, s.lightingMs, s.atmosphereMs, s.resolveMs, s.imagerMs);
 }
 
 }  // namespace
