@@ -178,7 +178,7 @@ std::vector<std::string> gbufferGlobals(const EmittedShader& lighting) {
     return out;
 }
 
-MaterialLayout materialLayout(const EmittedShader& gbuffer, const EmittedShader& lighting) {
+MaterialLayout materialLayout(const EmittedShader& gbuffer, const EmittedShader& lighting, const EmittedShader* displacement) {
     MaterialLayout m;
     m.vertex.add("P", 3);
     m.vertex.add("Ng", 3);  // for Sides 1 (which side faces the eye)
@@ -192,6 +192,10 @@ MaterialLayout materialLayout(const EmittedShader& gbuffer, const EmittedShader&
     };
     for (const std::string& g : gbuffer.globals) vertexGlobal(g);
     for (const std::string& g : gbufferGlobals(lighting)) vertexGlobal(g);
+    if (displacement)
+        for (const std::string& g : displacement->globals) vertexGlobal(g);
+    // A displaced surface's normal: the displacement's N, else the surface's.
+    if (displacement) m.vertex.add("N", 3);
     // Derivatives are taken against u and v.
     m.vertex.add("u", 1);
     m.vertex.add("v", 1);
@@ -219,6 +223,17 @@ namespace {
 
 int attributeVectors(int stride) { return std::max(1, (stride + 3) / 4); }
 
+// The push constants of every stage of the G-buffer pipelines (GBufferPush).
+constexpr const char* kGBufferPushBlock = R"(layout(push_constant) uniform RslPush
+{
+    mat4 cameraToClip;
+    int width, firstVertex, firstIndex, objectId, materialId, vertexStride, shaderMatrix, stringTableBase, oneSided;
+    int height;
+    float tessellationScale, displacementBound;
+    int displacementMatrix, displacementTableBase;
+} rsl_push;
+)";
+
 // Sides 1: a fragment whose geometric normal faces away from the eye (at the
 // camera-space origin) is not drawn.
 constexpr const char* kOneSidedTest =
@@ -244,12 +259,7 @@ std::string rendererVertexStage(int vertexStride) {
     return R"(#version 450
 layout(std430, set = 0, binding = 0) readonly buffer RslVertices { float rsl_vertices[]; };
 layout(std430, set = 0, binding = 1) readonly buffer RslIndices { uint rsl_indices[]; };
-layout(push_constant) uniform RslPush
-{
-    mat4 cameraToClip;
-    int width, firstVertex, firstIndex, objectId, materialId, vertexStride, shaderMatrix, stringTableBase, oneSided;
-} rsl_push;
-layout(location = 0) out vec4 rsl_attr[)" + n + R"(];
+)" + std::string(kGBufferPushBlock) + R"(layout(location = 0) out vec4 rsl_attr[)" + n + R"(];
 void main()
 {
     int v = int(rsl_indices[rsl_push.firstIndex + gl_VertexIndex]) + rsl_push.firstVertex;
@@ -262,17 +272,139 @@ void main()
 )";
 }
 
+namespace {
+
+// Runs displacement module `d` on the interpolated vertex record (rsl_attr)
+// and moves rsl_P and rsl_N as it says. P moves at most
+// rsl_push.displacementBound (when above 0; Attribute "displacementbound",
+// in camera space). Its uniform parameters are in the instance's block after
+// the surface's (`<surface prefix>u.<d prefix>part`).
+std::string runDisplacement(const EmittedShader& d, const EmittedShader& surface, const MaterialLayout& material,
+                            bool derivatives) {
+    const std::string& D = d.prefix;
+    std::string s = "    {\n        " + D + "Globals g;\n        " + D + "Params p;\n";
+    for (const std::string& g : d.globals) {
+        const int c = components(findGlobal(g)->type);
+        std::string value = c == 3 ? "vec3(0.0)" : "0.0";
+        if (g == "P" || g == "I") value = "rsl_P";
+        else if (g == "N") value = "rsl_N";
+        else if (g == "Ng") value = "rsl_Ng";
+        else if (g == "du" || g == "dv") value = derivatives ? "rsl_" + g : "0.0";
+        else if (g == "ncomps") value = "3.0";
+        else if (const RecordField* f = material.vertex.find(g)) value = c == 3 ? attr3(f->offset) : attr(f->offset);
+        s += "        g." + g + " = " + value + ";\n";
+    }
+    for (const ParamMember& pm : d.params)
+        s += "        p." + pm.glslName + " = " + surface.prefix + "u." + D + "part." + pm.glslName + ";\n";
+    s += "        rsl_objectId = rsl_push.objectId;\n        rsl_spaceRow = rsl_push.displacementTableBase;\n"
+         "        rsl_shaderMatrix = rsl_push.displacementMatrix;\n";
+    s += "        " + D + "shade(g, p);\n";
+    if (std::find(d.globals.begin(), d.globals.end(), "P") != d.globals.end())
+        s += "        vec3 moved = g.P - rsl_P;\n        float len = length(moved);\n"
+             "        if (rsl_push.displacementBound > 0.0 && len > rsl_push.displacementBound)\n"
+             "            moved *= rsl_push.displacementBound / len;\n"
+             "        rsl_P += moved;\n";
+    if (std::find(d.globals.begin(), d.globals.end(), "N") != d.globals.end()) s += "        rsl_N = g.N;\n";
+    return s + "    }\n";
+}
+
+// The position, normals and (with derivatives) du, dv of the interpolated record.
+std::string recordGeometry(const MaterialLayout& material, bool derivatives) {
+    auto v3 = [&](const char* name) {
+        const RecordField* f = material.vertex.find(name);
+        return f ? attr3(f->offset) : std::string("vec3(0.0)");
+    };
+    std::string s = "    vec3 rsl_P = " + v3("P") + ", rsl_N = " + v3("N") + ", rsl_Ng = " + v3("Ng") + ";\n";
+    if (derivatives) {
+        s += "    float rsl_u = " + attr(material.vertex.find("u")->offset) + ", rsl_v = " + attr(material.vertex.find("v")->offset) + ";\n";
+        s += "    rsl_uvGrad = vec4(dFdx(rsl_u), dFdy(rsl_u), dFdx(rsl_v), dFdy(rsl_v));\n";
+        s += "    float rsl_du = abs(rsl_uvGrad.x) + abs(rsl_uvGrad.y), rsl_dv = abs(rsl_uvGrad.z) + abs(rsl_uvGrad.w);\n";
+    }
+    return s;
+}
+
+}  // namespace
+
+// Tessellation of displaced surfaces: each edge is cut into pieces of about
+// sqrt(ShadingRate) pixels (rsl_push.tessellationScale: 1 / (samples per
+// pixel * sqrt(ShadingRate))), at most 16: the CPU dices displaced surfaces
+// finely enough for that, and small patches keep each draw within what
+// lavapipe generates (docs/renderer.md). An edge's level depends on its two
+// end points only, so the triangles on both sides of it cut it alike.
+std::string rendererTessControlStage(int vertexStride) {
+    const std::string n = std::to_string(attributeVectors(vertexStride));
+    return "#version 450\nlayout(vertices = 3) out;\n" + std::string(kGBufferPushBlock) +
+           "layout(location = 0) in vec4 rsl_in[][" + n + "];\n"
+           "layout(location = 0) out vec4 rsl_out[][" + n + "];\n" +
+           R"(// An edge's level from its length as if it faced the eye: foreshortened
+// edges (towards a silhouette) still get cut finely enough for what
+// displacement moves sideways.
+vec2 rsl_toSamples(vec3 p)
+{
+    vec4 c = rsl_push.cameraToClip * vec4(p, 1.0);
+    return c.xy / max(c.w, 1e-6) * 0.5 * vec2(rsl_push.width, rsl_push.height);
+}
+float rsl_level(vec3 a, vec3 b)
+{
+    if (a.z <= 0.0 || b.z <= 0.0) return 16.0;  // at or behind the eye plane: clipped, a moderate level
+    vec3 m = 0.5 * (a + b);
+    float len = length(rsl_toSamples(m + vec3(length(a - b), 0.0, 0.0)) - rsl_toSamples(m));
+    return clamp(len * rsl_push.tessellationScale, 1.0, 16.0);
+}
+void main()
+{
+    rsl_out[gl_InvocationID] = rsl_in[gl_InvocationID];
+    gl_out[gl_InvocationID].gl_Position = gl_in[gl_InvocationID].gl_Position;
+    if (gl_InvocationID == 0)
+    {
+        vec3 p0 = rsl_in[0][0].xyz, p1 = rsl_in[1][0].xyz, p2 = rsl_in[2][0].xyz;  // P leads the record
+        gl_TessLevelOuter[0] = rsl_level(p1, p2);
+        gl_TessLevelOuter[1] = rsl_level(p2, p0);
+        gl_TessLevelOuter[2] = rsl_level(p0, p1);
+        gl_TessLevelInner[0] = max(gl_TessLevelOuter[0], max(gl_TessLevelOuter[1], gl_TessLevelOuter[2]));
+    }
+}
+)";
+}
+
+// Interpolates the record at the generated point (`precise`: a point on an
+// edge comes out the same from both triangles), displaces P, projects it.
+// The fragment stage gets the undisplaced record and displaces again, with
+// derivatives, for the normals.
+std::string rendererTessEvaluationStage(const EmittedShader& displacement, const EmittedShader& surface,
+                                        const MaterialLayout& material, int textureCount) {
+    const std::string n = std::to_string(attributeVectors(material.vertex.stride));
+    std::string s = header(false);
+    s += "layout(triangles, equal_spacing, ccw) in;\n";
+    s += sceneBuffers();
+    s += kGBufferPushBlock;
+    s += "layout(location = 0) in vec4 rsl_in[][" + n + "];\n";
+    s += "layout(location = 0) out vec4 rsl_attrOut[" + n + "];\n";
+    s += preludeAndModules({&displacement});
+    s += "#line 1 \"<renderer>\"\n";
+    s += kSceneSpaceHooks;
+    s += kNoLights;
+    if (hasPrelude(displacement, BuiltinFamily::Texture)) s += textureHooks(textureCount);
+    s += messageDefaults(displacement.messageHooks, "");
+    s += uniformBlock(surface, &displacement);
+    s += "void main()\n{\n    vec3 b = gl_TessCoord;\n    vec4 rsl_attr[" + n + "];\n";
+    s += "    for (int i = 0; i < " + n + "; ++i)\n    {\n"
+         "        precise vec4 x = b.x * rsl_in[0][i] + b.y * rsl_in[1][i] + b.z * rsl_in[2][i];\n"
+         "        rsl_attr[i] = x;\n        rsl_attrOut[i] = x;\n    }\n";
+    s += recordGeometry(material, false);
+    s += runDisplacement(displacement, surface, material, false);
+    s += "    gl_Position = rsl_push.cameraToClip * vec4(rsl_P, 1.0);\n}\n";
+    return s;
+}
+
 std::string rendererDepthStage(int vertexStride) {
-    return "#version 450\n"
-           "layout(push_constant) uniform RslPush\n{\n    mat4 cameraToClip;\n"
-           "    int width, firstVertex, firstIndex, objectId, materialId, vertexStride, shaderMatrix, stringTableBase, oneSided;\n"
-           "} rsl_push;\n"
+    return "#version 450\n" + std::string(kGBufferPushBlock) +
            "layout(location = 0) in vec4 rsl_attr[" + std::to_string(attributeVectors(vertexStride)) + "];\n"
            "void main()\n{\n" + std::string(kOneSidedTest) + "}\n";
 }
 
 std::string rendererGBufferStage(const EmittedShader& m, const MaterialLayout& material, const GBufferLayout& layout,
-                                 int textureCount) {
+                                 int textureCount, const EmittedShader* displacement, bool displacementMovesP) {
     const std::string& P = m.prefix;
     std::string s = header(true);
     s += "layout(early_fragment_tests) in;\n";
@@ -280,38 +412,42 @@ std::string rendererGBufferStage(const EmittedShader& m, const MaterialLayout& m
     s += "layout(std430, set = 0, binding = 1) readonly buffer RslIndices { uint rsl_indices[]; };\n";
     s += "layout(std430, set = 0, binding = 2) buffer RslGBuffer { float rsl_gbuffer[]; };\n";
     s += sceneBuffers();
-    s += "layout(push_constant) uniform RslPush\n{\n    mat4 cameraToClip;\n"
-         "    int width, firstVertex, firstIndex, objectId, materialId, vertexStride, shaderMatrix, stringTableBase, oneSided;\n"
-         "} rsl_push;\n";
+    s += kGBufferPushBlock;
     s += "layout(location = 0) in vec4 rsl_attr[" + std::to_string(attributeVectors(material.vertex.stride)) + "];\n";
-    s += preludeAndModules({&m});
+    s += displacement ? preludeAndModules({displacement, &m}) : preludeAndModules({&m});
     s += "#line 1 \"<renderer>\"\n";
     s += kSceneSpaceHooks;
     s += kNoLights;
-    if (hasPrelude(m, BuiltinFamily::Texture)) s += textureHooks(textureCount);
-    s += messageDefaults(m.messageHooks, "");
-    s += uniformBlock(m);
+    std::vector<MessageHook> hooks = messageHooks(displacement ? std::vector<const EmittedShader*>{displacement, &m}
+                                                               : std::vector<const EmittedShader*>{&m});
+    if (hasPrelude(m, BuiltinFamily::Texture) || (displacement && hasPrelude(*displacement, BuiltinFamily::Texture)))
+        s += textureHooks(textureCount);
+    s += messageDefaults(hooks, "");
+    s += uniformBlock(m, displacement);
     s += "void main()\n{\n";
     s += kOneSidedTest;
+    s += recordGeometry(material, true);
+    if (displacement) {
+        // Displacement first (docs/renderer.md): it sets the P and N the surface sees; a
+        // displacement that moves P also gives the geometric normal of the moved surface.
+        s += runDisplacement(*displacement, m, material, true);
+        if (displacementMovesP)
+            s += "    vec3 rsl_moved = cross(dFdx(rsl_P), dFdy(rsl_P));\n"
+                 "    if (dot(rsl_moved, rsl_moved) > 0.0)\n"
+                 "        rsl_Ng = normalize(dot(rsl_moved, rsl_Ng) < 0.0 ? -rsl_moved : rsl_moved) * length(rsl_Ng);\n";
+    }
     s += "    " + P + "Globals g;\n    " + P + "Params p;\n";
     auto vfield = [&](const std::string& name) { return material.vertex.find(name); };
-    for (const std::string& g : m.globals) {
-        const GlobalInfo* info = findGlobal(g);
-        const int c = components(info->type);
-        std::string value = c == 3 ? "vec3(0.0)" : "0.0";
-        if (const RecordField* f = vfield(g)) value = c == 3 ? attr3(f->offset) : attr(f->offset);
-        s += "    g." + g + " = " + value + ";\n";
-    }
-    const RecordField* fu = vfield("u");
-    const RecordField* fv = vfield("v");
-    s += "    float rsl_u = " + attr(fu->offset) + ", rsl_v = " + attr(fv->offset) + ";\n";
-    s += "    rsl_uvGrad = vec4(dFdx(rsl_u), dFdy(rsl_u), dFdx(rsl_v), dFdy(rsl_v));\n";
-    s += "    float rsl_du = abs(rsl_uvGrad.x) + abs(rsl_uvGrad.y), rsl_dv = abs(rsl_uvGrad.z) + abs(rsl_uvGrad.w);\n";
-    for (const std::string& g : m.globals) {
-        if (g == "I") s += "    g.I = " + attr3(0) + ";  // P: the eye is at the camera-space origin\n";
-        if (g == "du") s += "    g.du = rsl_du;\n";
-        if (g == "dv") s += "    g.dv = rsl_dv;\n";
-    }
+    // Globals from the record; P and the normals as displaced; I is P (the eye is at the origin).
+    auto globalValue = [&](const std::string& g, int c) -> std::string {
+        if (g == "P" || g == "I") return "rsl_P";
+        if (g == "N") return "rsl_N";
+        if (g == "Ng") return "rsl_Ng";
+        if (g == "du" || g == "dv") return "rsl_" + g;
+        if (const RecordField* f = vfield(g)) return c == 3 ? attr3(f->offset) : attr(f->offset);
+        return c == 3 ? "vec3(0.0)" : "0.0";
+    };
+    for (const std::string& g : m.globals) s += "    g." + g + " = " + globalValue(g, components(findGlobal(g)->type)) + ";\n";
     for (const ParamMember& pm : m.params) {
         if (pm.isUniform) {
             s += "    p." + pm.glslName + " = " + P + "u." + pm.glslName + ";\n";
@@ -337,11 +473,7 @@ std::string rendererGBufferStage(const EmittedShader& m, const MaterialLayout& m
         if (f.name == "material" || f.name == "object") continue;
         std::string value;
         if (std::find(m.globals.begin(), m.globals.end(), f.name) != m.globals.end()) value = "before." + f.name;
-        else if (f.name == "du") value = "rsl_du";
-        else if (f.name == "dv") value = "rsl_dv";
-        else if (const RecordField* vf = vfield(f.name))
-            value = f.components == 3 ? attr3(vf->offset) : attr(vf->offset);
-        else value = f.components == 3 ? "vec3(0.0)" : "0.0";
+        else value = globalValue(f.name, f.components);
         s += writeFloats("rsl_gbuffer", "base", f.offset, f.components, value);
     }
     for (const RecordField& f : material.extras.fields) {

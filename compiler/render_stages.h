@@ -14,6 +14,7 @@
 //                   5 tables, 6 lights, 7 light parameters
 #pragma once
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -46,7 +47,9 @@ struct MaterialLayout {
 // The globals a surface's lighting module reads per sample (what the
 // G-buffer must hold for it; I and E are derived from P).
 std::vector<std::string> gbufferGlobals(const EmittedShader& lighting);
-MaterialLayout materialLayout(const EmittedShader& gbuffer, const EmittedShader& lighting);
+// `displacement`: the G-buffer stage's displacement module, when the surface has one.
+MaterialLayout materialLayout(const EmittedShader& gbuffer, const EmittedShader& lighting,
+                              const EmittedShader* displacement = nullptr);
 GBufferLayout gbufferLayout(const std::vector<std::string>& globals, int maxExtraFloats);
 
 // Push constants of the G-buffer pipeline (vertex and fragment stages).
@@ -61,6 +64,11 @@ struct GBufferPush {
     int shaderMatrix;        // index of the instance's shader->camera matrix (and +1 its inverse)
     int stringTableBase;     // the material's rows in the tables buffer
     int oneSided;            // Sides 1: fragments whose geometric normal faces away are dropped
+    int height;              // of the sample grid
+    float tessellationScale; // levels per sample of edge length: 1 / (samples per pixel * sqrt(ShadingRate))
+    float displacementBound; // how far displacement may move P (camera space); 0: unbounded
+    int displacementMatrix;  // the displacement instance's shader->camera matrix
+    int displacementTableBase;  // its rows in the tables buffer
 };
 
 // Push constants of the lighting pipeline.
@@ -89,8 +97,17 @@ std::string rendererDepthStage(int vertexStride);
 // when above 0 (a stage with the texture prelude declares them); a module's
 // texture row (string id -> slot, -1 for none) starts at the table entry
 // just before its space row says.
+// `displacement` (prefix "D_", with derivatives) runs first; its uniform
+// parameters follow the surface's in the block (displacementUniformOffset).
 std::string rendererGBufferStage(const EmittedShader& gbuffer, const MaterialLayout& material,
-                                 const GBufferLayout& layout, int textureCount = 0);
+                                 const GBufferLayout& layout, int textureCount = 0,
+                                 const EmittedShader* displacement = nullptr, bool displacementMovesP = false);
+// Where a displacement's uniform parameters start in the instance's block.
+inline uint32_t displacementUniformOffset(const EmittedShader& surface) { return std::max<uint32_t>(16, surface.uniformBlockSize); }
+// The tessellation stages of displaced surfaces (displacement without derivatives).
+std::string rendererTessControlStage(int vertexStride);
+std::string rendererTessEvaluationStage(const EmittedShader& displacement, const EmittedShader& surface,
+                                        const MaterialLayout& material, int textureCount = 0);
 // A surface's lighting pass with the scene's light shaders linked in;
 // lights[k] must have been emitted with prefix "L<k>_".
 std::string rendererLightingStage(const EmittedShader& lighting, const MaterialLayout& material,

@@ -108,9 +108,10 @@ std::string harnessHooks(const EmittedShader& m) {
 
 // The uniform block of the instance parameters and the code that fills the
 // Params struct from it (varying parameters come from `varyingSource`).
-std::string uniformBlock(const EmittedShader& m) {
-    std::string s = "layout(std140, set = 1, binding = 0) uniform " + m.prefix + "Uniforms\n{\n";
-    bool any = false;
+namespace {
+
+std::string uniformMembers(const EmittedShader& m) {
+    std::string s;
     for (const ParamMember& p : m.params) {
         if (!p.isUniform) continue;
         std::string t = p.glslType, suffix;
@@ -119,9 +120,22 @@ std::string uniformBlock(const EmittedShader& m) {
             t = t.substr(0, b);
         }
         s += "    " + t + " " + p.glslName + suffix + ";\n";
-        any = true;
     }
-    if (!any) s += "    float unused;\n";
+    return s;
+}
+
+}  // namespace
+
+std::string uniformBlock(const EmittedShader& m, const EmittedShader* nested) {
+    std::string s;
+    if (nested) {
+        const std::string members = uniformMembers(*nested);
+        s += "struct " + nested->prefix + "Uniforms\n{\n" + (members.empty() ? "    float unused;\n" : members) + "};\n";
+    }
+    s += "layout(std140, set = 1, binding = 0) uniform " + m.prefix + "Uniforms\n{\n";
+    const std::string members = uniformMembers(m);
+    s += members.empty() ? "    float unused;\n" : members;
+    if (nested) s += "    " + nested->prefix + "Uniforms " + nested->prefix + "part;\n";
     return s + "} " + m.prefix + "u;\n";
 }
 

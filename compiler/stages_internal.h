@@ -20,7 +20,9 @@ std::string preludeAndModules(const std::vector<const EmittedShader*>& modules);
 std::string messageHookSignature(const MessageHook& h);
 std::vector<MessageHook> messageHooks(const std::vector<const EmittedShader*>& modules);
 // The std140 block of a module's uniform parameters at set 1, binding 0.
-std::string uniformBlock(const EmittedShader& m);
+// With `nested`, that module's uniform parameters follow as a struct member
+// `<its prefix>part`, at offset max(16, m.uniformBlockSize) (a displacement's, after the surface's).
+std::string uniformBlock(const EmittedShader& m, const EmittedShader* nested = nullptr);
 // A value of `comps` floats read from / written to float array `buf` at base + offset.
 std::string readFloats(const std::string& buf, const std::string& base, int offset, int comps, BaseType t);
 std::string writeFloats(const std::string& buf, const std::string& base, int offset, int comps,

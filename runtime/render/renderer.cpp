@@ -194,11 +194,16 @@ std::vector<std::byte> uniformBlockBytes(const sl::EmittedShader& module, const 
 }
 
 // A shader compiled for the renderer: modules, layout, SPIR-V and pipelines.
+// A surface with its displacement (if any) is one program: the displacement
+// runs in its G-buffer stage and, when it moves P, its tessellation stages.
 struct SurfaceProgram {
     const CompiledShader* shader = nullptr;
+    const CompiledShader* displacement = nullptr;
+    bool displacementMovesP = false;  // true displacement: tessellated; else bump only
     sl::EmittedShader gbuffer, lighting;
+    sl::EmittedShader displacementGBuffer, displacementTessellation;  // prefix "D_"
     sl::MaterialLayout layout;
-    std::vector<uint32_t> vertexSpirv, depthSpirv, gbufferSpirv, lightingSpirv;
+    std::vector<uint32_t> vertexSpirv, tessControlSpirv, tessEvaluationSpirv, depthSpirv, gbufferSpirv, lightingSpirv;
     vk::GraphicsPipeline depthPipeline, gbufferPipeline;
     vk::ComputePipeline lightingPipeline;
 };
@@ -206,6 +211,8 @@ struct SurfaceProgram {
 struct SurfaceInstance {
     int program = 0;
     const scene::ShaderInstance* instance = nullptr;
+    const scene::ShaderInstance* displacement = nullptr;
+    int displacementMatrix = 0, displacementTableBase = 0;
     // A primitive's constant variables that replace uniform parameters; such
     // a primitive gets an instance of its own.
     std::vector<scene::Value> overrides;
@@ -298,6 +305,8 @@ bool compileStage(const std::string& glsl, sl::ShaderStage stage, const std::str
     return true;
 }
 
+constexpr int kPatchesPerDraw = 16;
+
 // RISpec pixel filters, (x, y) in pixels from the pixel centre.
 double filterWeight(const scene::PixelFilter& f, double x, double y) {
     const double hw = f.width / 2, hh = f.height / 2;
@@ -360,21 +369,36 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
     std::vector<SurfaceProgram> programs;
     std::map<std::string, int> programByName;
     std::vector<SurfaceInstance> instances;
-    std::map<const scene::ShaderInstance*, int> instanceOf;
+    std::map<std::pair<const scene::ShaderInstance*, const scene::ShaderInstance*>, int> instanceOf;  // (surface, displacement)
     std::vector<int> primitiveInstance(frame.primitives.size(), -1);
     for (size_t i = 0; i < frame.primitives.size(); ++i) {
         const scene::Primitive& prim = frame.primitives[i];
         const scene::ShaderInstance* surf = prim.attributes ? prim.attributes->surface.get() : nullptr;
-        const std::string name = surf ? surf->name : "defaultsurface";
+        const scene::ShaderInstance* disp = prim.attributes ? prim.attributes->displacement.get() : nullptr;
+        const std::string surfaceName = surf ? surf->name : "defaultsurface";
+        const std::string name = surfaceName + (disp ? "+" + disp->name : "");
         if (!programByName.count(name)) {
             std::string error;
-            const CompiledShader* c = library.find(name, error);
+            const CompiledShader* c = library.find(surfaceName, error);
             if (!c) return fail((surf ? where(surf->origin) : where(prim.origin)) + error);
             if (c->shader->shaderType != sl::ShaderType::Surface)
-                return fail((surf ? where(surf->origin) : where(prim.origin)) + "'" + name + "' is a " +
+                return fail((surf ? where(surf->origin) : where(prim.origin)) + "'" + surfaceName + "' is a " +
                             sl::shaderTypeName(c->shader->shaderType) + " shader, not a surface shader");
             SurfaceProgram p;
             p.shader = c;
+            if (disp) {
+                p.displacement = library.find(disp->name, error);
+                if (!p.displacement) return fail(where(disp->origin) + error);
+                if (p.displacement->shader->shaderType != sl::ShaderType::Displacement)
+                    return fail(where(disp->origin) + "'" + disp->name + "' is a " +
+                                sl::shaderTypeName(p.displacement->shader->shaderType) + " shader, not a displacement shader");
+                p.displacementMovesP = p.displacement->shader->globals.written.count("P") > 0;
+                if (p.displacementMovesP && !device.enabledFeatures.tessellationShader) {
+                    result.warnings.push_back(where(disp->origin) + "the device has no tessellation shaders: '" + disp->name +
+                                              "' bends the normals only, the silhouette stays undisplaced");
+                    p.displacementMovesP = false;
+                }
+            }
             programByName[name] = int(programs.size());
             programs.push_back(std::move(p));
         }
@@ -394,18 +418,20 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
             SurfaceInstance inst;
             inst.program = programByName[name];
             inst.instance = surf;
+            inst.displacement = disp;
             inst.overrides = std::move(overrides);
             inst.overridesToCamera = prim.objectToWorld * cam.worldToCamera;
             primitiveInstance[i] = int(instances.size());
             instances.push_back(std::move(inst));
             continue;
         }
-        auto it = instanceOf.find(surf);
+        auto it = instanceOf.find({surf, disp});
         if (it == instanceOf.end()) {
             SurfaceInstance inst;
             inst.program = programByName[name];
             inst.instance = surf;
-            it = instanceOf.emplace(surf, int(instances.size())).first;
+            inst.displacement = disp;
+            it = instanceOf.emplace(std::make_pair(surf, disp), int(instances.size())).first;
             instances.push_back(std::move(inst));
         }
         primitiveInstance[i] = it->second;
@@ -501,7 +527,11 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
     for (SurfaceProgram& p : programs) {
         p.gbuffer = emitModule(*p.shader, sl::EmitMode::Derivatives);
         p.lighting = emitModule(*p.shader, sl::EmitMode::NoDerivatives);
-        p.layout = sl::materialLayout(p.gbuffer, p.lighting);
+        if (p.displacement) {
+            p.displacementGBuffer = emitModule(*p.displacement, sl::EmitMode::Derivatives, "D_");
+            p.displacementTessellation = emitModule(*p.displacement, sl::EmitMode::NoDerivatives, "D_");
+        }
+        p.layout = sl::materialLayout(p.gbuffer, p.lighting, p.displacement ? &p.displacementGBuffer : nullptr);
         maxExtras = std::max(maxExtras, p.layout.extras.stride);
         for (const std::string& g : sl::gbufferGlobals(p.lighting))
             if (std::find(gbufferGlobals.begin(), gbufferGlobals.end(), g) == gbufferGlobals.end()) gbufferGlobals.push_back(g);
@@ -677,6 +707,20 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
         textureNames(*p.shader, p.lighting, inst.instance, b, inst.strings, textureIds);
         textureNames(*p.shader, p.gbuffer, inst.instance, b, inst.strings, textureIds);
         inst.uniforms = uniformBlockBytes(p.lighting, b);
+        if (p.displacement) {
+            // The displacement's parameters follow the surface's in the block; its strings have a row of their own.
+            sl::StringTable displacementStrings(p.displacementGBuffer.strings);
+            BoundParams d = bindParams(*p.displacement, p.displacementGBuffer, inst.displacement, worldToCamera,
+                                       displacementStrings, result.warnings);
+            std::map<int, std::pair<std::string, std::string>> displacementTextures;
+            textureNames(*p.displacement, p.displacementGBuffer, inst.displacement, d, displacementStrings, displacementTextures);
+            std::vector<std::byte> bytes = uniformBlockBytes(p.displacementGBuffer, d);
+            inst.uniforms.resize(sl::displacementUniformOffset(p.lighting));
+            inst.uniforms.insert(inst.uniforms.end(), bytes.begin(), bytes.end());
+            inst.displacementMatrix = addSpace(inst.displacement->shaderToWorld * worldToCamera);
+            inst.displacementTableBase = spaceRow(displacementStrings);
+            textureRow(inst.displacementTableBase, displacementStrings, displacementTextures, p.displacement->shader->name);
+        }
         inst.shaderMatrix = addSpace((inst.instance ? inst.instance->shaderToWorld : scene::Matrix(1.0)) * worldToCamera);
         inst.tableBase = spaceRow(inst.strings);
         // Category rows: light i is in category c when its __category lists c (RISpec 3.2 15.6).
@@ -742,10 +786,19 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
                           "vertex stage of '" + p.shader->shader->name + "'", p.vertexSpirv, error, cache) ||
             !compileStage(sl::rendererDepthStage(stride), sl::ShaderStage::Fragment,
                           "depth stage of '" + p.shader->shader->name + "'", p.depthSpirv, error, cache) ||
-            !compileStage(sl::rendererGBufferStage(p.gbuffer, p.layout, gbLayout, textureCount), sl::ShaderStage::Fragment,
-                          "G-buffer stage of '" + p.shader->shader->name + "'", p.gbufferSpirv, error, cache) ||
+            !compileStage(sl::rendererGBufferStage(p.gbuffer, p.layout, gbLayout, textureCount,
+                                                   p.displacement ? &p.displacementGBuffer : nullptr, p.displacementMovesP),
+                          sl::ShaderStage::Fragment, "G-buffer stage of '" + p.shader->shader->name + "'", p.gbufferSpirv,
+                          error, cache) ||
             !compileStage(sl::rendererLightingStage(p.lighting, p.layout, gbLayout, lightModules, textureCount), sl::ShaderStage::Compute,
                           "lighting stage of '" + p.shader->shader->name + "'", p.lightingSpirv, error, cache))
+            return fail(error);
+        if (p.displacementMovesP &&
+            (!compileStage(sl::rendererTessControlStage(stride), sl::ShaderStage::TessControl,
+                           "tessellation control stage of '" + p.displacement->shader->name + "'", p.tessControlSpirv, error, cache) ||
+             !compileStage(sl::rendererTessEvaluationStage(p.displacementTessellation, p.lighting, p.layout, textureCount),
+                           sl::ShaderStage::TessEvaluation, "tessellation evaluation stage of '" + p.displacement->shader->name + "'",
+                           p.tessEvaluationSpirv, error, cache)))
             return fail(error);
     }
 
@@ -769,15 +822,32 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
         int firstVertex, firstIndex, triangles;
     };
     std::vector<Draw> draws;
+    std::vector<float> displacementBound(frame.primitives.size(), 0.0f);  // per object, in camera space
     for (size_t i = 0; i < frame.primitives.size(); ++i) {
         const scene::Primitive& prim = frame.primitives[i];
         const scene::Matrix objectToCamera = prim.objectToWorld * worldToCamera;
+        if (const scene::Attributes* a = prim.attributes.get(); a && a->displacementBound.sphere > 0) {
+            // Attribute "displacementbound": a length in its coordinate system, scaled to camera space.
+            const std::string& space = a->displacementBound.coordinateSystem;
+            scene::Matrix toCamera = objectToCamera;
+            if (space == "world") toCamera = worldToCamera;
+            else if (space == "camera" || space == "current") toCamera = scene::Matrix(1.0);
+            else if (space == "shader" && a->displacement) toCamera = a->displacement->shaderToWorld * worldToCamera;
+            else if (auto it = frame.coordinateSystems.find(space); it != frame.coordinateSystems.end()) toCamera = it->second * worldToCamera;
+            double scale = 0;
+            for (int r = 0; r < 3; ++r)  // the image of each axis (p * M: rows)
+                scale = std::max(scale, glm::length(glm::dvec3(toCamera[0][r], toCamera[1][r], toCamera[2][r])));
+            displacementBound[i] = float(a->displacementBound.sphere * scale);
+        }
         putMatrix(objects, objectToCamera);
         putMatrix(objects, glm::inverse(objectToCamera));
         geometry::Dicing dicing;
         dicing.objectToCamera = objectToCamera;
         dicing.cameraToRaster = proj.cameraToRaster;
         dicing.shadingRate = prim.attributes ? prim.attributes->shadingRate : 1.0;
+        const SurfaceProgram& program = programs[instances[primitiveInstance[i]].program];
+        // A displaced primitive is diced coarsely; the tessellation stages cut it to the shading rate.
+        if (program.displacementMovesP) dicing.pixelsPerEdge = 8.0;
         geometry::TessellationResult t = geometry::tessellate(prim, dicing);
         for (const std::string& w : t.warnings) result.warnings.push_back(w);
         if (!t.ok) return fail(t.error);
@@ -851,6 +921,12 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
         for (uint32_t idx : mesh.indices) indices.push_back(idx);
         draws.push_back({primitiveInstance[i], int(i), firstVertex, firstIndex, int(mesh.triangleCount())});
         stats.triangles += mesh.triangleCount();
+        if (program.displacementMovesP) {
+            ++stats.tessellatedPrimitives;
+            stats.tessellatedPatches += mesh.triangleCount();
+        } else if (program.displacement) {
+            ++stats.bumpedPrimitives;
+        }
     }
 
     // ---- GPU resources
@@ -940,6 +1016,8 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
     for (SurfaceProgram& p : programs) {
         vk::GraphicsPipelineDesc z;
         z.vertex = p.vertexSpirv;
+        z.tessControl = p.tessControlSpirv;
+        z.tessEvaluation = p.tessEvaluationSpirv;
         z.fragment = p.depthSpirv;
         z.layout = gbufferResources;
         z.renderPass = fo.depth.clearPass;
@@ -951,6 +1029,8 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
         fo.graphics.push_back(&p.depthPipeline);
         vk::GraphicsPipelineDesc d;
         d.vertex = p.vertexSpirv;
+        d.tessControl = p.tessControlSpirv;
+        d.tessEvaluation = p.tessEvaluationSpirv;
         d.fragment = p.gbufferSpirv;
         d.layout = gbufferResources;
         d.renderPass = fo.depth.loadPass;
@@ -1020,6 +1100,7 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
     sl::GBufferPush push{};
     std::memcpy(push.cameraToClip, &proj.cameraToClip[0][0], sizeof push.cameraToClip);
     push.width = W;
+    push.height = H;
     auto recordDraws = [&](VkCommandBuffer cmd, bool depthOnly) {
         VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
         begin.renderPass = depthOnly ? fo.depth.clearPass : fo.depth.loadPass;
@@ -1047,8 +1128,17 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
             push.stringTableBase = inst.tableBase;
             const scene::Attributes* attr = frame.primitives[d.object].attributes.get();
             push.oneSided = attr && !attr->twoSided ? 1 : 0;
-            vkCmdPushConstants(cmd, pipe.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push, &push);
-            vkCmdDraw(cmd, uint32_t(3 * d.triangles), 1, 0, 0);
+            push.tessellationScale = float(1.0 / (sx * std::sqrt(std::max(attr ? attr->shadingRate : 1.0, 1e-4))));
+            push.displacementBound = displacementBound[d.object];
+            push.displacementMatrix = inst.displacementMatrix;
+            push.displacementTableBase = inst.displacementTableBase;
+            vkCmdPushConstants(cmd, pipe.layout, pipe.stages, 0, sizeof push, &push);
+            // Tessellated patches go in small batches: lavapipe silently drops the patches of a
+            // draw beyond its budget of generated vertices (seen with 850 patches at level 16,
+            // and 8 at level 64); docs/renderer.md.
+            const int batch = p.displacementMovesP ? kPatchesPerDraw : d.triangles;
+            for (int first = 0; first < d.triangles; first += batch)
+                vkCmdDraw(cmd, uint32_t(3 * std::min(batch, d.triangles - first)), 1, uint32_t(3 * first), 0);
         }
         vkCmdEndRenderPass(cmd);
     };

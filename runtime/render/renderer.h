@@ -30,6 +30,9 @@ struct RenderStats {
     int graphicsPipelines = 0, computePipelines = 0;
     int samplesX = 0, samplesY = 0;          // the sample grid
     size_t triangles = 0;
+    int tessellatedPrimitives = 0;  // true displacement: through the tessellation stages
+    size_t tessellatedPatches = 0;  // their triangles before tessellation
+    int bumpedPrimitives = 0;       // displacement that bends N only: no tessellation
     int materials = 0, lights = 0;
     std::vector<std::string> screenPasses;  // "atmosphere 'fog'", "imager 'background'"
 };

@@ -412,27 +412,45 @@ void destroyDescriptorSet(const Device& device, DescriptorSet& set) {
 bool createGraphicsPipeline(const Device& device, const GraphicsPipelineDesc& desc, GraphicsPipeline& pipeline,
                             std::string& error) {
     pipeline = GraphicsPipeline{};
-    VkShaderModule modules[2] = {VK_NULL_HANDLE, VK_NULL_HANDLE};
-    if (!createShaderModule(device, desc.vertex, modules[0], error)) return false;
-    if (!createShaderModule(device, desc.fragment, modules[1], error)) {
-        destroyShaderModule(device, modules[0]);
+    const bool tessellated = !desc.tessControl.empty() && !desc.tessEvaluation.empty();
+    if (tessellated && !device.enabledFeatures.tessellationShader) {
+        error = "the device has no tessellation shaders, which displacement needs";
         return false;
     }
-    VkResult r = createPipelineLayout(device, desc.layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
-                                      pipeline, error);
+    struct StageCode {
+        VkShaderStageFlagBits stage;
+        std::span<const uint32_t> words;
+    };
+    std::vector<StageCode> code = {{VK_SHADER_STAGE_VERTEX_BIT, desc.vertex}};
+    if (tessellated) {
+        code.push_back({VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT, desc.tessControl});
+        code.push_back({VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT, desc.tessEvaluation});
+    }
+    code.push_back({VK_SHADER_STAGE_FRAGMENT_BIT, desc.fragment});
+    std::vector<VkShaderModule> modules(code.size(), VK_NULL_HANDLE);
+    std::vector<VkPipelineShaderStageCreateInfo> stages(code.size(), {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO});
+    auto destroyModules = [&] {
+        for (VkShaderModule m : modules)
+            if (m) destroyShaderModule(device, m);
+    };
+    for (size_t k = 0; k < code.size(); ++k) {
+        if (!createShaderModule(device, code[k].words, modules[k], error)) {
+            destroyModules();
+            return false;
+        }
+        stages[k].stage = code[k].stage;
+        stages[k].module = modules[k];
+        stages[k].pName = "main";
+        pipeline.stages |= code[k].stage;
+    }
+    VkResult r = createPipelineLayout(device, desc.layout, pipeline.stages, pipeline, error);
     if (r == VK_SUCCESS) {
-        VkPipelineShaderStageCreateInfo stages[2] = {{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
-                                                     {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
-        stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
-        stages[0].module = modules[0];
-        stages[0].pName = "main";
-        stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-        stages[1].module = modules[1];
-        stages[1].pName = "main";
         // Vertices are pulled from storage buffers: no vertex input state.
         VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
         VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-        assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+        assembly.topology = tessellated ? VK_PRIMITIVE_TOPOLOGY_PATCH_LIST : VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+        VkPipelineTessellationStateCreateInfo tessellation{VK_STRUCTURE_TYPE_PIPELINE_TESSELLATION_STATE_CREATE_INFO};
+        tessellation.patchControlPoints = 3;
         VkViewport viewport{0, 0, float(desc.width), float(desc.height), 0, 1};
         VkRect2D scissor{{0, 0}, {desc.width, desc.height}};
         VkPipelineViewportStateCreateInfo viewportState{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
@@ -453,8 +471,9 @@ bool createGraphicsPipeline(const Device& device, const GraphicsPipelineDesc& de
         depth.depthCompareOp = desc.depthCompare;
         VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
         VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
-        info.stageCount = 2;
-        info.pStages = stages;
+        info.stageCount = uint32_t(stages.size());
+        info.pStages = stages.data();
+        info.pTessellationState = tessellated ? &tessellation : nullptr;
         info.pVertexInputState = &vertexInput;
         info.pInputAssemblyState = &assembly;
         info.pViewportState = &viewportState;
@@ -470,8 +489,7 @@ bool createGraphicsPipeline(const Device& device, const GraphicsPipelineDesc& de
             error = std::string("vkCreateGraphicsPipelines failed: ") + resultName(r);
         }
     }
-    destroyShaderModule(device, modules[0]);
-    destroyShaderModule(device, modules[1]);
+    destroyModules();
     if (r != VK_SUCCESS) destroyComputePipeline(device, pipeline);
     return r == VK_SUCCESS;
 }

@@ -71,10 +71,14 @@ std::array<uint32_t, 3> computeLocalSize(std::span<const uint32_t> words, const 
 // no colour attachment (outputs go to storage buffers), the resources of a
 // ComputeLayout visible to both stages. Descriptor sets and destruction are
 // those of a ComputePipeline.
-struct GraphicsPipeline : ComputePipeline {};
+struct GraphicsPipeline : ComputePipeline {
+    VkShaderStageFlags stages = 0;  // its shader stages: what push constants and descriptors are visible to
+};
 
 struct GraphicsPipelineDesc {
     std::span<const uint32_t> vertex, fragment;  // SPIR-V
+    // Both or neither: tessellation of triangle patches (3 control points).
+    std::span<const uint32_t> tessControl, tessEvaluation;
     ComputeLayout layout;
     VkRenderPass renderPass = VK_NULL_HANDLE;
     uint32_t width = 1, height = 1;  // the viewport

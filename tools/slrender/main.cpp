@@ -22,6 +22,8 @@ void printStats(const shadetree::render::RenderStats& s, int frame) {
     std::printf("  G-buffer: %d bytes per sample:", s.gbufferFloatsPerSample * 4);
     for (const std::string& f : s.gbufferFields) std::printf(" %s", f.c_str());
     std::printf("\n  pipelines: %d graphics, %d compute\n", s.graphicsPipelines, s.computePipelines);
+    std::printf("  displacement: %d primitives tessellated (%zu patches), %d bump only\n", s.tessellatedPrimitives,
+                s.tessellatedPatches, s.bumpedPrimitives);
     if (!s.screenPasses.empty()) {
         std::printf("  screen passes:");
         for (size_t k = 0; k < s.screenPasses.size(); ++k) std::printf("%s %s", k ? "," : "", s.screenPasses[k].c_str());
