@@ -231,8 +231,19 @@ constexpr const char* kGBufferPushBlock = R"(layout(push_constant) uniform RslPu
     int height;
     float tessellationScale, displacementBound;
     int displacementMatrix, displacementTableBase;
+    int peel;
 } rsl_push;
 )";
+
+// Depth peeling (docs/renderer.md): a transparent layer's fragments must lie
+// strictly behind the layer before it, whose depth (reversed: larger is
+// nearer) the peel buffer holds per sample.
+constexpr const char* kPeelBuffer =
+    "layout(std430, set = 0, binding = 6) buffer RslPeel { float rsl_peel[]; };\n";
+constexpr const char* kPeelTest =
+    "    int rsl_sample = int(gl_FragCoord.y) * rsl_push.width + int(gl_FragCoord.x);\n"
+    "    if (rsl_push.peel != 0 && gl_FragCoord.z >= rsl_peel[rsl_sample])\n"
+    "        discard;\n";
 
 // Sides 1: a fragment whose geometric normal faces away from the eye (at the
 // camera-space origin) is not drawn.
@@ -398,9 +409,9 @@ std::string rendererTessEvaluationStage(const EmittedShader& displacement, const
 }
 
 std::string rendererDepthStage(int vertexStride) {
-    return "#version 450\n" + std::string(kGBufferPushBlock) +
+    return "#version 450\n" + std::string(kGBufferPushBlock) + kPeelBuffer +
            "layout(location = 0) in vec4 rsl_attr[" + std::to_string(attributeVectors(vertexStride)) + "];\n"
-           "void main()\n{\n" + std::string(kOneSidedTest) + "}\n";
+           "void main()\n{\n" + std::string(kOneSidedTest) + kPeelTest + "}\n";
 }
 
 std::string rendererGBufferStage(const EmittedShader& m, const MaterialLayout& material, const GBufferLayout& layout,
@@ -413,6 +424,7 @@ std::string rendererGBufferStage(const EmittedShader& m, const MaterialLayout& m
     s += "layout(std430, set = 0, binding = 2) buffer RslGBuffer { float rsl_gbuffer[]; };\n";
     s += sceneBuffers();
     s += kGBufferPushBlock;
+    s += kPeelBuffer;
     s += "layout(location = 0) in vec4 rsl_attr[" + std::to_string(attributeVectors(material.vertex.stride)) + "];\n";
     s += displacement ? preludeAndModules({displacement, &m}) : preludeAndModules({&m});
     s += "#line 1 \"<renderer>\"\n";
@@ -469,6 +481,7 @@ std::string rendererGBufferStage(const EmittedShader& m, const MaterialLayout& m
     // The record: what the lighting pass reads, as it was before shading.
     s += "    int base = (int(gl_FragCoord.y) * rsl_push.width + int(gl_FragCoord.x)) * " + std::to_string(layout.stride()) + ";\n";
     s += "    rsl_gbuffer[base] = float(rsl_push.materialId);\n    rsl_gbuffer[base + 1] = float(rsl_push.objectId);\n";
+    s += "    if (rsl_push.peel != 0) rsl_peel[int(gl_FragCoord.y) * rsl_push.width + int(gl_FragCoord.x)] = gl_FragCoord.z;\n";
     for (const RecordField& f : layout.common.fields) {
         if (f.name == "material" || f.name == "object") continue;
         std::string value;

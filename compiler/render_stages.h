@@ -69,6 +69,7 @@ struct GBufferPush {
     float displacementBound; // how far displacement may move P (camera space); 0: unbounded
     int displacementMatrix;  // the displacement instance's shader->camera matrix
     int displacementTableBase;  // its rows in the tables buffer
+    int peel;                // a transparent layer: draw only behind the depth in the peel buffer (binding 6), and write it
 };
 
 // Push constants of the lighting pipeline.

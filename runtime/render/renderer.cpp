@@ -306,6 +306,8 @@ bool compileStage(const std::string& glsl, sl::ShaderStage stage, const std::str
 }
 
 constexpr int kPatchesPerDraw = 16;
+// Transparent surfaces behind each other that a sample composites (depth peeling).
+constexpr int kMaxTransparentLayers = 8;
 
 // RISpec pixel filters, (x, y) in pixels from the pixel centre.
 double filterWeight(const scene::PixelFilter& f, double x, double y) {
@@ -820,6 +822,7 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
     struct Draw {
         int instance, object;
         int firstVertex, firstIndex, triangles;
+        bool transparent;  // Opacity or a primitive's Os below 1: drawn in the peeled layers
     };
     std::vector<Draw> draws;
     std::vector<float> displacementBound(frame.primitives.size(), 0.0f);  // per object, in camera space
@@ -919,7 +922,11 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
         }
         const int firstIndex = int(indices.size());
         for (uint32_t idx : mesh.indices) indices.push_back(idx);
-        draws.push_back({primitiveInstance[i], int(i), firstVertex, firstIndex, int(mesh.triangleCount())});
+        bool transparent = attr && (attr->opacity.x < 1 || attr->opacity.y < 1 || attr->opacity.z < 1);
+        for (const geometry::MeshVariable& mv : mesh.variables)
+            if (mv.name == "Os")
+                for (float o : mv.values) transparent = transparent || o < 1.0f;
+        draws.push_back({primitiveInstance[i], int(i), firstVertex, firstIndex, int(mesh.triangleCount()), transparent});
         stats.triangles += mesh.triangleCount();
         if (program.displacementMovesP) {
             ++stats.tessellatedPrimitives;
@@ -951,7 +958,8 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
     vk::Buffer* lpbuf = buffer(lightParams.size() * 4, storage, lightParams.data());
     vk::Buffer* cbuf = buffer(size_t(W) * H * 16, storage, nullptr);
     vk::Buffer* listbuf = buffer(size_t(W) * H * 4, storage, nullptr);
-    if (!vbuf || !ibuf || !gbuf || !obuf || !mbuf || !tbuf || !lbuf || !lpbuf || !cbuf || !listbuf) return fail(error);
+    vk::Buffer* peelbuf = buffer(size_t(W) * H * 4, storage, nullptr);  // the depth of the last peeled layer
+    if (!vbuf || !ibuf || !gbuf || !obuf || !mbuf || !tbuf || !lbuf || !lpbuf || !cbuf || !listbuf || !peelbuf) return fail(error);
     for (SurfaceInstance& inst : instances) {
         vk::Buffer* u = buffer(inst.uniforms.size(), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, inst.uniforms.data());
         if (!u) return fail(error);
@@ -1005,7 +1013,7 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
                 pipelineCache.cache = VK_NULL_HANDLE;
         }
     }
-    vk::ComputeLayout gbufferResources(6);
+    vk::ComputeLayout gbufferResources(7);
     gbufferResources.uniformBuffer = true;
     gbufferResources.pushConstantSize = sizeof(sl::GBufferPush);
     vk::ComputeLayout lightingResources(8);
@@ -1069,7 +1077,7 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
     stats.computePipelines = int(programs.size() + screenPrograms.size());
 
     // Descriptor sets: one per surface instance for each pass (its uniform block differs).
-    const vk::Buffer* gbufferBindings[6] = {vbuf, ibuf, gbuf, obuf, mbuf, tbuf};
+    const vk::Buffer* gbufferBindings[7] = {vbuf, ibuf, gbuf, obuf, mbuf, tbuf, peelbuf};
     const vk::Buffer* lightingBindings[8] = {gbuf, listbuf, cbuf, obuf, mbuf, tbuf, lbuf, lpbuf};
     std::vector<size_t> gbufferSet(instances.size()), lightingSet(instances.size());
     for (size_t k = 0; k < instances.size(); ++k) {
@@ -1101,7 +1109,11 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
     std::memcpy(push.cameraToClip, &proj.cameraToClip[0][0], sizeof push.cameraToClip);
     push.width = W;
     push.height = H;
-    auto recordDraws = [&](VkCommandBuffer cmd, bool depthOnly) {
+    // Layers (docs/renderer.md): layer 0 holds the opaque surfaces; each
+    // later one peels the nearest transparent surface behind the one before
+    // (in front of the opaque layer), until a layer is empty. Each layer is
+    // lit and its atmosphere applied; the samples composite front to back.
+    auto recordDraws = [&](VkCommandBuffer cmd, bool depthOnly, int layer) {
         VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
         begin.renderPass = depthOnly ? fo.depth.clearPass : fo.depth.loadPass;
         begin.framebuffer = depthOnly ? fo.depth.clearFramebuffer : fo.depth.loadFramebuffer;
@@ -1112,6 +1124,9 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
         begin.pClearValues = &clear;
         vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
         for (const Draw& d : draws) {
+            // Transparent layers draw the opaque surfaces' depth (so nothing behind them is
+            // peeled) and the transparent surfaces peeled against the layer before.
+            if (layer == 0 ? d.transparent : !d.transparent && !depthOnly) continue;
             const SurfaceInstance& inst = instances[d.instance];
             const SurfaceProgram& p = programs[inst.program];
             const vk::GraphicsPipeline& pipe = depthOnly ? p.depthPipeline : p.gbufferPipeline;
@@ -1132,6 +1147,7 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
             push.displacementBound = displacementBound[d.object];
             push.displacementMatrix = inst.displacementMatrix;
             push.displacementTableBase = inst.displacementTableBase;
+            push.peel = layer > 0 && d.transparent ? 1 : 0;
             vkCmdPushConstants(cmd, pipe.layout, pipe.stages, 0, sizeof push, &push);
             // Tessellated patches go in small batches: lavapipe silently drops the patches of a
             // draw beyond its budget of generated vertices (seen with 850 patches at level 16,
@@ -1142,87 +1158,6 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
         }
         vkCmdEndRenderPass(cmd);
     };
-    auto t0 = Clock::now();
-    const float minusOne = -1.0f;
-    uint32_t minusOneBits;
-    std::memcpy(&minusOneBits, &minusOne, 4);
-    if (!vk::submitAndWait(device, [&](VkCommandBuffer cmd) {
-            // Every sample starts as "no surface" (material -1).
-            vkCmdFillBuffer(cmd, gbuf->buffer, 0, VK_WHOLE_SIZE, minusOneBits);
-            VkMemoryBarrier fill{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-            fill.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-            fill.dstAccessMask = VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_SHADER_READ_BIT;
-            vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, 0, 1, &fill, 0,
-                                 nullptr, 0, nullptr);
-            recordDraws(cmd, true);
-        }, error))
-        return fail(error);
-    stats.depthMs = msSince(t0);
-    t0 = Clock::now();
-    if (!vk::submitAndWait(device, [&](VkCommandBuffer cmd) {
-            recordDraws(cmd, false);
-            VkMemoryBarrier done{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-            done.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
-            done.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-            vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &done, 0,
-                                 nullptr, 0, nullptr);
-        }, error))
-        return fail(error);
-    stats.gbufferMs = msSince(t0);
-
-    // ---- pixel lists: each instance's samples, in order
-    t0 = Clock::now();
-    const float* g = static_cast<const float*>(gbuf->mapped);
-    // One pass over the samples (a counting sort by instance), so the cost
-    // follows the samples, not samples times materials.
-    std::vector<std::pair<int, int>> listRange(instances.size(), {0, 0});
-    for (int s = 0; s < W * H; ++s) {
-        const int k = int(g[size_t(s) * gbLayout.stride()]);
-        if (k >= 0 && k < int(instances.size())) ++listRange[k].second;
-    }
-    for (size_t k = 1; k < instances.size(); ++k)
-        listRange[k].first = listRange[k - 1].first + listRange[k - 1].second;
-    std::vector<uint32_t> lists(instances.empty() ? 0 : size_t(listRange.back().first + listRange.back().second));
-    {
-        std::vector<int> next(instances.size());
-        for (size_t k = 0; k < instances.size(); ++k) next[k] = listRange[k].first;
-        for (int s = 0; s < W * H; ++s) {
-            const int k = int(g[size_t(s) * gbLayout.stride()]);
-            if (k >= 0 && k < int(instances.size())) lists[size_t(next[k]++)] = uint32_t(s);
-        }
-    }
-    if (!lists.empty()) std::memcpy(listbuf->mapped, lists.data(), lists.size() * 4);
-    if (!vk::submitAndWait(device, [&](VkCommandBuffer cmd) {
-            for (int k = 0; k < int(instances.size()); ++k) {
-                if (listRange[k].second == 0) continue;
-                const SurfaceInstance& inst = instances[k];
-                const SurfaceProgram& p = programs[inst.program];
-                vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.lightingPipeline.pipeline);
-                const vk::DescriptorSet& ds = fo.sets[lightingSet[k]];
-                const VkDescriptorSet sets[3] = {ds.set, ds.uniformSet, ds.imageSet};
-                vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.lightingPipeline.layout, 0,
-                                        textureCount ? 3 : 2, sets, 0, nullptr);
-                sl::LightingPush lp{};
-                lp.listOffset = listRange[k].first;
-                lp.count = listRange[k].second;
-                lp.lightCount = int(frame.lights.size());
-                lp.shaderMatrix = inst.shaderMatrix;
-                lp.stringTableBase = inst.tableBase;
-                lp.stringCount = int(inst.strings.size());
-                lp.objectLightBase = objectLightBase;
-                for (size_t m = 0; m < lightPrograms.size(); ++m) lp.lightModuleBase[m] = lightPrograms[m].tableBase;
-                vkCmdPushConstants(cmd, p.lightingPipeline.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof lp, &lp);
-                vkCmdDispatch(cmd, uint32_t((lp.count + 63) / 64), 1, 1);
-            }
-            VkMemoryBarrier done{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-            done.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
-            done.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-            vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &done, 0,
-                                 nullptr, 0, nullptr);
-        }, error))
-        return fail(error);
-    stats.lightingMs = msSince(t0);
-
     // One screen pass: instance `si` with its push constants over a grid of groups.
     auto screenPass = [&](const ScreenInstance& si, const void* pushData, uint32_t pushSize, uint32_t groupsX, uint32_t groupsY) {
         const vk::ComputePipeline& pipe = screenPrograms[si.program].pipeline;
@@ -1240,19 +1175,127 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
                                  nullptr, 0, nullptr);
         }, error);
     };
+    const float minusOne = -1.0f, peelStart = 2.0f;  // reversed depth lies in [0, 1]: nothing is peeled yet
+    uint32_t minusOneBits, peelStartBits;
+    std::memcpy(&minusOneBits, &minusOne, 4);
+    std::memcpy(&peelStartBits, &peelStart, 4);
+    const bool anyTransparent = std::any_of(draws.begin(), draws.end(), [](const Draw& d) { return d.transparent; });
+    // The composite, per sample: colour and alpha premultiplied, and the nearest depth.
+    std::vector<float> composite(size_t(W) * H * 4, 0.0f);
+    std::vector<float> nearestZ(size_t(W) * H, std::numeric_limits<float>::infinity());
+    std::vector<float> opaque;  // layer 0, kept until the transparent layers are in
+    const sl::RecordField* pField = gbLayout.common.find("P");
+    const float* g = static_cast<const float*>(gbuf->mapped);
+    const float* color = static_cast<const float*>(cbuf->mapped);
+    for (int layer = 0; layer <= (anyTransparent ? kMaxTransparentLayers : 0); ++layer) {
+        auto t0 = Clock::now();
+        if (!vk::submitAndWait(device, [&](VkCommandBuffer cmd) {
+                // Every sample starts as "no surface" (material -1), with no colour.
+                vkCmdFillBuffer(cmd, gbuf->buffer, 0, VK_WHOLE_SIZE, minusOneBits);
+                vkCmdFillBuffer(cmd, cbuf->buffer, 0, VK_WHOLE_SIZE, 0);
+                if (layer == 0) vkCmdFillBuffer(cmd, peelbuf->buffer, 0, VK_WHOLE_SIZE, peelStartBits);
+                VkMemoryBarrier fill{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+                fill.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+                fill.dstAccessMask = VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_SHADER_READ_BIT;
+                vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                                     VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1, &fill,
+                                     0, nullptr, 0, nullptr);
+                recordDraws(cmd, true, layer);
+            }, error))
+            return fail(error);
+        stats.depthMs += msSince(t0);
+        t0 = Clock::now();
+        if (!vk::submitAndWait(device, [&](VkCommandBuffer cmd) {
+                recordDraws(cmd, false, layer);
+                VkMemoryBarrier done{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+                done.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+                done.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+                vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &done, 0,
+                                     nullptr, 0, nullptr);
+            }, error))
+            return fail(error);
+        stats.gbufferMs += msSince(t0);
 
-    // ---- atmosphere: each object's volume shader over its lit samples
-    t0 = Clock::now();
-    for (size_t k = 0; k < atmospheres.size(); ++k) {
-        const ScreenInstance& si = atmospheres[k];
-        sl::VolumePush vp{W * H, objectAtmosphereBase, int(k), si.tableBase, si.shaderMatrix};
-        if (!screenPass(si, &vp, sizeof vp, uint32_t((W * H + 63) / 64), 1)) return fail(error);
+        // ---- pixel lists: each instance's samples, in order
+        t0 = Clock::now();
+        // One pass over the samples (a counting sort by instance), so the cost
+        // follows the samples, not samples times materials.
+        std::vector<std::pair<int, int>> listRange(instances.size(), {0, 0});
+        for (int s = 0; s < W * H; ++s) {
+            const int k = int(g[size_t(s) * gbLayout.stride()]);
+            if (k >= 0 && k < int(instances.size())) ++listRange[k].second;
+        }
+        for (size_t k = 1; k < instances.size(); ++k)
+            listRange[k].first = listRange[k - 1].first + listRange[k - 1].second;
+        std::vector<uint32_t> lists(instances.empty() ? 0 : size_t(listRange.back().first + listRange.back().second));
+        if (layer > 0 && lists.empty()) break;  // nothing more to peel
+        {
+            std::vector<int> next(instances.size());
+            for (size_t k = 0; k < instances.size(); ++k) next[k] = listRange[k].first;
+            for (int s = 0; s < W * H; ++s) {
+                const int k = int(g[size_t(s) * gbLayout.stride()]);
+                if (k >= 0 && k < int(instances.size())) lists[size_t(next[k]++)] = uint32_t(s);
+            }
+        }
+        if (!lists.empty()) std::memcpy(listbuf->mapped, lists.data(), lists.size() * 4);
+        if (!vk::submitAndWait(device, [&](VkCommandBuffer cmd) {
+                for (int k = 0; k < int(instances.size()); ++k) {
+                    if (listRange[k].second == 0) continue;
+                    const SurfaceInstance& inst = instances[k];
+                    const SurfaceProgram& p = programs[inst.program];
+                    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.lightingPipeline.pipeline);
+                    const vk::DescriptorSet& ds = fo.sets[lightingSet[k]];
+                    const VkDescriptorSet sets[3] = {ds.set, ds.uniformSet, ds.imageSet};
+                    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.lightingPipeline.layout, 0,
+                                            textureCount ? 3 : 2, sets, 0, nullptr);
+                    sl::LightingPush lp{};
+                    lp.listOffset = listRange[k].first;
+                    lp.count = listRange[k].second;
+                    lp.lightCount = int(frame.lights.size());
+                    lp.shaderMatrix = inst.shaderMatrix;
+                    lp.stringTableBase = inst.tableBase;
+                    lp.stringCount = int(inst.strings.size());
+                    lp.objectLightBase = objectLightBase;
+                    for (size_t m = 0; m < lightPrograms.size(); ++m) lp.lightModuleBase[m] = lightPrograms[m].tableBase;
+                    vkCmdPushConstants(cmd, p.lightingPipeline.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof lp, &lp);
+                    vkCmdDispatch(cmd, uint32_t((lp.count + 63) / 64), 1, 1);
+                }
+                VkMemoryBarrier done{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+                done.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+                done.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+                vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &done, 0,
+                                     nullptr, 0, nullptr);
+            }, error))
+            return fail(error);
+        stats.lightingMs += msSince(t0);
+
+        // ---- atmosphere: each object's volume shader over this layer's lit samples
+        t0 = Clock::now();
+        for (size_t k = 0; k < atmospheres.size(); ++k) {
+            const ScreenInstance& si = atmospheres[k];
+            sl::VolumePush vp{W * H, objectAtmosphereBase, int(k), si.tableBase, si.shaderMatrix};
+            if (!screenPass(si, &vp, sizeof vp, uint32_t((W * H + 63) / 64), 1)) return fail(error);
+        }
+        stats.atmosphereMs += msSince(t0);
+
+        // Front to back: the transparent layers over each other, the opaque one last.
+        ++stats.layers;
+        for (size_t s = 0; s < size_t(W) * H; ++s) {
+            if (g[s * gbLayout.stride()] < 0) continue;
+            if (pField) nearestZ[s] = std::min(nearestZ[s], g[s * gbLayout.stride() + pField->offset + 2]);
+            if (layer == 0) continue;
+            const float remaining = 1.0f - composite[s * 4 + 3];
+            for (int c = 0; c < 4; ++c) composite[s * 4 + c] += remaining * color[s * 4 + c];
+        }
+        if (layer == 0) opaque.assign(color, color + size_t(W) * H * 4);
     }
-    stats.atmosphereMs = msSince(t0);
+    for (size_t s = 0; s < size_t(W) * H; ++s) {
+        const float remaining = 1.0f - composite[s * 4 + 3];
+        for (int c = 0; c < 4; ++c) composite[s * 4 + c] += remaining * opaque[s * 4 + c];
+    }
 
     // ---- reconstruction: the pixel filter over the samples
-    t0 = Clock::now();
-    const float* color = static_cast<const float*>(cbuf->mapped);
+    auto t0 = Clock::now();
     const scene::PixelFilter& filter = cam.filter;
     const int reachX = int(std::ceil(filter.width / 2 * sx)), reachY = int(std::ceil(filter.height / 2 * sy));
     Image& img = result.image;
@@ -1260,7 +1303,6 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
     img.height = yres;
     img.rgba.assign(size_t(xres) * yres * 4, 0.0f);
     img.z.assign(size_t(xres) * yres, std::numeric_limits<float>::infinity());
-    const sl::RecordField* pField = gbLayout.common.find("P");
     for (int py = 0; py < yres; ++py)
         for (int px = 0; px < xres; ++px) {
             double sum[4] = {0, 0, 0, 0}, wsum = 0;
@@ -1271,19 +1313,15 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
                     const double w = filterWeight(filter, (i + 0.5) / sx - cx, (j + 0.5) / sy - cy);
                     if (w == 0) continue;
                     const size_t s = size_t(j) * W + i;
-                    const bool covered = g[s * gbLayout.stride()] >= 0;
-                    for (int c = 0; c < 4; ++c) sum[c] += covered ? w * color[s * 4 + c] : 0.0;
+                    for (int c = 0; c < 4; ++c) sum[c] += w * composite[s * 4 + c];
                     wsum += w;
                 }
             float* out = &img.rgba[(size_t(py) * xres + px) * 4];
             for (int c = 0; c < 4; ++c) out[c] = wsum > 0 ? float(sum[c] / wsum) : 0.0f;
             // Depth: the nearest sample inside the pixel.
             for (int j = py * sy; j < (py + 1) * sy; ++j)
-                for (int i = px * sx; i < (px + 1) * sx; ++i) {
-                    const size_t s = size_t(j) * W + i;
-                    if (g[s * gbLayout.stride()] < 0 || !pField) continue;
-                    img.z[size_t(py) * xres + px] = std::min(img.z[size_t(py) * xres + px], g[s * gbLayout.stride() + pField->offset + 2]);
-                }
+                for (int i = px * sx; i < (px + 1) * sx; ++i)
+                    img.z[size_t(py) * xres + px] = std::min(img.z[size_t(py) * xres + px], nearestZ[size_t(j) * W + i]);
         }
     stats.resolveMs = msSince(t0);
 

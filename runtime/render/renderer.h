@@ -34,6 +34,7 @@ struct RenderStats {
     size_t tessellatedPatches = 0;  // their triangles before tessellation
     int bumpedPrimitives = 0;       // displacement that bends N only: no tessellation
     int materials = 0, lights = 0;
+    int layers = 0;  // depth layers drawn: 1 (opaque) plus the peeled transparent ones
     std::vector<std::string> screenPasses;  // "atmosphere 'fog'", "imager 'background'"
 };
 
