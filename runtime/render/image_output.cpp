@@ -6,6 +6,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include "runtime/render/camera.h"
+
 namespace shadetree::render {
 
 namespace fs = std::filesystem;
@@ -24,6 +26,31 @@ float ditherAt(size_t i) {
     h *= 2246822519u;
     h ^= h >> 13;
     return float(h & 0xffffff) / float(1 << 24) - 0.5f;
+}
+
+// A scene::Matrix (m[c][r] is element (r, c) of RenderMan's row-vector
+// matrix) as an Imath M44f attribute, row-major.
+void putMatrixAttribute(OIIO::ImageSpec& spec, const char* name, const scene::Matrix& m) {
+    float f[16];
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) f[4 * r + c] = float(m[c][r]);
+    spec.attribute(name, OIIO::TypeMatrix44, f);
+}
+
+// The camera the image was rendered with, as prman and OpenImageIO record it
+// (a shadow map needs it to be looked up): world to camera, world to screen
+// with x and y in [-1, 1] over the image (y up), world to NDC.
+void recordCamera(OIIO::ImageSpec& spec, const scene::Camera& camera, int width, int height) {
+    const Projection p = makeProjection(camera, width, height);
+    const double l = p.screenWindow[0], r = p.screenWindow[1], b = p.screenWindow[2], t = p.screenWindow[3];
+    scene::Matrix unit(1.0);  // the screen window onto [-1, 1]^2 (`v * M`: m[out][in])
+    unit[0][0] = 2.0 / (r - l);
+    unit[0][3] = -(r + l) / (r - l);
+    unit[1][1] = 2.0 / (t - b);
+    unit[1][3] = -(t + b) / (t - b);
+    putMatrixAttribute(spec, "worldtocamera", camera.worldToCamera);
+    putMatrixAttribute(spec, "worldtoscreen", camera.worldToCamera * p.cameraToScreen * unit);
+    putMatrixAttribute(spec, "worldtoNDC", camera.worldToCamera * p.cameraToNdc);
 }
 
 }  // namespace
@@ -85,6 +112,7 @@ bool writeDisplay(const Image& image, const scene::Display& display, const scene
     spec.attribute("DateTime", "");
     if (nc == 4 || (nc == 2 && channels[1] == "A")) spec.alpha_channel = nc - 1;
     if (depth) spec.z_channel = 0;
+    recordCamera(spec, camera, image.width, image.height);
     for (const scene::Value& v : display.params)
         if (v.name == "exrpixeltype" && !v.strings.empty() && v.strings[0] == "half" && !quantize)
             spec.set_format(OIIO::TypeDesc::HALF);

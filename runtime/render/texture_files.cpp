@@ -6,6 +6,21 @@
 
 namespace shadetree::render {
 
+namespace {
+
+// A TypeMatrix44 attribute (Imath's row-major M44f, points as row vectors)
+// as a scene::Matrix, whose m[c][r] is its element (r, c).
+std::optional<scene::Matrix> matrixAttribute(const OIIO::ImageSpec& spec, const char* name) {
+    float f[16];
+    if (!spec.getattribute(name, OIIO::TypeMatrix44, f)) return std::nullopt;
+    scene::Matrix m(1.0);
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) m[c][r] = f[4 * r + c];
+    return m;
+}
+
+}  // namespace
+
 bool readTextureFile(const std::string& path, TextureFile& out, std::string& error) {
     out = TextureFile{};
     auto in = OIIO::ImageInput::open(path);
@@ -20,6 +35,9 @@ bool readTextureFile(const std::string& path, TextureFile& out, std::string& err
     const size_t comma = wrap.find(',');
     out.wrapS = wrap.substr(0, comma);
     out.wrapT = comma == std::string::npos ? out.wrapS : wrap.substr(comma + 1);
+    out.shadow = spec.get_string_attribute("textureformat") == "Shadow";
+    out.worldToCamera = matrixAttribute(spec, "worldtocamera");
+    out.worldToScreen = matrixAttribute(spec, "worldtoscreen");
     for (int level = 0; in->seek_subimage(0, level); ++level) {
         const OIIO::ImageSpec& s = in->spec();
         if (s.width <= 0 || s.height <= 0 || s.depth > 1) break;
