@@ -880,6 +880,7 @@ std::string Emitter::emitCall(const CallExpr& e) {
             const Expr* texName = e.args[0].get();
             if (auto* ix = texName->as<IndexExpr>(); ix && ix->base->type.isString()) texName = ix->base.get();
             note(out_.textures, exprText(*texName));
+            if (name == "shadow") note(out_.shadows, exprText(*texName));
         }
         if (name == "transform" || name == "vtransform" || name == "ntransform")
             for (const ExprPtr& a : e.args)

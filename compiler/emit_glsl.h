@@ -93,6 +93,7 @@ struct EmittedShader {
     std::vector<DerivativeSite> sites;
     std::vector<StringCall> stringCalls;
     std::vector<std::string> textures;  // texture-name arguments as written ("\"grid.tex\"", texname)
+    std::vector<std::string> shadows;   // those of shadow() calls (also in `textures`)
     std::vector<std::string> spaces;    // coordinate-system names the code transforms with
     bool hasIlluminate = false;  // light: illuminate or solar (otherwise an ambient light)
     bool usesLights = false;     // illuminance, ambient(), diffuse(), ...

@@ -103,8 +103,19 @@ vec4 rsl_textureChannels(vec4 c, int channel, float fill)
         for (int k = 0; k < textureCount; ++k)
             s += "    case " + std::to_string(k) + ": return textureGrad(rsl_textures[" + std::to_string(k) + "], st, dx, dy);\n";
         s += "    }\n    return vec4(0.0);\n}\n";
+        // Single texels of level 0 (shadow maps: depths are compared, never filtered).
+        s += "vec4 rsl_texelFetch(int slot, ivec2 p)\n{\n    switch (slot)\n    {\n";
+        for (int k = 0; k < textureCount; ++k)
+            s += "    case " + std::to_string(k) + ": return texelFetch(rsl_textures[" + std::to_string(k) + "], p, 0);\n";
+        s += "    }\n    return vec4(0.0);\n}\n";
+        s += "ivec2 rsl_textureSize(int slot)\n{\n    switch (slot)\n    {\n";
+        for (int k = 0; k < textureCount; ++k)
+            s += "    case " + std::to_string(k) + ": return textureSize(rsl_textures[" + std::to_string(k) + "], 0);\n";
+        s += "    }\n    return ivec2(1);\n}\n";
     } else {
         s += "vec4 rsl_textureGrad(int slot, vec2 st, vec2 dx, vec2 dy) { return vec4(0.0); }\n";
+        s += "vec4 rsl_texelFetch(int slot, ivec2 p) { return vec4(0.0); }\n";
+        s += "ivec2 rsl_textureSize(int slot) { return ivec2(1); }\n";
     }
     s += R"(vec4 rsl_textureSample(int name, int channel, vec2 st, vec2 dstdx, vec2 dstdy, rsl_textureOptions o)
 {
@@ -134,8 +145,74 @@ vec4 rsl_environmentSample(int name, int channel, vec3 R, vec3 dRdx, vec3 dRdy, 
     dy += vec2(0.0, o.tblur);
     return rsl_textureChannels(rsl_textureGrad(slot, st, dx, dy), channel, o.fill);
 }
-// Shadow maps are bound, but percentage-closer filtering is a later step: lit.
-float rsl_shadowSample(int name, vec3 P, vec3 dPdx, vec3 dPdy, rsl_textureOptions o) { return 0.0; }
+// Shadow maps (docs/renderer.md). rsl_tables[0] is where the shadow row
+// starts: per texture slot, the index of its current -> shadow-screen matrix
+// (screen x, y in [-1, 1] over the map, y up), followed by current -> shadow
+// camera; -1 where the slot holds no usable shadow map.
+int rsl_shadowMatrix(int slot) { return slot < 0 ? -1 : rsl_tables[rsl_tables[0] + slot]; }
+// (s, t) in the map ((0, 0): the top-left corner, the first row uploaded) and w (> 0 in front).
+vec3 rsl_shadowST(int m, vec3 P)
+{
+    vec4 h = vec4(P, 1.0) * rsl_matrices[m];
+    return vec3(0.5 + 0.5 * h.x / h.w, 0.5 - 0.5 * h.y / h.w, h.w);
+}
+// Percentage-closer filtering: the fraction of the map's depths over the
+// filter region that are nearer the light than P, less the bias (P's
+// depth is compared with each, as RenderMan's shadow() does; a wide region
+// on a surface at a grazing angle to the light needs a larger bias). The
+// region is a gaussian whose covariance (in texels) is the projected
+// footprint dPdx, dPdy, plus the blur (a standard deviation of blur / 2 of
+// the map's size, the amount PRMan and Aqsis give), plus about a texel
+// (reconstruction), cut off at two standard deviations as Aqsis's filter.
+// It is sampled deterministically with o.samples texel fetches (n x n, n
+// the rounded square root), stratified in polar coordinates: n rings of equal
+// weight of the gaussian (the inverse of its radial distribution) times n
+// angles, each ring turned by half a step, so every fetch weighs the same.
+// Outside the map, behind its camera, or with no shadow map bound: 0 (lit).
+float rsl_shadowSample(int name, vec3 P, vec3 dPdx, vec3 dPdy, rsl_textureOptions o)
+{
+    int slot = rsl_textureSlot(name);
+    int m = rsl_shadowMatrix(slot);
+    if (m < 0) return 0.0;
+    vec3 c = rsl_shadowST(m, P);
+    float z = (vec4(P, 1.0) * rsl_matrices[m + 1]).z;
+    if (!(c.z > 0.0 && z > 0.0) || any(lessThan(c.xy, vec2(0.0))) || any(greaterThan(c.xy, vec2(1.0)))) return 0.0;
+    ivec2 size = rsl_textureSize(slot);
+    vec2 res = vec2(size);
+    vec2 ex = vec2(0.0), ey = vec2(0.0);  // the footprint's sides in texels
+    if (dot(dPdx, dPdx) + dot(dPdy, dPdy) > 0.0)
+    {
+        vec3 cx = rsl_shadowST(m, P + dPdx), cy = rsl_shadowST(m, P + dPdy);
+        if (cx.z > 0.0 && cy.z > 0.0)
+        {
+            ex = clamp((cx.xy - c.xy) * res, -res, res);
+            ey = clamp((cy.xy - c.xy) * res, -res, res);
+        }
+    }
+    const float recon = 1.3 / 6.28318531;  // a variance of about 1/(2 pi) texel^2 per texel of footprint
+    vec2 blur = 0.5 * vec2(o.sblur, o.tblur) * res;
+    float cxx = recon * (1.0 + ex.x * ex.x + ey.x * ey.x) + blur.x * blur.x;
+    float cyy = recon * (1.0 + ex.y * ex.y + ey.y * ey.y) + blur.y * blur.y;
+    float cxy = recon * (ex.x * ex.y + ey.x * ey.y);
+    // Its axes: the Cholesky factor L (C = L L^T) maps the unit gaussian onto it.
+    float l00 = sqrt(cxx), l10 = cxy / l00, l11 = sqrt(max(cyy - l10 * l10, 1e-6));
+    int n = clamp(int(sqrt(max(o.samples, 1.0)) + 0.5), 1, 16);
+    vec2 centre = c.xy * res;
+    float shadowed = 0.0, total = 0.0;
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i)
+        {
+            // Ring i: the middle of the weight from i/n to (i+1)/n of the gaussian within 2 deviations (1 - e^-2 of it).
+            float r = n == 1 ? 0.0 : sqrt(-2.0 * log(1.0 - (float(i) + 0.5) / float(n) * 0.86466472));
+            float a = 6.28318531 * (float(j) + 0.5 + 0.5 * float(i)) / float(n);
+            vec2 u = r * vec2(cos(a), sin(a));
+            ivec2 texel = ivec2(floor(centre + vec2(l00 * u.x, l10 * u.x + l11 * u.y)));
+            if (any(lessThan(texel, ivec2(0))) || any(greaterThanEqual(texel, size))) continue;
+            total += 1.0;
+            if (z > rsl_texelFetch(slot, texel).x + o.bias) shadowed += 1.0;
+        }
+    return total > 0.0 ? shadowed / total : 0.0;
+}
 )";
     return s;
 }

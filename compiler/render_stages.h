@@ -12,6 +12,13 @@
 //   (set 2, binding 0: the frame's textures, in both stages, when it binds any)
 //   lighting stage: 0 G-buffer, 1 pixel lists, 2 colour out, 3 objects, 4 matrices,
 //                   5 tables, 6 lights, 7 light parameters
+// The tables buffer (ints): rsl_tables[0] is where the shadow row starts,
+// one int per bound texture slot: the index in the matrices buffer of that
+// shadow map's current -> shadow-screen matrix (screen x, y in [-1, 1] over
+// the map, y up), followed by current -> shadow camera; -1 for a slot that
+// holds no usable shadow map (shadow() of it is lit). The rest are the
+// modules' rows (spaces, texture slots, light categories) and the objects'
+// Illuminate rows, found through the push constants.
 #pragma once
 
 #include <string>

@@ -222,6 +222,7 @@ struct LightProgram {
     sl::EmittedShader module;
     sl::StringTable strings;  // shared by its instances
     std::map<int, std::pair<std::string, std::string>> textureIds;  // names its instances look up (and where), by id
+    std::set<int> shadowIds;  // those of them that shadow() looks up
     int tableBase = 0;
 };
 
@@ -470,7 +471,7 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
     for (const auto& [name, toWorld] : frame.coordinateSystems) namedSpace[name] = addSpace(toWorld * worldToCamera);
 
     // ---- instances: parameters, string tables
-    std::vector<int> tables;
+    std::vector<int> tables{-1};  // [0]: where the shadow row starts (set once the textures are read)
     // Each module's row is preceded by one int: where its texture row starts (-1: none yet).
     auto spaceRow = [&](const sl::StringTable& strings) {
         tables.push_back(-1);
@@ -487,12 +488,15 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
     // The names (string id -> text) of `module`'s texture arguments: literals, or parameter values.
     auto textureNames = [&](const CompiledShader& shader, const sl::EmittedShader& module,
                             const scene::ShaderInstance* instance, const BoundParams& b, sl::StringTable& strings,
-                            std::map<int, std::pair<std::string, std::string>>& ids) {
+                            std::map<int, std::pair<std::string, std::string>>& ids, std::set<int>& shadowIds) {
         const std::string at = instance ? where(instance->origin) : std::string();
         for (const std::string& text : module.textures) {
+            const bool shadow = std::find(module.shadows.begin(), module.shadows.end(), text) != module.shadows.end();
             if (text.size() >= 2 && text.front() == '"' && text.back() == '"') {
                 const std::string name = text.substr(1, text.size() - 2);
-                if (!name.empty()) ids.emplace(strings.intern(name), std::make_pair(name, at));
+                if (name.empty()) continue;
+                ids.emplace(strings.intern(name), std::make_pair(name, at));
+                if (shadow) shadowIds.insert(strings.intern(name));
                 continue;
             }
             const sl::ParamMember* param = nullptr;
@@ -507,13 +511,18 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
             }
             for (float id : it->second) {
                 const std::string& name = strings.text(int(id));
-                if (!name.empty()) ids.emplace(int(id), std::make_pair(name, at));
+                if (name.empty()) continue;
+                ids.emplace(int(id), std::make_pair(name, at));
+                if (shadow) shadowIds.insert(int(id));
             }
         }
     };
     // The module's texture row (string id -> slot), after its other rows.
+    std::set<std::pair<std::string, std::string>> shadowChecked;  // (map, shader), warned about once
+    std::set<std::string> shadowStats;
     auto textureRow = [&](int base, const sl::StringTable& strings,
-                          const std::map<int, std::pair<std::string, std::string>>& ids, const std::string& shaderName) {
+                          const std::map<int, std::pair<std::string, std::string>>& ids, const std::set<int>& shadowIds,
+                          const std::string& shaderName, const char* shaderKind) {
         tables[base - 1] = int(tables.size());
         const int row = int(tables.size());
         tables.resize(tables.size() + strings.size(), -1);
@@ -543,6 +552,9 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
                 if (readTextureFile(path, file, why)) {
                     slot = int(textures.size());
                     textures.push_back(std::move(file));
+                } else if (shadowIds.count(id)) {
+                    result.warnings.push_back(named.second + "shadow map '" + name + "' of shader '" + shaderName +
+                                              "' cannot be read (" + why + "); its shadow() lookups are lit");
                 } else {
                     result.warnings.push_back(named.second + "texture '" + name + "' of shader '" + shaderName +
                                               "' cannot be read (" + why + "); its lookups return the fill value");
@@ -550,6 +562,19 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
                 it = textureSlot.emplace(name, slot).first;
             }
             if (id >= 0 && id < int(strings.size())) tables[row + id] = it->second;
+            // shadow() of a texture that is no shadow map, or records no camera: lit (the stage's shadow row says -1).
+            if (shadowIds.count(id) && it->second >= 0 && shadowChecked.insert({name, shaderName}).second) {
+                const TextureFile& t = textures[size_t(it->second)];
+                if (!t.shadow)
+                    result.warnings.push_back(named.second + "'" + name + "', which shader '" + shaderName +
+                                              "' looks up with shadow(), is not a shadow map (MakeShadow makes them); "
+                                              "its shadow() lookups are lit");
+                else if (!t.worldToCamera || !t.worldToScreen)
+                    result.warnings.push_back(named.second + "shadow map '" + name + "' of shader '" + shaderName +
+                                              "' records no camera (worldtocamera, worldtoscreen); its shadow() lookups are lit");
+                else
+                    shadowStats.insert(name + " (" + shaderKind + " '" + shaderName + "')");
+            }
         }
     };
 
@@ -560,7 +585,7 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
         const scene::Light& l = frame.lights[i];
         LightProgram& lp = lightPrograms[lightProgramOf[i]];
         BoundParams b = bindParams(*lp.shader, lp.module, &l.shader, worldToCamera, lp.strings, result.warnings);
-        textureNames(*lp.shader, lp.module, &l.shader, b, lp.strings, lp.textureIds);
+        textureNames(*lp.shader, lp.module, &l.shader, b, lp.strings, lp.textureIds, lp.shadowIds);
         const sl::RecordLayout packed = sl::packedParamLayout(lp.module);
         const int base = int(lightParams.size());
         lightParams.resize(lightParams.size() + std::max(packed.stride, 1), 0.0f);
@@ -590,7 +615,8 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
                                                  flag("__nondiffuse"), flag("__nonspecular"), float(shaderMatrix), 0.0f, 0.0f});
     }
     for (LightProgram& lp : lightPrograms) lp.tableBase = spaceRow(lp.strings);
-    for (LightProgram& lp : lightPrograms) textureRow(lp.tableBase, lp.strings, lp.textureIds, lp.shader->shader->name);
+    for (LightProgram& lp : lightPrograms)
+        textureRow(lp.tableBase, lp.strings, lp.textureIds, lp.shadowIds, lp.shader->shader->name, "light");
 
     for (SurfaceInstance& inst : instances) {
         SurfaceProgram& p = programs[inst.program];
@@ -598,8 +624,9 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
         BoundParams b = bindParams(*p.shader, p.lighting, inst.instance, worldToCamera, inst.strings, result.warnings,
                                    inst.overrides, inst.overridesToCamera);
         std::map<int, std::pair<std::string, std::string>> textureIds;
-        textureNames(*p.shader, p.lighting, inst.instance, b, inst.strings, textureIds);
-        textureNames(*p.shader, p.gbuffer, inst.instance, b, inst.strings, textureIds);
+        std::set<int> shadowIds;
+        textureNames(*p.shader, p.lighting, inst.instance, b, inst.strings, textureIds, shadowIds);
+        textureNames(*p.shader, p.gbuffer, inst.instance, b, inst.strings, textureIds, shadowIds);
         inst.uniforms = uniformBlockBytes(p.lighting, b);
         inst.shaderMatrix = addSpace((inst.instance ? inst.instance->shaderToWorld : scene::Matrix(1.0)) * worldToCamera);
         inst.tableBase = spaceRow(inst.strings);
@@ -621,9 +648,22 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
                 if (!c.empty() && c[0] == '-') in = lightCategories[li].find(c.substr(1)) == std::string::npos;
                 tables.push_back(in ? 1 : 0);
             }
-        textureRow(inst.tableBase, inst.strings, textureIds, p.shader->shader->name);
+        textureRow(inst.tableBase, inst.strings, textureIds, shadowIds, p.shader->shader->name, "surface");
     }
     const int textureCount = int(textures.size());
+    // The shadow row (docs/renderer.md): per texture slot, the index of its current -> shadow-screen
+    // matrix (the next one: current -> shadow camera), -1 for a texture that is no usable shadow map.
+    tables[0] = int(tables.size());
+    for (const TextureFile& t : textures) {
+        if (!t.shadow || !t.worldToCamera || !t.worldToScreen) {
+            tables.push_back(-1);
+            continue;
+        }
+        tables.push_back(int(matrices.size() / 16));
+        putMatrix(matrices, cameraToWorld * *t.worldToScreen);
+        putMatrix(matrices, cameraToWorld * *t.worldToCamera);
+    }
+    stats.shadowMaps.assign(shadowStats.begin(), shadowStats.end());
 
     // Illuminate: which lights are on for each object (RISpec 4.2.1).
     const int objectLightBase = int(tables.size());

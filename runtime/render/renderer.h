@@ -29,6 +29,7 @@ struct RenderStats {
     int samplesX = 0, samplesY = 0;          // the sample grid
     size_t triangles = 0;
     int materials = 0, lights = 0;
+    std::vector<std::string> shadowMaps;     // what shadow() looks up: "spot.shad (light 'shadowspot')"
 };
 
 // A rendered image: premultiplied RGBA per pixel, top row first, and the

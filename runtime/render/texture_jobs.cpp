@@ -32,9 +32,26 @@ std::string wrapName(const std::string& w) {
     return "black";
 }
 
+TextureJobResult makeTextureFile(const scene::TextureJob& job);
+
 }  // namespace
 
+// A MakeShadow that fails is a warning: the frames after it render, and
+// lookups of a shadow map that cannot be read are lit (docs/renderer.md).
 TextureJobResult runTextureJob(const scene::TextureJob& job) {
+    TextureJobResult r = makeTextureFile(job);
+    if (r.ok || job.kind != scene::TextureJob::Kind::Shadow) return r;
+    const std::string at = where(job.origin);
+    const std::string message = r.error.compare(0, at.size(), at) == 0 ? r.error.substr(at.size()) : r.error;
+    r.warnings.push_back(at + "warning: " + message + "; '" + job.output + "' is not made");
+    r.error.clear();
+    r.ok = true;
+    return r;
+}
+
+namespace {
+
+TextureJobResult makeTextureFile(const scene::TextureJob& job) {
     TextureJobResult r;
     const std::string at = where(job.origin);
     const std::string request = requestName(job.kind);
@@ -95,5 +112,7 @@ TextureJobResult runTextureJob(const scene::TextureJob& job) {
     r.ok = true;
     return r;
 }
+
+}  // namespace
 
 }  // namespace shadetree::render

@@ -4,6 +4,9 @@
 // job's wrap modes ("wrapmodes" metadata) and mip filter; it is written to a
 // temporary file beside the target and renamed, so a reader never sees half
 // a texture. Paths are used as given (relative ones from the working folder).
+// A MakeShadow that cannot make its map is a warning, not an error: the
+// frames after it render, and their shadow() lookups of a map that cannot be
+// read are lit (as Aqsis goes on without the map).
 #pragma once
 
 #include <string>

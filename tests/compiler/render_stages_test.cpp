@@ -52,6 +52,10 @@ TEST(RenderStages, EverySurfaceWithEveryLightCompiles) {
         lights.push_back(emitShader(*u->fe.unit, *u->shader, *u->fe.sources, *u->fe.diagnostics, o));
     }
     ASSERT_GE(lights.size(), 5u);
+    // The emitter tells shadow()'s map names from the other texture names.
+    for (const EmittedShader& l : lights)
+        if (l.name == "shadowspot") EXPECT_EQ(l.shadows, std::vector<std::string>{"shadowname"});
+        else EXPECT_TRUE(l.shadows.empty()) << l.name;
     ASSERT_LE(lights.size(), 10u);  // LightingPush has room for 10 light modules
     std::vector<const EmittedShader*> lightPtrs;
     for (const EmittedShader& l : lights) lightPtrs.push_back(&l);
@@ -70,6 +74,11 @@ TEST(RenderStages, EverySurfaceWithEveryLightCompiles) {
         EXPECT_TRUE(g.ok) << u->shader->name << " G-buffer stage:\n" << errorsOf(g.messages);
         SpirvResult l = compileGlslToSpirv(rendererLightingStage(lit, material, layout, lightPtrs), ShaderStage::Compute);
         EXPECT_TRUE(l.ok) << u->shader->name << " lighting stage:\n" << errorsOf(l.messages);
+        // With bound textures: the slot switches (textureGrad, texelFetch, textureSize) and shadow()'s filter.
+        SpirvResult gt = compileGlslToSpirv(rendererGBufferStage(gbuf, material, layout, 3), ShaderStage::Fragment);
+        EXPECT_TRUE(gt.ok) << u->shader->name << " G-buffer stage with textures:\n" << errorsOf(gt.messages);
+        SpirvResult lt = compileGlslToSpirv(rendererLightingStage(lit, material, layout, lightPtrs, 3), ShaderStage::Compute);
+        EXPECT_TRUE(lt.ok) << u->shader->name << " lighting stage with textures:\n" << errorsOf(lt.messages);
         // The G-buffer holds the globals the lighting pass reads, and no light-loop values.
         for (const std::string& gl : gbufferGlobals(lit)) EXPECT_NE(layout.common.find(gl), nullptr) << gl;
         EXPECT_EQ(layout.common.find("L"), nullptr);

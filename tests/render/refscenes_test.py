@@ -58,6 +58,14 @@ THRESHOLDS = {
     # pick too coarse a mip level of the HDR map. With that footprint zeroed
     # the scene measures 0.0080 / 45.70. Tighten when that is fixed.
     "standard_surfaces": (0.019, 37.8),
+    # shadow() with samples 16, blur 0.004, bias 0.06 on a 512 map the RIB's
+    # first frame renders and MakeShadow makes: 0.0073 / 47.06 (Aqsis Q1
+    # 0.0062 / 48.12). Penumbrae match the reference by eye; most of the
+    # error is silhouettes, as in the other scenes, and a slight darkening of
+    # the floor where the light grazes it (the filter region's depths, at
+    # P's one depth plus the bias, shadow part of it; Aqsis's slightly less,
+    # our own 64 samples measure 0.0067 / 47.24).
+    "spot_shadow": (0.0092, 45.0),
 }
 # patterns: the aachecker half (left) is exact per the README; the noisy
 # half depends on cellnoise, which the RISpec leaves open, so it is compared
@@ -146,6 +154,17 @@ class RefScenes(unittest.TestCase):
 
     def test_standard_surfaces(self):
         self.check("standard_surfaces")
+
+    def test_spot_shadow(self):
+        # Both frames in the temporary copy, the depth frame first: it writes
+        # spot.z beside the scene's working folder, MakeShadow turns it into
+        # spot.shad, and the beauty frame's shadowspot light looks that up.
+        for name in ("spot.z", "spot.shad"):
+            if os.path.exists(os.path.join(WORKSPACE.root, name)):
+                os.remove(os.path.join(WORKSPACE.root, name))
+        self.check("spot_shadow")
+        for name in ("spot.z", "spot.shad"):
+            self.assertTrue(os.path.exists(os.path.join(WORKSPACE.root, name)), name)
 
     def test_patterns(self):
         out = self.render_scene("patterns")

@@ -232,6 +232,127 @@ WorldEnd
         self.assertLess(float(img[12, 9].max()), 1e-6)    # Kd = 0 on the left sphere: black
         self.assertGreater(float(img[12, 22].min()), 0.3)  # the shader's Kd on the right one
 
+    # A point light whose shadow() reads a map: its own shader, so the test needs nothing outside it.
+    SHADOW_LIGHT = """light shadowpoint(float intensity = 1; point from = point "shader" (0, 0, 0); string shadowname = "")
+{
+    illuminate(from) {
+        Cl = intensity / (L . L) * (1 - shadow(shadowname, Ps, "samples", 16, "blur", 0.01, "bias", 0.05));
+    }
+}
+"""
+    # Frame 1: the depth of the scene from the light at (-1 0 -4), looking down +z.
+    DEPTH_FRAME = """FrameBegin 1
+  Display "sm.z" "zfile" "z"
+  Format 64 64 1
+  PixelSamples 1 1
+  PixelFilter "box" 1 1
+  Projection "perspective" "fov" [90]
+  Translate 1 0 4
+  WorldBegin
+@GEOMETRY@  WorldEnd
+FrameEnd
+MakeShadow "sm.z" "sm.shad"
+"""
+    # Frame 2: seen from (0 0 -4); the sphere at (0 0.5 -2) shadows the plane z = 0 around (1 1 0).
+    BEAUTY_FRAME = """FrameBegin 2
+  Display "beauty.exr" "exr" "rgba"
+  Format 64 48 1
+  PixelSamples 1 1
+  Quantize "rgba" 0 0 0 0
+  Projection "perspective" "fov" [40]
+  Translate 0 0 4
+  WorldBegin
+    LightSource "shadowpoint" 1 "intensity" [16] "from" [-1 0 -4] "string shadowname" ["@MAP@"]
+    LightSource "distantlight" 2 "intensity" [0.2] "from" [0 0 -1] "to" [0 0 0]
+    Surface "matte"
+@GEOMETRY@  WorldEnd
+FrameEnd
+"""
+    GEOMETRY = """    Polygon "P" [-3 -3 0  -3 3 0  3 3 0  3 -3 0]
+    AttributeBegin
+      Translate 0 0.5 -2
+      Sphere 0.25 -0.25 0.25 360
+    AttributeEnd
+"""
+
+    def shadow_scene(self, name, depth=True, map_name="sm.shad", before=""):
+        self.write("shaders/shadowpoint.sl", self.SHADOW_LIGHT)
+        rib = 'Option "searchpath" "string shader" ["shaders:&"]\n' + before
+        if depth:
+            rib += self.DEPTH_FRAME
+        rib += self.BEAUTY_FRAME.replace("@MAP@", map_name)
+        self.write(name, rib.replace("@GEOMETRY@", self.GEOMETRY))
+        return rib.replace("@GEOMETRY@", self.GEOMETRY)
+
+    def shadow_and_lit(self, path):
+        """The plane at (1 1 0), in the sphere's shadow, and at (1 -1 0), lit (the same light reaches both)."""
+        import flip_evaluator
+        img = flip_evaluator.load(path)
+        # (x, y) on the plane z = 0 -> pixel: 24 / tan(20 deg) / 4 pixels per unit from the centre (32, 24).
+        scale = 24 / 0.36397 / 4
+        at = lambda x, y: float(img[int(24 - y * scale), int(32 + x * scale)].mean())
+        return at(1, 1), at(1, -1)
+
+    def test_shadow_maps_shadow_what_the_light_cannot_see(self):
+        self.shadow_scene("shadow.rib")
+        r = self.run_slrender("shadow.rib", "--stats")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertNotIn("warning", r.stderr)
+        self.assertNotIn("validation", r.stderr)
+        info = subprocess.run(["oiiotool", "--info", "-v", os.path.join(self.dir, "sm.shad")],
+                              capture_output=True, text=True).stdout
+        self.assertIn('textureformat: "Shadow"', info)
+        self.assertIn("worldtocamera: 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 1, 0, 4, 1", info)
+        self.assertIn("worldtoscreen:", info)
+        dark, lit = self.shadow_and_lit(os.path.join(self.dir, "beauty.exr"))
+        # In the shadow only the dim distant light (0.2) is left; the lit point has the point light too.
+        self.assertGreater(lit, 0.5)
+        self.assertLess(dark, 0.3 * lit, (dark, lit))
+        # --stats: the depth frame looks up no shadow map; the beauty frame's shadowpoint does, distantlight none.
+        lines = [l.strip() for l in r.stdout.splitlines() if "shadow maps:" in l]
+        self.assertEqual(lines, ["shadow maps: none", "shadow maps: sm.shad (light 'shadowpoint')"], r.stdout)
+
+    def test_a_broken_shadow_map_is_a_located_warning_and_renders_lit(self):
+        self.shadow_scene("broken.rib", depth=False)
+        with open(os.path.join(self.dir, "sm.shad"), "wb") as f:
+            f.write(b"this is not a shadow map\0\1\2\3" * 20)
+        r = self.run_slrender("broken.rib")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        # Line 10 is the LightSource that names the map.
+        warning = next((l for l in r.stderr.splitlines() if "sm.shad" in l), "")
+        self.assertIn("broken.rib:10:", warning, r.stderr)
+        self.assertIn("warning", warning)
+        self.assertIn("shadowpoint", warning)
+        self.assertIn("lit", warning)
+        dark, lit = self.shadow_and_lit(os.path.join(self.dir, "beauty.exr"))
+        self.assertGreater(lit, 0.5)
+        self.assertGreater(dark, 0.8 * lit, (dark, lit))  # no shadow: both points see the light alike
+
+    def test_make_shadow_without_its_input_warns_and_renders_lit(self):
+        self.shadow_scene("noinput.rib", depth=False, before='MakeShadow "nosuch.z" "sm.shad"\n')
+        r = self.run_slrender("noinput.rib")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        warning = next((l for l in r.stderr.splitlines() if "nosuch.z" in l), "")
+        self.assertIn("noinput.rib:2:", warning, r.stderr)
+        self.assertIn("warning", warning)
+        self.assertIn("MakeShadow", warning)
+        self.assertFalse(os.path.exists(os.path.join(self.dir, "sm.shad")))
+        self.assertIn("sm.shad", "".join(l for l in r.stderr.splitlines() if "shadowpoint" in l), r.stderr)
+        dark, lit = self.shadow_and_lit(os.path.join(self.dir, "beauty.exr"))
+        self.assertGreater(dark, 0.8 * lit, (dark, lit))
+
+    def test_shadow_of_a_texture_that_is_no_shadow_map_warns_once_and_is_lit(self):
+        # The zfile itself: a depth image, but no shadow map (MakeShadow has not made it one).
+        self.shadow_scene("plain.rib", map_name="sm.z")
+        r = self.run_slrender("plain.rib")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        warnings = [l for l in r.stderr.splitlines() if "not a shadow map" in l]
+        self.assertEqual(len(warnings), 1, r.stderr)
+        self.assertIn("'sm.z'", warnings[0])
+        self.assertIn("shadowpoint", warnings[0])
+        dark, lit = self.shadow_and_lit(os.path.join(self.dir, "beauty.exr"))
+        self.assertGreater(dark, 0.8 * lit, (dark, lit))
+
     def test_the_same_scene_gives_the_same_bytes(self):
         self.write("ok.rib", SCENE.format(surface="plastic"))
         self.assertEqual(self.run_slrender("ok.rib", "-o", "a.exr").returncode, 0)

@@ -22,6 +22,10 @@ void printStats(const shadetree::render::RenderStats& s, int frame) {
     std::printf("  G-buffer: %d bytes per sample:", s.gbufferFloatsPerSample * 4);
     for (const std::string& f : s.gbufferFields) std::printf(" %s", f.c_str());
     std::printf("\n  pipelines: %d graphics, %d compute\n", s.graphicsPipelines, s.computePipelines);
+    // The shadow maps shadow() looks up, and which shader does: a light without shadow() has none.
+    std::printf("  shadow maps:");
+    for (size_t k = 0; k < s.shadowMaps.size(); ++k) std::printf("%s %s", k ? "," : "", s.shadowMaps[k].c_str());
+    std::printf("%s\n", s.shadowMaps.empty() ? " none" : "");
     std::printf("  times (ms): compile %.1f, setup %.1f, depth %.1f, G-buffer %.1f, lighting %.1f, resolve %.1f\n",
                 s.compileMs, s.setupMs, s.depthMs, s.gbufferMs, s.lightingMs, s.resolveMs);
 }
