@@ -36,6 +36,7 @@ struct RenderStats {
     int materials = 0, lights = 0;
     int layers = 0;  // depth layers drawn: 1 (opaque) plus the peeled transparent ones
     std::vector<std::string> screenPasses;  // "atmosphere 'fog'", "imager 'background'"
+    std::vector<std::string> shadowMaps;     // what shadow() looks up: "spot.shad (light 'shadowspot')"
 };
 
 // A rendered image: premultiplied RGBA per pixel, top row first, and the

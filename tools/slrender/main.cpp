@@ -22,6 +22,7 @@ void printStats(const shadetree::render::RenderStats& s, int frame) {
     std::printf("  G-buffer: %d bytes per sample:", s.gbufferFloatsPerSample * 4);
     for (const std::string& f : s.gbufferFields) std::printf(" %s", f.c_str());
     std::printf("\n  pipelines: %d graphics, %d compute\n", s.graphicsPipelines, s.computePipelines);
+    std::printf("  depth layers: %d\n", s.layers);
     std::printf("  displacement: %d primitives tessellated (%zu patches), %d bump only\n", s.tessellatedPrimitives,
                 s.tessellatedPatches, s.bumpedPrimitives);
     if (!s.screenPasses.empty()) {
@@ -29,6 +30,10 @@ void printStats(const shadetree::render::RenderStats& s, int frame) {
         for (size_t k = 0; k < s.screenPasses.size(); ++k) std::printf("%s %s", k ? "," : "", s.screenPasses[k].c_str());
         std::printf("\n");
     }
+    // The shadow maps shadow() looks up, and which shader does: a light without shadow() has none.
+    std::printf("  shadow maps:");
+    for (size_t k = 0; k < s.shadowMaps.size(); ++k) std::printf("%s %s", k ? "," : "", s.shadowMaps[k].c_str());
+    std::printf("%s\n", s.shadowMaps.empty() ? " none" : "");
     std::printf("  times (ms): compile %.1f, setup %.1f, depth %.1f, G-buffer %.1f, lighting %.1f, atmosphere %.1f, "
                 "resolve %.1f, imager %.1f\n",
                 s.compileMs, s.setupMs, s.depthMs, s.gbufferMs, s.lightingMs, s.atmosphereMs, s.resolveMs, s.imagerMs);
