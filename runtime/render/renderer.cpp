@@ -893,9 +893,9 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
         dicing.objectToCamera = objectToCamera;
         dicing.cameraToRaster = proj.cameraToRaster;
         dicing.shadingRate = prim.attributes ? prim.attributes->shadingRate : 1.0;
+        // A displaced primitive is diced like any other (that gives its shape); the
+        // tessellation stages cut its triangles to micropolygons of the shading rate.
         const SurfaceProgram& program = programs[instances[primitiveInstance[i]].program];
-        // A displaced primitive is diced coarsely; the tessellation stages cut it to the shading rate.
-        if (program.displacementMovesP) dicing.pixelsPerEdge = 8.0;
         geometry::TessellationResult t = geometry::tessellate(prim, dicing);
         for (const std::string& w : t.warnings) result.warnings.push_back(w);
         if (!t.ok) return fail(t.error);

@@ -66,6 +66,19 @@ THRESHOLDS = {
     # P's one depth plus the bias, shadow part of it; Aqsis's slightly less,
     # our own 64 samples measure 0.0067 / 47.24).
     "spot_shadow": (0.0092, 45.0),
+    # fog (length(I)) as the atmosphere screen pass over each lit sample:
+    # 0.0056 / 42.41 (Aqsis Q1 0.0026 / 48.08); the excess is silhouettes,
+    # whose error the fog does not hide
+    "atmosphere": (0.0070, 40.4),
+    # depthcue (depth(P) with Clipping 1 40): 0.0063 / 42.29 (Aqsis Q1 0.0030 / 47.90)
+    "atmosphere_depthcue": (0.0079, 40.3),
+    # Imager "background" after the pixel filter, Exposure after it, and a
+    # half-transparent sphere (its back and front both composited):
+    # 0.0040 / 53.79 (Aqsis Q1 0.0033 / 51.97)
+    "imager": (0.0050, 51.5),
+    # ridges moved by the tessellation stages, bumpy bent in the G-buffer
+    # stage: 0.0102 / 44.12 (Aqsis Q1 0.0091 / 45.85)
+    "displacement": (0.0128, 42.0),
 }
 # patterns: the aachecker half (left) is exact per the README; the noisy
 # half depends on cellnoise, which the RISpec leaves open, so it is compared
@@ -166,6 +179,32 @@ class RefScenes(unittest.TestCase):
         for name in ("spot.z", "spot.shad"):
             self.assertTrue(os.path.exists(os.path.join(WORKSPACE.root, name)), name)
 
+    def test_atmosphere(self):
+        self.check("atmosphere")
+
+    def test_atmosphere_depthcue(self):
+        self.check("atmosphere_depthcue")
+
+    def test_imager(self):
+        self.check("imager")
+
+    def test_displacement(self):
+        self.check("displacement")
+
+    def test_displacement_moves_the_silhouette(self):
+        """The left sphere's ridges change its outline as in Aqsis's image:
+        the coverage of the left half (the ridged sphere against the sky)
+        agrees pixel for pixel. Measured: 1 pixel off by more than half
+        coverage; with the displacement switched off (Km 0) the undisplaced
+        outline puts 232 off, so 25 tells the two apart with room for
+        another device's rounding."""
+        out = self.render_scene("displacement")
+        ours = imagecompare.load_rgba(out)[:, :160, 3]
+        ref = imagecompare.load_rgba(os.path.join(ARGS.shared, "refscenes", "ref", "displacement.exr"))[:, :160, 3]
+        differing = int((np.abs(ours - ref) > 0.5).sum())
+        print(f"\n  displacement silhouette: {differing} pixels off by more than half coverage")
+        self.assertLess(differing, 25)
+
     def test_patterns(self):
         out = self.render_scene("patterns")
         ref = os.path.join(ARGS.shared, "refscenes", "ref", "patterns.exr")
@@ -254,6 +293,47 @@ class Derivatives(unittest.TestCase):
         # And the derivatives are right: Du(s * 16) = 16 on this patch (s = u).
         du = plane[:, :, 1][plane[:, :, 3] > 0.99]
         self.assertLess(np.abs(du - 16).max(), 1e-3)
+
+
+class Cracks(unittest.TestCase):
+    """A displaced sphere (seam and poles) and a displaced Catmull-Clark cube,
+    dark in front of a white backdrop and diced coarsely: the displacement
+    (tests/render/data/shaders/inflate.sl) only moves outwards, so every
+    pixel the undisplaced objects cover must stay dark once displaced. A
+    crack along an edge shared by two patches lets the backdrop through."""
+
+    def render(self, km, name):
+        src = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data")
+        work = os.path.join(WORKSPACE.dir, "cracks_" + name)
+        shutil.copytree(src, work)
+        path = os.path.join(work, "cracks.rib")
+        with open(path) as f:
+            rib = f.read().replace('"float Km" [0.1]', f'"float Km" [{km}]')
+        with open(path, "w") as f:
+            f.write(rib)
+        env = dict(os.environ, SHADETREE_VALIDATE="1")
+        r = subprocess.run([ARGS.slrender, "cracks.rib", "--stats"], cwd=work, env=env, capture_output=True, text=True,
+                           timeout=300)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertNotIn("validation", r.stderr)
+        self.assertIn("displacement: 2 primitives tessellated", r.stdout)
+        return imagecompare.load_rgba(os.path.join(work, "cracks.exr"))[:, :, 0]
+
+    def test_no_backdrop_inside_displaced_surfaces(self):
+        flat = self.render(0, "flat") < 0.01
+        displaced = self.render(0.1, "displaced")
+        # Inside: covered by the undisplaced objects, one pixel in from their edges.
+        inside = flat.copy()
+        for dy in (-1, 0, 1):
+            for dx in (-1, 0, 1):
+                inside &= np.roll(np.roll(flat, dy, axis=0), dx, axis=1)
+        self.assertGreater(inside.sum(), 1000)
+        # A crack one sample wide brightens its pixel by a quarter (2x2 samples, box filter).
+        cracks = int((displaced[inside] > 0.1).sum())
+        grown = int((displaced < 0.01).sum()) - int(flat.sum())
+        print(f"\n  cracks: {cracks} bright pixels inside {int(inside.sum())}; the displacement grew the objects by {grown} pixels")
+        self.assertEqual(cracks, 0)
+        self.assertGreater(grown, 300)  # the displacement did move the surfaces
 
 
 if __name__ == "__main__":
