@@ -171,6 +171,36 @@ WorldEnd
         self.assertIn('wrapmodes: "periodic,clamp"', info)
         self.assertIn("tile", info)
 
+    def test_make_cube_face_environment_puts_each_face_where_its_axis_points(self):
+        # Six flat faces of different colours; the lat-long map it makes has each
+        # axis's face at that axis's texel: +x at (s, t) = (0.5, 0.5), +y at
+        # (0.75, 0.5), -x at (0, 0.5), -y at (0.25, 0.5), +z on the top row, -z on the bottom.
+        colours = {"px": (1, 0, 0), "nx": (0, 1, 1), "py": (0, 1, 0), "ny": (1, 0, 1), "pz": (0, 0, 1), "nz": (1, 1, 0)}
+        for face, c in colours.items():
+            subprocess.run(["oiiotool", "--pattern", "constant:color=%g,%g,%g" % c, "16x16", "3", "-d", "float",
+                            "-o", os.path.join(self.dir, face + ".tif")], check=True)
+        self.write("cube.rib", 'MakeCubeFaceEnvironment "px.tif" "nx.tif" "py.tif" "ny.tif" "pz.tif" "nz.tif" '
+                   '"cube.tex" 90 "gaussian" 2 2\n' + SCENE.format(surface="plastic"))
+        r = self.run_slrender("cube.rib")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertNotIn("warning", r.stderr)
+        tex = os.path.join(self.dir, "cube.tex")
+        info = subprocess.run(["oiiotool", "--info", "-v", tex], capture_output=True, text=True).stdout
+        self.assertIn("MIP-map levels", info)
+        self.assertIn('textureformat: "LatLong Environment"', info)
+        width, height = 64, 32
+        def texel(s, t):
+            out = subprocess.run(["oiiotool", tex, "--subimage", "0", "--cut", "1x1+%d+%d" % (int(s * (width - 1)), int(t * (height - 1))),
+                                  "-d", "float", "--printstats"], capture_output=True, text=True).stdout
+            line = next(l for l in out.splitlines() if "Stats Avg" in l)
+            return tuple(round(float(v), 2) for v in line.split(":")[1].split()[:3])
+        self.assertEqual(texel(0.5, 0.5), colours["px"])
+        self.assertEqual(texel(0.75, 0.5), colours["py"])
+        self.assertEqual(texel(0.0, 0.5), colours["nx"])
+        self.assertEqual(texel(0.25, 0.5), colours["ny"])
+        self.assertEqual(texel(0.5, 0.0), colours["pz"])
+        self.assertEqual(texel(0.5, 1.0), colours["nz"])
+
     def test_missing_texture_input_is_a_located_error(self):
         self.write("nosrc.rib", 'MakeTexture "nosuch.tif" "nosuch.tex" "periodic" "periodic" "gaussian" 2 2\n'
                    + SCENE.format(surface="plastic"))
