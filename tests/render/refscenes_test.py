@@ -198,7 +198,12 @@ class RefScenes(unittest.TestCase):
         coverage; with the displacement switched off (Km 0) the undisplaced
         outline puts 232 off, so 25 tells the two apart with room for
         another device's rounding."""
-        out = self.render_scene("displacement")
+        out = os.path.join(WORKSPACE.dir, "displacement_stats.exr")
+        r = WORKSPACE.render("displacement", out, ["--stats"])
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertNotIn("validation", r.stderr)
+        # Tessellation only where P moves: ridges' sphere; bumpy's sphere and ground bend N only.
+        self.assertRegex(r.stdout, r"displacement: 1 primitives tessellated \(\d+ patches\), 2 bump only")
         ours = imagecompare.load_rgba(out)[:, :160, 3]
         ref = imagecompare.load_rgba(os.path.join(ARGS.shared, "refscenes", "ref", "displacement.exr"))[:, :160, 3]
         differing = int((np.abs(ours - ref) > 0.5).sum())

@@ -114,6 +114,10 @@ class Cli(unittest.TestCase):
         # showst reads Os, N, u, v, s, t and I (I comes from P); nothing else is stored.
         self.assertEqual(fields, ["material", "object", "P", "Os", "N", "u", "v", "s", "t"], line)
         self.assertIn("pipelines:", r.stdout)
+        # Nothing displaced, nothing transparent, no shadow(): no tessellation, one layer, no shadow maps.
+        self.assertIn("displacement: 0 primitives tessellated (0 patches), 0 bump only", r.stdout)
+        self.assertIn("depth layers: 1", r.stdout)
+        self.assertIn("shadow maps: none", r.stdout)
 
     def test_illuminate_switches_a_light_off_per_object(self):
         import flip_evaluator
