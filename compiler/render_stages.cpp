@@ -238,6 +238,20 @@ std::string messageDefaults(const std::vector<MessageHook>& hooks, const std::st
     return s;
 }
 
+// The modules of a stage that runs no lights (the G-buffer, tessellation and
+// screen passes), with the prelude they call and the scene's spaces,
+// textures and message hooks.
+std::string modulesWithoutLights(const std::vector<const EmittedShader*>& modules, int textureCount) {
+    std::string s = preludeAndModules(modules);
+    s += "#line 1 \"<renderer>\"\n";
+    s += kSceneSpaceHooks;
+    s += kNoLights;
+    if (std::any_of(modules.begin(), modules.end(), [](const EmittedShader* m) { return hasPrelude(*m, BuiltinFamily::Texture); }))
+        s += textureHooks(textureCount);
+    s += messageDefaults(messageHooks(modules), "");
+    return s;
+}
+
 }  // namespace
 
 RecordLayout packedParamLayout(const EmittedShader& module) {
@@ -468,12 +482,7 @@ std::string rendererTessEvaluationStage(const EmittedShader& displacement, const
     s += kGBufferPushBlock;
     s += "layout(location = 0) in vec4 rsl_in[][" + n + "];\n";
     s += "layout(location = 0) out vec4 rsl_attrOut[" + n + "];\n";
-    s += preludeAndModules({&displacement});
-    s += "#line 1 \"<renderer>\"\n";
-    s += kSceneSpaceHooks;
-    s += kNoLights;
-    if (hasPrelude(displacement, BuiltinFamily::Texture)) s += textureHooks(textureCount);
-    s += messageDefaults(displacement.messageHooks, "");
+    s += modulesWithoutLights({&displacement}, textureCount);
     s += uniformBlock(surface, &displacement);
     s += "void main()\n{\n    vec3 b = gl_TessCoord;\n    vec4 rsl_attr[" + n + "];\n";
     s += "    for (int i = 0; i < " + n + "; ++i)\n    {\n"
@@ -503,15 +512,9 @@ std::string rendererGBufferStage(const EmittedShader& m, const MaterialLayout& m
     s += kGBufferPushBlock;
     s += kPeelBuffer;
     s += "layout(location = 0) in vec4 rsl_attr[" + std::to_string(attributeVectors(material.vertex.stride)) + "];\n";
-    s += displacement ? preludeAndModules({displacement, &m}) : preludeAndModules({&m});
-    s += "#line 1 \"<renderer>\"\n";
-    s += kSceneSpaceHooks;
-    s += kNoLights;
-    std::vector<MessageHook> hooks = messageHooks(displacement ? std::vector<const EmittedShader*>{displacement, &m}
-                                                               : std::vector<const EmittedShader*>{&m});
-    if (hasPrelude(m, BuiltinFamily::Texture) || (displacement && hasPrelude(*displacement, BuiltinFamily::Texture)))
-        s += textureHooks(textureCount);
-    s += messageDefaults(hooks, "");
+    s += modulesWithoutLights(displacement ? std::vector<const EmittedShader*>{displacement, &m}
+                                           : std::vector<const EmittedShader*>{&m},
+                              textureCount);
     s += uniformBlock(m, displacement);
     s += "void main()\n{\n";
     s += kOneSidedTest;
@@ -709,15 +712,7 @@ namespace {
 // The declarations every screen pass shares: the scene buffers and spaces,
 // the module's hooks with no lights, its uniform block.
 std::string screenPassCommon(const EmittedShader& m, int textureCount) {
-    std::string s = sceneBuffers();
-    s += preludeAndModules({&m});
-    s += "#line 1 \"<renderer>\"\n";
-    s += kSceneSpaceHooks;
-    s += kNoLights;
-    if (hasPrelude(m, BuiltinFamily::Texture)) s += textureHooks(textureCount);
-    s += messageDefaults(m.messageHooks, "");
-    s += uniformBlock(m);
-    return s;
+    return sceneBuffers() + modulesWithoutLights({&m}, textureCount) + uniformBlock(m);
 }
 
 std::string setGlobals(const EmittedShader& m, const std::vector<std::pair<std::string, std::string>>& values) {

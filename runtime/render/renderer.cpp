@@ -242,13 +242,18 @@ struct ScreenProgram {
     vk::ComputePipeline pipeline;
 };
 
+// A module instance bound for the GPU: its uniform block, the index of its
+// shader->camera matrix, its rows in the tables buffer.
+struct BoundModule {
+    sl::StringTable strings;
+    std::vector<std::byte> uniforms;
+    int shaderMatrix = 0, tableBase = 0;
+};
+
 struct ScreenInstance {
     int program = 0;
     const scene::ShaderInstance* instance = nullptr;
-    sl::StringTable strings;
-    std::vector<std::byte> uniforms;
-    int shaderMatrix = 0;
-    int tableBase = 0;
+    BoundModule bound;
     vk::Buffer* ubo = nullptr;
     size_t set = 0;
 };
@@ -369,6 +374,21 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
     ShaderLibrary library(searchPath, options.includeDirs);
 
     std::string error;
+    // NAME.sl along the search path, which must hold a shader of `type`; null with `error` set (at `origin`) if not.
+    auto findShader = [&](const std::string& name, sl::ShaderType type, const scene::Origin& origin) -> const CompiledShader* {
+        const CompiledShader* c = library.find(name, error);
+        if (!c) {
+            error = where(origin) + error;
+            return nullptr;
+        }
+        if (c->shader->shaderType != type) {
+            const std::string wanted = sl::shaderTypeName(type);
+            error = where(origin) + "'" + name + "' is a " + sl::shaderTypeName(c->shader->shaderType) + " shader, not " +
+                    (type == sl::ShaderType::Imager ? "an " : "a ") + wanted + " shader";
+            return nullptr;
+        }
+        return c;
+    };
     std::vector<SurfaceProgram> programs;
     std::map<std::string, int> programByName;
     std::vector<SurfaceInstance> instances;
@@ -381,20 +401,13 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
         const std::string surfaceName = surf ? surf->name : "defaultsurface";
         const std::string name = surfaceName + (disp ? "+" + disp->name : "");
         if (!programByName.count(name)) {
-            std::string error;
-            const CompiledShader* c = library.find(surfaceName, error);
-            if (!c) return fail((surf ? where(surf->origin) : where(prim.origin)) + error);
-            if (c->shader->shaderType != sl::ShaderType::Surface)
-                return fail((surf ? where(surf->origin) : where(prim.origin)) + "'" + surfaceName + "' is a " +
-                            sl::shaderTypeName(c->shader->shaderType) + " shader, not a surface shader");
+            const CompiledShader* c = findShader(surfaceName, sl::ShaderType::Surface, surf ? surf->origin : prim.origin);
+            if (!c) return fail(error);
             SurfaceProgram p;
             p.shader = c;
             if (disp) {
-                p.displacement = library.find(disp->name, error);
-                if (!p.displacement) return fail(where(disp->origin) + error);
-                if (p.displacement->shader->shaderType != sl::ShaderType::Displacement)
-                    return fail(where(disp->origin) + "'" + disp->name + "' is a " +
-                                sl::shaderTypeName(p.displacement->shader->shaderType) + " shader, not a displacement shader");
+                p.displacement = findShader(disp->name, sl::ShaderType::Displacement, disp->origin);
+                if (!p.displacement) return fail(error);
                 p.displacementMovesP = p.displacement->shader->globals.written.count("P") > 0;
                 if (p.displacementMovesP && !device.enabledFeatures.tessellationShader) {
                     result.warnings.push_back(where(disp->origin) + "the device has no tessellation shaders: '" + disp->name +
@@ -455,11 +468,8 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
     for (const scene::Light& l : frame.lights) {
         const std::string& name = l.shader.name;
         if (!lightProgramByName.count(name)) {
-            std::string error;
-            const CompiledShader* c = library.find(name, error);
-            if (!c) return fail(where(l.shader.origin) + error);
-            if (c->shader->shaderType != sl::ShaderType::Light)
-                return fail(where(l.shader.origin) + "'" + name + "' is not a light shader");
+            const CompiledShader* c = findShader(name, sl::ShaderType::Light, l.shader.origin);
+            if (!c) return fail(error);
             if (lightPrograms.size() >= 10)
                 return fail(where(l.shader.origin) + "more than 10 different light shaders in one frame are not supported");
             LightProgram lp;
@@ -478,20 +488,9 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
     std::vector<ScreenProgram> screenPrograms;
     std::map<std::string, int> screenProgramByName;
     auto screenProgram = [&](const scene::ShaderInstance& si, sl::ShaderType type) -> int {
-        auto it = screenProgramByName.find(si.name);
-        if (it != screenProgramByName.end()) {
-            if (screenPrograms[it->second].shader->shader->shaderType == type) return it->second;
-        }
-        const CompiledShader* c = library.find(si.name, error);
-        if (!c) {
-            error = where(si.origin) + error;
-            return -1;
-        }
-        if (c->shader->shaderType != type) {
-            error = where(si.origin) + "'" + si.name + "' is a " + sl::shaderTypeName(c->shader->shaderType) +
-                    " shader, not " + (type == sl::ShaderType::Volume ? "a volume" : "an imager") + " shader";
-            return -1;
-        }
+        const CompiledShader* c = findShader(si.name, type, si.origin);
+        if (!c) return -1;
+        if (auto it = screenProgramByName.find(si.name); it != screenProgramByName.end()) return it->second;
         ScreenProgram sp;
         sp.shader = c;
         sp.module = emitModule(*c, sl::EmitMode::NoDerivatives);
@@ -686,6 +685,23 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
         }
     };
 
+    // A displacement or screen-pass instance: its parameters in a uniform block, its
+    // shader space, and its string (space) and texture rows.
+    auto bindModule = [&](const CompiledShader& shader, const sl::EmittedShader& module, const scene::ShaderInstance& instance,
+                          const char* kind) {
+        BoundModule m;
+        m.strings = sl::StringTable(module.strings);
+        BoundParams b = bindParams(shader, module, &instance, worldToCamera, m.strings, result.warnings);
+        std::map<int, std::pair<std::string, std::string>> textureIds;
+        std::set<int> shadowIds;
+        textureNames(shader, module, &instance, b, m.strings, textureIds, shadowIds);
+        m.uniforms = uniformBlockBytes(module, b);
+        m.shaderMatrix = addSpace(instance.shaderToWorld * worldToCamera);
+        m.tableBase = spaceRow(m.strings);
+        textureRow(m.tableBase, m.strings, textureIds, shadowIds, shader.shader->name, kind);
+        return m;
+    };
+
     // Light instances first: their strings (categories) feed the surfaces' category rows.
     std::vector<float> lightRecords, lightParams;
     std::vector<std::string> lightCategories;
@@ -738,20 +754,11 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
         inst.uniforms = uniformBlockBytes(p.lighting, b);
         if (p.displacement) {
             // The displacement's parameters follow the surface's in the block; its strings have a row of their own.
-            sl::StringTable displacementStrings(p.displacementGBuffer.strings);
-            BoundParams d = bindParams(*p.displacement, p.displacementGBuffer, inst.displacement, worldToCamera,
-                                       displacementStrings, result.warnings);
-            std::map<int, std::pair<std::string, std::string>> displacementTextures;
-            std::set<int> displacementShadows;
-            textureNames(*p.displacement, p.displacementGBuffer, inst.displacement, d, displacementStrings, displacementTextures,
-                         displacementShadows);
-            std::vector<std::byte> bytes = uniformBlockBytes(p.displacementGBuffer, d);
+            BoundModule d = bindModule(*p.displacement, p.displacementGBuffer, *inst.displacement, "displacement");
             inst.uniforms.resize(sl::displacementUniformOffset(p.lighting));
-            inst.uniforms.insert(inst.uniforms.end(), bytes.begin(), bytes.end());
-            inst.displacementMatrix = addSpace(inst.displacement->shaderToWorld * worldToCamera);
-            inst.displacementTableBase = spaceRow(displacementStrings);
-            textureRow(inst.displacementTableBase, displacementStrings, displacementTextures, displacementShadows,
-                       p.displacement->shader->name, "displacement");
+            inst.uniforms.insert(inst.uniforms.end(), d.uniforms.begin(), d.uniforms.end());
+            inst.displacementMatrix = d.shaderMatrix;
+            inst.displacementTableBase = d.tableBase;
         }
         inst.shaderMatrix = addSpace((inst.instance ? inst.instance->shaderToWorld : scene::Matrix(1.0)) * worldToCamera);
         inst.tableBase = spaceRow(inst.strings);
@@ -775,27 +782,15 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
             }
         textureRow(inst.tableBase, inst.strings, textureIds, shadowIds, p.shader->shader->name, "surface");
     }
-    // Screen-pass instances: parameters, string and texture rows.
-    auto bindScreen = [&](ScreenInstance& si) {
-        const ScreenProgram& sp = screenPrograms[si.program];
-        si.strings = sl::StringTable(sp.module.strings);
-        BoundParams b = bindParams(*sp.shader, sp.module, si.instance, worldToCamera, si.strings, result.warnings);
-        std::map<int, std::pair<std::string, std::string>> textureIds;
-        std::set<int> shadowIds;
-        textureNames(*sp.shader, sp.module, si.instance, b, si.strings, textureIds, shadowIds);
-        si.uniforms = uniformBlockBytes(sp.module, b);
-        si.shaderMatrix = addSpace(si.instance->shaderToWorld * worldToCamera);
-        si.tableBase = spaceRow(si.strings);
-        textureRow(si.tableBase, si.strings, textureIds, shadowIds, sp.shader->shader->name,
-                   sp.shader->shader->shaderType == sl::ShaderType::Volume ? "atmosphere" : "imager");
-    };
+    // Screen-pass instances.
     std::vector<ScreenInstance*> screenInstances;
     for (ScreenInstance& si : atmospheres) screenInstances.push_back(&si);
     if (imager) screenInstances.push_back(&*imager);
     for (ScreenInstance* si : screenInstances) {
-        bindScreen(*si);
-        const bool volume = screenPrograms[si->program].shader->shader->shaderType == sl::ShaderType::Volume;
-        stats.screenPasses.push_back(std::string(volume ? "atmosphere '" : "imager '") + si->instance->name + "'");
+        const ScreenProgram& sp = screenPrograms[si->program];
+        const char* kind = sp.shader->shader->shaderType == sl::ShaderType::Volume ? "atmosphere" : "imager";
+        si->bound = bindModule(*sp.shader, sp.module, *si->instance, kind);
+        stats.screenPasses.push_back(std::string(kind) + " '" + si->instance->name + "'");
     }
     const int textureCount = int(textures.size());
     // The shadow row (docs/renderer.md): per texture slot, the index of its current -> shadow-screen
@@ -1011,7 +1006,7 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
         inst.ubo = *u;
     }
     for (ScreenInstance* si : screenInstances) {
-        si->ubo = buffer(si->uniforms.size(), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, si->uniforms.data());
+        si->ubo = buffer(si->bound.uniforms.size(), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, si->bound.uniforms.data());
         if (!si->ubo) return fail(error);
     }
     // The filtered pixels, for the imager.
@@ -1158,6 +1153,13 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
     // later one peels the nearest transparent surface behind the one before
     // (in front of the opaque layer), until a layer is empty. Each layer is
     // lit and its atmosphere applied; the samples composite front to back.
+    // A pipeline and its descriptor sets fo.sets[set] (set 2 only when the frame binds textures).
+    auto bindPipeline = [&](VkCommandBuffer cmd, VkPipelineBindPoint point, const vk::ComputePipeline& pipe, size_t set) {
+        vkCmdBindPipeline(cmd, point, pipe.pipeline);
+        const vk::DescriptorSet& ds = fo.sets[set];
+        const VkDescriptorSet sets[3] = {ds.set, ds.uniformSet, ds.imageSet};
+        vkCmdBindDescriptorSets(cmd, point, pipe.layout, 0, textureCount ? 3 : 2, sets, 0, nullptr);
+    };
     auto recordDraws = [&](VkCommandBuffer cmd, bool depthOnly, int layer) {
         VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
         begin.renderPass = depthOnly ? fo.depth.clearPass : fo.depth.loadPass;
@@ -1175,10 +1177,7 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
             const SurfaceInstance& inst = instances[d.instance];
             const SurfaceProgram& p = programs[inst.program];
             const vk::GraphicsPipeline& pipe = depthOnly ? p.depthPipeline : p.gbufferPipeline;
-            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipe.pipeline);
-            const vk::DescriptorSet& ds = fo.sets[gbufferSet[d.instance]];
-            const VkDescriptorSet sets[3] = {ds.set, ds.uniformSet, ds.imageSet};
-            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipe.layout, 0, textureCount ? 3 : 2, sets, 0, nullptr);
+            bindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipe, gbufferSet[d.instance]);
             push.firstVertex = d.firstVertex;
             push.firstIndex = d.firstIndex;
             push.objectId = d.object;
@@ -1207,17 +1206,10 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
     auto screenPass = [&](const ScreenInstance& si, const void* pushData, uint32_t pushSize, uint32_t groupsX, uint32_t groupsY) {
         const vk::ComputePipeline& pipe = screenPrograms[si.program].pipeline;
         return vk::submitAndWait(device, [&](VkCommandBuffer cmd) {
-            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipe.pipeline);
-            const vk::DescriptorSet& ds = fo.sets[si.set];
-            const VkDescriptorSet sets[3] = {ds.set, ds.uniformSet, ds.imageSet};
-            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipe.layout, 0, textureCount ? 3 : 2, sets, 0, nullptr);
+            bindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipe, si.set);
             vkCmdPushConstants(cmd, pipe.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, pushSize, pushData);
             vkCmdDispatch(cmd, groupsX, groupsY, 1);
-            VkMemoryBarrier done{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-            done.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
-            done.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-            vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &done, 0,
-                                 nullptr, 0, nullptr);
+            vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
         }, error);
     };
     const float minusOne = -1.0f, peelStart = 2.0f;  // reversed depth lies in [0, 1]: nothing is peeled yet
@@ -1252,11 +1244,7 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
         t0 = Clock::now();
         if (!vk::submitAndWait(device, [&](VkCommandBuffer cmd) {
                 recordDraws(cmd, false, layer);
-                VkMemoryBarrier done{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-                done.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
-                done.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-                vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &done, 0,
-                                     nullptr, 0, nullptr);
+                vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT);
             }, error))
             return fail(error);
         stats.gbufferMs += msSince(t0);
@@ -1288,11 +1276,7 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
                     if (listRange[k].second == 0) continue;
                     const SurfaceInstance& inst = instances[k];
                     const SurfaceProgram& p = programs[inst.program];
-                    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.lightingPipeline.pipeline);
-                    const vk::DescriptorSet& ds = fo.sets[lightingSet[k]];
-                    const VkDescriptorSet sets[3] = {ds.set, ds.uniformSet, ds.imageSet};
-                    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.lightingPipeline.layout, 0,
-                                            textureCount ? 3 : 2, sets, 0, nullptr);
+                    bindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.lightingPipeline, lightingSet[k]);
                     sl::LightingPush lp{};
                     lp.listOffset = listRange[k].first;
                     lp.count = listRange[k].second;
@@ -1305,11 +1289,7 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
                     vkCmdPushConstants(cmd, p.lightingPipeline.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof lp, &lp);
                     vkCmdDispatch(cmd, uint32_t((lp.count + 63) / 64), 1, 1);
                 }
-                VkMemoryBarrier done{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-                done.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
-                done.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-                vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &done, 0,
-                                     nullptr, 0, nullptr);
+                vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
             }, error))
             return fail(error);
         stats.lightingMs += msSince(t0);
@@ -1318,7 +1298,7 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
         t0 = Clock::now();
         for (size_t k = 0; k < atmospheres.size(); ++k) {
             const ScreenInstance& si = atmospheres[k];
-            sl::VolumePush vp{W * H, objectAtmosphereBase, int(k), si.tableBase, si.shaderMatrix};
+            sl::VolumePush vp{W * H, objectAtmosphereBase, int(k), si.bound.tableBase, si.bound.shaderMatrix};
             if (!screenPass(si, &vp, sizeof vp, uint32_t((W * H + 63) / 64), 1)) return fail(error);
         }
         stats.atmosphereMs += msSince(t0);
@@ -1374,7 +1354,7 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
     if (imager) {
         t0 = Clock::now();
         std::memcpy(pixbuf->mapped, img.rgba.data(), img.rgba.size() * 4);
-        sl::ImagerPush ip{xres, yres, imager->tableBase, imager->shaderMatrix};
+        sl::ImagerPush ip{xres, yres, imager->bound.tableBase, imager->bound.shaderMatrix};
         if (!screenPass(*imager, &ip, sizeof ip, uint32_t((xres + 7) / 8), uint32_t((yres + 7) / 8))) return fail(error);
         std::memcpy(img.rgba.data(), pixbuf->mapped, img.rgba.size() * 4);
         stats.imagerMs = msSince(t0);

@@ -97,12 +97,7 @@ ComputeResult runCompute(const Device& device, const ComputeJob& job) {
                 vkCmdPushConstants(cmd, objects.pipeline.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0,
                                    static_cast<uint32_t>(job.pushConstants.size()), job.pushConstants.data());
             vkCmdDispatch(cmd, job.groupCount[0], job.groupCount[1], job.groupCount[2]);
-            // The shader's writes must be visible to the host's reads after the fence.
-            VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-            barrier.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
-            barrier.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-            vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &barrier,
-                                 0, nullptr, 0, nullptr);
+            shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
         },
         error);
     if (!submitted) return failure(error);

@@ -347,6 +347,13 @@ void clearValidationMessages(const Device& device) {
     device.validationLog->messages.clear();
 }
 
+void shaderWritesToHost(VkCommandBuffer cmd, VkPipelineStageFlags stage) {
+    VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+    barrier.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+    barrier.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+    vkCmdPipelineBarrier(cmd, stage, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &barrier, 0, nullptr, 0, nullptr);
+}
+
 bool submitAndWait(const Device& device, const std::function<void(VkCommandBuffer)>& record, std::string& error) {
     if (!device.device) {
         error = "no Vulkan device";

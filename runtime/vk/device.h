@@ -85,6 +85,10 @@ void clearValidationMessages(const Device& device);
 // on one Device.
 bool submitAndWait(const Device& device, const std::function<void(VkCommandBuffer)>& record, std::string& error);
 
+// Records a barrier after which the writes of shaders at `stage` are visible
+// to the host's reads once the submission's fence has signalled.
+void shaderWritesToHost(VkCommandBuffer cmd, VkPipelineStageFlags stage);
+
 // "VK_ERROR_OUT_OF_DEVICE_MEMORY" and so on.
 const char* resultName(VkResult result);
 
