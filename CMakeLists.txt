@@ -13,6 +13,8 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 option(SHADETREE_BUILD_TESTS "Build the test suite" ON)
+# libFuzzer programs (clang; tools/fuzz.sh): configure with -fsanitize=fuzzer-no-link,address,undefined.
+option(SHADETREE_FUZZ "Build the libFuzzer targets" OFF)
 
 find_package(Boost 1.74 REQUIRED COMPONENTS wave)
 

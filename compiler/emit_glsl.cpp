@@ -167,7 +167,7 @@ public:
         : unit_(unit), shader_(shader), sources_(sources), diags_(diags), options_(options) {
         out_.name = shader.name;
         out_.type = shader.shaderType;
-        out_.prefix = options.prefix.empty() ? shader.name + "_" : options.prefix;
+        out_.prefix = options.prefix.empty() ? glslIdentifier(shader.name) + "_" : options.prefix;
         pfx_ = out_.prefix;
         for (const PredefinedString& s : predefinedStrings()) out_.strings.emplace_back(s.text);
     }
@@ -309,7 +309,8 @@ std::string Emitter::symbolName(Symbol* s) {
     if (s->kind == SymbolKind::Global) return globalVar(s->name);
     auto it = names_.find(s);
     if (it != names_.end()) return it->second;
-    std::string base = s->kind == SymbolKind::ShaderParam ? pfx_ + "p_" + s->name : "v_" + s->name;
+    const std::string name = glslIdentifier(s->name);
+    std::string base = s->kind == SymbolKind::ShaderParam ? pfx_ + "p_" + name : "v_" + name;
     std::string n = s->kind == SymbolKind::ShaderParam ? base : uniqueName(base);
     names_[s] = n;
     return n;
@@ -1182,7 +1183,7 @@ std::string Emitter::emitUserCall(const CallExpr& e) {
 std::string Emitter::instantiate(FunctionDecl* f, const std::vector<int>& lengths, const std::string& path) {
     auto key = std::make_tuple(static_cast<const FunctionDecl*>(f), lengths, path);
     if (auto it = instances_.find(key); it != instances_.end()) return it->second;
-    std::string name = uniqueName(pfx_ + "f_" + f->name);
+    std::string name = uniqueName(pfx_ + "f_" + glslIdentifier(f->name));
     instances_[key] = name;
     emitFunction(f, lengths, name, path);
     return name;
@@ -1264,7 +1265,7 @@ void Emitter::buildParams(bool withDefaultsMask) {
         const Symbol& s = *p.symbol;
         ParamMember m;
         m.rslName = s.name;
-        m.glslName = s.name;
+        m.glslName = glslIdentifier(s.name);
         m.glslType = glslType(s.type.base) + arraySuffix(s.type);
         m.type = s.type;
         m.isUniform = s.variability == Variability::Uniform;

@@ -1,5 +1,8 @@
 #include "glsl_abi.h"
 
+#include <cstdint>
+#include <cstdio>
+
 namespace shadetree::sl {
 namespace {
 
@@ -54,6 +57,16 @@ std::string glslAbiPrologue() {
     for (size_t i = 0; i < std::size(kPredefined); ++i)
         s += "const int rsl_str_" + std::string(kPredefined[i].glslName) + " = " + std::to_string(i) + ";\n";
     return s;
+}
+
+std::string glslIdentifier(const std::string& rslName) {
+    constexpr size_t kLongest = 64;
+    if (rslName.size() <= kLongest) return rslName;
+    uint64_t h = 14695981039346656037ull;  // FNV-1a: the same on every platform
+    for (unsigned char c : rslName) h = (h ^ c) * 1099511628211ull;
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+    return rslName.substr(0, 48) + "_" + hex;
 }
 
 }  // namespace shadetree::sl

@@ -26,6 +26,11 @@ int predefinedStringId(std::string_view text);
 // spline) are passed as T[kMaxBuiltinArray] followed by an int count.
 inline constexpr int kMaxBuiltinArray = 64;
 
+// An RSL name as a GLSL identifier part: as it is, unless it is longer than
+// GLSL compilers take (glslang: 1024 characters); then its first 48
+// characters and a hash of the whole, so distinct names stay distinct.
+std::string glslIdentifier(const std::string& rslName);
+
 // The GLSL every module starts with after #version: "const int rsl_str_NAME =
 // ID;" for each predefined string and "const int RSL_MAX_ARRAY = 64;".
 std::string glslAbiPrologue();

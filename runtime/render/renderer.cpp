@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <deque>
 #include <filesystem>
@@ -132,6 +133,10 @@ BoundParams bindParams(const CompiledShader& shader, const sl::EmittedShader& mo
         givenValues(instance, (instance ? instance->shaderToWorld : scene::Matrix(1.0)) * worldToCamera);
     for (const scene::Value& v : overrides) given[v.name] = bindValueOf(v, objectToCamera);
     const std::string origin = instance ? where(instance->origin) : std::string();
+    if (instance)
+        for (const scene::Value& v : instance->params)
+            if (std::none_of(module.params.begin(), module.params.end(), [&](const sl::ParamMember& pm) { return pm.rslName == v.name; }))
+                warnings.push_back(origin + "shader '" + shader.shader->name + "' has no parameter '" + v.name + "'; it is ignored");
     for (const sl::ParamMember& pm : module.params) {
         if (pm.hidden) continue;
         sl::BindValue v = sl::evaluateParameter(*shader.shader, pm.rslName, given);
@@ -312,6 +317,8 @@ bool compileStage(const std::string& glsl, sl::ShaderStage stage, const std::str
 }
 
 constexpr int kPatchesPerDraw = 16;
+// Samples per pixel per direction at most (the sample grid's size stays within what a device holds).
+constexpr int kMaxPixelSamples = 16;
 // Transparent surfaces behind each other that a sample composites (depth peeling).
 constexpr int kMaxTransparentLayers = 8;
 
@@ -355,7 +362,15 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
     const int xres = options.width.value_or(cam.xResolution), yres = options.height.value_or(cam.yResolution);
     if (xres <= 0 || yres <= 0 || xres > 16384 || yres > 16384)
         return fail(where(frame.origin) + "image size " + std::to_string(xres) + "x" + std::to_string(yres) + " is not supported");
-    const int sx = std::clamp(int(std::ceil(cam.pixelSamplesX)), 1, 16), sy = std::clamp(int(std::ceil(cam.pixelSamplesY)), 1, 16);
+    const int sx = std::clamp(int(std::ceil(cam.pixelSamplesX)), 1, kMaxPixelSamples),
+              sy = std::clamp(int(std::ceil(cam.pixelSamplesY)), 1, kMaxPixelSamples);
+    if (cam.pixelSamplesX > kMaxPixelSamples || cam.pixelSamplesY > kMaxPixelSamples)
+    {
+        char text[160];
+        std::snprintf(text, sizeof text, "PixelSamples %g %g is more than %d per direction; %d %d are used", cam.pixelSamplesX,
+                      cam.pixelSamplesY, kMaxPixelSamples, sx, sy);
+        result.warnings.push_back(where(frame.origin) + text);
+    }
     const int W = xres * sx, H = yres * sy;
     stats.samplesX = sx;
     stats.samplesY = sy;

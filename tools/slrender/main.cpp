@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <set>
 #include <string>
 
 #include "runtime/render/image_output.h"
@@ -65,6 +66,10 @@ int main(int argc, char** argv) {
     shadetree::rib::RibResult rib = shadetree::rib::readRibFile(input);
     for (const auto& m : rib.messages) std::cerr << m.str() << "\n";
     if (!rib.ok) return kExitErrors;
+    if (rib.scene.steps.empty()) {
+        std::cerr << "slrender: error: " << input << ": nothing to render: no frame (WorldBegin ... WorldEnd) and no texture request\n";
+        return kExitErrors;
+    }
 
     shadetree::vk::DeviceOptions deviceOptions;
     deviceOptions.physicalDeviceIndex = deviceIndex;
@@ -98,7 +103,9 @@ int main(int argc, char** argv) {
         }
         const shadetree::scene::Frame& frame = *step.frame;
         shadetree::render::FrameResult r = shadetree::render::renderFrame(device, frame, rib.scene.baseDir, options);
-        for (const std::string& w : r.warnings) std::cerr << "warning: " << w << "\n";
+        std::set<std::string> said;  // a warning about a shared thing (a shader, a texture) once
+        for (const std::string& w : r.warnings)
+            if (said.insert(w).second) std::cerr << "warning: " << w << "\n";
         if (!r.ok) {
             std::cerr << "slrender: error: " << r.error << "\n";
             status = kExitErrors;

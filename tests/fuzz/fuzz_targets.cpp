@@ -1,0 +1,56 @@
+#include "fuzz_targets.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "compiler/backend.h"
+#include "compiler/compiler.h"
+#include "runtime/geometry/mesh.h"
+#include "runtime/rib/rib_reader.h"
+
+namespace shadetree::fuzz {
+
+namespace {
+
+[[noreturn]] void broken(const std::string& what) {
+    std::fprintf(stderr, "fuzz: %s\n", what.c_str());
+    std::abort();
+}
+
+}  // namespace
+
+void compilerInput(const uint8_t* data, size_t size) {
+    sl::FrontEndResult r = sl::compileSource("fuzz.sl", std::string(reinterpret_cast<const char*>(data), size), {});
+    for (const sl::Diagnostic& d : r.diagnostics->all())
+        if (d.severity == sl::Severity::Error && (!d.loc.valid() || d.loc.file >= r.sources->fileCount()))
+            broken("an error without a place in the source: " + d.message);
+    if (r.status != sl::FrontEndStatus::Ok || !r.unit) return;
+    sl::BackEndOptions options;
+    options.spirv = true;
+    if (!sl::compileBackEnd(r, options).ok) {
+        std::string messages;
+        for (const sl::Diagnostic& d : r.diagnostics->all()) messages += "\n  " + d.message;
+        broken("the back end has an internal error on a shader the front end accepted:" + messages);
+    }
+}
+
+void ribInput(const uint8_t* data, size_t size) {
+    rib::RibResult r = rib::readRibText("fuzz.rib", std::string(reinterpret_cast<const char*>(data), size), ".");
+    for (const rib::RibMessage& m : r.messages)
+        if (m.origin.file != "fuzz.rib" || m.origin.line < 1) broken("a message that names no place in the RIB: " + m.str());
+    if (!r.ok) return;
+    geometry::Dicing dicing;  // camera at the origin, 1 unit = 100 pixels
+    dicing.cameraToRaster = scene::Matrix(100.0);
+    dicing.cameraToRaster[3][3] = 1.0;
+    for (const scene::Step& step : r.scene.steps) {
+        if (!step.frame) continue;
+        for (const scene::Primitive& prim : step.frame->primitives) {
+            dicing.objectToCamera = prim.objectToWorld * step.frame->camera.worldToCamera;
+            geometry::TessellationResult t = geometry::tessellate(prim, dicing);
+            if (!t.ok && t.error.empty()) broken("a tessellation error with no message");
+        }
+    }
+}
+
+}  // namespace shadetree::fuzz
