@@ -1126,9 +1126,14 @@ bool guarded(State& s, F&& f) {
 }
 
 bool defineMacros(Context& ctx, State& s) {
-    for (const auto& [name, value] : predefinedMacros())
-        if (!guarded(s, [&] { ctx.add_macro_definition(name + "=" + value, false); })) return false;
-    for (const auto& [spec, value] : s.options.defines) {
+    // (Pairs by reference, not structured bindings: lambdas capture those only from C++20 on in every compiler.)
+    for (const auto& macro : predefinedMacros()) {
+        const std::string definition = macro.first + "=" + macro.second;
+        if (!guarded(s, [&] { ctx.add_macro_definition(definition, false); })) return false;
+    }
+    for (const auto& define : s.options.defines) {
+        const std::string& spec = define.first;
+        const std::string& value = define.second;
         if (!validMacroSpec(spec)) {
             s.diags.error({}, "invalid macro name '" + spec + "' in -D");
             continue;

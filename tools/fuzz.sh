@@ -10,7 +10,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${FUZZ_SECONDS:-60}"
 shared="${SHADETREE_SHARED_DIR:-$PWD/../shared}"
-flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+# vptr checks need RTTI in every polymorphic class, and glslang is built without it.
+flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=vptr -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_CXX_FLAGS="$flags" -DSHADETREE_FUZZ=ON -DSHADETREE_SHARED_DIR="$shared" > /dev/null
 cmake --build build-fuzz --target fuzz_compiler fuzz_rib

@@ -17,6 +17,8 @@ PACKAGES=(
   libcli11-dev nlohmann-json3-dev
   # tests
   libgtest-dev xvfb python3 python3-venv
+  # fuzzing (libFuzzer) and sanitizer reports with symbols
+  clang libclang-rt-14-dev llvm
 )
 
 missing=()

@@ -1,5 +1,6 @@
 #include "device.h"
 
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
@@ -347,6 +348,14 @@ void clearValidationMessages(const Device& device) {
     device.validationLog->messages.clear();
 }
 
+double gpuTimeLimitSeconds() {
+    const char* v = std::getenv("SHADETREE_GPU_TIMEOUT");
+    if (!v || !*v) return kDefaultGpuTimeLimitSeconds;
+    char* end = nullptr;
+    const double seconds = std::strtod(v, &end);
+    return end && *end == 0 && seconds >= 0 ? seconds : kDefaultGpuTimeLimitSeconds;
+}
+
 void shaderWritesToHost(VkCommandBuffer cmd, VkPipelineStageFlags stage) {
     VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
     barrier.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
@@ -403,9 +412,19 @@ bool submitAndWait(const Device& device, const std::function<void(VkCommandBuffe
         release();
         return false;
     }
-    VkResult waited;
-    do waited = vkWaitForFences(device.device, 1, &fence, VK_TRUE, UINT64_MAX);
-    while (waited == VK_TIMEOUT);
+    // The watchdog: work that runs past the limit (a shader loop that never
+    // ends) cannot be abandoned while the device still uses what the caller
+    // would free, so the process ends here, before any output is written.
+    const double limit = gpuTimeLimitSeconds();
+    const uint64_t slice = limit > 0 ? uint64_t(limit * 1e9) : UINT64_MAX;
+    VkResult waited = vkWaitForFences(device.device, 1, &fence, VK_TRUE, slice);
+    if (waited == VK_TIMEOUT && limit > 0) {
+        std::fprintf(stderr, "error: the GPU's work did not finish within %g s (SHADETREE_GPU_TIMEOUT); a shader that never "
+                             "ends? Stopping.\n", limit);
+        std::fflush(stderr);
+        std::_Exit(1);
+    }
+    while (waited == VK_TIMEOUT) waited = vkWaitForFences(device.device, 1, &fence, VK_TRUE, UINT64_MAX);
     // After VK_ERROR_DEVICE_LOST nothing is pending any more, so freeing is allowed.
     release();
     if (waited != VK_SUCCESS) {

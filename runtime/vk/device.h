@@ -78,10 +78,15 @@ size_t validationMessageCount(const Device& device);
 std::vector<std::string> validationMessages(const Device& device);
 void clearValidationMessages(const Device& device);
 
+// SHADETREE_GPU_TIMEOUT (seconds; 0: no limit), else kDefaultGpuTimeLimitSeconds.
+inline constexpr double kDefaultGpuTimeLimitSeconds = 600;
+double gpuTimeLimitSeconds();
+
 // Records commands into a fresh primary command buffer, submits it and waits
-// until it has finished. There is no time limit: work still running cannot
-// be abandoned, since the caller frees what it uses on return; a hung GPU
-// comes back from the driver as VK_ERROR_DEVICE_LOST. Not for concurrent use
+// until it has finished. Work still running cannot be abandoned (the caller
+// frees what it uses on return), so when it runs past gpuTimeLimitSeconds()
+// the process ends with status 1 and a message; a hung GPU may also come back
+// from the driver as VK_ERROR_DEVICE_LOST, an error. Not for concurrent use
 // on one Device.
 bool submitAndWait(const Device& device, const std::function<void(VkCommandBuffer)>& record, std::string& error);
 

@@ -387,6 +387,39 @@ FrameEnd
         dark, lit = self.shadow_and_lit(os.path.join(self.dir, "beauty.exr"))
         self.assertGreater(dark, 0.8 * lit, (dark, lit))
 
+    FOREVER = ("surface forever() { float x = 0; while (x != -1) { float y = 0; "
+               "while (y != -1) { y = y * 1.0001 + s + 1; } x = x + y; } Ci = x; }\n")
+
+    def test_the_watchdog_stops_gpu_work_that_runs_too_long(self):
+        # Loops that end only when a value that only grows comes back to -1. Lavapipe
+        # bounds loops (about 65535 iterations), so at 320x240 they still take it about
+        # 0.9 s; other drivers never finish them. Either way SHADETREE_GPU_TIMEOUT of
+        # 20 ms ends the process before any output.
+        self.write("forever.sl", self.FOREVER)
+        self.write("forever.rib", SCENE.format(surface="forever"))
+        env = dict(os.environ, SHADETREE_VALIDATE="1", SHADETREE_GPU_TIMEOUT="0.02", SHADETREE_CACHE="0")
+        r = subprocess.run([ARGS.slrender, "forever.rib", "--width", "320", "--height", "240"], cwd=self.dir, env=env,
+                           capture_output=True, text=True, timeout=300)
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertIn("did not finish within 0.02 s (SHADETREE_GPU_TIMEOUT)", r.stderr)
+        self.assertFalse(os.path.exists(os.path.join(self.dir, "out.exr")))
+        self.assertEqual(self.leftovers(), [])
+
+    def test_a_shader_loop_that_never_ends_does_not_hang(self):
+        # Either the driver bounds the loops and the render finishes (lavapipe), or the
+        # watchdog stops it with its message; within the watchdog's 20 s either way.
+        self.write("forever.sl", self.FOREVER)
+        self.write("forever.rib", SCENE.format(surface="forever"))
+        env = dict(os.environ, SHADETREE_VALIDATE="1", SHADETREE_GPU_TIMEOUT="20")
+        r = subprocess.run([ARGS.slrender, "forever.rib"], cwd=self.dir, env=env, capture_output=True, text=True, timeout=120)
+        if r.returncode == 0:
+            self.assertTrue(os.path.exists(os.path.join(self.dir, "out.exr")))
+        else:
+            self.assertEqual(r.returncode, 1, r.stderr)
+            self.assertIn("did not finish within 20 s", r.stderr)
+            self.assertFalse(os.path.exists(os.path.join(self.dir, "out.exr")))
+        self.assertEqual(self.leftovers(), [])
+
     def test_the_same_scene_gives_the_same_bytes(self):
         self.write("ok.rib", SCENE.format(surface="plastic"))
         self.assertEqual(self.run_slrender("ok.rib", "-o", "a.exr").returncode, 0)

@@ -25,7 +25,8 @@ Columns (tab-separated; # starts a comment line):
            stands for the input's name, so a located message is "{file}:\\d+:"
 
 Every case must end within its time limit (no hang), by an exit code (never a
-signal: no crash), and with no sanitizer report.
+signal: no crash), and with no sanitizer report. The tools run with the
+validation layer on and a GPU watchdog of 20 s (SHADETREE_GPU_TIMEOUT).
 """
 import argparse
 import csv
@@ -110,7 +111,9 @@ class BadInputs(unittest.TestCase):
             before = set(os.listdir(work))
             exe = ARGS.sl2glsl if tool == "sl2glsl" else ARGS.slrender
             argv = [exe] + [expand(a).replace("{file}", file) for a in args.split()]
-            env = dict(os.environ, SHADETREE_VALIDATE="1", SHADETREE_CACHE="0")
+            # A short watchdog: the table's scenes take well under a second, and a shader that never
+            # ends must stop the render (docs/robustness.md).
+            env = dict(os.environ, SHADETREE_VALIDATE="1", SHADETREE_CACHE="0", SHADETREE_GPU_TIMEOUT="20")
             try:
                 r = subprocess.run(argv, cwd=work, env=env, capture_output=True, timeout=120)
             except subprocess.TimeoutExpired:
