@@ -20,6 +20,14 @@ find_package(Boost 1.74 REQUIRED COMPONENTS wave)
 
 add_compile_options(-Wall -Wextra)
 
+# A sanitizer build (tools/sanitize.sh gives the flags): every program keeps
+# its shared libraries loaded (tests/support/keep_libraries_loaded.cpp).
+option(SHADETREE_SANITIZE "This is a sanitizer build" OFF)
+if(SHADETREE_SANITIZE)
+  add_library(shadetree_keep_libraries_loaded OBJECT tests/support/keep_libraries_loaded.cpp)
+  link_libraries(shadetree_keep_libraries_loaded)
+endif()
+
 # The folder beside the project with the reference scenes (tests and benchmarks).
 set(SHADETREE_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared folder with refscenes/")
 

@@ -8,6 +8,18 @@
 #include "runtime/vk/resources.h"
 #include "vk_test_support.h"
 
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SHADETREE_HAS_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define SHADETREE_HAS_ASAN 1
+#endif
+#ifdef SHADETREE_HAS_ASAN
+#include <sanitizer/lsan_interface.h>
+#endif
+
 namespace shadetree::vk {
 namespace {
 
@@ -65,13 +77,30 @@ TEST_F(VkDevice, SubmitAndWaitRunsCommands) {
     destroyBuffer(device, buffer);
 }
 
+// Allocations made while one exists are not leaks to LeakSanitizer (when the
+// build has it; otherwise it does nothing).
+#ifdef SHADETREE_HAS_ASAN
+struct LeakCheckDisabled {
+    LeakCheckDisabled() { __lsan_disable(); }
+    ~LeakCheckDisabled() { __lsan_enable(); }
+};
+#else
+struct LeakCheckDisabled {
+    LeakCheckDisabled() {}
+};
+#endif
+
 TEST(VkDeviceLifetime, LeakedObjectsAreReportedAtDestruction) {
     setenv("SHADETREE_VALIDATE", "1", 1);
     Device device;
     std::string error;
     ASSERT_TRUE(createDevice({}, device, error)) << error;
     Buffer leaked;
-    ASSERT_TRUE(createBuffer(device, 64, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, leaked, error)) << error;
+    {
+        // The leak is the point of the test: LeakSanitizer (tools/sanitize.sh) is told so.
+        LeakCheckDisabled deliberate;
+        ASSERT_TRUE(createBuffer(device, 64, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, leaked, error)) << error;
+    }
     EXPECT_EQ(validationMessageCount(device), 0u);
     std::vector<std::string> messages;
     destroyDevice(device, &messages);
