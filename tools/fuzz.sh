@@ -26,6 +26,7 @@ seed() {  # seed TARGET FOLDER... : the corpus starts from these files and what 
   echo "$corpus"
 }
 status=0
+mkdir -p tests/fuzz/regressions/compiler tests/fuzz/regressions/rib  # where found inputs go
 run() {  # run TARGET CORPUS
   local target="$1" corpus="$2"
   echo "fuzz: $target for $seconds s from $(ls "$corpus" | wc -l) seeds"
