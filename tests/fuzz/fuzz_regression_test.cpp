@@ -20,7 +20,9 @@ std::vector<fs::path> filesIn(const std::vector<fs::path>& dirs, const std::stri
     for (const fs::path& dir : dirs)
         if (fs::is_directory(dir))
             for (const auto& e : fs::recursive_directory_iterator(dir))
-                if (e.is_regular_file() && (extension.empty() || e.path().extension() == extension)) files.push_back(e.path());
+                if (e.is_regular_file() && e.path().filename() != "README.md" &&
+                    (extension.empty() || e.path().extension() == extension))
+                    files.push_back(e.path());
     std::sort(files.begin(), files.end());
     return files;
 }
