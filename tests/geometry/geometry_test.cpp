@@ -481,9 +481,10 @@ TEST(Patches, BicubicMatchesEveryBasis) {
     std::vector<std::pair<std::string, Basis16>> bases{
         {"bezier", kBezier}, {"bspline", kBSpline}, {"catmull-rom", kCatmullRom}, {"hermite", kHermite}, {"power", kPower}};
     std::vector<double> P = wobblyGrid(4, 4);
-    for (const auto& [name, M] : bases) {
+    for (const auto& basis : bases) {
+        const std::string& name = basis.first;  // a plain name: clang 14's lambdas cannot capture bindings
         SCOPED_TRACE(name);
-        auto r = tessellate(patch(true, P, M), dicingAt(kAt));
+        auto r = tessellate(patch(true, P, basis.second), dicingAt(kAt));
         ASSERT_TRUE(r.ok) << r.error;
         for (size_t i = 0; i < r.mesh.vertexCount(); ++i) {
             double u = r.mesh.u[i], v = r.mesh.v[i];
