@@ -8,6 +8,10 @@ shared="${SHADETREE_SHARED_DIR:-$PWD/../shared}"
 # not fuzzers find weak stand-ins for them in the sanitizer runtime.
 # vptr checks need RTTI in every polymorphic class, and glslang is built without it.
 sanitizers="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=vptr"
+# A folder made by another compiler is made anew: CMake would reset it and drop these flags.
+if [ -f build-asan/CMakeCache.txt ] && ! grep -q '^CMAKE_CXX_COMPILER:.*clang++' build-asan/CMakeCache.txt; then
+  rm -rf build-asan
+fi
 # -O1 with line tables: reports with file and line, in a build that fits CI's time.
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
   -DSHADETREE_SHARED_DIR="$shared" -DSHADETREE_SANITIZE=ON -DSHADETREE_FUZZ=ON \
