@@ -55,17 +55,44 @@ void recordCamera(OIIO::ImageSpec& spec, const scene::Camera& camera, int width,
 
 }  // namespace
 
+namespace {
+
+// The channels of the display's mode that this renderer writes ("R", "G", "B",
+// "A", "Z"), in the mode's order; none for a mode such as "N" or "foo".
+std::vector<std::string> displayChannels(const scene::Display& display) {
+    std::vector<std::string> channels;
+    for (char c : lower(display.mode.empty() ? "rgba" : display.mode))
+        if (c == 'r' || c == 'g' || c == 'b' || c == 'a' || c == 'z') channels.push_back(std::string(1, char(std::toupper(c))));
+    return channels;
+}
+
+}  // namespace
+
+bool checkDisplay(const scene::Display& display, const std::string& pathOverride, std::string& error) {
+    // The RIB's place when the RIB names the file; none for the command line's -o.
+    const std::string at = pathOverride.empty() ? display.origin.prefix() : std::string();
+    const std::string path = pathOverride.empty() ? display.name : pathOverride;
+    if (displayChannels(display).empty()) {
+        error = at + "Display \"" + display.name + "\": the mode \"" + display.mode +
+                "\" has no channel this renderer writes (rgb, rgba, z)";
+        return false;
+    }
+    const fs::path folder = fs::path(path).parent_path();
+    std::error_code ec;
+    if (!folder.empty() && !fs::is_directory(folder, ec)) {
+        error = at + "cannot write '" + path + "': " +
+                (fs::exists(folder, ec) ? "'" + folder.string() + "' is not a folder" : "there is no folder '" + folder.string() + "'");
+        return false;
+    }
+    return true;
+}
+
 bool writeDisplay(const Image& image, const scene::Display& display, const scene::Camera& camera,
                   const std::string& pathOverride, std::string& error) {
     const std::string path = pathOverride.empty() ? display.name : pathOverride;
     const std::string mode = lower(display.mode.empty() ? "rgba" : display.mode);
-    std::vector<std::string> channels;
-    for (char c : mode)
-        if (c == 'r' || c == 'g' || c == 'b' || c == 'a' || c == 'z') channels.push_back(std::string(1, char(std::toupper(c))));
-    if (channels.empty()) {
-        error = "display mode \"" + display.mode + "\" has no channels this renderer writes (rgb, rgba, z)";
-        return false;
-    }
+    if (!checkDisplay(display, pathOverride, error)) return false;
+    const std::vector<std::string> channels = displayChannels(display);
     const bool depth = mode == "z";
     const scene::Quantize& q = depth ? camera.quantizeZ : camera.quantizeRgba;
     const bool quantize = q.one != 0;

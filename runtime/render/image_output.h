@@ -11,6 +11,10 @@
 
 namespace shadetree::render {
 
+// False, with a located message, for a display with no channel to write or
+// whose file would go into a folder that is not there. `path` as for writeDisplay.
+bool checkDisplay(const scene::Display& display, const std::string& path, std::string& error);
+
 // `path` overrides display.name when not empty.
 bool writeDisplay(const Image& image, const scene::Display& display, const scene::Camera& camera,
                   const std::string& path, std::string& error);

@@ -30,10 +30,6 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
-std::string where(const scene::Origin& o) {
-    return o.file.empty() ? std::string() : o.file + ":" + std::to_string(o.line) + ": ";
-}
-
 // A glm matrix (RenderMan's row-vector convention) as the GLSL mat4 the
 // prelude uses with `v * M`: the same memory layout, in float.
 void putMatrix(std::vector<float>& out, const scene::Matrix& m) {
@@ -132,7 +128,7 @@ BoundParams bindParams(const CompiledShader& shader, const sl::EmittedShader& mo
     sl::ParamValues given =
         givenValues(instance, (instance ? instance->shaderToWorld : scene::Matrix(1.0)) * worldToCamera);
     for (const scene::Value& v : overrides) given[v.name] = bindValueOf(v, objectToCamera);
-    const std::string origin = instance ? where(instance->origin) : std::string();
+    const std::string origin = instance ? instance->origin.prefix() : std::string();
     if (instance)
         for (const scene::Value& v : instance->params)
             if (std::none_of(module.params.begin(), module.params.end(), [&](const sl::ParamMember& pm) { return pm.rslName == v.name; }))
@@ -361,7 +357,7 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
     const scene::Camera& cam = frame.camera;
     const int xres = options.width.value_or(cam.xResolution), yres = options.height.value_or(cam.yResolution);
     if (xres <= 0 || yres <= 0 || xres > 16384 || yres > 16384)
-        return fail(where(frame.origin) + "image size " + std::to_string(xres) + "x" + std::to_string(yres) + " is not supported");
+        return fail(frame.origin.prefix() + "image size " + std::to_string(xres) + "x" + std::to_string(yres) + " is not supported");
     const int sx = std::clamp(int(std::ceil(cam.pixelSamplesX)), 1, kMaxPixelSamples),
               sy = std::clamp(int(std::ceil(cam.pixelSamplesY)), 1, kMaxPixelSamples);
     if (cam.pixelSamplesX > kMaxPixelSamples || cam.pixelSamplesY > kMaxPixelSamples)
@@ -369,7 +365,7 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
         char text[160];
         std::snprintf(text, sizeof text, "PixelSamples %g %g is more than %d per direction; %d %d are used", cam.pixelSamplesX,
                       cam.pixelSamplesY, kMaxPixelSamples, sx, sy);
-        result.warnings.push_back(where(frame.origin) + text);
+        result.warnings.push_back(frame.origin.prefix() + text);
     }
     const int W = xres * sx, H = yres * sy;
     stats.samplesX = sx;
@@ -393,12 +389,12 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
     auto findShader = [&](const std::string& name, sl::ShaderType type, const scene::Origin& origin) -> const CompiledShader* {
         const CompiledShader* c = library.find(name, error);
         if (!c) {
-            error = where(origin) + error;
+            error = origin.prefix() + error;
             return nullptr;
         }
         if (c->shader->shaderType != type) {
             const std::string wanted = sl::shaderTypeName(type);
-            error = where(origin) + "'" + name + "' is a " + sl::shaderTypeName(c->shader->shaderType) + " shader, not " +
+            error = origin.prefix() + "'" + name + "' is a " + sl::shaderTypeName(c->shader->shaderType) + " shader, not " +
                     (type == sl::ShaderType::Imager ? "an " : "a ") + wanted + " shader";
             return nullptr;
         }
@@ -425,7 +421,7 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
                 if (!p.displacement) return fail(error);
                 p.displacementMovesP = p.displacement->shader->globals.written.count("P") > 0;
                 if (p.displacementMovesP && !device.enabledFeatures.tessellationShader) {
-                    result.warnings.push_back(where(disp->origin) + "the device has no tessellation shaders: '" + disp->name +
+                    result.warnings.push_back(disp->origin.prefix() + "the device has no tessellation shaders: '" + disp->name +
                                               "' bends the normals only, the silhouette stays undisplaced");
                     p.displacementMovesP = false;
                 }
@@ -472,7 +468,7 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
     for (const scene::Primitive& prim : frame.primitives)
         if (prim.attributes && (prim.attributes->interior || prim.attributes->exterior)) {
             const scene::ShaderInstance& v = prim.attributes->interior ? *prim.attributes->interior : *prim.attributes->exterior;
-            result.warnings.push_back(where(v.origin) + "interior and exterior volume shaders need ray paths, which this "
+            result.warnings.push_back(v.origin.prefix() + "interior and exterior volume shaders need ray paths, which this "
                                       "renderer does not trace; '" + v.name + "' is ignored");
             break;
         }
@@ -486,7 +482,7 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
             const CompiledShader* c = findShader(name, sl::ShaderType::Light, l.shader.origin);
             if (!c) return fail(error);
             if (lightPrograms.size() >= 10)
-                return fail(where(l.shader.origin) + "more than 10 different light shaders in one frame are not supported");
+                return fail(l.shader.origin.prefix() + "more than 10 different light shaders in one frame are not supported");
             LightProgram lp;
             lp.shader = c;
             lp.module = emitModule(*c, sl::EmitMode::NoDerivatives, "L" + std::to_string(lightPrograms.size()) + "_");
@@ -611,7 +607,7 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
     auto textureNames = [&](const CompiledShader& shader, const sl::EmittedShader& module,
                             const scene::ShaderInstance* instance, const BoundParams& b, sl::StringTable& strings,
                             std::map<int, std::pair<std::string, std::string>>& ids, std::set<int>& shadowIds) {
-        const std::string at = instance ? where(instance->origin) : std::string();
+        const std::string at = instance ? instance->origin.prefix() : std::string();
         for (const std::string& text : module.textures) {
             const bool shadow = std::find(module.shadows.begin(), module.shadows.end(), text) != module.shadows.end();
             if (text.size() >= 2 && text.front() == '"' && text.back() == '"') {

@@ -16,10 +16,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string where(const scene::Origin& o) {
-    return o.file.empty() ? std::string() : o.file + ":" + std::to_string(o.line) + ": ";
-}
-
 const char* requestName(scene::TextureJob::Kind k) {
     switch (k) {
         case scene::TextureJob::Kind::Texture: return "MakeTexture";
@@ -88,7 +84,7 @@ TextureJobResult makeTextureFile(const scene::TextureJob& job);
 TextureJobResult runTextureJob(const scene::TextureJob& job) {
     TextureJobResult r = makeTextureFile(job);
     if (r.ok || job.kind != scene::TextureJob::Kind::Shadow) return r;
-    const std::string at = where(job.origin);
+    const std::string at = job.origin.prefix();
     const std::string message = r.error.compare(0, at.size(), at) == 0 ? r.error.substr(at.size()) : r.error;
     r.warnings.push_back(at + "warning: " + message + "; '" + job.output + "' is not made");
     r.error.clear();
@@ -100,7 +96,7 @@ namespace {
 
 TextureJobResult makeTextureFile(const scene::TextureJob& job) {
     TextureJobResult r;
-    const std::string at = where(job.origin);
+    const std::string at = job.origin.prefix();
     const std::string request = requestName(job.kind);
     if (job.inputs.empty() || job.output.empty()) {
         r.error = at + request + ": no input or output file";

@@ -14,7 +14,7 @@ namespace fs = std::filesystem;
 namespace shadetree::rib {
 
 std::string RibMessage::str() const {
-    return origin.file + ":" + std::to_string(origin.line) + (severity == Error ? ": error: " : ": warning: ") + text;
+    return origin.prefix() + (severity == Error ? "error: " : "warning: ") + text;
 }
 
 std::string RibResult::messagesText() const {
@@ -557,11 +557,17 @@ RibResult run(const std::string& name, std::string data, const std::string& base
 
 RibResult readRibFile(const std::string& path) {
     std::error_code ec;
-    std::ifstream in(path, std::ios::binary);
-    if (!in || fs::is_directory(path, ec)) {
+    const fs::file_status status = fs::status(path, ec);
+    std::ifstream in;
+    if (fs::is_regular_file(status)) in.open(path, std::ios::binary);
+    if (!in.is_open()) {
         RibResult r;
         r.scene.sourceFile = path;
-        r.messages.push_back(RibMessage{RibMessage::Error, {path, 0}, "cannot open the file"});
+        const char* why = !fs::exists(status)         ? "no such file"
+                          : fs::is_directory(status) ? "it is a folder, not a RIB file"
+                          : fs::is_regular_file(status) ? "the file cannot be read"
+                                                        : "it is not a regular file";
+        r.messages.push_back(RibMessage{RibMessage::Error, {path, 0}, std::string("cannot open the scene: ") + why});
         return r;
     }
     std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -286,7 +286,8 @@ bool Reader::optionRequest(const Request& q) {
         int x = a.integer("the x resolution"), y = a.integer("the y resolution");
         double aspect = a.number("the pixel aspect ratio");
         a.done();
-        if (x <= 0 || y <= 0 || x > 65536 || y > 65536) fail(o, "Format: resolution out of range");
+        if (x <= 0 || y <= 0 || x > 65536 || y > 65536)
+            fail(o, "Format: the resolution " + std::to_string(x) + " x " + std::to_string(y) + " is out of range (1 to 65536)");
         if (!(aspect > 0)) aspect = 1.0;  // -1: "the display's"; take square pixels
         cam.xResolution = x;
         cam.yResolution = y;

@@ -2,6 +2,11 @@
 
 namespace shadetree::scene {
 
+std::string Origin::prefix() const {
+    if (file.empty()) return {};
+    return line > 0 ? file + ":" + std::to_string(line) + ": " : file + ": ";
+}
+
 int Value::components() const {
     switch (type) {
         case ValueType::Float:

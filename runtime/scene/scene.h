@@ -25,7 +25,9 @@ using Vec3 = glm::dvec3;
 // Where something was declared, for messages: "scene.rib:12".
 struct Origin {
     std::string file;
-    int line = 0;
+    int line = 0;  // 0: the file as a whole
+    // "file:line: " ("file: " for the whole file; "" when there is no file), put before a message.
+    std::string prefix() const;
 };
 
 // ---------------------------------------------------------------- values

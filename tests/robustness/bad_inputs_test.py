@@ -61,7 +61,7 @@ def make(path, content):
     if content == "@empty":
         data = b""
     elif content.startswith("@garbage:"):
-        rng = random.Random(path.encode())
+        rng = random.Random(os.path.basename(path).encode())  # not the folder's random name: the same bytes every run
         data = bytes(rng.randrange(256) for _ in range(int(content.split(":")[1])))
     elif content.startswith("@repeat:"):
         _, n, text = content.split(":", 2)

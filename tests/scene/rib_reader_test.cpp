@@ -727,7 +727,17 @@ TEST(RibReader, MissingFile) {
     RibResult r = rib::readRibFile("/nonexistent/scene.rib");
     EXPECT_FALSE(r.ok);
     ASSERT_EQ(r.messages.size(), 1u);
-    EXPECT_NE(r.messages[0].str().find("/nonexistent/scene.rib:0: error: "), std::string::npos);
+    EXPECT_EQ(r.messages[0].str(), "/nonexistent/scene.rib: error: cannot open the scene: no such file");
+}
+
+TEST(RibReader, AFolderIsNoScene) {
+    const auto dir = std::filesystem::temp_directory_path() / "shadetree_rib_folder.rib";
+    std::filesystem::create_directories(dir);
+    RibResult r = rib::readRibFile(dir.string());
+    std::filesystem::remove(dir);
+    EXPECT_FALSE(r.ok);
+    ASSERT_EQ(r.messages.size(), 1u);
+    EXPECT_EQ(r.messages[0].str(), dir.string() + ": error: cannot open the scene: it is a folder, not a RIB file");
 }
 
 // Every prefix of a reference scene, and random byte damage to it, reads

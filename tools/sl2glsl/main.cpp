@@ -1,7 +1,9 @@
 // sl2glsl: the RSL compiler's command line, a thin layer over compiler/.
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -33,9 +35,11 @@ bool writeAtomically(const std::filesystem::path& path, const std::string& text,
     std::filesystem::path tmp = path;
     tmp += ".tmp";
     {
+        errno = 0;
         std::ofstream out(tmp, std::ios::binary);
         if (!(out << text) || !out.flush()) {
-            *error = "cannot write '" + tmp.string() + "'";
+            const int why = errno;  // what open or write failed with
+            *error = "cannot write '" + path.string() + "'" + (why ? std::string(": ") + std::strerror(why) : std::string());
             std::error_code ignored;
             std::filesystem::remove(tmp, ignored);
             return false;

@@ -71,6 +71,37 @@ int main(int argc, char** argv) {
         return kExitErrors;
     }
 
+    int lastFrame = -1;
+    for (size_t i = 0; i < rib.scene.steps.size(); ++i)
+        if (rib.scene.steps[i].frame) lastFrame = int(i);
+    // The files a frame writes: its displays, the last frame's first one going to
+    // -o when given (or an rgba display of -o when that frame has none).
+    struct Output {
+        shadetree::scene::Display display;
+        std::string path;  // overrides display.name when not empty
+    };
+    auto outputsOf = [&](size_t i) {
+        const shadetree::scene::Frame& frame = *rib.scene.steps[i].frame;
+        std::vector<Output> outputs;
+        for (size_t d = 0; d < frame.displays.size(); ++d)
+            outputs.push_back({frame.displays[d], int(i) == lastFrame && d == 0 ? output : std::string()});
+        if (frame.displays.empty() && int(i) == lastFrame && !output.empty()) {
+            shadetree::scene::Display display;
+            display.name = output;
+            display.mode = "rgba";
+            outputs.push_back({display, std::string()});
+        }
+        return outputs;
+    };
+    // A file that cannot be written is an error before any frame renders.
+    for (size_t i = 0; i < rib.scene.steps.size(); ++i)
+        if (rib.scene.steps[i].frame)
+            for (const Output& o : outputsOf(i))
+                if (std::string why; !shadetree::render::checkDisplay(o.display, o.path, why)) {
+                    std::cerr << "slrender: error: " << why << "\n";
+                    return kExitErrors;
+                }
+
     shadetree::vk::DeviceOptions deviceOptions;
     deviceOptions.physicalDeviceIndex = deviceIndex;
     shadetree::vk::Device device;
@@ -86,9 +117,6 @@ int main(int argc, char** argv) {
     options.projectShaderDir = SHADETREE_SHADER_DIR;
 
     int status = 0;
-    int lastFrame = -1;
-    for (size_t i = 0; i < rib.scene.steps.size(); ++i)
-        if (rib.scene.steps[i].frame) lastFrame = int(i);
     for (size_t i = 0; i < rib.scene.steps.size() && status == 0; ++i) {
         const shadetree::scene::Step& step = rib.scene.steps[i];
         if (step.textureJob) {
@@ -112,22 +140,11 @@ int main(int argc, char** argv) {
             break;
         }
         if (stats) printStats(r.stats, frame.number);
-        for (size_t d = 0; d < frame.displays.size(); ++d) {
-            const std::string path = int(i) == lastFrame && d == 0 ? output : std::string();
-            if (!shadetree::render::writeDisplay(r.image, frame.displays[d], frame.camera, path, error)) {
+        for (const Output& o : outputsOf(i))
+            if (!shadetree::render::writeDisplay(r.image, o.display, frame.camera, o.path, error)) {
                 std::cerr << "slrender: error: " << error << "\n";
                 status = kExitErrors;
             }
-        }
-        if (frame.displays.empty() && int(i) == lastFrame && !output.empty()) {
-            shadetree::scene::Display display;
-            display.name = output;
-            display.mode = "rgba";
-            if (!shadetree::render::writeDisplay(r.image, display, frame.camera, "", error)) {
-                std::cerr << "slrender: error: " << error << "\n";
-                status = kExitErrors;
-            }
-        }
     }
     std::vector<std::string> messages;
     shadetree::vk::destroyDevice(device, &messages);
