@@ -53,10 +53,6 @@ void recordCamera(OIIO::ImageSpec& spec, const scene::Camera& camera, int width,
     putMatrixAttribute(spec, "worldtoNDC", camera.worldToCamera * p.cameraToNdc);
 }
 
-}  // namespace
-
-namespace {
-
 // The channels of the display's mode that this renderer writes ("R", "G", "B",
 // "A", "Z"), in the mode's order; none for a mode such as "N" or "foo".
 std::vector<std::string> displayChannels(const scene::Display& display) {
