@@ -21,8 +21,9 @@ const CompiledShader* ShaderLibrary::find(const std::string& name, std::string& 
         }
     }
     if (path.empty()) {
-        error = "shader '" + name + "' not found (looked for " + name + ".sl in";
-        for (const std::string& dir : searchPath_) error += " " + dir;
+        error = "shader '" + name + "' not found (looked for " + name + ".sl in ";
+        for (size_t i = 0; i < searchPath_.size(); ++i)
+            error += (i ? ", '" : "'") + (searchPath_[i].empty() ? std::string(".") : searchPath_[i]) + "'";
         error += ")";
         return nullptr;
     }
