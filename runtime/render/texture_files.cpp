@@ -3,7 +3,8 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
-#include <filesystem>
+
+#include "runtime/scene/files.h"
 
 namespace shadetree::render {
 
@@ -26,16 +27,8 @@ bool readTextureFile(const std::string& path, TextureFile& out, std::string& err
     out = TextureFile{};
     // Only a plain file goes to OpenImageIO: some of its readers (libheif) take a
     // folder's size for a file's and try to allocate it, and a pipe would block.
-    std::error_code ec;
-    const auto status = std::filesystem::status(path, ec);
-    if (!std::filesystem::exists(status)) {
-        error = "no such file";
-        return false;
-    }
-    if (!std::filesystem::is_regular_file(status)) {
-        error = std::filesystem::is_directory(status) ? "it is a folder, not an image file" : "it is not a regular file";
-        return false;
-    }
+    error = scene::notAPlainFile(path, "an image file");
+    if (!error.empty()) return false;
     auto in = OIIO::ImageInput::open(path);
     if (!in) {
         error = OIIO::geterror();

@@ -10,6 +10,8 @@
 #include <glm/glm.hpp>
 #include <sstream>
 
+#include "runtime/scene/files.h"
+
 namespace shadetree::render {
 
 namespace fs = std::filesystem;
@@ -102,13 +104,11 @@ TextureJobResult makeTextureFile(const scene::TextureJob& job) {
         r.error = at + request + ": no input or output file";
         return r;
     }
-    for (const std::string& in : job.inputs) {
-        std::error_code ec;
-        if (!fs::is_regular_file(in, ec)) {
-            r.error = at + request + ": cannot read '" + in + "': no such file";
+    for (const std::string& in : job.inputs)
+        if (const std::string why = scene::notAPlainFile(in, "an image file"); !why.empty()) {
+            r.error = at + request + ": cannot read '" + in + "': " + why;
             return r;
         }
-    }
     OIIO::ImageBuf cube;
     if (job.kind == scene::TextureJob::Kind::CubeFaceEnvironment) {
         std::string why;

@@ -3,6 +3,7 @@ find_package(glm CONFIG REQUIRED)
 find_package(ZLIB REQUIRED)
 add_library(shadetree_scene STATIC
   ../scene/scene.cpp
+  ../scene/files.cpp
   rib_lexer.cpp
   rib_reader.cpp
   rib_requests.cpp

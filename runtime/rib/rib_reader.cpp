@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "runtime/rib/rib_internal.h"
+#include "runtime/scene/files.h"
 
 namespace fs = std::filesystem;
 
@@ -556,18 +557,14 @@ RibResult run(const std::string& name, std::string data, const std::string& base
 }  // namespace detail
 
 RibResult readRibFile(const std::string& path) {
-    std::error_code ec;
-    const fs::file_status status = fs::status(path, ec);
+    std::string why = scene::notAPlainFile(path, "a RIB file");
     std::ifstream in;
-    if (fs::is_regular_file(status)) in.open(path, std::ios::binary);
+    if (why.empty()) in.open(path, std::ios::binary);
     if (!in.is_open()) {
         RibResult r;
         r.scene.sourceFile = path;
-        const char* why = !fs::exists(status)         ? "no such file"
-                          : fs::is_directory(status) ? "it is a folder, not a RIB file"
-                          : fs::is_regular_file(status) ? "the file cannot be read"
-                                                        : "it is not a regular file";
-        r.messages.push_back(RibMessage{RibMessage::Error, {path, 0}, std::string("cannot open the scene: ") + why});
+        if (why.empty()) why = "the file cannot be read";
+        r.messages.push_back(RibMessage{RibMessage::Error, {path, 0}, "cannot open the scene: " + why});
         return r;
     }
     std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
