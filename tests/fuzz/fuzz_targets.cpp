@@ -43,6 +43,10 @@ void ribInput(const uint8_t* data, size_t size) {
     geometry::Dicing dicing;  // camera at the origin, 1 unit = 100 pixels
     dicing.cameraToRaster = scene::Matrix(100.0);
     dicing.cameraToRaster[3][3] = 1.0;
+    // Crashes and unlocated messages are the target, not dense meshes: under the
+    // fuzzer's instrumentation a mesh at the renderer's cap (a million faces) runs
+    // past its 10 s timeout, so pieces stop at 64 segments a side.
+    dicing.maxSegments = 64;
     for (const scene::Step& step : r.scene.steps) {
         if (!step.frame) continue;
         for (const scene::Primitive& prim : step.frame->primitives) {
