@@ -16,13 +16,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-bool knownFilter(const std::string& n) {
-    static const std::set<std::string> names = {"box",    "triangle", "catmull-rom", "gaussian", "sinc",
-                                                "bessel", "disk",     "mitchell",    "separable-catmull-rom",
-                                                "blackman-harris", "lanczos"};
-    return names.count(n) != 0;
-}
-
 Matrix translate(double x, double y, double z) {
     Matrix m(1.0);
     m[0][3] = x;  // row 3 (the translation row in the row-vector convention)
@@ -351,7 +344,7 @@ bool Reader::optionRequest(const Request& q) {
         std::string name = a.string("the filter name");
         auto v = a.floats(2, "width height");
         a.done();
-        if (!knownFilter(name)) fail(q.origin, "PixelFilter: unknown filter \"" + name + "\"");
+        if (!isKnownPixelFilter(name)) fail(q.origin, "PixelFilter: unknown filter \"" + name + "\"");
         if (!(v[0] > 0 && v[1] > 0)) fail(q.origin, "PixelFilter: the width and height must be positive");
         cam.filter = PixelFilter{name, v[0], v[1]};
     } else if (n == "Exposure") {
@@ -703,7 +696,7 @@ bool Reader::textureRequest(const Request& q) {
     auto filter = [&] {
         j.filter.name = a.string("the filter");
         auto v = a.floats(2, "swidth twidth");
-        if (!knownFilter(j.filter.name)) fail(q.origin, n + ": unknown filter \"" + j.filter.name + "\"");
+        if (!isKnownPixelFilter(j.filter.name)) fail(q.origin, n + ": unknown filter \"" + j.filter.name + "\"");
         j.filter.width = v[0];
         j.filter.height = v[1];
     };

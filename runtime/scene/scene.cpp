@@ -1,5 +1,7 @@
 #include "runtime/scene/scene.h"
 
+#include <algorithm>
+
 namespace shadetree::scene {
 
 std::string Origin::prefix() const {
@@ -20,6 +22,18 @@ int Value::components() const {
         case ValueType::Matrix: return 16;
     }
     return 1;
+}
+
+const std::vector<std::string>& knownPixelFilterNames() {
+    static const std::vector<std::string> names = {"box",    "triangle", "catmull-rom", "gaussian", "sinc",
+                                                   "bessel", "disk",     "mitchell",    "separable-catmull-rom",
+                                                   "blackman-harris", "lanczos"};
+    return names;
+}
+
+bool isKnownPixelFilter(const std::string& name) {
+    const std::vector<std::string>& names = knownPixelFilterNames();
+    return std::find(names.begin(), names.end(), name) != names.end();
 }
 
 }  // namespace shadetree::scene

@@ -149,6 +149,11 @@ struct PixelFilter {
     double width = 2.0, height = 2.0;
 };
 
+// The filter names PixelFilter and the texture-making requests accept: the
+// RISpec's five and those Aqsis and PRMan add. The one list of them.
+bool isKnownPixelFilter(const std::string& name);
+const std::vector<std::string>& knownPixelFilterNames();
+
 struct Display {
     std::string name;   // the file
     std::string type;   // "file", "tiff", "exr", "png", "zfile", "shadow", "framebuffer"
