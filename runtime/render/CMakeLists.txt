@@ -7,6 +7,12 @@ if(oiio_includes)
   list(FILTER oiio_includes EXCLUDE REGEX "opencv4")
   set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${oiio_includes}")
 endif()
+# Pixel filters and their weight tables: CPU only, a library of their own so
+# that their tests build without the renderer.
+add_library(shadetree_pixel_filter STATIC pixel_filter.cpp)
+target_include_directories(shadetree_pixel_filter PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(shadetree_pixel_filter PUBLIC shadetree_scene)
+
 add_library(shadetree_render STATIC
   camera.cpp
   shader_library.cpp
@@ -17,6 +23,6 @@ add_library(shadetree_render STATIC
   texture_files.cpp
 )
 target_include_directories(shadetree_render PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(shadetree_render PUBLIC shadetree_runtime shadetree_scene shadetree_geometry shadetree_compiler
+target_link_libraries(shadetree_render PUBLIC shadetree_pixel_filter shadetree_runtime shadetree_scene shadetree_geometry shadetree_compiler
                       PRIVATE OpenImageIO::OpenImageIO)
 target_compile_options(shadetree_render PRIVATE -Wno-missing-field-initializers)

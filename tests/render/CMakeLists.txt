@@ -1,3 +1,8 @@
+# Pixel filter weights and their tables (pixel_filter_test.cpp): CPU only.
+add_executable(pixel_filter_test pixel_filter_test.cpp)
+target_link_libraries(pixel_filter_test PRIVATE shadetree_pixel_filter GTest::gtest_main)
+gtest_discover_tests(pixel_filter_test DISCOVERY_TIMEOUT 60)
+
 # The renderer against Aqsis's reference images (refscenes_test.py), with
 # FLIP from the project's .venv (tools/install_deps.sh makes it).
 set(SHADETREE_VENV_PYTHON "${PROJECT_SOURCE_DIR}/.venv/bin/python")
