@@ -760,7 +760,7 @@ std::string rendererImagerStage(const EmittedShader& m, int textureCount) {
     std::string s = header(false);
     s += "layout(local_size_x = 8, local_size_y = 8) in;\n";
     s += "layout(std430, set = 0, binding = 0) buffer RslPixels { vec4 rsl_pixels[]; };\n";
-    s += "layout(push_constant) uniform RslPush\n{\n    int width, height, stringTableBase, shaderMatrix;\n} rsl_push;\n";
+    s += "layout(push_constant) uniform RslPush\n{\n    int width, height, stringTableBase, shaderMatrix, originX, originY;\n} rsl_push;\n";
     s += screenPassCommon(m, textureCount);
     s += "void main()\n{\n    ivec2 xy = ivec2(gl_GlobalInvocationID.xy);\n"
          "    if (xy.x >= rsl_push.width || xy.y >= rsl_push.height) return;\n"
@@ -768,7 +768,7 @@ std::string rendererImagerStage(const EmittedShader& m, int textureCount) {
          "    rsl_spaceRow = rsl_push.stringTableBase;\n    rsl_shaderMatrix = rsl_push.shaderMatrix;\n"
          "    vec4 c = rsl_pixels[i];\n";
     // P is the pixel's centre in raster space; Ci is premultiplied, alpha its coverage.
-    s += setGlobals(m, {{"P", "vec3(vec2(xy) + 0.5, 0.0)"}, {"Ci", "c.rgb"}, {"Oi", "vec3(c.a)"}, {"alpha", "c.a"}});
+    s += setGlobals(m, {{"P", "vec3(vec2(xy + ivec2(rsl_push.originX, rsl_push.originY)) + 0.5, 0.0)"}, {"Ci", "c.rgb"}, {"Oi", "vec3(c.a)"}, {"alpha", "c.a"}});
     s += "    " + m.prefix + "shade(g, p);\n";
     s += std::string("    rsl_pixels[i] = vec4(") + (readsGlobal(m, "Ci") ? "g.Ci" : "c.rgb") + ", " +
          (readsGlobal(m, "alpha") ? "g.alpha" : "c.a") + ");\n}\n";

@@ -134,12 +134,13 @@ struct VolumePush {
     int shaderMatrix;
 };
 std::string rendererVolumeStage(const EmittedShader& volume, const GBufferLayout& layout, int textureCount = 0);
-// Imager: over the filtered pixels (binding 0, premultiplied RGBA), P the
-// pixel centre in raster space. Bindings 3-5: the scene buffers.
+// Imager: over the filtered pixels (binding 0, premultiplied RGBA, a bucket's),
+// P the pixel centre in raster space. Bindings 3-5: the scene buffers.
 struct ImagerPush {
-    int width, height;
+    int width, height;     // of the pixels in binding 0 (a bucket's)
     int stringTableBase;
     int shaderMatrix;
+    int originX, originY;  // their first pixel in the image
 };
 std::string rendererImagerStage(const EmittedShader& imager, int textureCount = 0);
 

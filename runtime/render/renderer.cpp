@@ -16,8 +16,11 @@
 #include "compiler/render_stages.h"
 #include "compiler/spirv.h"
 #include "runtime/geometry/mesh.h"
+#include "runtime/render/buckets.h"
 #include "runtime/render/camera.h"
 #include "runtime/render/disk_cache.h"
+#include "runtime/render/pixel_filter.h"
+#include "runtime/render/sample_passes.h"
 #include "runtime/render/shader_library.h"
 #include "runtime/render/texture_files.h"
 #include "runtime/vk/pipelines.h"
@@ -265,6 +268,7 @@ struct FrameObjects {
     std::deque<vk::Buffer> buffers;  // a deque: pointers to its buffers stay valid as it grows
     std::vector<vk::GraphicsPipeline*> graphics;
     std::vector<vk::ComputePipeline*> compute;
+    std::deque<vk::ComputePipeline> ownPipelines;  // the frame's own (the rest live in its programs), listed in `compute`
     std::deque<vk::DescriptorSet> sets;
     std::vector<vk::SampledImage> images;
     vk::DepthTarget depth;
@@ -318,26 +322,50 @@ constexpr int kMaxPixelSamples = 16;
 // Transparent surfaces behind each other that a sample composites (depth peeling).
 constexpr int kMaxTransparentLayers = 8;
 
-// RISpec pixel filters, (x, y) in pixels from the pixel centre.
-double filterWeight(const scene::PixelFilter& f, double x, double y) {
-    const double hw = f.width / 2, hh = f.height / 2;
-    if (std::abs(x) > hw || std::abs(y) > hh) return 0.0;
-    if (f.name == "box") return 1.0;
-    if (f.name == "triangle") return (1 - std::abs(x) / hw) * (1 - std::abs(y) / hh);
-    if (f.name == "catmull-rom") {
-        auto cr = [](double t) {
-            t = std::abs(t);
-            return t < 1 ? 1.5 * t * t * t - 2.5 * t * t + 1 : t < 2 ? -0.5 * t * t * t + 2.5 * t * t - 4 * t + 2 : 0.0;
-        };
-        return cr(x) * cr(y);
+// Triangles per draw: a mesh's chunks are culled against each bucket by their bounds.
+constexpr int kTrianglesPerChunk = 4096;
+// What a bucket's per-sample buffers may take together (docs/renderer.md, "Buckets").
+constexpr size_t kBucketBudgetBytes = size_t(256) << 20;
+
+// A rectangle of the frame's sample grid, in samples.
+struct SampleBounds {
+    double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    static SampleBounds everywhere() { return {-1e30, -1e30, 1e30, 1e30}; }
+    bool overlaps(double bx0, double by0, double bx1, double by1) const {
+        return x0 <= bx1 && bx0 <= x1 && y0 <= by1 && by0 <= y1;
     }
-    if (f.name == "sinc") {
-        auto sinc = [](double t) { return t == 0 ? 1.0 : std::sin(M_PI * t) / (M_PI * t); };
-        return sinc(x) * sinc(y);
+};
+
+// The sample-grid bounds of the vertices `indices[first .. first + count)` name,
+// a sample of slack around them; everywhere when one lies at or behind the eye.
+SampleBounds sampleBounds(const geometry::Mesh& mesh, size_t first, size_t count, const Projection& proj, int sx, int sy) {
+    SampleBounds b{1e30, 1e30, -1e30, -1e30};
+    for (size_t k = first; k < first + count; ++k) {
+        const glm::vec3& p = mesh.P[mesh.indices[k]];
+        if (p.z <= proj.nearClip * 0.5) return SampleBounds::everywhere();
+        const glm::dvec4 r = glm::dvec4(glm::dvec3(p), 1.0) * proj.cameraToRaster;
+        const double x = r.x / r.w * sx, y = r.y / r.w * sy;
+        b.x0 = std::min(b.x0, x);
+        b.y0 = std::min(b.y0, y);
+        b.x1 = std::max(b.x1, x);
+        b.y1 = std::max(b.y1, y);
     }
-    // gaussian: RiGaussianFilter
-    const double gx = x * 2 / f.width, gy = y * 2 / f.height;
-    return std::exp(-2.0 * (gx * gx + gy * gy));
+    b.x0 -= 1;
+    b.y0 -= 1;
+    b.x1 += 1;
+    b.y1 += 1;
+    return b;
+}
+
+// Camera -> the clip space of one bucket: the frame's clip space scaled and
+// moved so that the bucket's sample grid spans [-1, 1].
+glm::mat4 bucketClip(const glm::mat4& cameraToClip, int frameWidth, int frameHeight, const BucketPlan& plan, const Bucket& b) {
+    glm::dmat4 t(1.0);
+    t[0][0] = double(frameWidth) / plan.width;
+    t[3][0] = double(frameWidth - 2 * b.originX - plan.width) / plan.width;
+    t[1][1] = double(frameHeight) / plan.height;
+    t[3][1] = double(frameHeight - 2 * b.originY - plan.height) / plan.height;
+    return glm::mat4(t * glm::dmat4(cameraToClip));
 }
 
 }  // namespace
@@ -874,6 +902,7 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
         int instance, object;
         int firstVertex, firstIndex, triangles;
         bool transparent;  // Opacity or a primitive's Os below 1: drawn in the peeled layers
+        SampleBounds bounds;  // where its triangles land in the frame's sample grid
     };
     std::vector<Draw> draws;
     std::vector<float> displacementBound(frame.primitives.size(), 0.0f);  // per object, in camera space
@@ -977,7 +1006,15 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
         for (const geometry::MeshVariable& mv : mesh.variables)
             if (mv.name == "Os")
                 for (float o : mv.values) transparent = transparent || o < 1.0f;
-        draws.push_back({primitiveInstance[i], int(i), firstVertex, firstIndex, int(mesh.triangleCount()), transparent});
+        // Chunks of a mesh, each with its bounds, so that a bucket draws only what reaches it.
+        // Displaced triangles move within bounds not known here: drawn in every bucket.
+        for (int first = 0; first < int(mesh.triangleCount()); first += kTrianglesPerChunk) {
+            const int count = std::min(kTrianglesPerChunk, int(mesh.triangleCount()) - first);
+            const SampleBounds bounds = program.displacementMovesP
+                                            ? SampleBounds::everywhere()
+                                            : sampleBounds(mesh, size_t(first) * 3, size_t(count) * 3, proj, sx, sy);
+            draws.push_back({primitiveInstance[i], int(i), firstVertex, firstIndex + 3 * first, count, transparent, bounds});
+        }
         stats.triangles += mesh.triangleCount();
         if (program.displacementMovesP) {
             ++stats.tessellatedPrimitives;
@@ -986,6 +1023,53 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
             ++stats.bumpedPrimitives;
         }
     }
+
+    // ---- buckets: the sample grid in rectangles whose per-sample buffers fit the budget
+    const scene::PixelFilter& filter = cam.filter;
+    const FilterTable filterTable = makeFilterTable(filter, sx, sy, frame.origin);
+    if (!filterTable.warning.empty()) result.warnings.push_back(filterTable.warning);
+    std::vector<int32_t> cells;  // per object: shading cell width, height, smooth, 0
+    int largestCell = 1;
+    bool anySmooth = false;
+    for (const scene::Primitive& prim : frame.primitives) {
+        const ShadingCell c = shadingCell(sx, sy, prim.attributes ? prim.attributes->shadingRate : 1.0);
+        const bool smooth = prim.attributes && prim.attributes->smoothInterpolation;
+        cells.insert(cells.end(), {c.width, c.height, smooth ? 1 : 0, 0});
+        largestCell = std::max({largestCell, c.width, c.height});
+        anySmooth = anySmooth || smooth;
+    }
+    const size_t gbufferBytesPerSample = size_t(gbLayout.stride()) * 4;
+    // G-buffer, colour, shaded, accumulated, opaque, list, peel, representative, refine, nearest z, depth.
+    const size_t bytesPerSample = gbufferBytesPerSample + 4 * 16 + 6 * 4;
+    const VkPhysicalDeviceLimits& limits = device.properties.limits;
+    BucketPlanInput bucketInput;
+    bucketInput.xres = xres;
+    bucketInput.yres = yres;
+    bucketInput.samplesX = sx;
+    bucketInput.samplesY = sy;
+    bucketInput.reachX = filterTable.reachX;
+    bucketInput.reachY = filterTable.reachY;
+    bucketInput.align = largestCell;
+    bucketInput.guard = anySmooth ? largestCell : 0;
+    bucketInput.bytesPerSample = bytesPerSample;
+    bucketInput.budgetBytes = kBucketBudgetBytes;
+    bucketInput.maxSamples = std::min({size_t(limits.maxStorageBufferRange) / std::max<size_t>(gbufferBytesPerSample, 16),
+                                       size_t(limits.maxComputeWorkGroupCount[0]) * 64});
+    bucketInput.maxWidth = int(std::min({limits.maxFramebufferWidth, limits.maxViewportDimensions[0], limits.maxImageDimension2D}));
+    bucketInput.maxHeight = int(std::min({limits.maxFramebufferHeight, limits.maxViewportDimensions[1], limits.maxImageDimension2D}));
+    if (auto it = frame.options.user.find("limits:bucketsize"); it != frame.options.user.end() && it->second.numbers.size() >= 2) {
+        bucketInput.bucketWidth = int(it->second.numbers[0]);
+        bucketInput.bucketHeight = int(it->second.numbers[1]);
+    }
+    const BucketPlan plan = planBuckets(bucketInput);
+    const size_t bucketSamples = size_t(plan.width) * plan.height;
+    if (bucketSamples > bucketInput.maxSamples || plan.width > bucketInput.maxWidth || plan.height > bucketInput.maxHeight)
+        return fail(frame.origin.prefix() + "a bucket of " + std::to_string(plan.width) + "x" + std::to_string(plan.height) +
+                    " samples exceeds this device's limits; use a smaller Option \"limits\" \"bucketsize\"");
+    stats.buckets = int(plan.buckets.size());
+    stats.bucketWidth = plan.width;
+    stats.bucketHeight = plan.height;
+    const int bucketPixels = (plan.width - 2 * plan.marginX) / sx * ((plan.height - 2 * plan.marginY) / sy);
 
     // ---- GPU resources
     FrameObjects fo(device);
@@ -1000,17 +1084,30 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
     const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
     vk::Buffer* vbuf = buffer(vertices.size() * 4, storage, vertices.data());
     vk::Buffer* ibuf = buffer(indices.size() * 4, storage, indices.data());
-    vk::Buffer* gbuf = buffer(size_t(W) * H * gbLayout.stride() * 4, storage, nullptr);
+    vk::Buffer* gbuf = buffer(bucketSamples * gbufferBytesPerSample, storage, nullptr);
     vk::Buffer* obuf = buffer(objects.size() * 4, storage, objects.data());
     vk::Buffer* mbuf = buffer(matrices.size() * 4, storage, matrices.data());
     if (tables.empty()) tables.push_back(-1);
     vk::Buffer* tbuf = buffer(tables.size() * 4, storage, tables.data());
     vk::Buffer* lbuf = buffer(lightRecords.size() * 4, storage, lightRecords.data());
     vk::Buffer* lpbuf = buffer(lightParams.size() * 4, storage, lightParams.data());
-    vk::Buffer* cbuf = buffer(size_t(W) * H * 16, storage, nullptr);
-    vk::Buffer* listbuf = buffer(size_t(W) * H * 4, storage, nullptr);
-    vk::Buffer* peelbuf = buffer(size_t(W) * H * 4, storage, nullptr);  // the depth of the last peeled layer
-    if (!vbuf || !ibuf || !gbuf || !obuf || !mbuf || !tbuf || !lbuf || !lpbuf || !cbuf || !listbuf || !peelbuf) return fail(error);
+    vk::Buffer* cbuf = buffer(bucketSamples * 16, storage, nullptr);
+    vk::Buffer* listbuf = buffer(bucketSamples * 4, storage, nullptr);
+    vk::Buffer* peelbuf = buffer(bucketSamples * 4, storage, nullptr);  // the depth of the last peeled layer
+    vk::Buffer* shadedbuf = buffer(bucketSamples * 16, storage, nullptr);
+    vk::Buffer* repbuf = buffer(bucketSamples * 4, storage, nullptr);
+    vk::Buffer* refinebuf = buffer(bucketSamples * 4, storage, nullptr);
+    vk::Buffer* countbuf = buffer(instances.size() * 6 * 4, storage, nullptr);  // two rounds
+    vk::Buffer* cellbuf = buffer(cells.size() * 4, storage, cells.data());
+    vk::Buffer* accumbuf = buffer(bucketSamples * 16, storage, nullptr);
+    vk::Buffer* opaquebuf = buffer(bucketSamples * 16, storage, nullptr);
+    vk::Buffer* zbuf = buffer(bucketSamples * 4, storage, nullptr);
+    vk::Buffer* weightbuf = buffer(filterTable.weights.size() * 4, storage, filterTable.weights.data());
+    vk::Buffer* pixbuf = buffer(size_t(bucketPixels) * 16, storage, nullptr);  // a bucket's filtered pixels
+    vk::Buffer* pixzbuf = buffer(size_t(bucketPixels) * 4, storage, nullptr);
+    for (vk::Buffer* b : {vbuf, ibuf, gbuf, obuf, mbuf, tbuf, lbuf, lpbuf, cbuf, listbuf, peelbuf, shadedbuf, repbuf, refinebuf, countbuf,
+                          cellbuf, accumbuf, opaquebuf, zbuf, weightbuf, pixbuf, pixzbuf})
+        if (!b) return fail(error);
     for (SurfaceInstance& inst : instances) {
         vk::Buffer* u = buffer(inst.uniforms.size(), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, inst.uniforms.data());
         if (!u) return fail(error);
@@ -1020,10 +1117,7 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
         si->ubo = buffer(si->bound.uniforms.size(), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, si->bound.uniforms.data());
         if (!si->ubo) return fail(error);
     }
-    // The filtered pixels, for the imager.
-    vk::Buffer* pixbuf = imager ? buffer(size_t(xres) * yres * 16, storage, nullptr) : nullptr;
-    if (imager && !pixbuf) return fail(error);
-    if (!vk::createDepthTarget(device, uint32_t(W), uint32_t(H), fo.depth, error)) return fail(error);
+    if (!vk::createDepthTarget(device, uint32_t(plan.width), uint32_t(plan.height), fo.depth, error)) return fail(error);
     fo.images.reserve(textures.size());
     auto addressMode = [](const std::string& wrap) {
         if (wrap == "periodic") return VK_SAMPLER_ADDRESS_MODE_REPEAT;
@@ -1080,8 +1174,8 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
         z.fragment = p.depthSpirv;
         z.layout = gbufferResources;
         z.renderPass = fo.depth.clearPass;
-        z.width = uint32_t(W);
-        z.height = uint32_t(H);
+        z.width = uint32_t(plan.width);
+        z.height = uint32_t(plan.height);
         z.depthCompare = VK_COMPARE_OP_GREATER;  // reversed depth: 1 at the near plane
         z.cache = pipelineCache.cache;
         if (!vk::createGraphicsPipeline(device, z, p.depthPipeline, error)) return fail(error);
@@ -1093,8 +1187,8 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
         d.fragment = p.gbufferSpirv;
         d.layout = gbufferResources;
         d.renderPass = fo.depth.loadPass;
-        d.width = uint32_t(W);
-        d.height = uint32_t(H);
+        d.width = uint32_t(plan.width);
+        d.height = uint32_t(plan.height);
         d.depthWrite = false;
         d.depthCompare = VK_COMPARE_OP_EQUAL;  // only the visible surface writes its record
         d.cache = pipelineCache.cache;
@@ -1113,6 +1207,21 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
         if (!vk::createComputePipeline(device, sp.spirv, screenResources, sp.pipeline, error, "main", pipelineCache.cache))
             return fail(error);
         fo.compute.push_back(&sp.pipeline);
+    }
+    // The sample passes (sample_passes.h), each with its set (made with the other sets).
+    std::map<SamplePass, vk::ComputePipeline*> samplePipelineOf;
+    for (SamplePass pass : kSamplePasses) {
+        std::vector<uint32_t> words;
+        if (!compileStage(samplePassGlsl(pass), sl::ShaderStage::Compute, std::string(samplePassName(pass)) + " pass", words,
+                          error, cache))
+            return fail(error);
+        vk::ComputeLayout layout(kSampleBindingCount);
+        layout.pushConstantSize = sizeof(SamplePassPush);
+        fo.ownPipelines.emplace_back();
+        if (!vk::createComputePipeline(device, words, layout, fo.ownPipelines.back(), error, "main", pipelineCache.cache))
+            return fail(error);
+        fo.compute.push_back(&fo.ownPipelines.back());
+        samplePipelineOf[pass] = &fo.ownPipelines.back();
     }
     stats.graphicsPipelines = 2 * int(programs.size());
     if (pipelineCache.cache) {
@@ -1144,7 +1253,7 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
     }
     for (ScreenInstance* si : screenInstances) {
         const bool volume = screenPrograms[si->program].shader->shader->shaderType == sl::ShaderType::Volume;
-        const vk::Buffer* atmosphereBindings[6] = {gbuf, cbuf, cbuf, obuf, mbuf, tbuf};
+        const vk::Buffer* atmosphereBindings[6] = {gbuf, shadedbuf, shadedbuf, obuf, mbuf, tbuf};
         const vk::Buffer* imagerBindings[6] = {pixbuf, pixbuf, pixbuf, obuf, mbuf, tbuf};
         fo.sets.emplace_back();
         if (!vk::createStorageBufferSet(device, screenPrograms[si->program].pipeline, volume ? atmosphereBindings : imagerBindings,
@@ -1152,30 +1261,49 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
             return fail(error);
         si->set = fo.sets.size() - 1;
     }
-    // The depth pipeline shares the G-buffer layout; any instance's set fits it.
+    // The sample passes: one set of bindings for them all.
+    const vk::Buffer* sampleBindings[kSampleBindingCount];
+    sampleBindings[kBindGBuffer] = gbuf;
+    sampleBindings[kBindColor] = cbuf;
+    sampleBindings[kBindRepresentative] = repbuf;
+    sampleBindings[kBindCounts] = countbuf;
+    sampleBindings[kBindLists] = listbuf;
+    sampleBindings[kBindCells] = cellbuf;
+    sampleBindings[kBindAccum] = accumbuf;
+    sampleBindings[kBindOpaque] = opaquebuf;
+    sampleBindings[kBindNearestZ] = zbuf;
+    sampleBindings[kBindWeights] = weightbuf;
+    sampleBindings[kBindPixels] = pixbuf;
+    sampleBindings[kBindPixelZ] = pixzbuf;
+    sampleBindings[kBindShaded] = shadedbuf;
+    sampleBindings[kBindRefine] = refinebuf;
+    std::map<SamplePass, std::pair<vk::ComputePipeline*, size_t>> samplePipelines;  // pipeline, set
+    for (const auto& [pass, pipe] : samplePipelineOf) {
+        fo.sets.emplace_back();
+        if (!vk::createStorageBufferSet(device, *pipe, sampleBindings, fo.sets.back(), error)) return fail(error);
+        samplePipelines[pass] = {pipe, fo.sets.size() - 1};
+    }
+    stats.computePipelines += int(fo.ownPipelines.size());
     stats.setupMs = msSince(setupStart) - stageMs;
 
-    // ---- depth pre-pass and G-buffer pass
+    // ---- per bucket: depth pre-pass and G-buffer pass, shading, compositing, the filter
     sl::GBufferPush push{};
-    std::memcpy(push.cameraToClip, &proj.cameraToClip[0][0], sizeof push.cameraToClip);
-    push.width = W;
-    push.height = H;
-    // Layers (docs/renderer.md): layer 0 holds the opaque surfaces; each
-    // later one peels the nearest transparent surface behind the one before
-    // (in front of the opaque layer), until a layer is empty. Each layer is
-    // lit and its atmosphere applied; the samples composite front to back.
+    push.width = plan.width;
+    push.height = plan.height;
     // A pipeline and its descriptor sets fo.sets[set] (set 2 only when the frame binds textures).
     auto bindPipeline = [&](VkCommandBuffer cmd, VkPipelineBindPoint point, const vk::ComputePipeline& pipe, size_t set) {
         vkCmdBindPipeline(cmd, point, pipe.pipeline);
         const vk::DescriptorSet& ds = fo.sets[set];
         const VkDescriptorSet sets[3] = {ds.set, ds.uniformSet, ds.imageSet};
-        vkCmdBindDescriptorSets(cmd, point, pipe.layout, 0, textureCount ? 3 : 2, sets, 0, nullptr);
+        const uint32_t count = pipe.sampledImageCount ? 3 : pipe.uniformBuffer ? 2 : 1;
+        vkCmdBindDescriptorSets(cmd, point, pipe.layout, 0, count, sets, 0, nullptr);
     };
+    const Bucket* bucket = nullptr;
     auto recordDraws = [&](VkCommandBuffer cmd, bool depthOnly, int layer) {
         VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
         begin.renderPass = depthOnly ? fo.depth.clearPass : fo.depth.loadPass;
         begin.framebuffer = depthOnly ? fo.depth.clearFramebuffer : fo.depth.loadFramebuffer;
-        begin.renderArea = {{0, 0}, {uint32_t(W), uint32_t(H)}};
+        begin.renderArea = {{0, 0}, {uint32_t(plan.width), uint32_t(plan.height)}};
         VkClearValue clear{};
         clear.depthStencil = {0.0f, 0};
         begin.clearValueCount = 1;
@@ -1185,6 +1313,8 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
             // Transparent layers draw the opaque surfaces' depth (so nothing behind them is
             // peeled) and the transparent surfaces peeled against the layer before.
             if (layer == 0 ? d.transparent : !d.transparent && !depthOnly) continue;
+            if (!d.bounds.overlaps(bucket->originX, bucket->originY, bucket->originX + plan.width, bucket->originY + plan.height))
+                continue;
             const SurfaceInstance& inst = instances[d.instance];
             const SurfaceProgram& p = programs[inst.program];
             const vk::GraphicsPipeline& pipe = depthOnly ? p.depthPipeline : p.gbufferPipeline;
@@ -1213,77 +1343,115 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
         }
         vkCmdEndRenderPass(cmd);
     };
-    // One screen pass: instance `si` with its push constants over a grid of groups.
-    auto screenPass = [&](const ScreenInstance& si, const void* pushData, uint32_t pushSize, uint32_t groupsX, uint32_t groupsY) {
-        const vk::ComputePipeline& pipe = screenPrograms[si.program].pipeline;
-        return vk::submitAndWait(device, [&](VkCommandBuffer cmd) {
-            bindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipe, si.set);
-            vkCmdPushConstants(cmd, pipe.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, pushSize, pushData);
-            vkCmdDispatch(cmd, groupsX, groupsY, 1);
-            vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
-        }, error);
-    };
-    const float minusOne = -1.0f, peelStart = 2.0f;  // reversed depth lies in [0, 1]: nothing is peeled yet
-    uint32_t minusOneBits, peelStartBits;
-    std::memcpy(&minusOneBits, &minusOne, 4);
-    std::memcpy(&peelStartBits, &peelStart, 4);
-    const bool anyTransparent = std::any_of(draws.begin(), draws.end(), [](const Draw& d) { return d.transparent; });
-    // The composite, per sample: colour and alpha premultiplied, and the nearest depth.
-    std::vector<float> composite(size_t(W) * H * 4, 0.0f);
-    std::vector<float> nearestZ(size_t(W) * H, std::numeric_limits<float>::infinity());
-    std::vector<float> opaque;  // layer 0, kept until the transparent layers are in
+    SamplePassPush sp{};
+    sp.width = plan.width;
+    sp.height = plan.height;
+    sp.frameWidth = W;
+    sp.frameHeight = H;
+    sp.stride = gbLayout.stride();
     const sl::RecordField* pField = gbLayout.common.find("P");
-    const float* g = static_cast<const float*>(gbuf->mapped);
-    const float* color = static_cast<const float*>(cbuf->mapped);
-    for (int layer = 0; layer <= (anyTransparent ? kMaxTransparentLayers : 0); ++layer) {
-        auto t0 = Clock::now();
-        if (!vk::submitAndWait(device, [&](VkCommandBuffer cmd) {
-                // Every sample starts as "no surface" (material -1), with no colour.
-                vkCmdFillBuffer(cmd, gbuf->buffer, 0, VK_WHOLE_SIZE, minusOneBits);
-                vkCmdFillBuffer(cmd, cbuf->buffer, 0, VK_WHOLE_SIZE, 0);
-                if (layer == 0) vkCmdFillBuffer(cmd, peelbuf->buffer, 0, VK_WHOLE_SIZE, peelStartBits);
-                VkMemoryBarrier fill{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-                fill.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-                fill.dstAccessMask = VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_SHADER_READ_BIT;
-                vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT,
-                                     VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1, &fill,
-                                     0, nullptr, 0, nullptr);
-                recordDraws(cmd, true, layer);
-            }, error))
-            return fail(error);
-        stats.depthMs += msSince(t0);
-        t0 = Clock::now();
-        if (!vk::submitAndWait(device, [&](VkCommandBuffer cmd) {
-                recordDraws(cmd, false, layer);
-                vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT);
-            }, error))
-            return fail(error);
-        stats.gbufferMs += msSince(t0);
+    sp.zOffset = pField ? pField->offset + 2 : -1;
+    sp.materials = int(instances.size());
+    sp.samplesX = sx;
+    sp.samplesY = sy;
+    sp.reachX = filterTable.reachX;
+    sp.reachY = filterTable.reachY;
+    auto samplePass = [&](VkCommandBuffer cmd, SamplePass pass) {
+        const auto& [pipe, set] = samplePipelines[pass];
+        bindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, *pipe, set);
+        vkCmdPushConstants(cmd, pipe->layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof sp, &sp);
+        unsigned groups[3];
+        samplePassGroups(pass, sp, groups);
+        vkCmdDispatch(cmd, groups[0], groups[1], groups[2]);
+    };
+    auto computeToCompute = [](VkCommandBuffer cmd) {
+        vk::writesToShaders(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+                            VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+    };
+    // One screen pass: instance `si` with its push constants over a grid of groups.
+    auto screenPass = [&](VkCommandBuffer cmd, const ScreenInstance& si, const void* pushData, uint32_t pushSize,
+                          uint32_t groupsX, uint32_t groupsY) {
+        const vk::ComputePipeline& pipe = screenPrograms[si.program].pipeline;
+        bindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipe, si.set);
+        vkCmdPushConstants(cmd, pipe.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, pushSize, pushData);
+        vkCmdDispatch(cmd, groupsX, groupsY, 1);
+    };
+    auto bits = [](float f) {
+        uint32_t u;
+        std::memcpy(&u, &f, 4);
+        return u;
+    };
+    const bool anyTransparent = std::any_of(draws.begin(), draws.end(), [](const Draw& d) { return d.transparent; });
+    Image& img = result.image;
+    img.width = xres;
+    img.height = yres;
+    img.rgba.assign(size_t(xres) * yres * 4, 0.0f);
+    img.z.assign(size_t(xres) * yres, std::numeric_limits<float>::infinity());
+    int32_t* counts = static_cast<int32_t*>(countbuf->mapped);
+    const int materialCount = int(instances.size());
+    for (const Bucket& b : plan.buckets) {
+        bucket = &b;
+        const glm::mat4 clip = bucketClip(proj.cameraToClip, W, H, plan, b);
+        std::memcpy(push.cameraToClip, &clip[0][0], sizeof push.cameraToClip);
+        sp.originX = b.originX;
+        sp.originY = b.originY;
+        sp.pixelX0 = b.pixelX0;
+        sp.pixelY0 = b.pixelY0;
+        sp.pixelsWide = b.pixelsWide;
+        sp.pixelsHigh = b.pixelsHigh;
+        int layers = 0;
+        for (int layer = 0; layer <= (anyTransparent ? kMaxTransparentLayers : 0); ++layer) {
+            sp.layer = layer;
+            auto t0 = Clock::now();
+            if (!vk::submitAndWait(device, [&](VkCommandBuffer cmd) {
+                    // Every sample starts as "no surface" (material -1).
+                    vkCmdFillBuffer(cmd, gbuf->buffer, 0, VK_WHOLE_SIZE, bits(-1.0f));
+                    if (layer == 0) {
+                        // Reversed depth lies in [0, 1]: nothing is peeled yet.
+                        vkCmdFillBuffer(cmd, peelbuf->buffer, 0, VK_WHOLE_SIZE, bits(2.0f));
+                        vkCmdFillBuffer(cmd, zbuf->buffer, 0, VK_WHOLE_SIZE, bits(std::numeric_limits<float>::infinity()));
+                        vkCmdFillBuffer(cmd, accumbuf->buffer, 0, VK_WHOLE_SIZE, 0);
+                        vkCmdFillBuffer(cmd, opaquebuf->buffer, 0, VK_WHOLE_SIZE, 0);
+                    }
+                    vk::writesToShaders(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                                        VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+                    recordDraws(cmd, true, layer);
+                }, error))
+                return fail(error);
+            stats.depthMs += msSince(t0);
+            t0 = Clock::now();
+            std::memset(counts, 0, size_t(materialCount) * 6 * 4);
+            if (!vk::submitAndWait(device, [&](VkCommandBuffer cmd) {
+                    vkCmdFillBuffer(cmd, refinebuf->buffer, 0, VK_WHOLE_SIZE, 0);
+                    recordDraws(cmd, false, layer);
+                    vk::writesToShaders(cmd, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+                                        VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+                    samplePass(cmd, SamplePass::Elect);
+                    vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+                }, error))
+                return fail(error);
+            stats.gbufferMs += msSince(t0);
 
-        // ---- pixel lists: each instance's samples, in order
-        t0 = Clock::now();
-        // One pass over the samples (a counting sort by instance), so the cost
-        // follows the samples, not samples times materials.
-        std::vector<std::pair<int, int>> listRange(instances.size(), {0, 0});
-        for (int s = 0; s < W * H; ++s) {
-            const int k = int(g[size_t(s) * gbLayout.stride()]);
-            if (k >= 0 && k < int(instances.size())) ++listRange[k].second;
-        }
-        for (size_t k = 1; k < instances.size(); ++k)
-            listRange[k].first = listRange[k - 1].first + listRange[k - 1].second;
-        std::vector<uint32_t> lists(instances.empty() ? 0 : size_t(listRange.back().first + listRange.back().second));
-        if (layer > 0 && lists.empty()) break;  // nothing more to peel
-        {
-            std::vector<int> next(instances.size());
-            for (size_t k = 0; k < instances.size(); ++k) next[k] = listRange[k].first;
-            for (int s = 0; s < W * H; ++s) {
-                const int k = int(g[size_t(s) * gbLayout.stride()]);
-                if (k >= 0 && k < int(instances.size())) lists[size_t(next[k]++)] = uint32_t(s);
-            }
-        }
-        if (!lists.empty()) std::memcpy(listbuf->mapped, lists.data(), lists.size() * 4);
-        if (!vk::submitAndWait(device, [&](VkCommandBuffer cmd) {
-                for (int k = 0; k < int(instances.size()); ++k) {
+            // ---- pixel lists: each material's shading points, after those of the materials before it
+            // (round 0: the cells' representatives; round 1: the refinement's, after them).
+            int total = 0;
+            std::vector<std::pair<int, int>> listRange(instances.size());
+            auto lists = [&](int round) {
+                int* c = counts + 3 * materialCount * round;
+                for (int k = 0; k < materialCount; ++k) {
+                    listRange[k] = {total, c[k]};
+                    c[2 * materialCount + k] = total;
+                    total += c[k];
+                }
+            };
+            lists(0);
+            if (layer > 0 && total == 0) break;  // nothing more to peel
+            ++layers;
+            auto lighting = [&](VkCommandBuffer cmd, int round) {
+                sp.round = round;
+                samplePass(cmd, SamplePass::Scatter);
+                computeToCompute(cmd);
+                for (int k = 0; k < materialCount; ++k) {
                     if (listRange[k].second == 0) continue;
                     const SurfaceInstance& inst = instances[k];
                     const SurfaceProgram& p = programs[inst.program];
@@ -1300,75 +1468,65 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
                     vkCmdPushConstants(cmd, p.lightingPipeline.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof lp, &lp);
                     vkCmdDispatch(cmd, uint32_t((lp.count + 63) / 64), 1, 1);
                 }
+                computeToCompute(cmd);
+            };
+            t0 = Clock::now();
+            if (!vk::submitAndWait(device, [&](VkCommandBuffer cmd) {
+                    lighting(cmd, 0);
+                    samplePass(cmd, SamplePass::Contrast);
+                    computeToCompute(cmd);
+                    samplePass(cmd, SamplePass::Refine);
+                    vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+                }, error))
+                return fail(error);
+            const int cellPoints = total;
+            lists(1);
+            stats.refinedPoints += size_t(total - cellPoints);
+            if (total > cellPoints && !vk::submitAndWait(device, [&](VkCommandBuffer cmd) { lighting(cmd, 1); }, error))
+                return fail(error);
+            stats.shadingPoints += size_t(total);
+            stats.lightingMs += msSince(t0);
+
+            // ---- every sample's colour, each object's atmosphere over it, then into the layers
+            t0 = Clock::now();
+            if (!vk::submitAndWait(device, [&](VkCommandBuffer cmd) {
+                    samplePass(cmd, SamplePass::Spread);
+                    computeToCompute(cmd);
+                    for (size_t k = 0; k < atmospheres.size(); ++k) {
+                        const ScreenInstance& si = atmospheres[k];
+                        sl::VolumePush vp{plan.width * plan.height, objectAtmosphereBase, int(k), si.bound.tableBase,
+                                          si.bound.shaderMatrix};
+                        screenPass(cmd, si, &vp, sizeof vp, uint32_t((vp.count + 63) / 64), 1);
+                        computeToCompute(cmd);
+                    }
+                    samplePass(cmd, SamplePass::Composite);
+                }, error))
+                return fail(error);
+            stats.atmosphereMs += msSince(t0);
+        }
+        stats.layers = std::max(stats.layers, layers);
+
+        // ---- the pixel filter over the bucket's samples, then the frame's imager over its pixels
+        auto t0 = Clock::now();
+        if (!vk::submitAndWait(device, [&](VkCommandBuffer cmd) {
+                samplePass(cmd, SamplePass::Resolve);
+                if (imager) {
+                    computeToCompute(cmd);
+                    sl::ImagerPush ip{b.pixelsWide, b.pixelsHigh, imager->bound.tableBase, imager->bound.shaderMatrix,
+                                      b.pixelX0, b.pixelY0};
+                    screenPass(cmd, *imager, &ip, sizeof ip, uint32_t((b.pixelsWide + 7) / 8), uint32_t((b.pixelsHigh + 7) / 8));
+                }
                 vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
             }, error))
             return fail(error);
-        stats.lightingMs += msSince(t0);
-
-        // ---- atmosphere: each object's volume shader over this layer's lit samples
-        t0 = Clock::now();
-        for (size_t k = 0; k < atmospheres.size(); ++k) {
-            const ScreenInstance& si = atmospheres[k];
-            sl::VolumePush vp{W * H, objectAtmosphereBase, int(k), si.bound.tableBase, si.bound.shaderMatrix};
-            if (!screenPass(si, &vp, sizeof vp, uint32_t((W * H + 63) / 64), 1)) return fail(error);
+        const float* pixels = static_cast<const float*>(pixbuf->mapped);
+        const float* pixelZ = static_cast<const float*>(pixzbuf->mapped);
+        for (int y = 0; y < b.pixelsHigh; ++y) {
+            const size_t to = size_t(b.pixelY0 + y) * xres + b.pixelX0, from = size_t(y) * b.pixelsWide;
+            std::memcpy(&img.rgba[to * 4], pixels + from * 4, size_t(b.pixelsWide) * 16);
+            std::memcpy(&img.z[to], pixelZ + from, size_t(b.pixelsWide) * 4);
         }
-        stats.atmosphereMs += msSince(t0);
-
-        // Front to back: the transparent layers over each other, the opaque one last.
-        ++stats.layers;
-        for (size_t s = 0; s < size_t(W) * H; ++s) {
-            if (g[s * gbLayout.stride()] < 0) continue;
-            if (pField) nearestZ[s] = std::min(nearestZ[s], g[s * gbLayout.stride() + pField->offset + 2]);
-            if (layer == 0) continue;
-            const float remaining = 1.0f - composite[s * 4 + 3];
-            for (int c = 0; c < 4; ++c) composite[s * 4 + c] += remaining * color[s * 4 + c];
-        }
-        if (layer == 0) opaque.assign(color, color + size_t(W) * H * 4);
-    }
-    for (size_t s = 0; s < size_t(W) * H; ++s) {
-        const float remaining = 1.0f - composite[s * 4 + 3];
-        for (int c = 0; c < 4; ++c) composite[s * 4 + c] += remaining * opaque[s * 4 + c];
-    }
-
-    // ---- reconstruction: the pixel filter over the samples
-    auto t0 = Clock::now();
-    const scene::PixelFilter& filter = cam.filter;
-    const int reachX = int(std::ceil(filter.width / 2 * sx)), reachY = int(std::ceil(filter.height / 2 * sy));
-    Image& img = result.image;
-    img.width = xres;
-    img.height = yres;
-    img.rgba.assign(size_t(xres) * yres * 4, 0.0f);
-    img.z.assign(size_t(xres) * yres, std::numeric_limits<float>::infinity());
-    for (int py = 0; py < yres; ++py)
-        for (int px = 0; px < xres; ++px) {
-            double sum[4] = {0, 0, 0, 0}, wsum = 0;
-            const double cx = px + 0.5, cy = py + 0.5;
-            for (int j = py * sy - reachY; j < (py + 1) * sy + reachY; ++j)
-                for (int i = px * sx - reachX; i < (px + 1) * sx + reachX; ++i) {
-                    if (i < 0 || j < 0 || i >= W || j >= H) continue;
-                    const double w = filterWeight(filter, (i + 0.5) / sx - cx, (j + 0.5) / sy - cy);
-                    if (w == 0) continue;
-                    const size_t s = size_t(j) * W + i;
-                    for (int c = 0; c < 4; ++c) sum[c] += w * composite[s * 4 + c];
-                    wsum += w;
-                }
-            float* out = &img.rgba[(size_t(py) * xres + px) * 4];
-            for (int c = 0; c < 4; ++c) out[c] = wsum > 0 ? float(sum[c] / wsum) : 0.0f;
-            // Depth: the nearest sample inside the pixel.
-            for (int j = py * sy; j < (py + 1) * sy; ++j)
-                for (int i = px * sx; i < (px + 1) * sx; ++i)
-                    img.z[size_t(py) * xres + px] = std::min(img.z[size_t(py) * xres + px], nearestZ[size_t(j) * W + i]);
-        }
-    stats.resolveMs = msSince(t0);
-
-    // ---- imager: over the filtered pixels, before exposure (as Aqsis)
-    if (imager) {
-        t0 = Clock::now();
-        std::memcpy(pixbuf->mapped, img.rgba.data(), img.rgba.size() * 4);
-        sl::ImagerPush ip{xres, yres, imager->bound.tableBase, imager->bound.shaderMatrix};
-        if (!screenPass(*imager, &ip, sizeof ip, uint32_t((xres + 7) / 8), uint32_t((yres + 7) / 8))) return fail(error);
-        std::memcpy(img.rgba.data(), pixbuf->mapped, img.rgba.size() * 4);
-        stats.imagerMs = msSince(t0);
+        stats.resolveMs += msSince(t0);
     }
     result.ok = true;
     return result;

@@ -34,7 +34,10 @@ struct RenderStats {
     size_t tessellatedPatches = 0;  // their triangles before tessellation
     int bumpedPrimitives = 0;       // displacement that bends N only: no tessellation
     int materials = 0, lights = 0;
-    int layers = 0;  // depth layers drawn: 1 (opaque) plus the peeled transparent ones
+    int layers = 0;  // depth layers drawn: 1 (opaque) plus the peeled transparent ones (the most of any bucket)
+    int buckets = 0, bucketWidth = 0, bucketHeight = 0;  // how many, and each one's sample grid
+    size_t shadingPoints = 0;  // samples the lighting pass shaded (the rest share their shading)
+    size_t refinedPoints = 0;  // of them, those where cells refined (the shading changes fast there)
     std::vector<std::string> screenPasses;  // "atmosphere 'fog'", "imager 'background'"
     std::vector<std::string> shadowMaps;     // what shadow() looks up: "spot.shad (light 'shadowspot')"
 };

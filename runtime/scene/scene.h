@@ -88,7 +88,9 @@ struct Attributes {
     std::shared_ptr<const ShaderInstance> interior, exterior;
     std::vector<bool> lightsOn;   // per Frame::lights id; lights beyond its size take onByDefault
     double shadingRate = 1.0;
-    bool smoothInterpolation = false;  // ShadingInterpolation "smooth" (the spec's default is "constant")
+    // ShadingInterpolation "smooth": shading blends between shading points. The RISpec's default is
+    // "constant"; Aqsis's (and so the reference images') is "smooth", and so is ours.
+    bool smoothInterpolation = true;
     bool twoSided = true;              // Sides 2
     bool reverseOrientation = false;   // Orientation "inside" / ReverseOrientation, relative to the handedness
     DisplacementBound displacementBound;

@@ -363,6 +363,15 @@ void shaderWritesToHost(VkCommandBuffer cmd, VkPipelineStageFlags stage) {
     vkCmdPipelineBarrier(cmd, stage, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &barrier, 0, nullptr, 0, nullptr);
 }
 
+void writesToShaders(VkCommandBuffer cmd, VkPipelineStageFlags from, VkPipelineStageFlags to) {
+    VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+    // Only the write kinds the source stages can make (validation rejects the others).
+    if (from & VK_PIPELINE_STAGE_TRANSFER_BIT) barrier.srcAccessMask |= VK_ACCESS_TRANSFER_WRITE_BIT;
+    if (from & ~VK_PIPELINE_STAGE_TRANSFER_BIT) barrier.srcAccessMask |= VK_ACCESS_SHADER_WRITE_BIT;
+    barrier.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT;
+    vkCmdPipelineBarrier(cmd, from, to, 0, 1, &barrier, 0, nullptr, 0, nullptr);
+}
+
 bool submitAndWait(const Device& device, const std::function<void(VkCommandBuffer)>& record, std::string& error) {
     if (!device.device) {
         error = "no Vulkan device";

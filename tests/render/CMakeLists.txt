@@ -14,3 +14,8 @@ add_test(NAME SlrenderCli
   COMMAND ${SHADETREE_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/slrender_cli_test.py
           --slrender $<TARGET_FILE:slrender> --shared ${SHADETREE_SHARED_DIR})
 set_tests_properties(SlrenderCli PROPERTIES TIMEOUT 600)
+
+# Bucket planning and shading cells: CPU only.
+add_executable(buckets_test buckets_test.cpp)
+target_link_libraries(buckets_test PRIVATE shadetree_render GTest::gtest_main)
+gtest_discover_tests(buckets_test DISCOVERY_TIMEOUT 60)

@@ -335,7 +335,7 @@ TEST(RibReader, BlocksSaveAndRestore) {
     expectNear(b.color, {0, 1, 0});
     EXPECT_FALSE(b.surface);
     EXPECT_TRUE(b.twoSided);
-    EXPECT_FALSE(b.smoothInterpolation);
+    EXPECT_TRUE(b.smoothInterpolation);  // the default, as Aqsis's
     EXPECT_DOUBLE_EQ(b.shadingRate, 1.0);
     // Primitives with the same attributes share them.
     EXPECT_EQ(p[0].attributes, p[2].attributes);

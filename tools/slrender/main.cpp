@@ -24,6 +24,8 @@ void printStats(const shadetree::render::RenderStats& s, int frame) {
     for (const std::string& f : s.gbufferFields) std::printf(" %s", f.c_str());
     std::printf("\n  pipelines: %d graphics, %d compute\n", s.graphicsPipelines, s.computePipelines);
     std::printf("  depth layers: %d\n", s.layers);
+    std::printf("  buckets: %d of %dx%d samples\n", s.buckets, s.bucketWidth, s.bucketHeight);
+    std::printf("  shading points: %zu (%zu where cells refined)\n", s.shadingPoints, s.refinedPoints);
     std::printf("  displacement: %d primitives tessellated (%zu patches), %d bump only\n", s.tessellatedPrimitives,
                 s.tessellatedPatches, s.bumpedPrimitives);
     if (!s.screenPasses.empty()) {

@@ -1,0 +1,281 @@
+#include "sample_passes.h"
+
+#include <string>
+
+namespace shadetree::render {
+namespace {
+
+// The bindings and push constants every pass declares (sample_passes.h).
+std::string header(int localX, int localY) {
+    std::string s = "#version 450\n#define REFINE_CONTRAST " + std::to_string(kRefineContrast) + "\n";
+    s += "layout(local_size_x = " + std::to_string(localX) + ", local_size_y = " + std::to_string(localY) + ") in;\n";
+    auto buffer = [&](SampleBinding b, const char* type, const char* name) {
+        s += "layout(std430, set = 0, binding = " + std::to_string(int(b)) + ") buffer B" + name + " { " + type + " " +
+             name + "[]; };\n";
+    };
+    buffer(kBindGBuffer, "float", "gbuffer");
+    buffer(kBindColor, "vec4", "color");
+    buffer(kBindRepresentative, "int", "representative");
+    buffer(kBindCounts, "int", "counts");
+    buffer(kBindLists, "uint", "lists");
+    buffer(kBindCells, "ivec4", "cells");
+    buffer(kBindAccum, "vec4", "accum");
+    buffer(kBindOpaque, "vec4", "opaque");
+    buffer(kBindNearestZ, "float", "nearestZ");
+    buffer(kBindWeights, "float", "weights");
+    buffer(kBindPixels, "vec4", "pixels");
+    buffer(kBindPixelZ, "float", "pixelZ");
+    buffer(kBindShaded, "vec4", "shaded");
+    buffer(kBindRefine, "int", "refine");
+    s += R"(layout(push_constant) uniform Push
+{
+    int width, height, originX, originY, frameWidth, frameHeight;
+    int stride, zOffset, materials, layer;
+    int samplesX, samplesY, reachX, reachY;
+    int pixelX0, pixelY0, pixelsWide, pixelsHigh;
+    int round;
+} push;
+int materialOf(int s) { return int(gbuffer[s * push.stride]); }
+int objectOf(int s) { return int(gbuffer[s * push.stride + 1]); }
+)";
+    return s;
+}
+
+// The representative of the shading cell `cell` (its first sample, bucket
+// coordinates) for a surface: the sample nearest the cell's centre that the
+// same material and object cover, the first in scan order among equals; -1
+// when none does. Buckets start on cell boundaries, so a cell lies wholly in
+// one bucket and the choice is the same in every bucket.
+constexpr const char* kFindRepresentative = R"(
+int findRepresentative(ivec2 cell, ivec2 size, int material, int object)
+{
+    int best = -1;
+    float bestDistance = 1e30;
+    vec2 centre = vec2(size) * 0.5;
+    for (int y = 0; y < size.y; ++y)
+        for (int x = 0; x < size.x; ++x) {
+            ivec2 q = cell + ivec2(x, y);
+            if (q.x < 0 || q.y < 0 || q.x >= push.width || q.y >= push.height) continue;
+            int j = q.y * push.width + q.x;
+            if (materialOf(j) != material || objectOf(j) != object) continue;
+            vec2 d = vec2(x, y) + 0.5 - centre;
+            float distance = dot(d, d);
+            if (distance < bestDistance) {
+                best = j;
+                bestDistance = distance;
+            }
+        }
+    return best;
+}
+// The bucket coordinates of the first sample of the cell holding sample `g` (frame coordinates).
+ivec2 cellOf(ivec2 g, ivec2 size)
+{
+    return ivec2(floor(vec2(g) / vec2(size))) * size - ivec2(push.originX, push.originY);
+}
+)";
+
+constexpr const char* kElect = R"(
+void main()
+{
+    int i = int(gl_GlobalInvocationID.x);
+    if (i >= push.width * push.height) return;
+    int material = materialOf(i);
+    if (material < 0) {
+        representative[i] = -1;
+        return;
+    }
+    int object = objectOf(i);
+    ivec2 size = cells[object].xy;
+    ivec2 g = ivec2(i % push.width + push.originX, i / push.width + push.originY);
+    int r = findRepresentative(cellOf(g, size), size, material, object);
+    representative[i] = r;
+    if (r == i) atomicAdd(counts[material], 1);
+}
+)";
+
+constexpr const char* kScatter = R"(
+void main()
+{
+    int i = int(gl_GlobalInvocationID.x);
+    if (i >= push.width * push.height) return;
+    if (push.round == 0 ? representative[i] != i : refine[i] != 2) return;
+    int material = materialOf(i);
+    int base = 3 * push.materials * push.round;
+    int k = atomicAdd(counts[base + push.materials + material], 1);
+    lists[counts[base + 2 * push.materials + material] + k] = uint(i);
+}
+)";
+
+constexpr const char* kContrast = R"(
+float contrast(vec4 a, vec4 b)
+{
+    vec4 pa = sqrt(max(a, 0.0) / (1.0 + max(a, 0.0))), pb = sqrt(max(b, 0.0) / (1.0 + max(b, 0.0)));
+    vec4 d = abs(pa - pb);
+    return max(max(d.x, d.y), max(d.z, d.w));
+}
+void main()
+{
+    int i = int(gl_GlobalInvocationID.x);
+    if (i >= push.width * push.height || representative[i] != i) return;
+    int material = materialOf(i), object = objectOf(i);
+    ivec2 size = cells[object].xy;
+    ivec2 c = cellOf(ivec2(i % push.width + push.originX, i / push.width + push.originY), size);
+    float worst = 0.0;
+    const ivec2 neighbours[4] = ivec2[4](ivec2(-1, 0), ivec2(1, 0), ivec2(0, -1), ivec2(0, 1));
+    for (int k = 0; k < 4; ++k) {
+        int q = findRepresentative(c + neighbours[k] * size, size, material, object);
+        if (q >= 0) worst = max(worst, contrast(color[i], color[q]));
+    }
+    refine[i] = worst > REFINE_CONTRAST ? 1 : 0;
+}
+)";
+
+constexpr const char* kRefine = R"(
+void main()
+{
+    int i = int(gl_GlobalInvocationID.x);
+    if (i >= push.width * push.height) return;
+    int r = representative[i];
+    if (r < 0 || refine[r] != 1) return;
+    int material = materialOf(i), object = objectOf(i);
+    ivec2 quarter = max(cells[object].xy / 2, ivec2(1));
+    int q = findRepresentative(cellOf(ivec2(i % push.width + push.originX, i / push.width + push.originY), quarter),
+                               quarter, material, object);
+    representative[i] = -2 - q;
+    if (q == i && i != r) {
+        refine[i] = 2;
+        atomicAdd(counts[3 * push.materials + material], 1);
+    }
+}
+)";
+
+// "smooth": the four cells around the sample, weighted bilinearly by where it
+// lies between their representatives (where a wholly covered cell has it: the
+// sample nearest its centre, the first of those); a cell the surface does not
+// cover gives the sample's own representative instead.
+constexpr const char* kSpread = R"(
+void main()
+{
+    int i = int(gl_GlobalInvocationID.x);
+    if (i >= push.width * push.height) return;
+    int r = representative[i];
+    if (r == -1) {
+        shaded[i] = vec4(0.0);
+        return;
+    }
+    if (r < -1) {
+        shaded[i] = color[-2 - r];
+        return;
+    }
+    int object = objectOf(i);
+    ivec4 cell = cells[object];
+    if (cell.z == 0) {
+        shaded[i] = color[r];
+        return;
+    }
+    int material = materialOf(i);
+    ivec2 g = ivec2(i % push.width + push.originX, i / push.width + push.originY);
+    vec2 representativeAt = vec2(cell.xy / 2) + 0.5 - vec2(1 - (cell.xy & 1));
+    vec2 f = (vec2(g) + 0.5 - representativeAt) / vec2(cell.xy);
+    vec2 c0 = floor(f);
+    vec2 w = f - c0;
+    vec4 sum = vec4(0.0);
+    for (int k = 0; k < 4; ++k) {
+        ivec2 c = ivec2(c0) + ivec2(k & 1, k >> 1);
+        int q = findRepresentative(c * cell.xy - ivec2(push.originX, push.originY), cell.xy, material, object);
+        float weight = ((k & 1) != 0 ? w.x : 1.0 - w.x) * ((k >> 1) != 0 ? w.y : 1.0 - w.y);
+        sum += weight * color[q >= 0 ? q : r];
+    }
+    shaded[i] = sum;
+}
+)";
+
+constexpr const char* kComposite = R"(
+void main()
+{
+    int i = int(gl_GlobalInvocationID.x);
+    if (i >= push.width * push.height || materialOf(i) < 0) return;
+    if (push.zOffset >= 0) nearestZ[i] = min(nearestZ[i], gbuffer[i * push.stride + push.zOffset]);
+    vec4 c = shaded[i];
+    if (push.layer == 0) opaque[i] = c;
+    else accum[i] += (1.0 - accum[i].a) * c;
+}
+)";
+
+// Samples outside the frame's sample grid do not count (the weights are
+// normalised over those that do), as at the image's borders.
+constexpr const char* kResolve = R"(
+void main()
+{
+    ivec2 p = ivec2(gl_GlobalInvocationID.xy);
+    if (p.x >= push.pixelsWide || p.y >= push.pixelsHigh) return;
+    ivec2 pixel = p + ivec2(push.pixelX0, push.pixelY0);
+    int tableWidth = push.samplesX + 2 * push.reachX;
+    vec4 sum = vec4(0.0);
+    float weightSum = 0.0;
+    for (int dj = -push.reachY; dj < push.samplesY + push.reachY; ++dj) {
+        int gj = pixel.y * push.samplesY + dj;
+        if (gj < 0 || gj >= push.frameHeight) continue;
+        for (int di = -push.reachX; di < push.samplesX + push.reachX; ++di) {
+            int gi = pixel.x * push.samplesX + di;
+            if (gi < 0 || gi >= push.frameWidth) continue;
+            float w = weights[(dj + push.reachY) * tableWidth + di + push.reachX];
+            if (w == 0.0) continue;
+            int s = (gj - push.originY) * push.width + gi - push.originX;
+            vec4 a = accum[s];
+            sum += w * (a + (1.0 - a.a) * opaque[s]);
+            weightSum += w;
+        }
+    }
+    float z = 1.0 / 0.0;
+    for (int dj = 0; dj < push.samplesY; ++dj)
+        for (int di = 0; di < push.samplesX; ++di) {
+            int s = (pixel.y * push.samplesY + dj - push.originY) * push.width + pixel.x * push.samplesX + di - push.originX;
+            z = min(z, nearestZ[s]);
+        }
+    int o = p.y * push.pixelsWide + p.x;
+    pixels[o] = weightSum > 0.0 ? sum / weightSum : vec4(0.0);
+    pixelZ[o] = z;
+}
+)";
+
+}  // namespace
+
+const char* samplePassName(SamplePass pass) {
+    switch (pass) {
+        case SamplePass::Elect: return "elect";
+        case SamplePass::Scatter: return "scatter";
+        case SamplePass::Contrast: return "contrast";
+        case SamplePass::Refine: return "refine";
+        case SamplePass::Spread: return "spread";
+        case SamplePass::Composite: return "composite";
+        case SamplePass::Resolve: return "resolve";
+    }
+    return "?";
+}
+
+std::string samplePassGlsl(SamplePass pass) {
+    switch (pass) {
+        case SamplePass::Elect: return header(64, 1) + kFindRepresentative + kElect;
+        case SamplePass::Scatter: return header(64, 1) + kScatter;
+        case SamplePass::Contrast: return header(64, 1) + kFindRepresentative + kContrast;
+        case SamplePass::Refine: return header(64, 1) + kFindRepresentative + kRefine;
+        case SamplePass::Spread: return header(64, 1) + kFindRepresentative + kSpread;
+        case SamplePass::Composite: return header(64, 1) + kComposite;
+        case SamplePass::Resolve: return header(8, 8) + kResolve;
+    }
+    return {};
+}
+
+void samplePassGroups(SamplePass pass, const SamplePassPush& push, unsigned groups[3]) {
+    groups[2] = 1;
+    if (pass == SamplePass::Resolve) {
+        groups[0] = unsigned(push.pixelsWide + 7) / 8;
+        groups[1] = unsigned(push.pixelsHigh + 7) / 8;
+        return;
+    }
+    groups[0] = unsigned(push.width * push.height + 63) / 64;
+    groups[1] = 1;
+}
+
+}  // namespace shadetree::render

@@ -1,0 +1,82 @@
+// The renderer's own compute passes over a bucket's samples (docs/renderer.md,
+// "Buckets" and "Shading sharing"): between the G-buffer pass and the image.
+//
+//   elect      each sample finds the representative of its shading cell: the
+//              sample nearest the cell's centre covered by the same surface;
+//              representatives are counted per material
+//   scatter    the representatives into per-material pixel lists (the
+//              lighting pass shades only them)
+//   contrast   each representative compares its colour with its neighbouring
+//              cells' (same surface): past kRefineContrast, its cell refines
+//   refine     the samples of a refining cell take the representatives of
+//              its quarters (half the cell per side, at least one sample),
+//              and those not yet shaded are counted; a second scatter and
+//              lighting pass shade them (pixels where the shading changes
+//              fast, texture and pattern edges, get more shading points)
+//   spread     every sample takes its representative's colour (or, for
+//              ShadingInterpolation "smooth", the bilinear blend of the
+//              neighbouring cells' representatives), into kBindShaded
+//   composite  a layer's colours into the frame's layers: the opaque layer
+//              kept, transparent ones accumulated front to back; the nearest depth
+//   resolve    the pixel filter over the samples (a table of weights made on
+//              the CPU in double precision), and the nearest depth per pixel
+//
+// All of them share one set of bindings (SampleBinding) and one push-constant
+// block (SamplePassPush), defined here once for the C++ and the GLSL.
+#pragma once
+
+#include <string>
+
+namespace shadetree::render {
+
+enum SampleBinding : int {
+    kBindGBuffer = 0,    // float records, the G-buffer's stride per sample
+    kBindColor = 1,      // vec4 per sample: the lit colour (premultiplied Ci, alpha)
+    // int per sample: the sample whose shading it takes, -1 where no surface; after the refine pass,
+    // -2 - s in refined cells (s the quarter's representative)
+    kBindRepresentative = 2,
+    kBindCounts = 3,     // ints, per round (of 3 * materials): per material its count, then its cursor, then its list offset
+    kBindLists = 4,      // uint: the samples each material's lighting pass shades
+    kBindCells = 5,      // ivec4 per object: shading cell width, height (samples), smooth, 0
+    kBindAccum = 6,      // vec4 per sample: the transparent layers composited so far
+    kBindOpaque = 7,     // vec4 per sample: the opaque layer
+    kBindNearestZ = 8,   // float per sample: the nearest surface's camera-space z
+    kBindWeights = 9,    // float: the pixel filter table (pixel_filter.h)
+    kBindPixels = 10,    // vec4 per output pixel of the bucket
+    kBindPixelZ = 11,    // float per output pixel of the bucket
+    kBindShaded = 12,    // vec4 per sample: every sample's colour after the spread
+    kBindRefine = 13,    // int per sample: 1 at a representative whose cell refines; 2 at a sample the refinement shades
+    kSampleBindingCount = 14,
+};
+
+struct SamplePassPush {
+    int width, height;            // the bucket's sample grid
+    int originX, originY;         // its first sample in the frame's sample grid
+    int frameWidth, frameHeight;  // the frame's sample grid
+    int stride;                   // G-buffer floats per sample
+    int zOffset;                  // where P.z lies in a G-buffer record (-1: no P)
+    int materials;
+    int layer;                    // 0: the opaque layer
+    int samplesX, samplesY;       // per pixel
+    int reachX, reachY;           // the filter's reach beyond a pixel, in samples
+    int pixelX0, pixelY0;         // the bucket's first output pixel
+    int pixelsWide, pixelsHigh;   // its output pixels
+    int round;                    // scatter: 0 the cells' representatives, 1 the refinement's
+};
+
+// A cell refines when its representative's colour and a neighbouring cell's
+// differ by more than this (the largest channel of sqrt(c / (1 + c)): about
+// perceptual, and bounded for HDR values).
+constexpr float kRefineContrast = 0.01f;
+
+enum class SamplePass { Elect, Scatter, Contrast, Refine, Spread, Composite, Resolve };
+constexpr SamplePass kSamplePasses[] = {SamplePass::Elect,  SamplePass::Scatter,   SamplePass::Contrast, SamplePass::Refine,
+                                        SamplePass::Spread, SamplePass::Composite, SamplePass::Resolve};
+
+const char* samplePassName(SamplePass pass);
+// GLSL 4.50 compute source of a pass.
+std::string samplePassGlsl(SamplePass pass);
+// Work groups of a pass over a bucket.
+void samplePassGroups(SamplePass pass, const SamplePassPush& push, unsigned groups[3]);
+
+}  // namespace shadetree::render
