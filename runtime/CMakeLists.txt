@@ -19,5 +19,8 @@ add_subdirectory(rib)
 # Tessellation of the scene's primitives (shadetree_geometry).
 add_subdirectory(geometry)
 
+# Image files: the display drivers, texture reading, the OpenImageIO module (shadetree_io).
+add_subdirectory(io)
+
 # The deferred renderer (shadetree_render).
 add_subdirectory(render)

@@ -12,7 +12,10 @@ PACKAGES=(
   libboost-wave-dev libboost-atomic-dev libboost-thread-dev libboost-chrono-dev libboost-date-time-dev
   # renderer
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers libglfw3-dev libglm-dev
-  libtinygltf-dev libopenimageio-dev openimageio-tools libosd-dev zlib1g-dev
+  libtinygltf-dev libosd-dev zlib1g-dev
+  # image files: the display drivers and texture reading; OpenImageIO (a module
+  # loaded on first use) makes textures and reads other formats; xxHash keys made textures
+  libtiff-dev libopenexr-dev libpng-dev libxxhash-dev libopenimageio-dev openimageio-tools
   # command line, data
   libcli11-dev nlohmann-json3-dev
   # tests

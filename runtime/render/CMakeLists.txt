@@ -1,12 +1,4 @@
 # The deferred renderer (shadetree_render): frames of the scene graph to images.
-find_package(OpenImageIO CONFIG REQUIRED)
-# Debian's OpenImageIO target lists /usr/include/opencv4, which exists only
-# with OpenCV's headers installed; CMake's generate step fails on it.
-get_target_property(oiio_includes OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
-if(oiio_includes)
-  list(FILTER oiio_includes EXCLUDE REGEX "opencv4")
-  set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${oiio_includes}")
-endif()
 add_library(shadetree_render STATIC
   camera.cpp
   shader_library.cpp
@@ -18,5 +10,5 @@ add_library(shadetree_render STATIC
 )
 target_include_directories(shadetree_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shadetree_render PUBLIC shadetree_runtime shadetree_scene shadetree_geometry shadetree_compiler
-                      PRIVATE OpenImageIO::OpenImageIO)
+                      PRIVATE shadetree_io)
 target_compile_options(shadetree_render PRIVATE -Wno-missing-field-initializers)

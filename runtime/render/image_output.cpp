@@ -1,11 +1,12 @@
 #include "image_output.h"
 
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 
+#include "runtime/io/exr_files.h"
+#include "runtime/io/png_files.h"
+#include "runtime/io/tiff_files.h"
 #include "runtime/render/camera.h"
 
 namespace shadetree::render {
@@ -29,18 +30,18 @@ float ditherAt(size_t i) {
 }
 
 // A scene::Matrix (m[c][r] is element (r, c) of RenderMan's row-vector
-// matrix) as an Imath M44f attribute, row-major.
-void putMatrixAttribute(OIIO::ImageSpec& spec, const char* name, const scene::Matrix& m) {
-    float f[16];
+// matrix) as a file's row-major one.
+io::Matrix44 fileMatrix(const scene::Matrix& m) {
+    io::Matrix44 f;
     for (int r = 0; r < 4; ++r)
-        for (int c = 0; c < 4; ++c) f[4 * r + c] = float(m[c][r]);
-    spec.attribute(name, OIIO::TypeMatrix44, f);
+        for (int c = 0; c < 4; ++c) f[size_t(4 * r + c)] = float(m[c][r]);
+    return f;
 }
 
 // The camera the image was rendered with, as prman and OpenImageIO record it
 // (a shadow map needs it to be looked up): world to camera, world to screen
 // with x and y in [-1, 1] over the image (y up), world to NDC.
-void recordCamera(OIIO::ImageSpec& spec, const scene::Camera& camera, int width, int height) {
+io::CameraMatrices recordedCamera(const scene::Camera& camera, int width, int height) {
     const Projection p = makeProjection(camera, width, height);
     const double l = p.screenWindow[0], r = p.screenWindow[1], b = p.screenWindow[2], t = p.screenWindow[3];
     scene::Matrix unit(1.0);  // the screen window onto [-1, 1]^2 (`v * M`: m[out][in])
@@ -48,9 +49,11 @@ void recordCamera(OIIO::ImageSpec& spec, const scene::Camera& camera, int width,
     unit[0][3] = -(r + l) / (r - l);
     unit[1][1] = 2.0 / (t - b);
     unit[1][3] = -(t + b) / (t - b);
-    putMatrixAttribute(spec, "worldtocamera", camera.worldToCamera);
-    putMatrixAttribute(spec, "worldtoscreen", camera.worldToCamera * p.cameraToScreen * unit);
-    putMatrixAttribute(spec, "worldtoNDC", camera.worldToCamera * p.cameraToNdc);
+    io::CameraMatrices m;
+    m.worldToCamera = fileMatrix(camera.worldToCamera);
+    m.worldToScreen = fileMatrix(camera.worldToCamera * p.cameraToScreen * unit);
+    m.worldToNdc = fileMatrix(camera.worldToCamera * p.cameraToNdc);
+    return m;
 }
 
 // The channels of the display's mode that this renderer writes ("R", "G", "B",
@@ -62,43 +65,56 @@ std::vector<std::string> displayChannels(const scene::Display& display) {
     return channels;
 }
 
-}  // namespace
+// The display drivers (RISpec 3.2 section 4.1.3's Display types). "file",
+// "tiff", "zfile" and a type this renderer does not have write TIFF unless
+// the file's extension is .exr or .png; "shadow" writes a TIFF shadow map
+// that shadow() reads directly; "framebuffer" would open a window.
+enum class Driver { Tiff, Exr, Png, ShadowMap, Framebuffer };
 
-bool checkDisplay(const scene::Display& display, const std::string& pathOverride, std::string& error) {
-    // The RIB's place when the RIB names the file; none for the command line's -o.
-    const std::string at = pathOverride.empty() ? display.origin.prefix() : std::string();
-    const std::string path = pathOverride.empty() ? display.name : pathOverride;
-    if (displayChannels(display).empty()) {
-        error = at + "Display \"" + display.name + "\": the mode \"" + display.mode +
-                "\" has no channel this renderer writes (rgb, rgba, z)";
-        return false;
-    }
-    const fs::path folder = fs::path(path).parent_path();
-    std::error_code ec;
-    if (!folder.empty() && !fs::is_directory(folder, ec)) {
-        error = at + "cannot write '" + path + "': " +
-                (fs::exists(folder, ec) ? "'" + folder.string() + "' is not a folder" : "there is no folder '" + folder.string() + "'");
-        return false;
-    }
-    return true;
+bool knownType(const std::string& type) {
+    for (const char* t : {"", "file", "tiff", "exr", "openexr", "png", "zfile", "shadow", "framebuffer"})
+        if (type == t) return true;
+    return false;
 }
 
-bool writeDisplay(const Image& image, const scene::Display& display, const scene::Camera& camera,
-                  const std::string& pathOverride, std::string& error) {
-    const std::string path = pathOverride.empty() ? display.name : pathOverride;
-    const std::string mode = lower(display.mode.empty() ? "rgba" : display.mode);
-    if (!checkDisplay(display, pathOverride, error)) return false;
-    const std::vector<std::string> channels = displayChannels(display);
-    const bool depth = mode == "z";
+// `overridden`: the command line's -o names the file, which is written whatever the type.
+Driver driverFor(const scene::Display& display, const std::string& path, bool overridden) {
+    const std::string type = lower(display.type);
+    const std::string ext = lower(fs::path(path).extension().string());
+    if (type == "framebuffer" && !overridden) return Driver::Framebuffer;
+    if (ext == ".exr" || type == "exr" || type == "openexr") return Driver::Exr;
+    if (ext == ".png" || type == "png") return Driver::Png;
+    if (type == "shadow") return Driver::ShadowMap;
+    return Driver::Tiff;
+}
+
+const char* formatName(Driver d) {
+    switch (d) {
+        case Driver::Exr: return "OpenEXR";
+        case Driver::Png: return "PNG";
+        case Driver::Framebuffer: return "nothing";
+        case Driver::Tiff:
+        case Driver::ShadowMap: break;
+    }
+    return "TIFF";
+}
+
+// The display's pixels after Exposure and Quantize, in the sample type its
+// driver writes (the integer values themselves for 8 and 16 bits).
+io::ImageToWrite displayImage(const Image& image, const scene::Display& display, const scene::Camera& camera, Driver driver) {
+    io::ImageToWrite out;
+    out.width = image.width;
+    out.height = image.height;
+    out.channels = displayChannels(display);
+    const bool depth = lower(display.mode) == "z";
     const scene::Quantize& q = depth ? camera.quantizeZ : camera.quantizeRgba;
     const bool quantize = q.one != 0;
-    const int nc = int(channels.size());
-    const size_t npix = size_t(image.width) * image.height;
-    std::vector<float> pixels(npix * nc);
+    const size_t nc = out.channels.size(), npix = size_t(image.width) * image.height;
+    out.pixels.resize(npix * nc);
     for (size_t p = 0; p < npix; ++p)
-        for (int c = 0; c < nc; ++c) {
+        for (size_t c = 0; c < nc; ++c) {
             float v;
-            const std::string& ch = channels[c];
+            const std::string& ch = out.channels[c];
             if (ch == "Z") {
                 v = image.z[p];
             } else if (ch == "A") {
@@ -112,49 +128,106 @@ bool writeDisplay(const Image& image, const scene::Display& display, const scene
                 v = std::round(float(q.one) * v + float(q.dither) * ditherAt(p * nc + c) * 2.0f);
                 v = std::clamp(v, float(q.min), float(q.max));
             }
-            pixels[p * nc + c] = v;
+            out.pixels[p * nc + c] = v;
         }
 
-    std::string ext = lower(fs::path(path).extension().string());
-    std::string type = lower(display.type);
-    std::string format = ext == ".exr" || type == "exr" || type == "openexr" ? "openexr"
-                         : ext == ".png" || type == "png"                    ? "png"
-                                                                             : "tiff";
-    OIIO::TypeDesc pixelType = OIIO::TypeDesc::FLOAT;
-    if (quantize) pixelType = q.max <= 255 ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::UINT16;
-    if (format == "png" && !quantize) pixelType = OIIO::TypeDesc::UINT16;  // PNG has no float
-    std::vector<float> scaled = pixels;
-    // OIIO converts from float in [0, 1] to the integer range.
-    if (pixelType != OIIO::TypeDesc::FLOAT) {
-        const float range = pixelType == OIIO::TypeDesc::UINT8 ? 255.0f : 65535.0f;
-        for (float& v : scaled) v = quantize ? v / range : std::clamp(v, 0.0f, 1.0f);
-    }
-    OIIO::ImageSpec spec(image.width, image.height, nc, pixelType);
-    spec.channelnames = channels;
-    // No time stamp: the same scene gives the same bytes (OpenImageIO would write the current time).
-    spec.attribute("DateTime", "");
-    if (nc == 4 || (nc == 2 && channels[1] == "A")) spec.alpha_channel = nc - 1;
-    if (depth) spec.z_channel = 0;
-    recordCamera(spec, camera, image.width, image.height);
+    out.type = io::SampleType::Float;
+    if (quantize) out.type = q.max <= 255 ? io::SampleType::UInt8 : io::SampleType::UInt16;
+    bool half = false;
     for (const scene::Value& v : display.params)
-        if (v.name == "exrpixeltype" && !v.strings.empty() && v.strings[0] == "half" && !quantize)
-            spec.set_format(OIIO::TypeDesc::HALF);
+        if (v.name == "exrpixeltype" && !v.strings.empty() && v.strings[0] == "half") half = true;
+    if (half && !quantize) out.type = io::SampleType::Half;
+    if (driver == Driver::Png && !quantize) {
+        // PNG has no float: 16 bits over [0, 1].
+        out.type = io::SampleType::UInt16;
+        for (float& v : out.pixels) v = std::clamp(v, 0.0f, 1.0f) * 65535.0f;
+    }
+    if (driver == Driver::Exr && quantize) {
+        // OpenEXR has no 8- or 16-bit integers: the quantized value over its range, as half.
+        const float range = out.type == io::SampleType::UInt8 ? 255.0f : 65535.0f;
+        for (float& v : out.pixels) v = std::clamp(v, 0.0f, range) / range;
+        out.type = io::SampleType::Half;
+    }
+    out.camera = recordedCamera(camera, image.width, image.height);
+    if (driver == Driver::ShadowMap) out.textureFormat = "Shadow";
+    return out;
+}
 
+bool writeWith(Driver driver, const std::string& path, const io::ImageToWrite& image, std::string& error) {
+    switch (driver) {
+        case Driver::Exr: return io::writeExr(path, image, error);
+        case Driver::Png: return io::writePng(path, image, error);
+        case Driver::Tiff:
+        case Driver::ShadowMap: return io::writeTiff(path, image, error);
+        case Driver::Framebuffer: return true;
+    }
+    return true;
+}
+
+}  // namespace
+
+bool checkDisplay(const scene::Display& display, const std::string& pathOverride, std::string& error) {
+    // The RIB's place when the RIB names the file; none for the command line's -o.
+    const std::string at = pathOverride.empty() ? display.origin.prefix() : std::string();
+    const std::string path = pathOverride.empty() ? display.name : pathOverride;
+    if (displayChannels(display).empty()) {
+        error = at + "Display \"" + display.name + "\": the mode \"" + display.mode +
+                "\" has no channel this renderer writes (rgb, rgba, z)";
+        return false;
+    }
+    if (driverFor(display, path, !pathOverride.empty()) == Driver::Framebuffer) return true;  // no file
+    const fs::path folder = fs::path(path).parent_path();
+    std::error_code ec;
+    if (!folder.empty() && !fs::is_directory(folder, ec)) {
+        error = at + "cannot write '" + path + "': " +
+                (fs::exists(folder, ec) ? "'" + folder.string() + "' is not a folder" : "there is no folder '" + folder.string() + "'");
+        return false;
+    }
+    return true;
+}
+
+std::string displayWarning(const scene::Display& display, const std::string& pathOverride) {
+    const std::string at = display.origin.prefix();
+    const std::string path = pathOverride.empty() ? display.name : pathOverride;
+    const Driver driver = driverFor(display, path, !pathOverride.empty());
+    if (driver == Driver::Framebuffer)
+        return at + "warning: Display \"" + display.name + "\" \"framebuffer\": this renderer opens no window yet; "
+                    "nothing is written for it (a \"file\" display, or -o, writes the image)";
+    if (!knownType(lower(display.type)))
+        return at + "warning: Display \"" + display.name + "\": no display type \"" + display.type +
+               "\" (file, tiff, exr, openexr, png, zfile, shadow, framebuffer); it is written as " + formatName(driver);
+    if (driver == Driver::Png && displayChannels(display).size() > 4)
+        return at + "warning: Display \"" + display.name + "\": PNG holds at most four channels; the mode \"" +
+               display.mode + "\" is written as its first four";
+    return {};
+}
+
+bool writeDisplay(const Image& image, const scene::Display& display, const scene::Camera& camera,
+                  const std::string& pathOverride, std::string& error) {
+    const std::string path = pathOverride.empty() ? display.name : pathOverride;
+    if (!checkDisplay(display, pathOverride, error)) return false;
+    const Driver driver = driverFor(display, path, !pathOverride.empty());
+    if (driver == Driver::Framebuffer) return true;  // displayWarning says so before the render
+    io::ImageToWrite pixels = displayImage(image, display, camera, driver);
+    if (driver == Driver::Png && pixels.channels.size() > 4) {
+        const size_t nc = pixels.channels.size();
+        std::vector<float> four;
+        four.reserve(pixels.pixels.size() / nc * 4);
+        for (size_t i = 0; i < pixels.pixels.size(); i += nc) four.insert(four.end(), &pixels.pixels[i], &pixels.pixels[i] + 4);
+        pixels.pixels = std::move(four);
+        pixels.channels.resize(4);
+    }
+
+    // Written under a temporary name and renamed: a failure leaves no half file.
     const fs::path target(path);
     fs::path tmp = target;
     tmp.replace_filename("." + target.filename().string() + ".tmp" + target.extension().string());
-    auto out = OIIO::ImageOutput::create(format);
-    if (!out) {
-        error = "cannot write '" + path + "': " + OIIO::geterror();
-        return false;
-    }
-    if (!out->open(tmp.string(), spec) || !out->write_image(OIIO::TypeDesc::FLOAT, scaled.data()) || !out->close()) {
-        error = "cannot write '" + path + "': " + out->geterror();
-        std::error_code ec;
+    std::error_code ec;
+    if (!writeWith(driver, tmp.string(), pixels, error)) {
+        error = "cannot write '" + path + "': " + error;
         fs::remove(tmp, ec);
         return false;
     }
-    std::error_code ec;
     fs::rename(tmp, target, ec);
     if (ec) {
         error = "cannot write '" + path + "': " + ec.message();

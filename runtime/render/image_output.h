@@ -1,5 +1,8 @@
 // Writing a rendered image as a Display asks (RISpec 3.2 section 4.1.3):
-// the mode's channels, Exposure, then Quantize, through OpenImageIO. The file
+// the mode's channels, Exposure, then Quantize, through the display type's
+// driver: TIFF ("file", "tiff", "zfile"; "shadow" as a shadow map), OpenEXR
+// ("exr", "openexr") or PNG ("png"), a .exr or .png name choosing its format
+// for the TIFF types. "framebuffer" writes nothing (no window yet). The file
 // is written under a temporary name and renamed, so a failure leaves no half
 // file.
 #pragma once
@@ -14,6 +17,10 @@ namespace shadetree::render {
 // False, with a located message, for a display with no channel to write or
 // whose file would go into a folder that is not there. `path` as for writeDisplay.
 bool checkDisplay(const scene::Display& display, const std::string& path, std::string& error);
+
+// A located warning for a display written other than it asks (a framebuffer,
+// a type this renderer does not have), else empty. `path` as for writeDisplay.
+std::string displayWarning(const scene::Display& display, const std::string& path);
 
 // `path` overrides display.name when not empty.
 bool writeDisplay(const Image& image, const scene::Display& display, const scene::Camera& camera,

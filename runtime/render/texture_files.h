@@ -3,8 +3,10 @@
 // nothing: channel k of the file is component k), rows top first, and the
 // wrap modes the file records ("wrapmodes", as make_texture writes them).
 // Shadow maps (textureformat "Shadow", as MakeShadow writes them) also give
-// the camera they were rendered with: OpenImageIO's "worldtocamera" and
+// the camera they were rendered with: Pixar's "worldtocamera" and
 // "worldtoscreen" (screen x, y in [-1, 1] over the image, y up).
+// TIFFs are read with libtiff; other formats (a user's .exr, .png, .jpg)
+// through OpenImageIO, whose module is loaded on the first such file.
 #pragma once
 
 #include <optional>

@@ -1,15 +1,15 @@
 #include "texture_jobs.h"
 
-#include <OpenImageIO/imagebufalgo.h>
-#include <OpenImageIO/imageio.h>
+#define XXH_INLINE_ALL
+#include <xxhash.h>
 
-#include <algorithm>
-#include <cmath>
+#include <cstdio>
 #include <filesystem>
-
-#include <glm/glm.hpp>
+#include <fstream>
 #include <sstream>
 
+#include "runtime/io/oiio_module.h"
+#include "runtime/io/tiff_files.h"
 #include "runtime/scene/files.h"
 
 namespace shadetree::render {
@@ -34,47 +34,72 @@ std::string wrapName(const std::string& w) {
     return "black";
 }
 
-// MakeCubeFaceEnvironment: the six views (px nx py ny pz nz, each seen from
-// the origin with the job's fov) resampled into one lat-long map, which
-// environment() reads like any other (OpenImageIO makes no cube maps). Each
-// face's camera is the +z view turned to its axis: +x, -x and -z keep y up
-// (their right is -z, +z and -x), +y has -z up, -y has +z up, both with x right.
-bool cubeFacesToLatLong(const scene::TextureJob& job, OIIO::ImageBuf& latlong, std::string& error) {
-    std::vector<OIIO::ImageBuf> faces;
-    for (const std::string& in : job.inputs) {
-        faces.emplace_back(in);
-        if (!faces.back().read(0, 0, true, OIIO::TypeDesc::FLOAT)) {
-            error = "cannot read '" + in + "': " + faces.back().geterror();
-            return false;
-        }
+io::MakeTextureRequest requestFor(const scene::TextureJob& job) {
+    using Kind = scene::TextureJob::Kind;
+    using Mode = io::MakeTextureRequest::Mode;
+    io::MakeTextureRequest request;
+    request.inputs = job.inputs;
+    request.filter = job.filter.name;
+    request.fov = job.fov;
+    std::string wrapS = wrapName(job.sWrap), wrapT = wrapName(job.tWrap);
+    if (job.kind == Kind::LatLongEnvironment || job.kind == Kind::CubeFaceEnvironment) {
+        request.mode = job.kind == Kind::CubeFaceEnvironment ? Mode::CubeFaces : Mode::LatLongEnvironment;
+        wrapS = "periodic";  // around the horizon
+        wrapT = "clamp";     // at the poles
+    } else if (job.kind == Kind::Shadow) {
+        request.mode = Mode::Shadow;  // the zfile's depth as a float map, not filtered between texels
+        wrapS = wrapT = "clamp";
     }
-    const int size = std::max(1, faces[0].spec().width);
-    const int channels = std::min(4, faces[0].spec().nchannels);
-    OIIO::ImageSpec spec(4 * size, 2 * size, channels, OIIO::TypeDesc::FLOAT);
-    latlong.reset(spec);
-    struct Axes {
-        glm::dvec3 forward, right, up;
-    };
-    const Axes axes[6] = {{{1, 0, 0}, {0, 0, -1}, {0, 1, 0}}, {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}},
-                          {{0, 1, 0}, {1, 0, 0}, {0, 0, -1}}, {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}},
-                          {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}},  {{0, 0, -1}, {-1, 0, 0}, {0, 1, 0}}};
-    const double halfWidth = std::tan(std::clamp(job.fov, 1.0, 179.0) * M_PI / 360.0);
-    std::vector<float> pixel(size_t(std::max(channels, 1)));
-    for (int j = 0; j < spec.height; ++j)
-        for (int i = 0; i < spec.width; ++i) {
-            // The lat-long convention of environment(): s = 0.5 + atan2(y, x) / 2pi, t = acos(z) / pi.
-            const double phi = ((i + 0.5) / spec.width - 0.5) * 2 * M_PI, theta = (j + 0.5) / spec.height * M_PI;
-            const glm::dvec3 d(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
-            int best = 0;
-            for (int f = 1; f < 6; ++f)
-                if (glm::dot(d, axes[f].forward) > glm::dot(d, axes[best].forward)) best = f;
-            const double depth = glm::dot(d, axes[best].forward);
-            const double x = glm::dot(d, axes[best].right) / (depth * halfWidth);
-            const double y = glm::dot(d, axes[best].up) / (depth * halfWidth);
-            faces[size_t(best)].interppixel_NDC(float(0.5 * (x + 1)), float(0.5 * (1 - y)), pixel.data(), OIIO::ImageBuf::WrapClamp);
-            latlong.setpixel(i, j, pixel.data(), channels);
-        }
-    return true;
+    request.wrapModes = wrapS + "," + wrapT;
+    return request;
+}
+
+// The made file records what it was made from: a hash of the inputs' bytes
+// and of every option of the request, in its ImageDescription. The same key
+// in the file there means the request would make the same file again.
+constexpr const char* kKeyPrefix = "shadetree-make-key:";
+
+bool hashFile(XXH3_state_t* state, const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return false;
+    std::vector<char> chunk(1 << 20);
+    uint64_t size = 0;
+    while (in.read(chunk.data(), std::streamsize(chunk.size())) || in.gcount() > 0) {
+        XXH3_128bits_update(state, chunk.data(), size_t(in.gcount()));
+        size += uint64_t(in.gcount());
+    }
+    XXH3_128bits_update(state, &size, sizeof size);  // where one input ends and the next begins
+    return !in.bad();
+}
+
+std::string requestKey(const scene::TextureJob& job, const io::MakeTextureRequest& request) {
+    std::ostringstream options;
+    options << "v1 " << int(request.mode) << ' ' << request.filter << ' ' << job.filter.width << ' ' << job.filter.height
+            << ' ' << request.wrapModes << ' ' << request.fov << ' ' << request.inputs.size();
+    for (const scene::Value& v : job.params) {
+        options << " \"" << v.name << "\"";
+        for (double d : v.numbers) options << ' ' << d;
+        for (const std::string& s : v.strings) options << " \"" << s << '"';
+    }
+    XXH3_state_t* state = XXH3_createState();
+    XXH3_128bits_reset(state);
+    const std::string text = options.str();
+    XXH3_128bits_update(state, text.data(), text.size());
+    bool read = true;
+    for (const std::string& in : request.inputs) read = hashFile(state, in) && read;
+    const XXH128_hash_t h = XXH3_128bits_digest(state);
+    XXH3_freeState(state);
+    if (!read) return {};  // making it will say what is wrong with the input
+    char hex[33];
+    std::snprintf(hex, sizeof hex, "%016llx%016llx", (unsigned long long)h.high64, (unsigned long long)h.low64);
+    return std::string(kKeyPrefix) + hex;
+}
+
+bool alreadyMade(const std::string& output, const std::string& key) {
+    if (key.empty()) return false;
+    std::error_code ec;
+    if (!fs::is_regular_file(output, ec)) return false;
+    return io::readTiffDescription(output).find(key) != std::string::npos;
 }
 
 TextureJobResult makeTextureFile(const scene::TextureJob& job);
@@ -109,46 +134,34 @@ TextureJobResult makeTextureFile(const scene::TextureJob& job) {
             r.error = at + request + ": cannot read '" + in + "': " + why;
             return r;
         }
-    OIIO::ImageBuf cube;
-    if (job.kind == scene::TextureJob::Kind::CubeFaceEnvironment) {
-        std::string why;
-        if (job.inputs.size() != 6) why = "it needs six face images, not " + std::to_string(job.inputs.size());
-        else cubeFacesToLatLong(job, cube, why);
-        if (!why.empty()) {
-            r.error = at + request + ": " + why;
-            return r;
-        }
+    if (job.kind == scene::TextureJob::Kind::CubeFaceEnvironment && job.inputs.size() != 6) {
+        r.error = at + request + ": it needs six face images, not " + std::to_string(job.inputs.size());
+        return r;
+    }
+    io::MakeTextureRequest make = requestFor(job);
+    make.description = requestKey(job, make);
+    if (alreadyMade(job.output, make.description)) {
+        r.ok = true;
+        r.upToDate = true;
+        return r;
     }
 
-    OIIO::ImageSpec config;
-    config.attribute("maketx:fileformatname", "tiff");
-    config.attribute("maketx:filtername", job.filter.name);
-    config.attribute("maketx:highlightcomp", 0);
-    std::string wrapS = wrapName(job.sWrap), wrapT = wrapName(job.tWrap);
-    OIIO::ImageBufAlgo::MakeTextureMode mode = OIIO::ImageBufAlgo::MakeTxTexture;
-    if (job.kind == scene::TextureJob::Kind::LatLongEnvironment || job.kind == scene::TextureJob::Kind::CubeFaceEnvironment) {
-        mode = OIIO::ImageBufAlgo::MakeTxEnvLatl;
-        wrapS = "periodic";  // around the horizon
-        wrapT = "clamp";     // at the poles
-    } else if (job.kind == scene::TextureJob::Kind::Shadow) {
-        mode = OIIO::ImageBufAlgo::MakeTxShadow;  // the zfile's depth as a float map, not filtered between texels
-        wrapS = wrapT = "clamp";
+    std::string why;
+    const io::OiioModule* oiio = io::oiioModule(why);
+    if (!oiio) {
+        r.error = at + request + ": " + why;
+        return r;
     }
-    config.attribute("wrapmodes", wrapS + "," + wrapT);
-
     const fs::path target(job.output);
     fs::path tmp = target;
     tmp.replace_filename("." + target.filename().string() + ".tmp");
-    std::ostringstream log;
-    const bool ok = job.kind == scene::TextureJob::Kind::CubeFaceEnvironment
-                        ? OIIO::ImageBufAlgo::make_texture(mode, cube, tmp.string(), config, &log)
-                        : OIIO::ImageBufAlgo::make_texture(mode, job.inputs[0], tmp.string(), config, &log);
+    make.output = tmp.string();
     std::error_code ec;
-    if (!ok) {
-        std::string why = OIIO::geterror();
-        if (why.empty()) why = log.str();
-        while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
-        r.error = at + request + ": cannot make '" + job.output + "' from '" + job.inputs[0] + "': " + why;
+    if (!oiio->makeTexture(make, why)) {
+        r.error = at + request + ": " +
+                  (job.kind == scene::TextureJob::Kind::CubeFaceEnvironment && why.rfind("cannot read", 0) == 0
+                       ? why
+                       : "cannot make '" + job.output + "' from '" + job.inputs[0] + "': " + why);
         fs::remove(tmp, ec);
         return r;
     }

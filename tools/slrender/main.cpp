@@ -6,6 +6,7 @@
 #include <set>
 #include <string>
 
+#include "runtime/io/oiio_module.h"
 #include "runtime/render/image_output.h"
 #include "runtime/render/renderer.h"
 #include "runtime/render/texture_jobs.h"
@@ -93,14 +94,17 @@ int main(int argc, char** argv) {
         }
         return outputs;
     };
-    // A file that cannot be written is an error before any frame renders.
+    // A file that cannot be written is an error before any frame renders, and
+    // a display written other than it asks is said before too.
     for (size_t i = 0; i < rib.scene.steps.size(); ++i)
         if (rib.scene.steps[i].frame)
-            for (const Output& o : outputsOf(i))
+            for (const Output& o : outputsOf(i)) {
                 if (std::string why; !shadetree::render::checkDisplay(o.display, o.path, why)) {
                     std::cerr << "slrender: error: " << why << "\n";
                     return kExitErrors;
                 }
+                if (std::string w = shadetree::render::displayWarning(o.display, o.path); !w.empty()) std::cerr << w << "\n";
+            }
 
     shadetree::vk::DeviceOptions deviceOptions;
     deviceOptions.physicalDeviceIndex = deviceIndex;
@@ -123,6 +127,9 @@ int main(int argc, char** argv) {
             // Texture making runs in scene order: a later frame may read what it makes.
             shadetree::render::TextureJobResult t = shadetree::render::runTextureJob(*step.textureJob);
             for (const std::string& w : t.warnings) std::cerr << w << "\n";
+            if (stats && t.upToDate)
+                std::printf("%s'%s' is up to date (made from the same inputs and options)\n",
+                            step.textureJob->origin.prefix().c_str(), step.textureJob->output.c_str());
             if (!t.ok) {
                 std::cerr << "slrender: error: " << t.error << "\n";
                 status = kExitErrors;
@@ -146,6 +153,8 @@ int main(int argc, char** argv) {
                 status = kExitErrors;
             }
     }
+    // Whether a request needed OpenImageIO (making a texture, reading a format other than TIFF).
+    if (stats) std::printf("OpenImageIO: %s\n", shadetree::io::oiioModuleLoaded() ? "loaded" : "not loaded");
     std::vector<std::string> messages;
     shadetree::vk::destroyDevice(device, &messages);
     for (const std::string& m : messages) std::cerr << "slrender: validation: " << m << "\n";

@@ -1,0 +1,15 @@
+// OpenEXR through the OpenEXR library: the "exr" / "openexr" display, with
+// the camera as m44f attributes named as OpenImageIO names them
+// (worldToCamera, worldToScreen, worldToNDC).
+#pragma once
+
+#include <string>
+
+#include "runtime/io/image_file.h"
+
+namespace shadetree::io {
+
+// Half or Float samples only (OpenEXR has no 8- or 16-bit integers).
+bool writeExr(const std::string& path, const ImageToWrite& image, std::string& error);
+
+}  // namespace shadetree::io

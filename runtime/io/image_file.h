@@ -1,0 +1,50 @@
+// Images as the renderer's file drivers see them: what a display writes and
+// what a texture read gives, independent of the file format.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace shadetree::io {
+
+// A camera matrix as files record it: row-major, points as row vectors
+// (Imath's M44f, OpenEXR's m44f attributes, TIFF's Pixar matrix tags).
+using Matrix44 = std::array<float, 16>;
+
+enum class SampleType { UInt8, UInt16, Half, Float };
+
+// The matrices a rendered image records for the lookups of a shadow map
+// (worldtoNDC only in OpenEXR: TIFF has no tag for it).
+struct CameraMatrices {
+    std::optional<Matrix44> worldToCamera, worldToScreen, worldToNdc;
+};
+
+struct ImageToWrite {
+    int width = 0, height = 0;
+    std::vector<std::string> channels;  // "R", "G", "B", "A", "Z", in the file's order
+    // Interleaved, top row first. For integer sample types the integer
+    // values themselves (0..255, 0..65535); they are rounded and clamped.
+    std::vector<float> pixels;
+    SampleType type = SampleType::Float;
+    CameraMatrices camera;
+    std::string textureFormat;  // TIFF: Pixar's texture format tag ("Shadow"), when not empty
+};
+
+struct ImageLevel {
+    int width = 0, height = 0;
+    std::vector<float> pixels;  // interleaved, top row first; integer samples scaled to [0, 1]
+};
+
+// A file read for texturing: its MIP levels (level 0 first) and the
+// metadata texture lookups need.
+struct ImageFile {
+    int channels = 0;
+    std::vector<ImageLevel> levels;
+    std::string textureFormat;  // "Plain Texture", "Shadow", "LatLong Environment"; may be empty
+    std::string wrapModes;      // "s,t" as make_texture writes them; may be empty
+    std::optional<Matrix44> worldToCamera, worldToScreen;
+};
+
+}  // namespace shadetree::io
