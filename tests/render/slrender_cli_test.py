@@ -4,6 +4,7 @@ half-written images, --stats, and the same bytes from the same scene.
     slrender_cli_test.py --slrender build/bin/slrender --shared ../shared
 """
 import argparse
+import math
 import os
 import shutil
 import subprocess
@@ -419,6 +420,206 @@ FrameEnd
             self.assertIn("did not finish within 20 s", r.stderr)
             self.assertFalse(os.path.exists(os.path.join(self.dir, "out.exr")))
         self.assertEqual(self.leftovers(), [])
+
+    # ------------------------------------------------------------ display drivers, OpenImageIO on demand
+
+    def pixels(self, name):
+        """A file's samples as floats in [0, 1] for integer files, through oiiotool (an independent reader)."""
+        out = subprocess.run(["oiiotool", "--dumpdata", os.path.join(self.dir, name)], capture_output=True, text=True).stdout
+        values = []
+        for line in out.splitlines():
+            if "Pixel (" not in line:
+                continue
+            data = line.split(":", 1)[1]
+            if "(" in data:  # integer files: the stored values, then (normalised)
+                data = data[data.index("(") + 1:data.index(")")]
+            values.append([float(v) for v in data.split()])
+        self.assertTrue(values, name + ": " + out)
+        return values
+
+    def info(self, name):
+        return subprocess.run(["oiiotool", "--info", "-v", os.path.join(self.dir, name)], capture_output=True, text=True).stdout
+
+    def format_line(self, name):
+        """oiiotool's line 'name : W x H, N channel, type format'."""
+        return next((l for l in self.info(name).splitlines() if " channel, " in l), "")
+
+    def assert_close(self, got, want, tolerance, name):
+        self.assertEqual(len(got), len(want), name)
+        # Equal samples differ by 0, infinities too (the background's depth).
+        worst = max(0.0 if g == w else abs(g - w) for gp, wp in zip(got, want) for g, w in zip(gp, wp))
+        self.assertLessEqual(worst, tolerance, name)
+
+    DRIVERS = """FrameBegin 1
+  Format 16 12 1
+  PixelSamples 1 1
+  Quantize "rgba" 0 0 0 0
+  Display "f.exr" "exr" "rgbaz"
+  Display "+f.tif" "tiff" "rgbaz"
+  Display "+h.exr" "openexr" "rgba" "string exrpixeltype" ["half"]
+  Display "+f16.png" "png" "rgba"
+  Display "+d.z" "zfile" "z"
+  Display "+window" "framebuffer" "rgb"
+  Display "+u.tif" "nosuchdriver" "rgba"
+  Projection "perspective" "fov" [40]
+  Translate 0 0 4
+  WorldBegin
+    LightSource "distantlight" 1
+    Surface "plastic"
+    Sphere 1 -1 1 360
+  WorldEnd
+FrameEnd
+FrameBegin 2
+  Format 16 12 1
+  PixelSamples 1 1
+  Display "q.tif" "file" "rgba"
+  Display "+q.png" "png" "rgba"
+  Display "+q.exr" "exr" "rgba"
+  Projection "perspective" "fov" [40]
+  Translate 0 0 4
+  WorldBegin
+    LightSource "distantlight" 1
+    Surface "plastic"
+    Sphere 1 -1 1 360
+  WorldEnd
+FrameEnd
+"""
+
+    def test_each_display_driver_writes_the_render_and_its_camera(self):
+        self.write("drivers.rib", self.DRIVERS)
+        r = self.run_slrender("drivers.rib")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(self.leftovers(), [])
+        # The framebuffer (no window yet) writes nothing and says so, located, before the render.
+        self.assertFalse(os.path.exists(os.path.join(self.dir, "window")))
+        self.assertRegex(r.stderr, r'drivers.rib:10: warning: Display "window" "framebuffer".*nothing is written')
+        # A type this renderer does not have: located, and written as TIFF.
+        self.assertRegex(r.stderr, r'drivers.rib:11: warning: Display "u.tif": no display type "nosuchdriver".*TIFF')
+        self.assertIn("tiff", self.format_line("u.tif"))
+
+        ref = self.pixels("f.exr")  # float R G B A Z
+        rgba = [p[:4] for p in ref]
+        clamped = [[min(max(v, 0.0), 1.0) for v in p] for p in rgba]
+        self.assertGreater(max(p[0] for p in rgba), 0.2)  # the sphere is lit: the comparisons below see it
+        # Float TIFF: the same floats (oiiotool prints both alike).
+        self.assert_close(self.pixels("f.tif"), ref, 1e-6, "f.tif")
+        # Half: 11 significant bits, a relative error of at most 2^-11 (values here are below 2).
+        self.assert_close(self.pixels("h.exr"), rgba, 2.0 / 2048, "h.exr")
+        # PNG without Quantize: 16 bits over [0, 1]. PNG's colour is not premultiplied: it is stored
+        # divided by alpha and read back multiplied by the stored alpha, so rounding in both adds up (two steps).
+        self.assert_close(self.pixels("f16.png"), clamped, 2.0 / 65535 + 1e-6, "f16.png")
+        self.assert_close(self.pixels("d.z"), [[p[4]] for p in ref], 1e-6, "d.z")
+        # Frame 2's default Quantize (255, dither 0.5): one step at most (half a step of dither,
+        # half of rounding); OpenEXR stores the 8-bit value over 255 as half.
+        self.assert_close(self.pixels("q.tif"), clamped, 1.0 / 255 + 1e-6, "q.tif")
+        self.assert_close(self.pixels("q.png"), clamped, 2.0 / 255 + 1e-6, "q.png")  # and as f16.png: two steps
+        self.assert_close(self.pixels("q.exr"), clamped, 1.0 / 255 + 1.0 / 2048, "q.exr")
+        self.assertIn("uint8 tiff", self.format_line("q.tif"))
+        self.assertIn("half openexr", self.format_line("h.exr"))
+
+        # The camera, as OpenImageIO reads it from TIFF's Pixar tags and OpenEXR's attributes:
+        # world to camera is Translate 0 0 4; world to screen scales x and y by
+        # cot(fov / 2) over the shorter side's half (1) and the longer's (16 / 12).
+        cot = 1 / math.tan(math.radians(20))
+        for name in ["f.tif", "f.exr", "d.z"]:
+            info = self.info(name).lower()  # OpenEXR's names are worldToCamera and so on
+            self.assertIn("worldtocamera: 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 4, 1", info, name)
+            screen = next(l for l in info.splitlines() if "worldtoscreen:" in l)
+            m = [float(v) for v in screen.split(":")[1].split(",")]
+            self.assertAlmostEqual(m[0], cot * 12 / 16, places=4)
+            self.assertAlmostEqual(m[5], cot, places=4)
+            self.assertEqual(m[11], 1.0)  # w is the camera's z
+        self.assertIn("worldToNDC:", self.info("f.exr"))
+
+    def test_a_shadow_display_is_a_shadow_map(self):
+        self.shadow_scene("direct.rib", depth=False, before=self.DEPTH_FRAME.replace(
+            'Display "sm.z" "zfile" "z"', 'Display "sm.shad" "shadow" "z"').replace('MakeShadow "sm.z" "sm.shad"\n', ""))
+        r = self.run_slrender("direct.rib")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertNotIn("warning", r.stderr)
+        self.assertIn('textureformat: "Shadow"', self.info("sm.shad"))
+        dark, lit = self.shadow_and_lit(os.path.join(self.dir, "beauty.exr"))
+        self.assertGreater(lit, 0.5)
+        self.assertLess(dark, 0.3 * lit, (dark, lit))
+
+    def loaded_libraries(self, *args, env_extra=None):
+        """slrender's run, with the shared libraries the dynamic loader opened (LD_DEBUG=libs)."""
+        env = dict(os.environ, SHADETREE_VALIDATE="1", LD_DEBUG="libs", **(env_extra or {}))
+        r = subprocess.run([ARGS.slrender, *args], cwd=self.dir, env=env, capture_output=True, text=True, timeout=300)
+        opened = {l.split("calling init:")[1].strip() for l in r.stderr.splitlines() if "calling init:" in l}
+        return r, opened
+
+    def test_a_plain_scene_does_not_load_openimageio(self):
+        self.write("ok.rib", SCENE.format(surface="plastic"))
+        r, opened = self.loaded_libraries("ok.rib", "--stats")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertTrue(any("libvulkan" in l for l in opened), opened)  # the check sees what is loaded
+        self.assertEqual([l for l in opened if "OpenImageIO" in l or "shadetree_oiio" in l], [])
+        self.assertIn("OpenImageIO: not loaded", r.stdout)
+
+    def test_a_png_texture_loads_openimageio_when_it_is_read(self):
+        subprocess.run(["oiiotool", "--pattern", "checker", "16x16", "3", "-d", "uint8", "-o",
+                        os.path.join(self.dir, "grid.png")], check=True, capture_output=True)
+        self.write("png.rib", SCENE.format(surface="paintedplastic").replace(
+            'Surface "paintedplastic"', 'Surface "paintedplastic" "texturename" ["grid.png"]'))
+        r, opened = self.loaded_libraries("png.rib", "--stats")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertNotIn("cannot be read", r.stderr)
+        self.assertTrue(any("libOpenImageIO.so" in l for l in opened), opened)
+        self.assertIn("OpenImageIO: loaded", r.stdout)
+
+    def test_a_tiff_of_another_layout_is_read_through_openimageio(self):
+        # libtiff's reader takes interleaved channels; a TIFF with one plane per channel goes to OpenImageIO.
+        subprocess.run(["oiiotool", "--pattern", "checker", "16x16", "3", "-d", "uint8", "--planarconfig", "separate",
+                        "-o", os.path.join(self.dir, "planes.tif")], check=True, capture_output=True)
+        self.write("planes.rib", SCENE.format(surface="paintedplastic").replace(
+            'Surface "paintedplastic"', 'Surface "paintedplastic" "texturename" ["planes.tif"]'))
+        r = self.run_slrender("planes.rib", "--stats")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertNotIn("cannot be read", r.stderr)
+        self.assertIn("OpenImageIO: loaded", r.stdout)
+
+    def test_a_module_that_cannot_be_loaded_is_named(self):
+        shutil.copy(os.path.join(ARGS.shared, "refscenes", "textures", "checker.tif"), self.dir)
+        self.write("make.rib", 'MakeTexture "checker.tif" "checker.tex" "periodic" "periodic" "box" 1 1\n'
+                   + SCENE.format(surface="plastic"))
+        env = dict(os.environ, SHADETREE_VALIDATE="1", SHADETREE_OIIO_MODULE=os.path.join(self.dir, "nosuch.so"))
+        r = subprocess.run([ARGS.slrender, "make.rib"], cwd=self.dir, env=env, capture_output=True, text=True, timeout=300)
+        self.assertEqual(r.returncode, 1)
+        self.assertIn("make.rib:1: MakeTexture: cannot load the OpenImageIO module libshadetree_oiio.so", r.stderr)
+        self.assertIn("nosuch.so", r.stderr)
+        self.assertFalse(os.path.exists(os.path.join(self.dir, "checker.tex")))
+
+    def test_an_unchanged_texture_request_is_not_made_again(self):
+        shutil.copy(os.path.join(ARGS.shared, "refscenes", "textures", "checker.tif"), os.path.join(self.dir, "src.tif"))
+        request = 'MakeTexture "src.tif" "made.tex" "periodic" "{t}" "gaussian" 2 2\n'
+        scene = SCENE.format(surface="paintedplastic").replace(
+            'Surface "paintedplastic"', 'Surface "paintedplastic" "texturename" ["made.tex"]')
+        made = os.path.join(self.dir, "made.tex")
+        def run(t="clamp"):
+            self.write("make.rib", request.format(t=t) + scene)
+            r = self.run_slrender("make.rib", "--stats")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            return r.stdout
+        first = run()
+        self.assertNotIn("up to date", first)
+        os.utime(made, (1e9, 1e9))  # an old time: a remade file gets a new one
+        # The same input and options: not made, and OpenImageIO not even loaded (the key is read with libtiff).
+        second = run()
+        self.assertIn("make.rib:1: 'made.tex' is up to date", second)
+        self.assertIn("OpenImageIO: not loaded", second)
+        self.assertEqual(os.path.getmtime(made), 1e9)
+        # Another option: made again.
+        self.assertNotIn("up to date", run(t="periodic"))
+        self.assertNotEqual(os.path.getmtime(made), 1e9)
+        self.assertIn('wrapmodes: "periodic,periodic"', self.info("made.tex"))
+        # A changed input (the same name, other bytes): made again.
+        os.utime(made, (1e9, 1e9))
+        subprocess.run(["oiiotool", "--pattern", "constant:color=1,0,0", "256x256", "3", "-d", "uint8", "-o",
+                        os.path.join(self.dir, "src.tif")], check=True, capture_output=True)
+        self.assertNotIn("up to date", run(t="periodic"))
+        self.assertNotEqual(os.path.getmtime(made), 1e9)
+        self.assertEqual(self.pixels("made.tex")[0], [1.0, 0.0, 0.0])
 
     def test_the_same_scene_gives_the_same_bytes(self):
         self.write("ok.rib", SCENE.format(surface="plastic"))
