@@ -17,13 +17,36 @@ struct FileCloser {
 };
 
 // libpng reports an error by calling this, which must not return: it keeps
-// the message and jumps back to writePng's setjmp.
+// the message and jumps back to encode's setjmp.
 void pngError(png_structp png, png_const_charp message) {
     *static_cast<std::string*>(png_get_error_ptr(png)) = message;
     png_longjmp(png, 1);
 }
 
 void pngWarning(png_structp, png_const_charp) {}
+
+// libpng's part, apart: after setjmp nothing here has a destructor the jump would skip.
+bool encode(std::FILE* file, int width, int height, int bits, int colourType, png_bytep* rows, std::string* error) {
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, error, pngError, pngWarning);
+    png_infop info = png ? png_create_info_struct(png) : nullptr;
+    if (!info) {
+        png_destroy_write_struct(&png, nullptr);
+        *error = "out of memory";
+        return false;
+    }
+    if (setjmp(png_jmpbuf(png))) {
+        png_destroy_write_struct(&png, &info);
+        return false;
+    }
+    png_init_io(png, file);
+    png_set_IHDR(png, info, png_uint_32(width), png_uint_32(height), bits, colourType, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_write_info(png, info);
+    png_write_image(png, rows);
+    png_write_end(png, nullptr);
+    png_destroy_write_struct(&png, &info);
+    return true;
+}
 
 }  // namespace
 
@@ -40,7 +63,6 @@ bool writePng(const std::string& path, const ImageToWrite& image, std::string& e
     const int bits = image.type == SampleType::UInt8 ? 8 : 16;
     const long top = bits == 8 ? 255 : 65535;
     const int colour[] = {PNG_COLOR_TYPE_GRAY, PNG_COLOR_TYPE_GRAY_ALPHA, PNG_COLOR_TYPE_RGB, PNG_COLOR_TYPE_RGB_ALPHA};
-    // Packed first, so that nothing after setjmp needs a destructor skipped by the jump.
     std::vector<png_byte> bytes(image.pixels.size() * size_t(bits / 8));
     // PNG's colour is not premultiplied by alpha (the PNG specification, 12.8)
     // as a render's is: colour is divided by alpha, as OpenImageIO writes PNG.
@@ -61,24 +83,7 @@ bool writePng(const std::string& path, const ImageToWrite& image, std::string& e
         error = "cannot create the file";
         return false;
     }
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, pngError, pngWarning);
-    png_infop info = png ? png_create_info_struct(png) : nullptr;
-    if (!info) {
-        png_destroy_write_struct(&png, nullptr);
-        error = "out of memory";
-        return false;
-    }
-    if (setjmp(png_jmpbuf(png))) {
-        png_destroy_write_struct(&png, &info);
-        return false;
-    }
-    png_init_io(png, file.get());
-    png_set_IHDR(png, info, png_uint_32(image.width), png_uint_32(image.height), bits, colour[nc - 1], PNG_INTERLACE_NONE,
-                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    png_write_info(png, info);
-    png_write_image(png, rows.data());
-    png_write_end(png, nullptr);
-    png_destroy_write_struct(&png, &info);
+    if (!encode(file.get(), image.width, image.height, bits, colour[nc - 1], rows.data(), &error)) return false;
     if (std::fflush(file.get()) != 0) {
         error = "cannot write the file";
         return false;
