@@ -67,6 +67,18 @@ int findRepresentative(ivec2 cell, ivec2 size, int material, int object)
         }
     return best;
 }
+// The representative, for sample i's surface, of the cell `offset` samples
+// from i's (its first sample at `cell`): most often the one the sample at the
+// same place there already found.
+int representativeNear(int i, ivec2 offset, ivec2 cell, ivec2 size, int material, int object)
+{
+    ivec2 q = ivec2(i % push.width, i / push.width) + offset;
+    if (q.x >= 0 && q.y >= 0 && q.x < push.width && q.y < push.height) {
+        int j = q.y * push.width + q.x;
+        if (materialOf(j) == material && objectOf(j) == object && representative[j] >= 0) return representative[j];
+    }
+    return findRepresentative(cell, size, material, object);
+}
 // The bucket coordinates of the first sample of the cell holding sample `g` (frame coordinates).
 ivec2 cellOf(ivec2 g, ivec2 size)
 {
@@ -123,7 +135,7 @@ void main()
     float worst = 0.0;
     const ivec2 neighbours[4] = ivec2[4](ivec2(-1, 0), ivec2(1, 0), ivec2(0, -1), ivec2(0, 1));
     for (int k = 0; k < 4; ++k) {
-        int q = findRepresentative(c + neighbours[k] * size, size, material, object);
+        int q = representativeNear(i, neighbours[k] * size, c + neighbours[k] * size, size, material, object);
         if (q >= 0) worst = max(worst, contrast(color[i], color[q]));
     }
     refine[i] = worst > REFINE_CONTRAST ? 1 : 0;
@@ -180,9 +192,12 @@ void main()
     vec2 c0 = floor(f);
     vec2 w = f - c0;
     vec4 sum = vec4(0.0);
+    ivec2 own = ivec2(floor(vec2(g) / vec2(cell.xy)));
     for (int k = 0; k < 4; ++k) {
         ivec2 c = ivec2(c0) + ivec2(k & 1, k >> 1);
-        int q = findRepresentative(c * cell.xy - ivec2(push.originX, push.originY), cell.xy, material, object);
+        int q = c == own ? r
+                         : representativeNear(i, (c - own) * cell.xy, c * cell.xy - ivec2(push.originX, push.originY), cell.xy,
+                                              material, object);
         float weight = ((k & 1) != 0 ? w.x : 1.0 - w.x) * ((k >> 1) != 0 ? w.y : 1.0 - w.y);
         sum += weight * color[q >= 0 ? q : r];
     }

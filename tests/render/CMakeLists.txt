@@ -19,3 +19,9 @@ set_tests_properties(SlrenderCli PROPERTIES TIMEOUT 600)
 add_executable(buckets_test buckets_test.cpp)
 target_link_libraries(buckets_test PRIVATE shadetree_render GTest::gtest_main)
 gtest_discover_tests(buckets_test DISCOVERY_TIMEOUT 60)
+
+# Buckets against one bucket, shading sharing (docs/renderer.md).
+add_test(NAME BucketsAndSharing
+  COMMAND ${SHADETREE_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/buckets_sharing_test.py
+          --slrender $<TARGET_FILE:slrender> --shared ${SHADETREE_SHARED_DIR})
+set_tests_properties(BucketsAndSharing PROPERTIES TIMEOUT 600)

@@ -1,0 +1,182 @@
+"""Buckets and shading sharing (docs/renderer.md, "Buckets" and "Shading
+sharing"): an image rendered in many small buckets equals the one-bucket
+render, the pixel filter reaching across bucket borders; shading points
+follow the ShadingRate, not PixelSamples; edge pixels shade every surface
+in them; ShadingInterpolation "constant" and "smooth" differ as they say.
+
+    buckets_sharing_test.py --slrender build/bin/slrender --shared ../shared
+"""
+import argparse
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import imagecompare  # noqa: E402
+
+ARGS = None
+DATA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data")
+
+# Buckets against one bucket. Each bucket's clip space is the frame's moved
+# and scaled, so rasterisation sees coordinates rounded differently: a sample
+# exactly on a triangle edge may fall to the other side. Such a sample
+# changes its pixel by at most its weight in the filter, so all but a few
+# pixels in ten thousand agree to float rounding (1e-4), and none by more
+# than a quarter (one sample of four, at most).
+ROUNDING = 1e-4
+MOST_PIXELS = 0.999
+WORST = 0.25
+
+
+def render(rib_text, name, cwd, *extra):
+    path = os.path.join(cwd, name + ".rib")
+    with open(path, "w") as f:
+        f.write(rib_text)
+    out = os.path.join(cwd, name + ".exr")
+    env = dict(os.environ, SHADETREE_VALIDATE="1")
+    r = subprocess.run([ARGS.slrender, path, "-o", out, "--stats", *extra], cwd=cwd, env=env, capture_output=True,
+                       text=True, timeout=600)
+    if r.returncode != 0:
+        raise AssertionError(f"{name}: slrender failed:\n{r.stderr}")
+    return imagecompare.load_rgba(out), r.stdout
+
+
+def stat(stdout, pattern):
+    m = re.search(pattern, stdout)
+    if not m:
+        raise AssertionError(f"no '{pattern}' in --stats:\n{stdout}")
+    return int(m.group(1))
+
+
+class Buckets(unittest.TestCase):
+    def compare(self, scene, extra_options=""):
+        refscenes = os.path.join(ARGS.shared, "refscenes")
+        with open(os.path.join(refscenes, "scenes", scene + ".rib")) as f:
+            text = f.read()
+        work = tempfile.mkdtemp(prefix="buckets_")
+        try:
+            # Rendered from the refscenes folder, as their README says (its shaders and textures).
+            cwd = os.path.join(work, "refscenes")
+            shutil.copytree(refscenes, cwd, ignore=shutil.ignore_patterns("ref"))
+            whole, s1 = render(extra_options + text, "whole", cwd)
+            tiled, s2 = render('Option "limits" "bucketsize" [16 16]\n' + extra_options + text, "tiled", cwd)
+        finally:
+            shutil.rmtree(work, ignore_errors=True)
+        self.assertEqual(stat(s1, r"buckets: (\d+) of"), 1, s1)
+        self.assertGreater(stat(s2, r"buckets: (\d+) of"), 100, s2)
+        diff = np.abs(whole - tiled).max(axis=2)
+        close = float(np.mean(diff <= ROUNDING))
+        print(f"\n  {scene}{' ' + extra_options.strip() if extra_options else ''}: {close * 100:.3f} % of pixels within "
+              f"{ROUNDING}, worst {diff.max():.4f}")
+        self.assertGreaterEqual(close, MOST_PIXELS)
+        self.assertLessEqual(float(diff.max()), WORST)
+        self.assertGreater(float(whole[:, :, 3].mean()), 0.1)  # something was drawn
+
+    def test_imager_scene_in_buckets(self):
+        # Transparency (peeled layers), the imager per bucket, Exposure.
+        self.compare("imager")
+
+    def test_a_wide_filter_reaches_across_bucket_borders(self):
+        # A sinc 6 pixels wide, negative lobes and all, reaches 3 pixels into the neighbouring buckets.
+        self.compare("quadrics", 'PixelFilter "sinc" 6 6\n')
+
+    def test_textures_and_a_shadow_map_in_buckets(self):
+        self.compare("spot_shadow")
+
+
+SHARING = """Option "searchpath" "string shader" ["{shaders}:&"]
+Format 96 72 1
+PixelSamples {samples} {samples}
+ShadingRate {rate}
+PixelFilter "box" 1 1
+Quantize "rgba" 0 0 0 0
+Display "out.exr" "exr" "rgba"
+Projection "perspective" "fov" [40]
+Translate 0 0 5
+WorldBegin
+  AttributeBegin
+    {interpolation}
+    Color [0.2 0.3 0.9]
+    Surface "{surface}"
+    Patch "bilinear" "P" [-4 -4 2  4 -4 2  -4 4 2  4 4 2]
+  AttributeEnd
+  AttributeBegin
+    Color [0.9 0.6 0.1]
+    Surface "constant"
+    Disk 0 1 360
+  AttributeEnd
+WorldEnd
+"""
+
+
+class Sharing(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.mkdtemp(prefix="sharing_")
+
+    def tearDown(self):
+        shutil.rmtree(self.dir, ignore_errors=True)
+
+    def render(self, samples, rate, surface="constant", interpolation=""):
+        text = SHARING.format(shaders=os.path.join(DATA, "shaders"), samples=samples, rate=rate, surface=surface,
+                              interpolation=interpolation)
+        image, stdout = render(text, f"s{samples}_r{rate}_{surface}", self.dir)
+        return image, stat(stdout, r"shading points: (\d+)"), stat(stdout, r"\((\d+) where cells refined\)")
+
+    def test_shading_points_follow_the_shading_rate_not_the_samples(self):
+        pixels = 96 * 72
+        _, at2, refined2 = self.render(2, 1)
+        _, at4, refined4 = self.render(4, 1)
+        _, quarter, _ = self.render(4, 0.25)
+        print(f"\n  shading points at ShadingRate 1: {at2} (2x2 samples), {at4} (4x4); at 0.25: {quarter}; "
+              f"{pixels} pixels")
+        # Flat colours: nothing refines. One point per surface per pixel, more only at the disk's edge.
+        self.assertEqual(refined2 + refined4, 0)
+        for points in (at2, at4):
+            self.assertGreaterEqual(points, pixels)
+            self.assertLessEqual(points, pixels * 1.15)
+        self.assertLess(at4, 16 * pixels / 4)  # far from one per sample
+        self.assertGreaterEqual(quarter, 4 * pixels)
+        self.assertLessEqual(quarter, 4 * pixels * 1.15)
+
+    def test_edge_pixels_blend_both_surfaces(self):
+        image, _, _ = self.render(4, 1)
+        rgb = image[:, :, :3]
+        disk, plane = np.array([0.9, 0.6, 0.1]), np.array([0.2, 0.3, 0.9])
+        # Where a pixel is neither colour, its samples took their own surface's shading.
+        t = (rgb - plane) @ (disk - plane) / float((disk - plane) @ (disk - plane))
+        between = np.logical_and(t > 0.2, t < 0.8)
+        self.assertGreater(int(between.sum()), 20)  # the disk's outline, about 2 pi r pixels
+        along = rgb - plane - t[:, :, None] * (disk - plane)
+        self.assertLess(float(np.abs(along[between]).max()), 0.05)  # mixtures of the two, nothing else
+
+    def test_constant_interpolation_holds_per_cell_smooth_blends(self):
+        # ShadingRate 16 at one sample a pixel: cells of 4x4 pixels.
+        constant, _, _ = self.render(1, 16, "ramp", 'ShadingInterpolation "constant"')
+        smooth, _, _ = self.render(1, 16, "ramp", 'ShadingInterpolation "smooth"')
+        row = 2  # above the disk
+        steps_constant = np.count_nonzero(np.abs(np.diff(constant[row, :, 0])) > 1e-6)
+        steps_smooth = np.count_nonzero(np.abs(np.diff(smooth[row, :, 0])) > 1e-6)
+        print(f"\n  ramp row: {steps_constant} steps constant, {steps_smooth} smooth, of 95")
+        self.assertLessEqual(steps_constant, 96 // 4 + 1)
+        self.assertGreater(steps_smooth, 80)
+
+
+def main():
+    global ARGS
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--slrender", required=True)
+    parser.add_argument("--shared", required=True)
+    ARGS, rest = parser.parse_known_args()
+    ARGS.slrender = os.path.abspath(ARGS.slrender)
+    ARGS.shared = os.path.abspath(ARGS.shared)
+    unittest.main(argv=[sys.argv[0]] + rest, verbosity=2)
+
+
+if __name__ == "__main__":
+    main()
