@@ -13,6 +13,7 @@ if(NOT TARGET OpenSubdiv::osdCPU)
     INTERFACE_INCLUDE_DIRECTORIES "${OPENSUBDIV_INCLUDE_DIR}")
 endif()
 add_library(shadetree_geometry STATIC
+  adaptive.cpp
   common.cpp
   dicing.cpp
   quadrics.cpp

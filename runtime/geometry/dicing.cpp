@@ -1,10 +1,14 @@
-// The dicing rule shared by every primitive.
+// The dicing rules shared by every primitive.
 //
-// A surface piece (a quadric, one patch of a mesh) is diced into a grid of
-// nu x nv segments. Each count comes from the longest projected iso-curve in
-// that direction: the piece is sampled on a 9 x 9 grid, every sample taken to
-// raster space by Dicing::cameraToRaster, and the polyline lengths of the
-// rows (u) and columns (v) measured. A direction gets
+// Undisplaced surfaces: by geometric error (Dicing::maxChordError), see
+// segmentsForCurvature and adaptive.cpp.
+//
+// Displaced surfaces: by length. A surface piece (a quadric, one patch of a
+// mesh) is diced into a grid of nu x nv segments. Each count comes from the
+// longest projected iso-curve in that direction: the piece is sampled on a
+// 9 x 9 grid, every sample taken to raster space by Dicing::cameraToRaster,
+// and the polyline lengths of the rows (u) and columns (v) measured. A
+// direction gets
 //     ceil(length / (pixelsPerEdge * sqrt(shadingRate)))
 // segments, clamped to [minSegments, maxSegments].
 //
@@ -24,6 +28,22 @@ dvec2 toRaster(const Dicing& dicing, const dvec3& pCam, double wFloor) {
     dvec4 q = dvec4(pCam, 1.0) * dicing.cameraToRaster;
     double w = std::max(q.w, wFloor);
     return dvec2(q.x, q.y) / w;
+}
+
+double pixelFootprint(const Dicing& dicing, const dvec3& pCam, double wFloor) {
+    const scene::Matrix& C = dicing.cameraToRaster;
+    dvec4 q = dvec4(pCam, 1.0) * C;
+    double w = std::max(q.w, wFloor);
+    dvec2 r = dvec2(q.x, q.y) / w;
+    // J = d(x/w, y/w)/dp, column k = (C_xk - r C_wk) / w; its largest singular
+    // value is the square root of J J^T's largest eigenvalue.
+    double a = 0.0, b = 0.0, c = 0.0;
+    for (int k = 0; k < 3; ++k) {
+        double jx = (C[0][k] - r.x * C[3][k]) / w, jy = (C[1][k] - r.y * C[3][k]) / w;
+        a += jx * jx, b += jx * jy, c += jy * jy;
+    }
+    double half = 0.5 * (a - c);
+    return std::sqrt(0.5 * (a + c) + std::sqrt(half * half + b * b));
 }
 
 int segmentsForLength(const Dicing& dicing, double rasterLength) {
@@ -71,26 +91,72 @@ std::pair<int, int> diceSurface(const Dicing& dicing, const std::function<dvec3(
     return {segmentsForLength(dicing, lu), segmentsForLength(dicing, lv)};
 }
 
-}  // namespace shadetree::geometry::detail
+std::pair<int, int> segmentsForCurvature(const Curvature& c, double maxError, int minU, int minV, int maxU,
+                                         int maxV) {
+    minU = std::max(minU, 1), minV = std::max(minV, 1);
+    maxU = std::max(maxU, minU), maxV = std::max(maxV, minV);
+    bool finite = std::isfinite(c.uu) && std::isfinite(c.vv) && std::isfinite(c.uv);
+    if (!finite || !(maxError > 0.0)) return {maxU, maxV};
+    // Each direction alone within the whole budget, then whichever term
+    // dominates grows until the sum fits.
+    auto alone = [&](double m, int lo, int hi) {
+        double n = std::ceil(std::sqrt(std::max(m, 0.0) / (8.0 * maxError)));
+        return n >= double(hi) ? hi : std::max(lo, int(n));
+    };
+    int nu = alone(c.uu, minU, maxU), nv = alone(c.vv, minV, maxV);
+    for (;;) {
+        double eu = c.uu / (8.0 * nu * nu), ev = c.vv / (8.0 * nv * nv), twist = c.uv / (4.0 * nu * nv);
+        if (eu + ev + twist <= maxError) break;
+        bool canU = nu < maxU, canV = nv < maxV;
+        if (!canU && !canV) break;
+        if (canU && (!canV || eu >= ev)) nu = std::min(maxU, nu + std::max(1, nu / 4));
+        else nv = std::min(maxV, nv + std::max(1, nv / 4));
+    }
+    return {nu, nv};
+}
 
-namespace shadetree::geometry::detail {
+void dicePieces(MeshBuilder& builder, const Dicing& dicing, const PieceDomain& domain,
+                const std::function<SurfacePoint(double, double)>& eval, const PieceWeights& weights) {
+    if (!dicing.displaced) {
+        diceByError(builder, dicing, domain, eval, weights);
+        return;
+    }
+    // Segment counts per piece column and row.
+    const Frame& frame = builder.frame();
+    std::vector<int> su(size_t(domain.piecesU), 1), sv(size_t(domain.piecesV), 1);
+    for (int pj = 0; pj < domain.piecesV; ++pj)
+        for (int pi = 0; pi < domain.piecesU; ++pi) {
+            auto [a, b] = diceSurface(dicing, [&](double x, double y) { return frame.point(eval(pi + x, pj + y).P); });
+            su[size_t(pi)] = std::max(su[size_t(pi)], a);
+            sv[size_t(pj)] = std::max(sv[size_t(pj)], b);
+        }
+    for (int pj = 0; pj < domain.piecesV; ++pj)
+        for (int pi = 0; pi < domain.piecesU; ++pi)
+            emitGrid(
+                builder, su[size_t(pi)], sv[size_t(pj)], pi, pj, domain.piecesU, domain.piecesV, eval,
+                [&](double U, double V, Weights& w) { weights(pi, pj, U, V, w); }, uint32_t(pj * domain.piecesU + pi));
+}
+
+uint32_t emitSurfaceVertex(MeshBuilder& builder, const std::function<SurfacePoint(double, double)>& eval, int pi,
+                           int pj, double U, double V, double uDiv, double vDiv, const Weights& weights) {
+    auto local = [&](double a, double b) { return eval(pi + a, pj + b); };
+    SurfacePoint sp = eval(U, V);
+    dvec3 n = surfaceNormal(local, U - pi, V - pj, sp);
+    return builder.addVertex(sp.P, sp.dPdu * uDiv, sp.dPdv * vDiv, n, U / uDiv, V / vDiv, weights);
+}
 
 void emitGrid(MeshBuilder& builder, int nu, int nv, double U0, double V0, double uDiv, double vDiv,
               const std::function<SurfacePoint(double, double)>& eval,
               const std::function<void(double, double, Weights&)>& weights, uint32_t face) {
-    auto local = [&](double a, double b) { return eval(U0 + a, V0 + b); };
     std::vector<uint32_t> idx(size_t((nu + 1) * (nv + 1)));
     for (int j = 0; j <= nv; ++j) {
         double b = j == nv ? 1.0 : double(j) / nv;
         for (int i = 0; i <= nu; ++i) {
             double a = i == nu ? 1.0 : double(i) / nu;
             double U = U0 + a, V = V0 + b;
-            SurfacePoint sp = eval(U, V);
-            dvec3 n = surfaceNormal(local, a, b, sp);
             Weights w;
             weights(U, V, w);
-            idx[size_t(j * (nu + 1) + i)] =
-                builder.addVertex(sp.P, sp.dPdu * uDiv, sp.dPdv * vDiv, n, U / uDiv, V / vDiv, w);
+            idx[size_t(j * (nu + 1) + i)] = emitSurfaceVertex(builder, eval, int(U0), int(V0), U, V, uDiv, vDiv, w);
         }
     }
     for (int j = 0; j < nv; ++j)

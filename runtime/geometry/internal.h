@@ -129,24 +129,88 @@ private:
 // homogeneous w is clamped to at least wFloor (>0).
 dvec2 toRaster(const Dicing& dicing, const dvec3& pCam, double wFloor);
 
-// Segments for a curve of `rasterLength` pixels: ceil(length / (pixelsPerEdge
-// * sqrt(shadingRate))), clamped to [minSegments, maxSegments]; a non-finite
-// length (the curve reaches behind the eye) gets maxSegments.
+// Raster pixels per camera-space unit at pCam: the largest stretch of the
+// projection's Jacobian there (w clamped as in toRaster). A small camera-space
+// error e moves the image by at most about e times this, and measures an error
+// along the view ray (P's depth) in the pixels it would span facing the eye.
+double pixelFootprint(const Dicing& dicing, const dvec3& pCam, double wFloor);
+
+// The length rule of displaced surfaces. Segments for a curve of
+// `rasterLength` pixels: ceil(length / (pixelsPerEdge * sqrt(shadingRate))),
+// clamped to [minSegments, maxSegments]; a non-finite length (the curve
+// reaches behind the eye) gets maxSegments.
 int segmentsForLength(const Dicing& dicing, double rasterLength);
 
-// Segment counts (u, v) for a surface piece given as camera-space P(u, v) on
-// [0,1]^2: the longest projected iso-curve in each direction, measured over a
-// samples x samples grid of the piece.
+// The length rule's segment counts (u, v) for a surface piece given as
+// camera-space P(u, v) on [0,1]^2: the longest projected iso-curve in each
+// direction, measured over a samples x samples grid of the piece.
 std::pair<int, int> diceSurface(const Dicing& dicing, const std::function<dvec3(double, double)>& pCam,
                                 int samples = 9);
+
+// How a surface bends on screen: the largest |d2P/du2|, |d2P/dv2| and
+// |d2P/dudv| over a piece, each times the pixelFootprint where it is taken,
+// in the piece's own [0,1]^2 parameters (so in pixels).
+struct Curvature {
+    double uu = 0.0, vv = 0.0, uv = 0.0;
+};
+
+// Segments (nu, nv) of the fewest-triangle uniform grid whose two triangles
+// per cell stay within maxError pixels of a piece with this curvature. Linear
+// interpolation over a triangle of a cell hu x hv errs by at most
+//     uu hu^2 / 8 + vv hv^2 / 8 + uv hu hv / 4
+// (the Taylor bound; the uv term is what a twisted, non-affine
+// parameterisation costs even where the piece is flat). Non-finite curvature
+// gets the maxima.
+std::pair<int, int> segmentsForCurvature(const Curvature& curvature, double maxError, int minU, int minV, int maxU,
+                                         int maxV);
 
 // A point of a parametric surface with its partial derivatives.
 struct SurfacePoint {
     dvec3 P, dPdu, dPdv;
 };
 
+// The parametric domain that dicePieces cuts: piecesU x piecesV pieces (the
+// patches of a mesh; one for a quadric), piece (i, j) spanning [i, i+1] x
+// [j, j+1] in "piece units".
+struct PieceDomain {
+    int piecesU = 1, piecesV = 1;
+    // The far edge of the last piece is the near edge of the first (a patch
+    // mesh's periodic direction, a quadric's full revolution): dicing agrees
+    // across that seam too.
+    bool periodicU = false, periodicV = false;
+    // Segments per piece at least, where a piece needs some to have area at
+    // all (a revolution diced once is a line).
+    int minU = 1, minV = 1;
+};
+
+// The weights of the vertex at (U, V) (piece units) as diced within piece
+// (pi, pj): uniform and facevarying values belong to that piece.
+using PieceWeights = std::function<void(int pi, int pj, double U, double V, Weights& w)>;
+
+// Dices and emits every piece of a domain. eval and weights take piece units;
+// a vertex's surface parameters are u = U / piecesU, v = V / piecesV, its dPdu,
+// dPdv scaled to match (the chain rule), and piece (pi, pj)'s triangles are
+// face pj * piecesU + pi. Undisplaced surfaces are diced by geometric error
+// (diceByError); displaced ones by the length rule, each piece a grid whose
+// count is the largest that its piece column (row) asks for, so seams match.
+// Either way a vertex on a seam is evaluated from the same (U, V) by both
+// sides and comes out identical: no cracks.
+void dicePieces(MeshBuilder& builder, const Dicing& dicing, const PieceDomain& domain,
+                const std::function<SurfacePoint(double, double)>& eval, const PieceWeights& weights);
+
+// Dicing by geometric error: each piece split adaptively into cells with
+// their own grids, stitched crack-free (adaptive.cpp says how).
+void diceByError(MeshBuilder& builder, const Dicing& dicing, const PieceDomain& domain,
+                 const std::function<SurfacePoint(double, double)>& eval, const PieceWeights& weights);
+
+// Emits the vertex at (U, V) (piece units) of piece (pi, pj): P, dPdu and
+// dPdv scaled to u = U / uDiv, v = V / vDiv, and the surface normal, its limit
+// from inside the piece where dPdu x dPdv vanishes.
+uint32_t emitSurfaceVertex(MeshBuilder& builder, const std::function<SurfacePoint(double, double)>& eval, int pi,
+                           int pj, double U, double V, double uDiv, double vDiv, const Weights& weights);
+
 // Emits one surface piece as an (nu+1) x (nv+1) vertex grid. The piece is
-// [U0, U0+1] x [V0, V0+1] in "piece units" (U0, V0 integers: the patch's
+// [U0, U0+1] x [V0, V0+1] in piece units (U0, V0 integers: the patch's
 // column and row); eval and weights take those absolute units, so a vertex on
 // the seam of two pieces is evaluated from the same (U, V) by both and comes
 // out identical. The surface parameters are u = U / uDiv, v = V / vDiv, and

@@ -45,16 +45,23 @@ struct Mesh {
     size_t triangleCount() const { return indices.size() / 3; }
 };
 
-// How finely to dice: the projected size decides, as ShadingRate asks.
+// How finely to dice. Shading is per pixel sample (the G-buffer stage
+// interpolates P, N, s, t from the vertices), so a surface is diced only as
+// finely as its silhouette and the interpolation of P need: the mesh stays
+// within maxChordError pixels of the surface, each part of it diced by its
+// own curvature and projected size (docs/renderer.md, "Geometry").
+// A displaced surface (its displacement shader moves P) is diced by length
+// instead, as the tessellation stages that cut it further expect: edges of
+// about pixelsPerEdge * sqrt(shadingRate) pixels.
 struct Dicing {
     scene::Matrix objectToCamera{1.0};
     scene::Matrix cameraToRaster{1.0};  // projective: includes the perspective divide's matrix
+    double maxChordError = 0.2;         // pixels, between the mesh and the surface
+    bool displaced = false;             // dice by length (the rule below), not by error
     double shadingRate = 1.0;           // pixels of area per micropolygon
-    // Triangles are shaded per pixel, so dicing only shapes silhouettes and
-    // the interpolation of P and N: edges of about this many pixels times
-    // sqrt(shadingRate) are fine enough (docs/renderer.md says why).
     double pixelsPerEdge = 4.0;
-    int minSegments = 4, maxSegments = 512;  // per parametric direction of a surface piece
+    int minSegments = 4;    // per parametric direction of a displaced surface piece
+    int maxSegments = 512;  // per parametric direction of a surface piece, either rule
 };
 
 struct TessellationResult {

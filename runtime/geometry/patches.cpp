@@ -18,10 +18,9 @@
 // interpolated bilinearly over the patch's corners; vertex per control point,
 // through the basis; facevarying four per patch (its corners, bilinear).
 //
-// Each patch is diced as its own grid. The segment count of a patch column is
-// the largest any patch of that column asks for (rows likewise), so seams
-// match vertex for vertex, and a seam vertex is evaluated from the same
-// (U, V) by both patches (see emitGrid): identical, no cracks.
+// The patches are the pieces that dicePieces dices (internal.h): a seam
+// vertex is evaluated from the same (U, V) by both patches, identical, and
+// both agree on the seam's vertices, so there are no cracks.
 #include <algorithm>
 #include <cmath>
 
@@ -144,41 +143,31 @@ TessellationResult tessellatePatch(const scene::Primitive& prim, const Dicing& d
     Frame frame(dicing, prim);
     MeshBuilder builder(prim, frame, counts);
 
-    // Segment counts per patch column and row.
-    std::vector<int> su(size_t(du.patches), 1), sv(size_t(dv.patches), 1);
-    for (int pj = 0; pj < dv.patches; ++pj)
-        for (int pi = 0; pi < du.patches; ++pi) {
-            auto [a, b] = diceSurface(dicing, [&](double x, double y) { return frame.point(eval(pi + x, pj + y).P); });
-            su[size_t(pi)] = std::max(su[size_t(pi)], a);
-            sv[size_t(pj)] = std::max(sv[size_t(pj)], b);
-        }
-
-    for (int pj = 0; pj < dv.patches; ++pj)
-        for (int pi = 0; pi < du.patches; ++pi) {
-            uint32_t face = uint32_t(pj * du.patches + pi);
-            auto weights = [&](double U, double V, Weights& w) {
-                auto [qi, a] = du.locate(U);
-                auto [qj, b] = dv.locate(V);
-                double wu[4], dwu[4], wv[4], dwv[4];
-                du.weights(a, wu, dwu);
-                dv.weights(b, wv, dwv);
-                for (int j = 0; j < dv.order(); ++j)
-                    for (int k = 0; k < du.order(); ++k)
-                        w.addVertex(dv.control(qj, j) * nu + du.control(qi, k), wv[j] * wu[k]);
-                double c[4] = {(1 - a) * (1 - b), a * (1 - b), (1 - a) * b, a * b};
-                int i0 = qi, i1 = (qi + 1) % du.varyings, j0 = qj, j1 = (qj + 1) % dv.varyings;
-                w.addVarying(j0 * du.varyings + i0, c[0]);
-                w.addVarying(j0 * du.varyings + i1, c[1]);
-                w.addVarying(j1 * du.varyings + i0, c[2]);
-                w.addVarying(j1 * du.varyings + i1, c[3]);
-                // Uniform and facevarying belong to the patch being diced.
-                double la = std::clamp(U - pi, 0.0, 1.0), lb = std::clamp(V - pj, 0.0, 1.0);
-                double f[4] = {(1 - la) * (1 - lb), la * (1 - lb), (1 - la) * lb, la * lb};
-                for (int k = 0; k < 4; ++k) w.addFaceVarying(int(face) * 4 + k, f[k]);
-                w.uniform = int(face);
-            };
-            emitGrid(builder, su[size_t(pi)], sv[size_t(pj)], pi, pj, du.patches, dv.patches, eval, weights, face);
-        }
+    // Uniform and facevarying values belong to the patch being diced.
+    auto weights = [&](int pi, int pj, double U, double V, Weights& w) {
+        auto [qi, a] = du.locate(U);
+        auto [qj, b] = dv.locate(V);
+        double wu[4], dwu[4], wv[4], dwv[4];
+        du.weights(a, wu, dwu);
+        dv.weights(b, wv, dwv);
+        for (int j = 0; j < dv.order(); ++j)
+            for (int k = 0; k < du.order(); ++k) w.addVertex(dv.control(qj, j) * nu + du.control(qi, k), wv[j] * wu[k]);
+        double c[4] = {(1 - a) * (1 - b), a * (1 - b), (1 - a) * b, a * b};
+        int i0 = qi, i1 = (qi + 1) % du.varyings, j0 = qj, j1 = (qj + 1) % dv.varyings;
+        w.addVarying(j0 * du.varyings + i0, c[0]);
+        w.addVarying(j0 * du.varyings + i1, c[1]);
+        w.addVarying(j1 * du.varyings + i0, c[2]);
+        w.addVarying(j1 * du.varyings + i1, c[3]);
+        int face = pj * du.patches + pi;
+        double la = std::clamp(U - pi, 0.0, 1.0), lb = std::clamp(V - pj, 0.0, 1.0);
+        double f[4] = {(1 - la) * (1 - lb), la * (1 - lb), (1 - la) * lb, la * lb};
+        for (int k = 0; k < 4; ++k) w.addFaceVarying(face * 4 + k, f[k]);
+        w.uniform = face;
+    };
+    PieceDomain domain;
+    domain.piecesU = du.patches, domain.piecesV = dv.patches;
+    domain.periodicU = du.periodic, domain.periodicV = dv.periodic;
+    dicePieces(builder, dicing, domain, eval, weights);
     TessellationResult result;
     result.mesh = builder.finish();
     return result;

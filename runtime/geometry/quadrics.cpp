@@ -20,6 +20,7 @@
 // v = 1e-6 (a finite, very long vector pointing the right way).
 // Storage classes: uniform 1, varying = vertex = facevarying 4 (the corners
 // (u,v) = (0,0), (1,0), (0,1), (1,1)), interpolated bilinearly in u, v.
+#include <algorithm>
 #include <cmath>
 
 #include "runtime/geometry/internal.h"
@@ -30,6 +31,26 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 double rad(double deg) { return deg * kPi / 180.0; }
+
+// A quadric is one piece, periodic in u when it sweeps a full turn (and a
+// torus in v when its tube does), at least one segment per quarter turn of
+// each sweep so that even a sub-pixel one keeps some area.
+PieceDomain revolution(scene::PrimitiveKind kind, const std::vector<double>& q) {
+    using K = scene::PrimitiveKind;
+    auto quarters = [](double degrees) { return std::max(1, int(std::ceil(std::abs(degrees) / 90.0 - 1e-9))); };
+    PieceDomain d;
+    d.periodicU = std::abs(q.back()) == 360.0;
+    d.minU = quarters(q.back());
+    if (kind == K::Sphere) {
+        double r = std::abs(q[0]);
+        double zmin = std::clamp(q[1], -r, r) / r, zmax = std::clamp(q[2], -r, r) / r;
+        d.minV = quarters((std::asin(zmax) - std::asin(zmin)) * 180.0 / kPi);
+    } else if (kind == K::Torus) {
+        d.periodicV = std::abs(q[3] - q[2]) == 360.0;
+        d.minV = quarters(q[3] - q[2]);
+    }
+    return d;
+}
 
 }  // namespace
 
@@ -145,8 +166,7 @@ TessellationResult tessellateQuadric(const scene::Primitive& prim, const Dicing&
     counts.uniform = 1;
     counts.varying = counts.vertex = counts.faceVarying = 4;
     MeshBuilder builder(prim, frame, counts);
-    auto [nu, nv] = diceSurface(dicing, [&](double u, double v) { return frame.point(eval(u, v).P); });
-    auto weights = [](double u, double v, Weights& w) {
+    auto weights = [](int, int, double u, double v, Weights& w) {
         double c[4] = {(1 - u) * (1 - v), u * (1 - v), (1 - u) * v, u * v};
         for (int i = 0; i < 4; ++i) {
             w.addVertex(i, c[i]);
@@ -154,7 +174,7 @@ TessellationResult tessellateQuadric(const scene::Primitive& prim, const Dicing&
             w.addFaceVarying(i, c[i]);
         }
     };
-    emitGrid(builder, nu, nv, 0.0, 0.0, 1.0, 1.0, eval, weights, 0);
+    dicePieces(builder, dicing, revolution(prim.kind, q), eval, weights);
     TessellationResult result;
     result.mesh = builder.finish();
     return result;

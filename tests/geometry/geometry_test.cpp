@@ -3,6 +3,8 @@
 // the dicing rule, and malformed input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -14,6 +16,7 @@ using namespace shadetree;
 using geometry::Dicing;
 using geometry::Mesh;
 using geometry::tessellate;
+using glm::dvec2;
 using glm::dvec3;
 using scene::PrimitiveKind;
 using K = scene::PrimitiveKind;
@@ -317,7 +320,7 @@ TEST(Quadrics, PartialSweepsEndAtThetamax) {
                 EXPECT_NEAR(ang, tmax, 1e-5);
             }
         }
-        EXPECT_GT(atEnd, 1);
+        EXPECT_GE(atEnd, 1);
     }
 }
 
@@ -547,7 +550,7 @@ TEST(Patches, PatchMesh7x4BezierIsContinuousAtTheSeam) {
         EXPECT_NEAR(m.variables[0].values[i * 3], 2 * m.u[i], 1e-5);  // varying over the mesh's corners
         EXPECT_NEAR(m.variables[0].values[i * 3 + 1], m.v[i], 1e-5);
     }
-    ASSERT_GT(seam.size(), 2u);
+    ASSERT_GE(seam.size(), 2u);  // both ends at least: the mesh is straight in v
     for (const auto& [v, ids] : seam) {
         ASSERT_EQ(ids.size(), 2u) << "v " << v;  // one per patch
         EXPECT_EQ(m.P[ids[0]], m.P[ids[1]]);
@@ -879,22 +882,274 @@ TEST(Dicing, CountGrowsWithProjectedSize) {
     for (double z : {200.0, 40.0, 10.0, 3.0}) {
         auto r = tessellate(quadric(K::Sphere, {1, -1, 1, 360}), dicingAt(dvec3(0, 0, z)));
         ASSERT_TRUE(r.ok);
-        EXPECT_GE(r.mesh.vertexCount(), last) << z;
-        last = r.mesh.vertexCount();
+        EXPECT_GE(r.mesh.triangleCount(), last) << z;
+        last = r.mesh.triangleCount();
     }
+    // Sub-pixel: a quarter turn per segment at least, so it keeps its area.
+    auto tiny = tessellate(quadric(K::Sphere, {1, -1, 1, 360}), dicingAt(dvec3(0, 0, 1e5)));
+    ASSERT_TRUE(tiny.ok) << tiny.error;
+    EXPECT_GE(tiny.mesh.triangleCount(), 8u);
+    EXPECT_LE(tiny.mesh.triangleCount(), 16u);
+    // A tighter error, more triangles; the shading rate does not matter.
+    Dicing d = dicingAt(dvec3(0, 0, 10));
+    auto coarse = tessellate(quadric(K::Torus, {1, 0.3, 0, 360, 360}), d);
+    d.shadingRate = 0.25;
+    EXPECT_EQ(tessellate(quadric(K::Torus, {1, 0.3, 0, 360, 360}), d).mesh.triangleCount(), coarse.mesh.triangleCount());
+    d.maxChordError = 0.05;
+    auto fine = tessellate(quadric(K::Torus, {1, 0.3, 0, 360, 360}), d);
+    EXPECT_GT(fine.mesh.triangleCount(), 2 * coarse.mesh.triangleCount());
+    // maxSegments bounds a piece even across the eye plane.
+    d = dicingAt(dvec3(0, 0, 0.5));
+    d.maxSegments = 20;
+    auto capped = tessellate(quadric(K::Sphere, {1, -1, 1, 360}), d);
+    ASSERT_TRUE(capped.ok);
+    EXPECT_LE(capped.mesh.triangleCount(), 3u * 20u * 20u);
+}
+
+TEST(Dicing, DisplacedSurfacesKeepTheLengthRule) {
     Dicing d = dicingAt(dvec3(0, 0, 1000));
+    d.displaced = true;
     auto r = tessellate(quadric(K::Sphere, {1, -1, 1, 360}), d);
     EXPECT_EQ(r.mesh.vertexCount(), size_t((d.minSegments + 1) * (d.minSegments + 1)));
     d = dicingAt(dvec3(0, 0, 1.5));
+    d.displaced = true;
     d.maxSegments = 20;
     r = tessellate(quadric(K::Sphere, {1, -1, 1, 360}), d);
     EXPECT_EQ(r.mesh.vertexCount(), 21u * 21u);
-    // Finer shading rate, more segments.
+    // Finer shading rate, more segments; a flat patch is diced too (the
+    // tessellation stages cut its triangles no further than 16 per edge).
     d = dicingAt(dvec3(0, 0, 10));
+    d.displaced = true;
     auto coarse = tessellate(quadric(K::Torus, {1, 0.3, 0, 360, 360}), d);
     d.shadingRate = 0.25;
     auto fine = tessellate(quadric(K::Torus, {1, 0.3, 0, 360, 360}), d);
     EXPECT_GT(fine.mesh.vertexCount(), coarse.mesh.vertexCount());
+    auto flat = tessellate(patch(false, {-1, -1, 0, 1, -1, 0, -1, 1, 0, 1, 1, 0}), d);
+    EXPECT_GE(flat.mesh.triangleCount(), 2u * 16u * 16u);
+}
+
+namespace {
+
+// Row-vector rotation about x (p' = p * M).
+scene::Matrix rotateX(double degrees) {
+    double c = std::cos(rad(degrees)), s = std::sin(rad(degrees));
+    scene::Matrix m(1.0);
+    m[1] = glm::dvec4(0, c, -s, 0);
+    m[2] = glm::dvec4(0, s, c, 0);
+    return m;
+}
+
+dvec3 applyRow(const scene::Matrix& m, dvec3 p) { return dvec3(glm::dvec4(p, 1.0) * m); }
+
+dvec2 raster(dvec3 pCam) {
+    glm::dvec4 q = glm::dvec4(pCam, 1.0) * perspective();
+    return dvec2(q.x, q.y) / q.w;
+}
+
+// The worst errors of a quadric's mesh, in pixels, over a lattice of points
+// in every triangle: `param` between the mesh point and the surface at the
+// mesh's interpolated (u, v) (what P, s and t interpolation gets wrong), and
+// `surface` from the mesh point to the surface (the silhouette and P's
+// depth), each the larger of its projected length and its length as if it
+// faced the eye (focal length 400 over the depth).
+struct MeshError {
+    double param = 0, surface = 0;
+};
+MeshError quadricMeshError(const Mesh& m, K kind, const std::vector<double>& q, const scene::Matrix& objectToCamera) {
+    const scene::Matrix cameraToObject = glm::inverse(objectToCamera);
+    auto pixels = [](dvec3 a, dvec3 b) {
+        return std::max(glm::length(raster(a) - raster(b)), glm::length(a - b) * 400.0 / std::min(a.z, b.z));
+    };
+    MeshError e;
+    constexpr int kLattice = 4;
+    for (size_t t = 0; t < m.indices.size(); t += 3) {
+        uint32_t ids[3] = {m.indices[t], m.indices[t + 1], m.indices[t + 2]};
+        for (int i = 0; i <= kLattice; ++i)
+            for (int j = 0; i + j <= kLattice; ++j) {
+                double w[3] = {double(i) / kLattice, double(j) / kLattice, double(kLattice - i - j) / kLattice};
+                dvec3 p(0.0);
+                double u = 0, v = 0;
+                for (int k = 0; k < 3; ++k) {
+                    p += w[k] * dvec3(m.P[ids[k]]);
+                    u += w[k] * m.u[ids[k]], v += w[k] * m.v[ids[k]];
+                }
+                e.param = std::max(e.param, pixels(p, applyRow(objectToCamera, quadricP(kind, q, u, v))));
+                // Sphere and torus residuals are distances to the surface; along the
+                // object-space gradient they give the nearest surface point.
+                dvec3 o = applyRow(cameraToObject, p);
+                double d = implicitResidual(kind, q, o);
+                dvec3 toward;
+                if (kind == K::Sphere) toward = glm::normalize(o);
+                else {
+                    dvec3 ring = q[0] * glm::normalize(dvec3(o.x, o.y, 0.0));
+                    toward = glm::normalize(o - ring);
+                }
+                e.surface = std::max(e.surface, pixels(p, applyRow(objectToCamera, o - d * toward)));
+            }
+    }
+    return e;
+}
+
+}  // namespace
+
+// Dicing::maxChordError holds for spheres near and far, at the edge of the
+// view, seen pole-on and with the poles on the silhouette, for a torus seen
+// edge-on (grazing), and at huge camera-space coordinates.
+TEST(Dicing, ChordErrorBoundHolds) {
+    struct Case {
+        const char* name;
+        K kind;
+        std::vector<double> q;
+        scene::Matrix objectToCamera;
+    };
+    std::vector<Case> cases;
+    for (double z : {2.2, 6.0, 30.0, 200.0})
+        cases.push_back({"sphere", K::Sphere, {1, -1, 1, 360}, translate(dvec3(0.1, -0.05, z))});
+    cases.push_back({"sphere off axis", K::Sphere, {1, -1, 1, 360}, translate(dvec3(1.6, 1.1, 3.5))});
+    cases.push_back({"sphere pole-on", K::Sphere, {1, -1, 1, 360}, translate(dvec3(0, 0, 2.5))});
+    cases.push_back({"sphere poles on the silhouette", K::Sphere, {1, -1, 1, 360}, rotateX(90) * translate(dvec3(0, 0, 2.5))});
+    cases.push_back({"torus edge-on", K::Torus, {1, 0.25, 0, 360, 360}, rotateX(90) * translate(dvec3(0, 0, 3.0))});
+    cases.push_back({"torus grazing", K::Torus, {1, 0.25, 0, 360, 360}, rotateX(84) * translate(dvec3(0.3, 0, 2.0))});
+    cases.push_back({"huge sphere", K::Sphere, {1e5, -1e5, 1e5, 360}, translate(dvec3(2e4, 0, 3e5))});
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.name);
+        Dicing d;
+        d.objectToCamera = c.objectToCamera;
+        d.cameraToRaster = perspective();
+        auto r = tessellate(quadric(c.kind, c.q), d);
+        ASSERT_TRUE(r.ok) << r.error;
+        MeshError e = quadricMeshError(r.mesh, c.kind, c.q, c.objectToCamera);
+        EXPECT_LE(e.surface, d.maxChordError) << r.mesh.triangleCount() << " triangles";
+        EXPECT_LE(e.param, d.maxChordError) << r.mesh.triangleCount() << " triangles";
+        // Not needlessly fine either: a tenth of the bound would take ~3x the
+        // segments each way.
+        EXPECT_GT(e.param, 0.1 * d.maxChordError) << r.mesh.triangleCount() << " triangles";
+    }
+}
+
+TEST(Dicing, ParallelogramIsTwoTriangles) {
+    // A tilted parallelogram, near the eye and at a grazing angle.
+    for (dvec3 at : {dvec3(0, 0, 3), dvec3(0, 0.9, 1.5)}) {
+        auto p = patch(false, {-1, 0, -1, 2, 0, -1, -1.5, 0.3, 6, 1.5, 0.3, 6});
+        auto r = tessellate(p, dicingAt(at));
+        ASSERT_TRUE(r.ok) << r.error;
+        EXPECT_EQ(r.mesh.triangleCount(), 2u);
+    }
+    // Planar but not a parallelogram (a trapezoid): u, v are not affine on
+    // it, so it takes a few more, and P (so s, t) interpolates within the bound.
+    std::vector<double> P{-1, -1, 0, 1, -1, 0, -0.3, 1, 0, 0.3, 1, 0};
+    auto r = tessellate(patch(false, P), dicingAt(dvec3(0, 0, 4)));
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_GT(r.mesh.triangleCount(), 2u);
+    auto c = [&](int k) { return dvec3(P[size_t(k * 3)], P[size_t(k * 3 + 1)], P[size_t(k * 3 + 2)]); };
+    double worst = 0;
+    const Mesh& m = r.mesh;
+    for (size_t t = 0; t < m.indices.size(); t += 3)
+        for (double w0 : {0.0, 0.25, 0.5, 1.0 / 3})
+            for (double w1 : {0.0, 0.25, 0.5, 1.0 / 3}) {
+                double w[3] = {w0, w1, 1 - w0 - w1};
+                if (w[2] < 0) continue;
+                dvec3 p(0.0);
+                double u = 0, v = 0;
+                for (int k = 0; k < 3; ++k) {
+                    p += w[k] * dvec3(m.P[m.indices[t + size_t(k)]]);
+                    u += w[k] * m.u[m.indices[t + size_t(k)]], v += w[k] * m.v[m.indices[t + size_t(k)]];
+                }
+                dvec3 e = (1 - u) * (1 - v) * c(0) + u * (1 - v) * c(1) + (1 - u) * v * c(2) + u * v * c(3);
+                worst = std::max(worst, glm::length(raster(p) - raster(e + dvec3(0, 0, 4))));
+            }
+    EXPECT_LE(worst, Dicing{}.maxChordError);
+}
+
+namespace {
+
+// A big sphere, its equator passing 0.8 units from the eye, its far side 6.8
+// away (300 degrees of it, so the sweep has open edges); a uniform grid would
+// be as dense there as here (both on the equator).
+scene::Primitive nearAndFarSphere() { return quadric(K::Sphere, {3, -3, 3, 300}); }
+Dicing nearAndFarDicing() {
+    Dicing d;
+    d.objectToCamera = rotateX(90) * translate(dvec3(0.2, 0.1, 3.8));
+    d.cameraToRaster = perspective();
+    return d;
+}
+
+// Edges (welded by exact position) used by one triangle only whose ends do
+// not both lie on one edge of the parametric domain: cracks or T-junctions.
+// A welded vertex lies on every domain edge that any of its copies lies on
+// (a pole is on the domain's u edges too).
+int openInteriorEdges(const Mesh& m) {
+    std::map<std::array<float, 3>, uint32_t> weld;
+    std::vector<uint32_t> id(m.vertexCount());
+    std::vector<int> domainEdges;  // bits: u = 0, u = 1, v = 0, v = 1
+    for (size_t i = 0; i < m.vertexCount(); ++i) {
+        id[i] = weld.try_emplace({m.P[i].x, m.P[i].y, m.P[i].z}, uint32_t(weld.size())).first->second;
+        domainEdges.resize(weld.size(), 0);
+        domainEdges[id[i]] |= (m.u[i] == 0.0f) | (m.u[i] == 1.0f) << 1 | (m.v[i] == 0.0f) << 2 | (m.v[i] == 1.0f) << 3;
+    }
+    std::map<std::pair<uint32_t, uint32_t>, int> uses;
+    for (size_t t = 0; t < m.indices.size(); t += 3)
+        for (int k = 0; k < 3; ++k) ++uses[std::minmax(id[m.indices[t + size_t(k)]], id[m.indices[t + size_t((k + 1) % 3)]])];
+    int open = 0;
+    for (const auto& [edge, n] : uses)
+        if (n > 2 || (n == 1 && !(domainEdges[edge.first] & domainEdges[edge.second]))) ++open;
+    return open;
+}
+
+}  // namespace
+
+TEST(Dicing, NearPartsGetMoreTrianglesThanFarOnes) {
+    auto r = tessellate(nearAndFarSphere(), nearAndFarDicing());
+    ASSERT_TRUE(r.ok) << r.error;
+    const Mesh& m = r.mesh;
+    // Triangles per unit of area near the eye and on the far side.
+    double nearArea = 0, farArea = 0;
+    int nearCount = 0, farCount = 0;
+    for (size_t t = 0; t < m.indices.size(); t += 3) {
+        dvec3 a(m.P[m.indices[t]]), b(m.P[m.indices[t + 1]]), c(m.P[m.indices[t + 2]]);
+        double z = (a.z + b.z + c.z) / 3.0, area = 0.5 * glm::length(glm::cross(b - a, c - a));
+        if (z < 1.5) nearArea += area, ++nearCount;
+        if (z > 5.5) farArea += area, ++farCount;
+    }
+    ASSERT_GT(nearCount, 0);
+    ASSERT_GT(farCount, 0);
+    EXPECT_GT(nearCount / nearArea, 3 * farCount / farArea) << nearCount << " near, " << farCount << " far";
+    MeshError e = quadricMeshError(m, K::Sphere, {3, -3, 3, 300}, nearAndFarDicing().objectToCamera);
+    EXPECT_LE(e.surface, Dicing{}.maxChordError);
+    EXPECT_LE(e.param, Dicing{}.maxChordError);
+}
+
+TEST(Dicing, SeamsBetweenDifferentRatesAreCrackFree) {
+    // The sphere near and far: cells of very different rates.
+    auto near = tessellate(nearAndFarSphere(), nearAndFarDicing());
+    ASSERT_TRUE(near.ok) << near.error;
+    EXPECT_EQ(openInteriorEdges(near.mesh), 0);
+    // A bicubic patch mesh receding from the eye: seams between cells and
+    // between patches.
+    std::vector<double> P;
+    const int nu = 7, nv = 13;
+    for (int j = 0; j < nv; ++j)
+        for (int i = 0; i < nu; ++i) {
+            P.push_back(-2.0 + 4.0 * i / (nu - 1));
+            P.push_back(-1.0 + 0.3 * std::sin(1.3 * i + 0.7 * j));
+            P.push_back(0.2 + 40.0 * j / (nv - 1));
+        }
+    auto mesh = patch(true, P);
+    mesh.kind = K::PatchMesh;
+    mesh.nu = nu, mesh.nv = nv;
+    auto r = tessellate(mesh, dicingAt(dvec3(0, 0, 1.0)));
+    ASSERT_TRUE(r.ok) << r.error;
+    EXPECT_EQ(openInteriorEdges(r.mesh), 0);
+    // A sphere around which the rate varies, closed: every edge twice once the
+    // periodic seam is welded (its two sides agree to float rounding).
+    Dicing d;
+    d.objectToCamera = rotateX(70) * translate(dvec3(0.6, 0, 1.5));
+    d.cameraToRaster = perspective();
+    auto sphere = tessellate(quadric(K::Sphere, {1, -1, 1, 360}), d);
+    ASSERT_TRUE(sphere.ok) << sphere.error;
+    Mesh s = sphere.mesh;
+    for (auto& p : s.P) p = glm::round(p * 1e5f) / 1e5f;
+    EXPECT_EQ(openInteriorEdges(s), 0);
 }
 
 TEST(Dicing, BehindOrAcrossTheCameraStaysFinite) {
