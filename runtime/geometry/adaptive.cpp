@@ -44,6 +44,11 @@ constexpr size_t kMaxCells = size_t(1) << 14;
 constexpr int kSamples = 8;          // sample intervals across a cell
 constexpr double kSplitGain = 0.7;   // split when the halves need at most this share
 constexpr int kMinSplitSegments = 8; // cells of fewer segments are not worth a seam
+// The share of the bounds that the grids aim at: sampled second differences
+// read a peak low (by 5% for 45 degrees of arc between samples) and the
+// footprint varies within a sample cell, so the estimate gets some margin
+// (tests/geometry measure the errors against the bounds themselves).
+constexpr double kAim = 0.8;
 
 struct Cell {
     int64_t u0, u1, v0, v1;  // lattice
@@ -68,29 +73,47 @@ struct Samples {
 
     static size_t at(int i, int j) { return size_t(j * (kSamples + 1) + i); }
 
-    // Curvature over the samples [i0, i1] x [j0, j1], in the parameters of that
-    // sub-rectangle (its own [0,1]^2).
-    Curvature over(int i0, int i1, int j0, int j1) const {
+    // The curvature at each sample cell of [i0, i1] x [j0, j1] (at least 2
+    // intervals each way), in the parameters of that sub-rectangle (its own
+    // [0,1]^2): the largest second differences in u and in v centred on the
+    // cell's corners (the nearest inside the sub-rectangle) and the cell's own
+    // twist, split against the normal of the cell (from its diagonals).
+    std::vector<Curvature> over(int i0, int i1, int j0, int j1) const {
         const double su = double(i1 - i0) * (i1 - i0), sv = double(j1 - j0) * (j1 - j0), suv = double(i1 - i0) * (j1 - j0);
-        Curvature c;
-        for (int j = j0; j <= j1; ++j)
-            for (int i = i0; i <= i1; ++i) {
-                auto F = [&](int a, int b) { return footprint[at(a, b)]; };
-                auto Q = [&](int a, int b) { return P[at(a, b)]; };
-                if (i > i0 && i < i1) {
-                    double f = std::max({F(i - 1, j), F(i, j), F(i + 1, j)});
-                    c.uu = std::max(c.uu, glm::length(Q(i - 1, j) - 2.0 * Q(i, j) + Q(i + 1, j)) * f * su);
-                }
-                if (j > j0 && j < j1) {
-                    double f = std::max({F(i, j - 1), F(i, j), F(i, j + 1)});
-                    c.vv = std::max(c.vv, glm::length(Q(i, j - 1) - 2.0 * Q(i, j) + Q(i, j + 1)) * f * sv);
-                }
-                if (i < i1 && j < j1) {
-                    double f = std::max({F(i, j), F(i + 1, j), F(i, j + 1), F(i + 1, j + 1)});
-                    c.uv = std::max(c.uv, glm::length(Q(i + 1, j + 1) - Q(i + 1, j) - Q(i, j + 1) + Q(i, j)) * f * suv);
-                }
+        auto F = [&](int a, int b) { return footprint[at(a, b)]; };
+        auto Q = [&](int a, int b) { return P[at(a, b)]; };
+        auto uu = [&](int i, int j) {  // in pixels
+            i = std::clamp(i, i0 + 1, i1 - 1);
+            return (Q(i - 1, j) - 2.0 * Q(i, j) + Q(i + 1, j)) * (std::max({F(i - 1, j), F(i, j), F(i + 1, j)}) * su);
+        };
+        auto vv = [&](int i, int j) {
+            j = std::clamp(j, j0 + 1, j1 - 1);
+            return (Q(i, j - 1) - 2.0 * Q(i, j) + Q(i, j + 1)) * (std::max({F(i, j - 1), F(i, j), F(i, j + 1)}) * sv);
+        };
+        std::vector<Curvature> cells;
+        for (int j = j0; j < j1; ++j)
+            for (int i = i0; i < i1; ++i) {
+                dvec3 n = glm::cross(Q(i + 1, j + 1) - Q(i, j), Q(i, j + 1) - Q(i + 1, j));
+                double ln = glm::length(n);
+                n = ln > 0.0 && std::isfinite(ln) ? n / ln : dvec3(0.0);
+                // Without a normal (a cell collapsed to a point) all of it counts both ways.
+                auto across = [&](const dvec3& d) { return n == dvec3(0.0) ? glm::length(d) : std::abs(glm::dot(d, n)); };
+                auto along = [&](const dvec3& d) {
+                    return n == dvec3(0.0) ? glm::length(d) : glm::length(d - glm::dot(d, n) * n);
+                };
+                Curvature c;
+                for (int dj = 0; dj <= 1; ++dj)
+                    for (int di = 0; di <= 1; ++di) {
+                        dvec3 du = uu(i + di, j + dj), dv = vv(i + di, j + dj);
+                        c.across.uu = std::max(c.across.uu, across(du)), c.along.uu = std::max(c.along.uu, along(du));
+                        c.across.vv = std::max(c.across.vv, across(dv)), c.along.vv = std::max(c.along.vv, along(dv));
+                    }
+                double f = std::max({F(i, j), F(i + 1, j), F(i, j + 1), F(i + 1, j + 1)});
+                dvec3 twist = (Q(i + 1, j + 1) - Q(i + 1, j) - Q(i, j + 1) + Q(i, j)) * (f * suv);
+                c.across.uv = across(twist), c.along.uv = along(twist);
+                cells.push_back(c);
             }
-        return c;
+        return cells;
     }
 };
 
@@ -131,7 +154,6 @@ private:
 
     Samples sample(const Cell& c, double& wFloor) const {
         Samples s;
-        std::array<double, (kSamples + 1) * (kSamples + 1)> w{};
         double wMax = 0.0;
         for (int j = 0; j <= kSamples; ++j)
             for (int i = 0; i <= kSamples; ++i) {
@@ -142,7 +164,6 @@ private:
                 if (!std::isfinite(p.x + p.y + p.z) || !std::isfinite(qw)) s.finite = false;
                 else wMax = std::max(wMax, std::abs(qw));
                 s.P[Samples::at(i, j)] = p;
-                w[Samples::at(i, j)] = qw;
             }
         if (wFloor < 0.0) {
             if (!(wMax > 0.0)) s.finite = false;
@@ -154,15 +175,15 @@ private:
     }
 
     // The grid of a cell (or of a part of it) with the given curvature.
-    std::pair<int, int> segments(int64_t lu, int64_t lv, const Curvature& c, bool finite) const {
+    std::pair<int, int> segments(int64_t lu, int64_t lv, const std::vector<Curvature>& c, bool finite) const {
         auto lo = [](int perPiece, int64_t len) { return int(std::max<int64_t>(1, ceilDiv(perPiece * len, kUnit))); };
         auto hi = [&](int64_t len) {
             return int(std::max<int64_t>(1, int64_t(std::max(dicing_.maxSegments, 1)) * len / kUnit));
         };
         int maxU = hi(lu), maxV = hi(lv);
         if (!finite) return {maxU, maxV};
-        double tol = dicing_.maxChordError;
-        return segmentsForCurvature(c, tol, lo(domain_.minU, lu), lo(domain_.minV, lv), maxU, maxV);
+        return segmentsForCurvature(c, kAim * dicing_.maxChordError, kAim * dicing_.maxSlideError,
+                                    lo(domain_.minU, lu), lo(domain_.minV, lv), maxU, maxV);
     }
 
     void build(Cell cell, double wFloor) {
@@ -172,7 +193,7 @@ private:
         const int64_t whole = int64_t(nu) * nv;
         if (s.finite && whole >= kMinSplitSegments && cells_.size() + 2 <= kMaxCells) {
             const int h = kSamples / 2;
-            auto cost = [&](int64_t plu, int64_t plv, const Curvature& a, const Curvature& b) {
+            auto cost = [&](int64_t plu, int64_t plv, const std::vector<Curvature>& a, const std::vector<Curvature>& b) {
                 auto [au, av] = segments(plu, plv, a, true);
                 auto [bu, bv] = segments(plu, plv, b, true);
                 return int64_t(au) * av + int64_t(bu) * bv;

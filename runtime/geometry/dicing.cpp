@@ -91,26 +91,41 @@ std::pair<int, int> diceSurface(const Dicing& dicing, const std::function<dvec3(
     return {segmentsForLength(dicing, lu), segmentsForLength(dicing, lv)};
 }
 
-std::pair<int, int> segmentsForCurvature(const Curvature& c, double maxError, int minU, int minV, int maxU,
-                                         int maxV) {
+std::pair<int, int> segmentsForCurvature(const std::vector<Curvature>& places, double maxChordError,
+                                         double maxSlideError, int minU, int minV, int maxU, int maxV) {
     minU = std::max(minU, 1), minV = std::max(minV, 1);
     maxU = std::max(maxU, minU), maxV = std::max(maxV, minV);
-    bool finite = std::isfinite(c.uu) && std::isfinite(c.vv) && std::isfinite(c.uv);
-    if (!finite || !(maxError > 0.0)) return {maxU, maxV};
-    // Each direction alone within the whole budget, then whichever term
-    // dominates grows until the sum fits.
+    if (!(maxChordError > 0.0) || !(maxSlideError > 0.0)) return {maxU, maxV};
+    // Both parts in units of their own bound, so 1 is the budget.
+    std::vector<SecondDerivatives> scaled;
+    SecondDerivatives most;
+    for (const Curvature& c : places)
+        for (int part = 0; part < 2; ++part) {
+            const SecondDerivatives& d = part ? c.along : c.across;
+            double tol = part ? maxSlideError : maxChordError;
+            SecondDerivatives s{d.uu / tol, d.vv / tol, d.uv / tol};
+            if (!std::isfinite(s.uu) || !std::isfinite(s.vv) || !std::isfinite(s.uv)) return {maxU, maxV};
+            scaled.push_back(s);
+            most.uu = std::max(most.uu, s.uu), most.vv = std::max(most.vv, s.vv);
+        }
+    // Each direction alone within the whole budget, then the dominant term at
+    // the worst place grows until every place fits.
     auto alone = [&](double m, int lo, int hi) {
-        double n = std::ceil(std::sqrt(std::max(m, 0.0) / (8.0 * maxError)));
+        double n = std::ceil(std::sqrt(m / 8.0));
         return n >= double(hi) ? hi : std::max(lo, int(n));
     };
-    int nu = alone(c.uu, minU, maxU), nv = alone(c.vv, minV, maxV);
+    int nu = alone(most.uu, minU, maxU), nv = alone(most.vv, minV, maxV);
     for (;;) {
-        double eu = c.uu / (8.0 * nu * nu), ev = c.vv / (8.0 * nv * nv), twist = c.uv / (4.0 * nu * nv);
-        if (eu + ev + twist <= maxError) break;
+        double worst = 0.0, eu = 0.0, ev = 0.0;
+        for (const SecondDerivatives& s : scaled) {
+            double u = s.uu / (8.0 * nu * nu), v = s.vv / (8.0 * nv * nv), twist = s.uv / (4.0 * nu * nv);
+            if (u + v + twist > worst) worst = u + v + twist, eu = u + twist / 2, ev = v + twist / 2;
+        }
+        if (worst <= 1.0) break;
         bool canU = nu < maxU, canV = nv < maxV;
         if (!canU && !canV) break;
-        if (canU && (!canV || eu >= ev)) nu = std::min(maxU, nu + std::max(1, nu / 4));
-        else nv = std::min(maxV, nv + std::max(1, nv / 4));
+        if (canU && (!canV || eu >= ev)) nu = std::min(maxU, nu + std::max(1, nu / 8));
+        else nv = std::min(maxV, nv + std::max(1, nv / 8));
     }
     return {nu, nv};
 }

@@ -147,22 +147,31 @@ int segmentsForLength(const Dicing& dicing, double rasterLength);
 std::pair<int, int> diceSurface(const Dicing& dicing, const std::function<dvec3(double, double)>& pCam,
                                 int samples = 9);
 
-// How a surface bends on screen: the largest |d2P/du2|, |d2P/dv2| and
-// |d2P/dudv| over a piece, each times the pixelFootprint where it is taken,
+// Second derivatives of P at some place of a piece: |d2P/du2|, |d2P/dv2|,
+// |d2P/dudv| (or of one part of them), each times the pixelFootprint there,
 // in the piece's own [0,1]^2 parameters (so in pixels).
-struct Curvature {
+struct SecondDerivatives {
     double uu = 0.0, vv = 0.0, uv = 0.0;
 };
 
+// How a surface bends at some place: the part of its second derivatives
+// across it (along the normal: what flat triangles miss of its silhouette and
+// depth) and the part along it (in the tangent plane: how far interpolated P,
+// s and t slide from where the parameters put them; a non-affine
+// parameterisation has it even where the surface is flat).
+struct Curvature {
+    SecondDerivatives across, along;
+};
+
 // Segments (nu, nv) of the fewest-triangle uniform grid whose two triangles
-// per cell stay within maxError pixels of a piece with this curvature. Linear
-// interpolation over a triangle of a cell hu x hv errs by at most
+// per cell stay within maxChordError pixels across, and maxSlideError along,
+// a piece with this curvature at these places. Linear interpolation over a
+// triangle of a cell hu x hv errs by at most
 //     uu hu^2 / 8 + vv hv^2 / 8 + uv hu hv / 4
-// (the Taylor bound; the uv term is what a twisted, non-affine
-// parameterisation costs even where the piece is flat). Non-finite curvature
-// gets the maxima.
-std::pair<int, int> segmentsForCurvature(const Curvature& curvature, double maxError, int minU, int minV, int maxU,
-                                         int maxV);
+// (the Taylor bound), across and along alike. Non-finite curvature gets the
+// maxima.
+std::pair<int, int> segmentsForCurvature(const std::vector<Curvature>& places, double maxChordError,
+                                         double maxSlideError, int minU, int minV, int maxU, int maxV);
 
 // A point of a parametric surface with its partial derivatives.
 struct SurfacePoint {

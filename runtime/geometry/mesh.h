@@ -48,15 +48,17 @@ struct Mesh {
 // How finely to dice. Shading is per pixel sample (the G-buffer stage
 // interpolates P, N, s, t from the vertices), so a surface is diced only as
 // finely as its silhouette and the interpolation of P need: the mesh stays
-// within maxChordError pixels of the surface, each part of it diced by its
-// own curvature and projected size (docs/renderer.md, "Geometry").
+// within maxChordError pixels of the surface and its interpolated P within
+// maxSlideError of where (u, v) puts it, each part diced by its own curvature
+// and projected size (docs/renderer.md, "Geometry").
 // A displaced surface (its displacement shader moves P) is diced by length
 // instead, as the tessellation stages that cut it further expect: edges of
 // about pixelsPerEdge * sqrt(shadingRate) pixels.
 struct Dicing {
     scene::Matrix objectToCamera{1.0};
     scene::Matrix cameraToRaster{1.0};  // projective: includes the perspective divide's matrix
-    double maxChordError = 0.2;         // pixels, between the mesh and the surface
+    double maxChordError = 0.2;  // pixels between the mesh and the surface (silhouettes, depth)
+    double maxSlideError = 0.5;  // pixels that interpolated P, s, t may slide along the surface
     bool displaced = false;             // dice by length (the rule below), not by error
     double shadingRate = 1.0;           // pixels of area per micropolygon
     double pixelsPerEdge = 4.0;

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <map>
 
@@ -947,13 +949,13 @@ dvec2 raster(dvec3 pCam) {
 }
 
 // The worst errors of a quadric's mesh, in pixels, over a lattice of points
-// in every triangle: `param` between the mesh point and the surface at the
-// mesh's interpolated (u, v) (what P, s and t interpolation gets wrong), and
-// `surface` from the mesh point to the surface (the silhouette and P's
-// depth), each the larger of its projected length and its length as if it
-// faced the eye (focal length 400 over the depth).
+// in every triangle: `surface` from the mesh point to the nearest point of
+// the surface (the silhouette and P's depth), and `slide` from that point to
+// the surface at the mesh's interpolated (u, v) (how far P, s and t slide),
+// each the larger of its projected length and its length as if it faced the
+// eye (focal length 400 over the depth).
 struct MeshError {
-    double param = 0, surface = 0;
+    double surface = 0, slide = 0;
 };
 MeshError quadricMeshError(const Mesh& m, K kind, const std::vector<double>& q, const scene::Matrix& objectToCamera) {
     const scene::Matrix cameraToObject = glm::inverse(objectToCamera);
@@ -973,7 +975,6 @@ MeshError quadricMeshError(const Mesh& m, K kind, const std::vector<double>& q, 
                     p += w[k] * dvec3(m.P[ids[k]]);
                     u += w[k] * m.u[ids[k]], v += w[k] * m.v[ids[k]];
                 }
-                e.param = std::max(e.param, pixels(p, applyRow(objectToCamera, quadricP(kind, q, u, v))));
                 // Sphere and torus residuals are distances to the surface; along the
                 // object-space gradient they give the nearest surface point.
                 dvec3 o = applyRow(cameraToObject, p);
@@ -984,7 +985,9 @@ MeshError quadricMeshError(const Mesh& m, K kind, const std::vector<double>& q, 
                     dvec3 ring = q[0] * glm::normalize(dvec3(o.x, o.y, 0.0));
                     toward = glm::normalize(o - ring);
                 }
-                e.surface = std::max(e.surface, pixels(p, applyRow(objectToCamera, o - d * toward)));
+                dvec3 nearest = applyRow(objectToCamera, o - d * toward);
+                e.surface = std::max(e.surface, pixels(p, nearest));
+                e.slide = std::max(e.slide, pixels(nearest, applyRow(objectToCamera, quadricP(kind, q, u, v))));
             }
     }
     return e;
@@ -1019,11 +1022,14 @@ TEST(Dicing, ChordErrorBoundHolds) {
         auto r = tessellate(quadric(c.kind, c.q), d);
         ASSERT_TRUE(r.ok) << r.error;
         MeshError e = quadricMeshError(r.mesh, c.kind, c.q, c.objectToCamera);
-        EXPECT_LE(e.surface, d.maxChordError) << r.mesh.triangleCount() << " triangles";
-        EXPECT_LE(e.param, d.maxChordError) << r.mesh.triangleCount() << " triangles";
-        // Not needlessly fine either: a tenth of the bound would take ~3x the
-        // segments each way.
-        EXPECT_GT(e.param, 0.1 * d.maxChordError) << r.mesh.triangleCount() << " triangles";
+        std::string at = std::to_string(r.mesh.triangleCount()) + " triangles, errors " + std::to_string(e.surface) +
+                         " across, " + std::to_string(e.slide) + " along";
+        EXPECT_LE(e.surface, d.maxChordError) << at;
+        EXPECT_LE(e.slide, d.maxSlideError) << at;
+        // Not needlessly fine either: a quarter of the bound would take twice
+        // the segments each way.
+        EXPECT_GT(std::max(e.surface / d.maxChordError, e.slide / d.maxSlideError), 0.25) << at;
+        if (std::getenv("SHOW_ERRORS")) std::printf("%s: %s\n", c.name, at.c_str());
     }
 }
 
@@ -1058,7 +1064,7 @@ TEST(Dicing, ParallelogramIsTwoTriangles) {
                 dvec3 e = (1 - u) * (1 - v) * c(0) + u * (1 - v) * c(1) + (1 - u) * v * c(2) + u * v * c(3);
                 worst = std::max(worst, glm::length(raster(p) - raster(e + dvec3(0, 0, 4))));
             }
-    EXPECT_LE(worst, Dicing{}.maxChordError);
+    EXPECT_LE(worst, Dicing{}.maxSlideError);  // all of it along the surface
 }
 
 namespace {
@@ -1116,7 +1122,7 @@ TEST(Dicing, NearPartsGetMoreTrianglesThanFarOnes) {
     EXPECT_GT(nearCount / nearArea, 3 * farCount / farArea) << nearCount << " near, " << farCount << " far";
     MeshError e = quadricMeshError(m, K::Sphere, {3, -3, 3, 300}, nearAndFarDicing().objectToCamera);
     EXPECT_LE(e.surface, Dicing{}.maxChordError);
-    EXPECT_LE(e.param, Dicing{}.maxChordError);
+    EXPECT_LE(e.slide, Dicing{}.maxSlideError);
 }
 
 TEST(Dicing, SeamsBetweenDifferentRatesAreCrackFree) {
