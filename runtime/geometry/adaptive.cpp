@@ -44,11 +44,6 @@ constexpr size_t kMaxCells = size_t(1) << 14;
 constexpr int kSamples = 8;          // sample intervals across a cell
 constexpr double kSplitGain = 0.7;   // split when the halves need at most this share
 constexpr int kMinSplitSegments = 8; // cells of fewer segments are not worth a seam
-// The share of the bounds that the grids aim at: sampled second differences
-// read a peak low (by 5% for 45 degrees of arc between samples) and the
-// footprint varies within a sample cell, so the estimate gets some margin
-// (tests/geometry measure the errors against the bounds themselves).
-constexpr double kAim = 0.8;
 
 struct Cell {
     int64_t u0, u1, v0, v1;  // lattice
@@ -182,7 +177,7 @@ private:
         };
         int maxU = hi(lu), maxV = hi(lv);
         if (!finite) return {maxU, maxV};
-        return segmentsForCurvature(c, kAim * dicing_.maxChordError, kAim * dicing_.maxSlideError,
+        return segmentsForCurvature(c, kErrorAim * dicing_.maxChordError, kErrorAim * dicing_.maxSlideError,
                                     lo(domain_.minU, lu), lo(domain_.minV, lv), maxU, maxV);
     }
 

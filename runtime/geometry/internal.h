@@ -125,6 +125,12 @@ private:
 
 // ---------------------------------------------------------------- dicing
 
+// The share of Dicing's error bounds that dicing aims at: sampled estimates
+// read a peak low (second differences by 5% for 45 degrees of arc between
+// samples, and the footprint varies between samples), so they get a margin
+// (tests/geometry measure the errors against the bounds themselves).
+constexpr double kErrorAim = 0.8;
+
 // Camera space -> raster, safe for points at or behind the eye: the
 // homogeneous w is clamped to at least wFloor (>0).
 dvec2 toRaster(const Dicing& dicing, const dvec3& pCam, double wFloor);

@@ -7,10 +7,12 @@
 // interior only). Facevarying data interpolates linearly (FVAR_LINEAR_ALL,
 // RenderMan's facevarying).
 //
-// Dicing: uniform refinement to a level L such that the longest control edge,
-// projected to raster space (near-plane safe, see dicing.cpp), is at most
-// 2^L * pixelsPerEdge * sqrt(shadingRate) pixels, with 2^L kept within
-// [minSegments, maxSegments] and the refined face count within 1 million.
+// Dicing: uniform refinement to the level at which the flat refined faces
+// stay within Dicing::maxChordError of the limit surface (levelForError),
+// or, displaced, to a level L such that the longest control edge, projected
+// to raster space (near-plane safe, see dicing.cpp), is at most
+// 2^L * pixelsPerEdge * sqrt(shadingRate) pixels; either way with 2^L at most
+// maxSegments and the refined face count within 1 million.
 // Positions, vertex variables and normals are the limit (PrimvarRefiner::
 // Limit with tangents) at the refined vertices; varying variables are
 // interpolated linearly, uniform ones follow the base face.
@@ -64,6 +66,58 @@ struct Columns {  // variables of one storage class packed side by side
         width += w;
     }
 };
+
+// The level at which the refined faces (flat, their corners on the limit
+// surface) stay within Dicing::maxChordError of the limit surface. A pilot
+// refinement to level 2 gives the limit at the midpoints of the level-1 edges
+// and faces: how far each lies from its edge's chord, or from its face's
+// corner average and diagonal, is the level-1 error in pixels (times the
+// pixelFootprint). Each level quarters it (the parameter step halves and the
+// error goes with its square). wFloor < 0: the mesh does not project, the
+// finest level.
+int levelForError(Far::TopologyRefiner& pilot, Sdc::SchemeType scheme, const std::vector<dvec3>& points,
+                  const Frame& frame, const Dicing& dicing, double wFloor) {
+    constexpr int kFinest = 10;
+    if (wFloor < 0.0) return kFinest;
+    Far::TopologyRefiner::UniformOptions uopts(2);
+    uopts.fullTopologyInLastLevel = true;
+    pilot.RefineUniform(uopts);
+    Buffer src(points.size(), 3);
+    for (size_t i = 0; i < points.size(); ++i)
+        for (int c = 0; c < 3; ++c) src.data[i * 3 + size_t(c)] = points[i][c];
+    Far::PrimvarRefinerReal<double> primvar(pilot);
+    for (int l = 1; l <= 2; ++l) {
+        Buffer dst(size_t(pilot.GetLevel(l).GetNumVertices()), 3);
+        primvar.Interpolate(l, src, dst);
+        src = std::move(dst);
+    }
+    Buffer limit = src;
+    if (scheme == Sdc::SCHEME_CATMARK) primvar.Limit(src, limit);
+    auto L = [&](int v) { return frame.point(dvec3(limit[v].p[0], limit[v].p[1], limit[v].p[2])); };
+    auto pixels = [&](const dvec3& a, const dvec3& b) {
+        return glm::length(a - b) * std::max(pixelFootprint(dicing, a, wFloor), pixelFootprint(dicing, b, wFloor));
+    };
+    const Far::TopologyLevel& one = pilot.GetLevel(1);
+    double error = 0.0;
+    for (int e = 0; e < one.GetNumEdges(); ++e) {
+        Far::ConstIndexArray ev = one.GetEdgeVertices(e);
+        dvec3 a = L(one.GetVertexChildVertex(ev[0])), b = L(one.GetVertexChildVertex(ev[1]));
+        error = std::max(error, pixels(L(one.GetEdgeChildVertex(e)), 0.5 * (a + b)));
+    }
+    for (int f = 0; f < one.GetNumFaces(); ++f) {
+        Far::ConstIndexArray fv = one.GetFaceVertices(f);
+        dvec3 centre = L(one.GetFaceChildVertex(f)), average(0.0);
+        for (int k = 0; k < fv.size(); ++k) average += L(one.GetVertexChildVertex(fv[k])) / double(fv.size());
+        error = std::max(error, pixels(centre, average));
+        if (fv.size() == 4)  // drawn as two triangles split along corners 0-2
+            error = std::max(error, pixels(centre, 0.5 * (L(one.GetVertexChildVertex(fv[0])) +
+                                                          L(one.GetVertexChildVertex(fv[2])))));
+    }
+    if (!std::isfinite(error)) return kFinest;
+    int level = 1;
+    while (error > kErrorAim * dicing.maxChordError && level < kFinest) error /= 4.0, ++level;
+    return level;
+}
 
 }  // namespace
 
@@ -175,7 +229,8 @@ TessellationResult tessellateSubdivision(const scene::Primitive& prim, const Dic
 
     Frame frame(dicing, prim);
 
-    // The refinement level from the projected control edges.
+    // The refinement level: by error, or for a displaced mesh from the
+    // projected control edges.
     std::vector<dvec3> pts(static_cast<size_t>(npts)), cam(static_cast<size_t>(npts));
     double wMax = 0.0;
     for (int i = 0; i < npts; ++i) {
@@ -183,23 +238,30 @@ TessellationResult tessellateSubdivision(const scene::Primitive& prim, const Dic
         cam[size_t(i)] = frame.point(pts[size_t(i)]);
         wMax = std::max(wMax, std::abs((dvec4(cam[size_t(i)], 1.0) * dicing.cameraToRaster).w));
     }
-    double longest = INFINITY;
-    if (wMax > 0.0 && std::isfinite(wMax)) {
-        longest = 0.0;
-        double floorW = wMax * 1e-3;
-        size_t c = 0;
-        for (int f = 0; f < nfaces; ++f) {
-            for (int k = 0; k < nverts[size_t(f)]; ++k) {
-                int a = verts[c + size_t(k)], b = verts[c + size_t((k + 1) % nverts[size_t(f)])];
-                longest = std::max(longest, glm::length(toRaster(dicing, cam[size_t(a)], floorW) -
-                                                        toRaster(dicing, cam[size_t(b)], floorW)));
-            }
-            c += size_t(nverts[size_t(f)]);
-        }
-    }
-    int segments = segmentsForLength(dicing, longest);
+    const bool projects = wMax > 0.0 && std::isfinite(wMax);
+    const double floorW = wMax * 1e-3;
     int level = 0;
-    while ((1 << level) < segments && level < 10) ++level;
+    if (dicing.displaced) {
+        double longest = INFINITY;
+        if (projects) {
+            longest = 0.0;
+            size_t c = 0;
+            for (int f = 0; f < nfaces; ++f) {
+                for (int k = 0; k < nverts[size_t(f)]; ++k) {
+                    int a = verts[c + size_t(k)], b = verts[c + size_t((k + 1) % nverts[size_t(f)])];
+                    longest = std::max(longest, glm::length(toRaster(dicing, cam[size_t(a)], floorW) -
+                                                            toRaster(dicing, cam[size_t(b)], floorW)));
+                }
+                c += size_t(nverts[size_t(f)]);
+            }
+        }
+        int segments = segmentsForLength(dicing, longest);
+        while ((1 << level) < segments && level < 10) ++level;
+    } else {
+        std::unique_ptr<Far::TopologyRefiner> pilot(Far::TopologyRefinerFactory<Far::TopologyDescriptor>::Create(desc, fopts));
+        if (!pilot) fail("OpenSubdiv rejected the topology");
+        level = levelForError(*pilot, scheme, pts, frame, dicing, projects ? floorW : -1.0);
+    }
     while (level > 1 && (1 << level) > std::max(dicing.maxSegments, 1)) --level;
     while (level > 1 && double(nfaces) * std::pow(4.0, level) > 1e6) --level;
     level = std::max(level, 1);

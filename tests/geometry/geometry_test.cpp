@@ -792,6 +792,63 @@ TEST(Subdivision, CubeConvergesToItsLimit) {
     expectWindingFollowsN(m);
 }
 
+namespace {
+
+double pointSegmentDistance(dvec3 p, dvec3 a, dvec3 b) {
+    dvec3 ab = b - a;
+    double t = std::clamp(glm::dot(p - a, ab) / std::max(glm::dot(ab, ab), 1e-300), 0.0, 1.0);
+    return glm::length(p - (a + t * ab));
+}
+
+double pointTriangleDistance(dvec3 p, dvec3 a, dvec3 b, dvec3 c) {
+    dvec3 n = glm::cross(b - a, c - a);
+    double ln = glm::length(n);
+    if (ln > 0) {
+        n /= ln;
+        dvec3 q = p - glm::dot(p - a, n) * n;  // in the plane
+        bool inside = glm::dot(glm::cross(b - a, q - a), n) >= 0 && glm::dot(glm::cross(c - b, q - b), n) >= 0 &&
+                      glm::dot(glm::cross(a - c, q - c), n) >= 0;
+        if (inside) return std::abs(glm::dot(p - a, n));
+    }
+    return std::min({pointSegmentDistance(p, a, b), pointSegmentDistance(p, b, c), pointSegmentDistance(p, c, a)});
+}
+
+}  // namespace
+
+TEST(Subdivision, DicedByError) {
+    // A finer bound refines further (a quarter of it: one level), nearer more
+    // finely, and the shading rate plays no part.
+    auto at = [](double z, double bound, double rate) {
+        Dicing d = dicingAt(dvec3(0, 0, z));
+        d.maxChordError = bound;
+        d.shadingRate = rate;
+        auto r = tessellate(cube(), d);
+        EXPECT_TRUE(r.ok) << r.error;
+        return r.mesh;
+    };
+    const Dicing defaults;
+    Mesh coarse = at(8, defaults.maxChordError, 1), fine = at(8, defaults.maxChordError / 4, 1);
+    EXPECT_EQ(fine.triangleCount(), 4 * coarse.triangleCount());
+    EXPECT_EQ(at(8, defaults.maxChordError, 0.25).triangleCount(), coarse.triangleCount());
+    EXPECT_LT(at(80, defaults.maxChordError, 1).triangleCount(), coarse.triangleCount());
+    EXPECT_GT(at(2.5, defaults.maxChordError, 1).triangleCount(), coarse.triangleCount());
+    // The coarse mesh against the limit surface, sampled by the finer mesh's
+    // vertices (all on the limit; each is repeated for the faces around it, so
+    // every third will do): within the bound, in pixels at that depth.
+    double worst = 0;
+    for (size_t i = 0; i < fine.vertexCount(); i += 3) {
+        dvec3 p(fine.P[i]);
+        double nearest = 1e9;
+        for (size_t t = 0; t < coarse.indices.size(); t += 3)
+            nearest = std::min(nearest, pointTriangleDistance(p, dvec3(coarse.P[coarse.indices[t]]),
+                                                              dvec3(coarse.P[coarse.indices[t + 1]]),
+                                                              dvec3(coarse.P[coarse.indices[t + 2]])));
+        worst = std::max(worst, nearest * 400.0 / p.z);
+    }
+    EXPECT_LE(worst, defaults.maxChordError) << coarse.triangleCount() << " triangles";
+    EXPECT_GT(worst, 0.1 * defaults.maxChordError) << coarse.triangleCount() << " triangles";
+}
+
 TEST(Subdivision, CreasesKeepEdgesSharp) {
     auto p = cube();
     // Every edge of the cube, infinitely sharp: the limit is the cube itself.
