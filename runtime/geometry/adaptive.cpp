@@ -1,6 +1,7 @@
 // Dicing by geometric error: the mesh stays within Dicing::maxChordError
-// pixels of the surface, and each part of a surface is diced by its own
-// curvature and projected size.
+// pixels of the surface and its interpolated P within maxSlideError of where
+// (u, v) puts it, each part of a surface diced by its own curvature and
+// projected size.
 //
 // Cells. Each piece of the domain is cut by binary splits into cells, each
 // diced as its own uniform grid (segmentsForCurvature of the cell's
@@ -22,8 +23,8 @@
 // all match its own grid is emitted as that grid; otherwise the grid's
 // interior is kept and a ring of triangles zips each side's vertices to it.
 //
-// Bounds: at most kMaxDepth splits per direction below a piece, kMaxCells
-// cells per primitive, and a cell of a fraction f of a piece gets at most
+// Bounds: at most kMaxDepth splits per direction below a piece, no splits
+// beyond kMaxCells cells per primitive, and a cell of a fraction f of a piece gets at most
 // f * maxSegments segments, so a piece never exceeds the maxSegments^2 grid of
 // the length rule even where it reaches behind the eye.
 #include <algorithm>
