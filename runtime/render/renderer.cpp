@@ -899,9 +899,10 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
         dicing.objectToCamera = objectToCamera;
         dicing.cameraToRaster = proj.cameraToRaster;
         dicing.shadingRate = prim.attributes ? prim.attributes->shadingRate : 1.0;
-        // A displaced primitive is diced like any other (that gives its shape); the
+        // A displaced primitive is diced by length (geometry::Dicing says why); the
         // tessellation stages cut its triangles to micropolygons of the shading rate.
         const SurfaceProgram& program = programs[instances[primitiveInstance[i]].program];
+        dicing.displaced = program.displacementMovesP;
         geometry::TessellationResult t = geometry::tessellate(prim, dicing);
         for (const std::string& w : t.warnings) result.warnings.push_back(w);
         if (!t.ok) return fail(t.error);
