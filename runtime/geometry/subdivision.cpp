@@ -67,6 +67,8 @@ struct Columns {  // variables of one storage class packed side by side
     }
 };
 
+constexpr double kMaxRefinedFaces = 1e6;
+
 // The level at which the refined faces (flat, their corners on the limit
 // surface) stay within Dicing::maxChordError of the limit surface. A pilot
 // refinement to level 2 gives the limit at the midpoints of the level-1 edges
@@ -257,13 +259,15 @@ TessellationResult tessellateSubdivision(const scene::Primitive& prim, const Dic
         }
         int segments = segmentsForLength(dicing, longest);
         while ((1 << level) < segments && level < 10) ++level;
+    } else if (double(nfaces) * 16.0 > kMaxRefinedFaces) {
+        level = 1;  // the face budget allows no more: spare the pilot
     } else {
         std::unique_ptr<Far::TopologyRefiner> pilot(Far::TopologyRefinerFactory<Far::TopologyDescriptor>::Create(desc, fopts));
         if (!pilot) fail("OpenSubdiv rejected the topology");
         level = levelForError(*pilot, scheme, pts, frame, dicing, projects ? floorW : -1.0);
     }
     while (level > 1 && (1 << level) > std::max(dicing.maxSegments, 1)) --level;
-    while (level > 1 && double(nfaces) * std::pow(4.0, level) > 1e6) --level;
+    while (level > 1 && double(nfaces) * std::pow(4.0, level) > kMaxRefinedFaces) --level;
     level = std::max(level, 1);
 
     Far::TopologyRefiner::UniformOptions uopts(level);
