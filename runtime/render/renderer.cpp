@@ -1,6 +1,7 @@
 #include "renderer.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -8,8 +9,10 @@
 #include <deque>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <set>
+#include <thread>
 
 #include "compiler/bindtime.h"
 #include "compiler/glsl_abi.h"
@@ -321,6 +324,27 @@ constexpr int kPatchesPerDraw = 16;
 constexpr int kMaxPixelSamples = 16;
 // Transparent surfaces behind each other that a sample composites (depth peeling).
 constexpr int kMaxTransparentLayers = 8;
+
+// Runs `jobs` on every core; false with the first failing job's error.
+bool runOnEveryCore(std::vector<std::function<bool(std::string&)>>& jobs, std::string& error) {
+    std::vector<std::string> errors(jobs.size());
+    std::vector<char> ok(jobs.size(), 0);
+    std::atomic<size_t> next{0};
+    auto work = [&] {
+        for (size_t k; (k = next++) < jobs.size();) ok[k] = jobs[k](errors[k]) ? 1 : 0;
+    };
+    const size_t threads = std::min<size_t>(std::max(1u, std::thread::hardware_concurrency()), jobs.size());
+    std::vector<std::thread> helpers;
+    for (size_t t = 1; t < threads; ++t) helpers.emplace_back(work);
+    work();
+    for (std::thread& t : helpers) t.join();
+    for (size_t k = 0; k < jobs.size(); ++k)
+        if (!ok[k]) {
+            error = errors[k];
+            return false;
+        }
+    return true;
+}
 
 // Triangles per draw: a mesh's chunks are culled against each bucket by their bounds.
 constexpr int kTrianglesPerChunk = 4096;
@@ -1078,8 +1102,11 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
         fo.buffers.emplace_back();
         vk::Buffer& b = fo.buffers.back();
         if (!vk::createBuffer(device, std::max<size_t>(bytes, 16), usage, b, error)) return nullptr;
-        std::memset(b.mapped, 0, b.size);
-        if (data && bytes) std::memcpy(b.mapped, data, bytes);
+        // Buffers without data are filled or written by the GPU before they are read.
+        if (data) {
+            std::memcpy(b.mapped, data, bytes);
+            std::memset(static_cast<char*>(b.mapped) + bytes, 0, b.size - bytes);
+        }
         return &b;
     };
     const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
@@ -1167,6 +1194,8 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
     lightingResources.pushConstantSize = sizeof(sl::LightingPush);
     gbufferResources.sampledImageCount = uint32_t(textureCount);  // set 2 only when the frame binds textures
     lightingResources.sampledImageCount = uint32_t(textureCount);
+    // Pipelines compile on every core (lavapipe compiles each one with LLVM).
+    std::vector<std::function<bool(std::string&)>> pipelineJobs;
     for (SurfaceProgram& p : programs) {
         vk::GraphicsPipelineDesc z;
         z.vertex = p.vertexSpirv;
@@ -1179,51 +1208,51 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
         z.height = uint32_t(plan.height);
         z.depthCompare = VK_COMPARE_OP_GREATER;  // reversed depth: 1 at the near plane
         z.cache = pipelineCache.cache;
-        if (!vk::createGraphicsPipeline(device, z, p.depthPipeline, error)) return fail(error);
-        fo.graphics.push_back(&p.depthPipeline);
-        vk::GraphicsPipelineDesc d;
-        d.vertex = p.vertexSpirv;
-        d.tessControl = p.tessControlSpirv;
-        d.tessEvaluation = p.tessEvaluationSpirv;
+        vk::GraphicsPipelineDesc d = z;
         d.fragment = p.gbufferSpirv;
-        d.layout = gbufferResources;
         d.renderPass = fo.depth.loadPass;
-        d.width = uint32_t(plan.width);
-        d.height = uint32_t(plan.height);
         d.depthWrite = false;
         d.depthCompare = VK_COMPARE_OP_EQUAL;  // only the visible surface writes its record
-        d.cache = pipelineCache.cache;
-        if (!vk::createGraphicsPipeline(device, d, p.gbufferPipeline, error)) return fail(error);
+        fo.graphics.push_back(&p.depthPipeline);
         fo.graphics.push_back(&p.gbufferPipeline);
-        if (!vk::createComputePipeline(device, p.lightingSpirv, lightingResources, p.lightingPipeline, error, "main",
-                                       pipelineCache.cache))
-            return fail(error);
         fo.compute.push_back(&p.lightingPipeline);
+        pipelineJobs.push_back([&, z](std::string& e) { return vk::createGraphicsPipeline(device, z, p.depthPipeline, e); });
+        pipelineJobs.push_back([&, d](std::string& e) { return vk::createGraphicsPipeline(device, d, p.gbufferPipeline, e); });
+        pipelineJobs.push_back([&](std::string& e) {
+            return vk::createComputePipeline(device, p.lightingSpirv, lightingResources, p.lightingPipeline, e, "main",
+                                             pipelineCache.cache);
+        });
     }
     vk::ComputeLayout screenResources(6);
     screenResources.uniformBuffer = true;
     screenResources.pushConstantSize = uint32_t(std::max(sizeof(sl::VolumePush), sizeof(sl::ImagerPush)));
     screenResources.sampledImageCount = uint32_t(textureCount);
     for (ScreenProgram& sp : screenPrograms) {
-        if (!vk::createComputePipeline(device, sp.spirv, screenResources, sp.pipeline, error, "main", pipelineCache.cache))
-            return fail(error);
         fo.compute.push_back(&sp.pipeline);
+        pipelineJobs.push_back([&](std::string& e) {
+            return vk::createComputePipeline(device, sp.spirv, screenResources, sp.pipeline, e, "main", pipelineCache.cache);
+        });
     }
     // The sample passes (sample_passes.h), each with its set (made with the other sets).
     std::map<SamplePass, vk::ComputePipeline*> samplePipelineOf;
+    std::deque<std::vector<uint32_t>> samplePassSpirv;
+    vk::ComputeLayout sampleResources(kSampleBindingCount);
+    sampleResources.pushConstantSize = sizeof(SamplePassPush);
     for (SamplePass pass : kSamplePasses) {
-        std::vector<uint32_t> words;
-        if (!compileStage(samplePassGlsl(pass), sl::ShaderStage::Compute, std::string(samplePassName(pass)) + " pass", words,
-                          error, cache))
+        samplePassSpirv.emplace_back();
+        if (!compileStage(samplePassGlsl(pass), sl::ShaderStage::Compute, std::string(samplePassName(pass)) + " pass",
+                          samplePassSpirv.back(), error, cache))
             return fail(error);
-        vk::ComputeLayout layout(kSampleBindingCount);
-        layout.pushConstantSize = sizeof(SamplePassPush);
         fo.ownPipelines.emplace_back();
-        if (!vk::createComputePipeline(device, words, layout, fo.ownPipelines.back(), error, "main", pipelineCache.cache))
-            return fail(error);
-        fo.compute.push_back(&fo.ownPipelines.back());
-        samplePipelineOf[pass] = &fo.ownPipelines.back();
+        vk::ComputePipeline& pipe = fo.ownPipelines.back();
+        const std::vector<uint32_t>& words = samplePassSpirv.back();
+        fo.compute.push_back(&pipe);
+        samplePipelineOf[pass] = &pipe;
+        pipelineJobs.push_back([&](std::string& e) {
+            return vk::createComputePipeline(device, words, sampleResources, pipe, e, "main", pipelineCache.cache);
+        });
     }
+    if (!runOnEveryCore(pipelineJobs, error)) return fail(error);
     stats.graphicsPipelines = 2 * int(programs.size());
     if (pipelineCache.cache) {
         size_t size = 0;
