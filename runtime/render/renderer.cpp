@@ -394,8 +394,57 @@ glm::mat4 bucketClip(const glm::mat4& cameraToClip, int frameWidth, int frameHei
 
 }  // namespace
 
-FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, const std::string& baseDir,
-                        const RenderOptions& options) {
+// What a Renderer keeps across frames.
+struct RendererState {
+    const vk::Device& device;
+    RenderOptions options;
+    DiskCache cache;  // from the environment
+    std::string pipelineCacheName;
+    VkPipelineCache pipelineCache = VK_NULL_HANDLE;  // null when the driver has none
+    std::map<std::vector<std::string>, std::unique_ptr<ShaderLibrary>> libraries;  // by search path
+
+    RendererState(const vk::Device& d, RenderOptions o) : device(d), options(std::move(o)) {
+        pipelineCacheName = "pipelines-" + std::to_string(device.properties.vendorID) + "-" +
+                            std::to_string(device.properties.deviceID) + "-" +
+                            std::to_string(device.properties.driverVersion) + ".bin";
+        std::vector<char> blob = cache.loadBlob(pipelineCacheName);
+        VkPipelineCacheCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
+        info.initialDataSize = blob.size();
+        info.pInitialData = blob.empty() ? nullptr : blob.data();
+        if (vkCreatePipelineCache(device.device, &info, nullptr, &pipelineCache) != VK_SUCCESS) {
+            info.initialDataSize = 0;  // data the driver refuses: start empty
+            info.pInitialData = nullptr;
+            if (vkCreatePipelineCache(device.device, &info, nullptr, &pipelineCache) != VK_SUCCESS) pipelineCache = VK_NULL_HANDLE;
+        }
+    }
+    ~RendererState() {
+        if (!pipelineCache) return;
+        size_t size = 0;
+        if (vkGetPipelineCacheData(device.device, pipelineCache, &size, nullptr) == VK_SUCCESS && size) {
+            std::vector<char> blob(size);
+            if (vkGetPipelineCacheData(device.device, pipelineCache, &size, blob.data()) == VK_SUCCESS) {
+                blob.resize(size);
+                cache.storeBlob(pipelineCacheName, blob);
+            }
+        }
+        vkDestroyPipelineCache(device.device, pipelineCache, nullptr);
+    }
+    ShaderLibrary& library(const std::vector<std::string>& searchPath) {
+        std::unique_ptr<ShaderLibrary>& l = libraries[searchPath];
+        if (!l) l = std::make_unique<ShaderLibrary>(searchPath, options.includeDirs);
+        return *l;
+    }
+};
+
+Renderer::Renderer(const vk::Device& device, RenderOptions options)
+    : state_(std::make_unique<RendererState>(device, std::move(options))) {}
+Renderer::~Renderer() = default;
+
+namespace {
+
+FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const std::string& baseDir) {
+    const vk::Device& device = state.device;
+    const RenderOptions& options = state.options;
     FrameResult result;
     RenderStats& stats = result.stats;
     auto fail = [&](std::string e) {
@@ -434,7 +483,7 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
     }
     searchPath.push_back(baseDir);
     if (!options.projectShaderDir.empty()) searchPath.push_back(options.projectShaderDir);
-    ShaderLibrary library(searchPath, options.includeDirs);
+    ShaderLibrary& library = state.library(searchPath);
 
     std::string error;
     // NAME.sl along the search path, which must hold a shader of `type`; null with `error` set (at `origin`) if not.
@@ -613,7 +662,7 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
     stats.materials = int(instances.size());
     stats.lights = int(frame.lights.size());
 
-    const DiskCache cache;
+    const DiskCache& cache = state.cache;
     const auto setupStart = Clock::now();
     const double frontMs = msSince(start);  // parsing and emitting the modules
     // ---- matrices: world, screen, raster, NDC (each to current and back), then shaders and coordinate systems
@@ -1163,29 +1212,7 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
     std::vector<const vk::SampledImage*> imagePtrs;
     for (const vk::SampledImage& im : fo.images) imagePtrs.push_back(&im);
 
-    // ---- pipelines, through the device's pipeline cache on disk
-    const std::string pipelineCacheName = "pipelines-" + std::to_string(device.properties.vendorID) + "-" +
-                                          std::to_string(device.properties.deviceID) + "-" +
-                                          std::to_string(device.properties.driverVersion) + ".bin";
-    struct PipelineCache {
-        const vk::Device& device;
-        VkPipelineCache cache = VK_NULL_HANDLE;
-        ~PipelineCache() {
-            if (cache) vkDestroyPipelineCache(device.device, cache, nullptr);
-        }
-    } pipelineCache{device};
-    {
-        std::vector<char> blob = cache.loadBlob(pipelineCacheName);
-        VkPipelineCacheCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
-        info.initialDataSize = blob.size();
-        info.pInitialData = blob.empty() ? nullptr : blob.data();
-        if (vkCreatePipelineCache(device.device, &info, nullptr, &pipelineCache.cache) != VK_SUCCESS) {
-            info.initialDataSize = 0;  // data the driver refuses: start empty
-            info.pInitialData = nullptr;
-            if (vkCreatePipelineCache(device.device, &info, nullptr, &pipelineCache.cache) != VK_SUCCESS)
-                pipelineCache.cache = VK_NULL_HANDLE;
-        }
-    }
+    // ---- pipelines, through the device's pipeline cache (on disk)
     vk::ComputeLayout gbufferResources(7);
     gbufferResources.uniformBuffer = true;
     gbufferResources.pushConstantSize = sizeof(sl::GBufferPush);
@@ -1207,7 +1234,7 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
         z.width = uint32_t(plan.width);
         z.height = uint32_t(plan.height);
         z.depthCompare = VK_COMPARE_OP_GREATER;  // reversed depth: 1 at the near plane
-        z.cache = pipelineCache.cache;
+        z.cache = state.pipelineCache;
         vk::GraphicsPipelineDesc d = z;
         d.fragment = p.gbufferSpirv;
         d.renderPass = fo.depth.loadPass;
@@ -1220,7 +1247,7 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
         pipelineJobs.push_back([&, d](std::string& e) { return vk::createGraphicsPipeline(device, d, p.gbufferPipeline, e); });
         pipelineJobs.push_back([&](std::string& e) {
             return vk::createComputePipeline(device, p.lightingSpirv, lightingResources, p.lightingPipeline, e, "main",
-                                             pipelineCache.cache);
+                                             state.pipelineCache);
         });
     }
     vk::ComputeLayout screenResources(6);
@@ -1230,7 +1257,7 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
     for (ScreenProgram& sp : screenPrograms) {
         fo.compute.push_back(&sp.pipeline);
         pipelineJobs.push_back([&](std::string& e) {
-            return vk::createComputePipeline(device, sp.spirv, screenResources, sp.pipeline, e, "main", pipelineCache.cache);
+            return vk::createComputePipeline(device, sp.spirv, screenResources, sp.pipeline, e, "main", state.pipelineCache);
         });
     }
     // The sample passes (sample_passes.h), each with its set (made with the other sets).
@@ -1249,21 +1276,11 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
         fo.compute.push_back(&pipe);
         samplePipelineOf[pass] = &pipe;
         pipelineJobs.push_back([&](std::string& e) {
-            return vk::createComputePipeline(device, words, sampleResources, pipe, e, "main", pipelineCache.cache);
+            return vk::createComputePipeline(device, words, sampleResources, pipe, e, "main", state.pipelineCache);
         });
     }
     if (!runOnEveryCore(pipelineJobs, error)) return fail(error);
     stats.graphicsPipelines = 2 * int(programs.size());
-    if (pipelineCache.cache) {
-        size_t size = 0;
-        if (vkGetPipelineCacheData(device.device, pipelineCache.cache, &size, nullptr) == VK_SUCCESS && size) {
-            std::vector<char> blob(size);
-            if (vkGetPipelineCacheData(device.device, pipelineCache.cache, &size, blob.data()) == VK_SUCCESS) {
-                blob.resize(size);
-                cache.storeBlob(pipelineCacheName, blob);
-            }
-        }
-    }
     stats.computePipelines = int(programs.size() + screenPrograms.size());
 
     // Descriptor sets: one per surface instance for each pass (its uniform block differs).
@@ -1560,6 +1577,12 @@ FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, con
     }
     result.ok = true;
     return result;
+}
+
+}  // namespace
+
+FrameResult Renderer::render(const scene::Frame& frame, const std::string& baseDir) {
+    return renderFrame(*state_, frame, baseDir);
 }
 
 }  // namespace shadetree::render

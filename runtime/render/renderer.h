@@ -8,6 +8,7 @@
 //   pass -> exposure, quantize.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -58,7 +59,24 @@ struct FrameResult {
     RenderStats stats;
 };
 
-FrameResult renderFrame(const vk::Device& device, const scene::Frame& frame, const std::string& baseDir,
-                        const RenderOptions& options);
+struct RendererState;
+
+// Renders frames on one device, keeping what frames share: the compiled
+// shaders (per shader search path), and the SPIR-V and pipeline caches on
+// disk (written back when it is destroyed). One renders every frame of a RIB;
+// the viewer re-renders from one.
+class Renderer {
+public:
+    Renderer(const vk::Device& device, RenderOptions options);
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    // `baseDir`: the RIB's folder, where relative names also resolve.
+    FrameResult render(const scene::Frame& frame, const std::string& baseDir);
+
+private:
+    std::unique_ptr<RendererState> state_;
+};
 
 }  // namespace shadetree::render

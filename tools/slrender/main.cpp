@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <set>
 #include <string>
 
@@ -121,6 +122,8 @@ int main(int argc, char** argv) {
     options.height = height;
     options.includeDirs = includes;
     options.projectShaderDir = SHADETREE_SHADER_DIR;
+    // One renderer for every frame: shaders compile once, and it is gone before the device.
+    auto renderer = std::make_unique<shadetree::render::Renderer>(device, options);
 
     int status = 0;
     for (size_t i = 0; i < rib.scene.steps.size() && status == 0; ++i) {
@@ -139,7 +142,7 @@ int main(int argc, char** argv) {
             continue;
         }
         const shadetree::scene::Frame& frame = *step.frame;
-        shadetree::render::FrameResult r = shadetree::render::renderFrame(device, frame, rib.scene.baseDir, options);
+        shadetree::render::FrameResult r = renderer->render(frame, rib.scene.baseDir);
         std::set<std::string> said;  // a warning about a shared thing (a shader, a texture) once
         for (const std::string& w : r.warnings)
             if (said.insert(w).second) std::cerr << "warning: " << w << "\n";
@@ -157,6 +160,7 @@ int main(int argc, char** argv) {
     }
     // Whether a request needed OpenImageIO (making a texture, reading a format other than TIFF).
     if (stats) std::printf("OpenImageIO: %s\n", shadetree::io::oiioModuleLoaded() ? "loaded" : "not loaded");
+    renderer.reset();
     std::vector<std::string> messages;
     shadetree::vk::destroyDevice(device, &messages);
     for (const std::string& m : messages) std::cerr << "slrender: validation: " << m << "\n";
