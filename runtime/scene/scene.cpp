@@ -1,5 +1,8 @@
 #include "runtime/scene/scene.h"
 
+#include <algorithm>
+#include <cctype>
+
 namespace shadetree::scene {
 
 std::string Origin::prefix() const {
@@ -20,6 +23,25 @@ int Value::components() const {
         case ValueType::Matrix: return 16;
     }
     return 1;
+}
+
+namespace {
+
+std::string lower(std::string s) {
+    for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+}
+
+}  // namespace
+
+bool writesDepthOnly(const Display& display) {
+    const std::string type = lower(display.type), mode = lower(display.mode);
+    return type == "zfile" || type == "shadow" || mode == "z";
+}
+
+bool writesDepthOnly(const Frame& frame) {
+    return !frame.displays.empty() &&
+           std::all_of(frame.displays.begin(), frame.displays.end(), [](const Display& d) { return writesDepthOnly(d); });
 }
 
 }  // namespace shadetree::scene

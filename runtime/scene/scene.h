@@ -157,6 +157,9 @@ struct Display {
     Origin origin;
 };
 
+// A display that writes depth alone: a "zfile" or "shadow" driver, or the mode "z".
+bool writesDepthOnly(const Display& display);
+
 // Quantize one/min/max/dither for a mode ("rgba" or "z").
 struct Quantize {
     double one = 255, min = 0, max = 255, dither = 0.5;
@@ -201,6 +204,10 @@ struct Frame {
     std::map<std::string, Matrix> coordinateSystems;  // CoordinateSystem name -> its space to world
     Origin origin;
 };
+
+// A frame with displays that all write depth alone: a shadow map's depth
+// pass rather than a final image.
+bool writesDepthOnly(const Frame& frame);
 
 // A texture-making request between or inside frames (MakeTexture, MakeShadow, ...).
 struct TextureJob {

@@ -387,6 +387,72 @@ FrameEnd
         dark, lit = self.shadow_and_lit(os.path.join(self.dir, "beauty.exr"))
         self.assertGreater(dark, 0.8 * lit, (dark, lit))
 
+    def image_size(self, name):
+        info = subprocess.run(["oiiotool", "--info", os.path.join(self.dir, name)], capture_output=True, text=True).stdout
+        size = info.split(":", 1)[1].split(",")[0].split("x")
+        return int(size[0]), int(size[1])
+
+    def frame_stats(self, stdout):
+        """Per frame of --stats: (triangles, "AxB" samples per pixel)."""
+        frames = {}
+        for line in stdout.splitlines():
+            if line.startswith("frame "):
+                number = int(line.split()[1].rstrip(":"))
+                words = line.replace(",", "").split()
+                frames[number] = (int(words[words.index("triangles") - 1]), words[words.index("samples") - 1])
+        return frames
+
+    def test_size_and_quality_flags_leave_the_depth_frame_alone(self):
+        # The depth frame is 64x64 at 1x1 samples, the beauty frame 64x48 at 1x1.
+        self.shadow_scene("flags.rib")
+        plain = self.run_slrender("flags.rib", "--stats")
+        self.assertEqual(plain.returncode, 0, plain.stderr)
+        r = self.run_slrender("flags.rib", "--stats", "--width", "96", "--height", "40", "--pixel-samples", "3", "2",
+                              "--shading-rate", "16")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertNotIn("warning", r.stderr)
+        self.assertEqual(self.image_size("sm.z"), (64, 64))
+        self.assertEqual(self.image_size("beauty.exr"), (96, 40))
+        before, after = self.frame_stats(plain.stdout), self.frame_stats(r.stdout)
+        self.assertEqual(before[1][1], "1x1", plain.stdout)
+        self.assertEqual(after[1], before[1], r.stdout)  # the depth frame: the same triangles and samples
+        self.assertEqual(after[2][1], "3x2", r.stdout)
+        # ShadingRate 16 (from the default 1) dices the sphere and plane coarser.
+        self.assertLess(after[2][0], before[2][0], (plain.stdout, r.stdout))
+
+    def test_one_size_flag_keeps_the_aspect(self):
+        self.write("ok.rib", SCENE.format(surface="plastic"))
+        self.assertEqual(self.run_slrender("ok.rib", "--height", "96").returncode, 0)
+        self.assertEqual(self.image_size("out.exr"), (128, 96))
+        self.assertEqual(self.run_slrender("ok.rib", "--width", "48").returncode, 0)
+        self.assertEqual(self.image_size("out.exr"), (48, 36))
+
+    def test_a_wider_image_shows_more_to_the_sides(self):
+        # The fov spans the shorter side (RISpec 3.2), so at 96x24 the sphere
+        # is as tall in pixels as at 32x24, centred, with more space to the sides.
+        import flip_evaluator
+        self.write("ok.rib", SCENE.format(surface="constant"))
+        spans = {}
+        for width in (32, 96):
+            r = self.run_slrender("ok.rib", "-o", f"w{width}.exr", "--width", str(width), "--height", "24")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            img = flip_evaluator.load(os.path.join(self.dir, f"w{width}.exr"))
+            self.assertEqual(img.shape[:2], (24, width))
+            covered = img.max(axis=2) > 0.5
+            rows, cols = covered.any(axis=1).nonzero()[0], covered.any(axis=0).nonzero()[0]
+            spans[width] = (rows.min(), rows.max(), cols.min() - width / 2, cols.max() - width / 2)
+        self.assertEqual(spans[96], spans[32], spans)
+
+    def test_bad_quality_flags_are_usage_errors(self):
+        self.write("ok.rib", SCENE.format(surface="plastic"))
+        for flag, *values in [("--pixel-samples", "0", "2"), ("--pixel-samples", "2", "17"), ("--pixel-samples", "2"),
+                              ("--shading-rate", "0"), ("--shading-rate", "-1"), ("--shading-rate", "inf"),
+                              ("--shading-rate", "fine")]:
+            r = self.run_slrender("ok.rib", flag, *values)
+            self.assertEqual(r.returncode, 2, (flag, values, r.stderr))
+            self.assertIn(flag, r.stderr)
+            self.assertFalse(os.path.exists(os.path.join(self.dir, "out.exr")))
+
     FOREVER = ("surface forever() { float x = 0; while (x != -1) { float y = 0; "
                "while (y != -1) { y = y * 1.0001 + s + 1; } x = x + y; } Ci = x; }\n")
 

@@ -1,8 +1,11 @@
 // slrender: renders RenderMan RIB scenes with the deferred Vulkan renderer.
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <map>
+#include <memory>
 #include <set>
 #include <string>
 
@@ -40,19 +43,100 @@ void printStats(const shadetree::render::RenderStats& s, int frame) {
                 s.compileMs, s.setupMs, s.depthMs, s.gbufferMs, s.lightingMs, s.atmosphereMs, s.resolveMs, s.imagerMs);
 }
 
+// The command line's size and quality for the frames that write the final
+// images; the frames that write depth alone (shadow maps) keep the RIB's.
+struct FinalImageOverrides {
+    std::optional<int> width, height;
+    std::vector<int> pixelSamples;  // empty, or X and Y
+    std::optional<double> shadingRate;
+};
+
+// --width/--height as if they were the frame's Format request. The screen
+// window derives from the new frame aspect (RISpec 3.2: the longer side
+// spans -aspect..aspect) unless the RIB gives FrameAspectRatio or
+// ScreenWindow, so a wider image shows more of the scene to the sides. One of
+// the two alone keeps the RIB's aspect: the other side follows.
+void overrideFormat(shadetree::scene::Frame& frame, const FinalImageOverrides& o, std::vector<std::string>& warnings) {
+    shadetree::scene::Camera& cam = frame.camera;
+    const double ribAspect = double(cam.xResolution) / double(cam.yResolution);
+    const int w = o.width.value_or(std::max(1, int(std::lround(*o.height * ribAspect))));
+    const int h = o.height.value_or(std::max(1, int(std::lround(*o.width / ribAspect))));
+    cam.xResolution = w;
+    cam.yResolution = h;
+    // A framing the RIB fixed stays as it is, squeezed into an image of another aspect.
+    std::optional<double> fixedAspect = cam.frameAspectRatio;
+    if (!fixedAspect && cam.screenWindow) {
+        const auto& sw = *cam.screenWindow;
+        fixedAspect = std::abs((sw[1] - sw[0]) / (sw[3] - sw[2]));
+    }
+    const double newAspect = double(w) * cam.pixelAspectRatio / double(h);
+    if (fixedAspect && std::abs(*fixedAspect / newAspect - 1.0) > 0.01) {
+        char text[256];
+        std::snprintf(text, sizeof text,
+                      "%s--width/--height %dx%d (frame aspect %.3g) keep the RIB's %s (frame aspect %.3g): the image is "
+                      "stretched",
+                      frame.origin.prefix().c_str(), w, h, newAspect,
+                      cam.frameAspectRatio ? "FrameAspectRatio" : "ScreenWindow", *fixedAspect);
+        warnings.push_back(text);
+    }
+}
+
+// Every primitive's ShadingRate: one new Attributes per distinct old one, so
+// primitives that shared their attributes still do.
+void overrideShadingRate(shadetree::scene::Frame& frame, double rate) {
+    using shadetree::scene::Attributes;
+    std::map<const Attributes*, std::shared_ptr<const Attributes>> replaced;
+    for (shadetree::scene::Primitive& prim : frame.primitives) {
+        std::shared_ptr<const Attributes>& copy = replaced[prim.attributes.get()];
+        if (!copy) {
+            auto changed = std::make_shared<Attributes>(prim.attributes ? *prim.attributes : Attributes{});
+            changed->shadingRate = rate;
+            copy = std::move(changed);
+        }
+        prim.attributes = copy;
+    }
+}
+
+void applyOverrides(shadetree::scene::Frame& frame, const FinalImageOverrides& o, std::vector<std::string>& warnings) {
+    if (shadetree::scene::writesDepthOnly(frame)) return;
+    if (o.width || o.height) overrideFormat(frame, o, warnings);
+    if (o.pixelSamples.size() == 2) {
+        frame.camera.pixelSamplesX = o.pixelSamples[0];
+        frame.camera.pixelSamplesY = o.pixelSamples[1];
+    }
+    if (o.shadingRate) overrideShadingRate(frame, *o.shadingRate);
+}
+
+// ShadingRate is an area in pixels: finite and above 0.
+const CLI::Validator kPositiveFinite(
+    [](const std::string& text) {
+        double v = 0;
+        if (!CLI::detail::lexical_cast(text, v) || !(v > 0) || !std::isfinite(v))
+            return "'" + text + "' is not a finite number above 0";
+        return std::string();
+    },
+    "RATE>0");
+
 }  // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{"slrender: renders RenderMan RIB scenes on Vulkan"};
     std::string input, output;
-    std::optional<int> width, height;
+    FinalImageOverrides overrides;
     std::optional<uint32_t> deviceIndex;
     bool stats = false;
     std::vector<std::string> includes;
     app.add_option("scene", input, "the RIB file (ASCII, optionally gzip-compressed)")->required();
     app.add_option("-o", output, "write the last frame's first display to this file instead");
-    app.add_option("--width", width, "image width (overrides Format)")->check(CLI::Range(1, 16384));
-    app.add_option("--height", height, "image height (overrides Format)")->check(CLI::Range(1, 16384));
+    app.add_option("--width", overrides.width, "final images' width (overrides Format; alone, the height follows)")
+        ->check(CLI::Range(1, 16384));
+    app.add_option("--height", overrides.height, "final images' height (overrides Format; alone, the width follows)")
+        ->check(CLI::Range(1, 16384));
+    app.add_option("--pixel-samples", overrides.pixelSamples, "final images' PixelSamples X Y (overrides the RIB's)")
+        ->expected(2)
+        ->check(CLI::Range(1, 16));
+    app.add_option("--shading-rate", overrides.shadingRate, "every primitive's ShadingRate in the final images")
+        ->check(kPositiveFinite);
     app.add_option("--device", deviceIndex, "Vulkan device index (default: a discrete GPU, else lavapipe)");
     app.add_flag("--stats", stats, "print pass times, G-buffer bytes per sample and pipeline counts");
     app.add_option("-I", includes, "a folder for shaders' #include")->allow_extra_args(false);
@@ -66,6 +150,10 @@ int main(int argc, char** argv) {
     shadetree::rib::RibResult rib = shadetree::rib::readRibFile(input);
     for (const auto& m : rib.messages) std::cerr << m.str() << "\n";
     if (!rib.ok) return kExitErrors;
+    std::vector<std::string> overrideWarnings;
+    for (shadetree::scene::Step& step : rib.scene.steps)
+        if (step.frame) applyOverrides(*step.frame, overrides, overrideWarnings);
+    for (const std::string& w : overrideWarnings) std::cerr << "warning: " << w << "\n";
     if (rib.scene.steps.empty()) {
         std::cerr << "slrender: error: " << input << ": nothing to render: no frame (WorldBegin ... WorldEnd) and no texture request\n";
         return kExitErrors;
@@ -110,9 +198,12 @@ int main(int argc, char** argv) {
         std::cerr << "slrender: error: " << error << "\n";
         return kExitErrors;
     }
+    if (stats) {
+        const VkPhysicalDeviceProperties& p = device.properties;
+        std::printf("device: %s (Vulkan %u.%u.%u)\n", p.deviceName, VK_API_VERSION_MAJOR(p.apiVersion),
+                    VK_API_VERSION_MINOR(p.apiVersion), VK_API_VERSION_PATCH(p.apiVersion));
+    }
     shadetree::render::RenderOptions options;
-    options.width = width;
-    options.height = height;
     options.includeDirs = includes;
     options.projectShaderDir = SHADETREE_SHADER_DIR;
 
