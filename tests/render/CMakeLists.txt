@@ -9,3 +9,8 @@ add_test(NAME SlrenderCli
   COMMAND ${SHADETREE_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/slrender_cli_test.py
           --slrender $<TARGET_FILE:slrender> --shared ${SHADETREE_SHARED_DIR})
 set_tests_properties(SlrenderCli PROPERTIES TIMEOUT 600)
+# bench/render_bench: its parsing and one small run (times are not checked).
+add_test(NAME RenderBench
+  COMMAND ${SHADETREE_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/render_bench_test.py
+          --slrender $<TARGET_FILE:slrender> --shared ${SHADETREE_SHARED_DIR})
+set_tests_properties(RenderBench PROPERTIES TIMEOUT 600)
