@@ -456,7 +456,7 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
 
     // ---- camera and sample grid
     const scene::Camera& cam = frame.camera;
-    const int xres = options.width.value_or(cam.xResolution), yres = options.height.value_or(cam.yResolution);
+    const int xres = cam.xResolution, yres = cam.yResolution;
     if (xres <= 0 || yres <= 0 || xres > 16384 || yres > 16384)
         return fail(frame.origin.prefix() + "image size " + std::to_string(xres) + "x" + std::to_string(yres) + " is not supported");
     const int sx = std::clamp(int(std::ceil(cam.pixelSamplesX)), 1, kMaxPixelSamples),

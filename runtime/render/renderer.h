@@ -19,7 +19,6 @@
 namespace shadetree::render {
 
 struct RenderOptions {
-    std::optional<int> width, height;       // override Format
     std::vector<std::string> includeDirs;   // -I for shaders' #include
     std::string projectShaderDir;           // the project's shaders/, searched after the scene's path
 };

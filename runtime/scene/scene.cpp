@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include <cctype>
+
 namespace shadetree::scene {
 
 std::string Origin::prefix() const {
@@ -34,6 +36,25 @@ const std::vector<std::string>& knownPixelFilterNames() {
 bool isKnownPixelFilter(const std::string& name) {
     const std::vector<std::string>& names = knownPixelFilterNames();
     return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+namespace {
+
+std::string lower(std::string s) {
+    for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+}
+
+}  // namespace
+
+bool writesDepthOnly(const Display& display) {
+    const std::string type = lower(display.type), mode = lower(display.mode);
+    return type == "zfile" || type == "shadow" || mode == "z";
+}
+
+bool writesDepthOnly(const Frame& frame) {
+    return !frame.displays.empty() &&
+           std::all_of(frame.displays.begin(), frame.displays.end(), [](const Display& d) { return writesDepthOnly(d); });
 }
 
 }  // namespace shadetree::scene
