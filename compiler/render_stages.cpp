@@ -589,8 +589,38 @@ std::string rendererGBufferStage(const EmittedShader& m, const MaterialLayout& m
     return s;
 }
 
+namespace {
+
+// rsl_evalLight: a non-ambient light's result at (Ps, Ns). The first `cached`
+// lights keep their result at the point they last ran at (a light shader is a
+// function of Ps and Ns), so diffuse(), specular() and the illuminance loops
+// of one shading point run each light once.
+std::string lightCache(int cached) {
+    std::string s;
+    const std::string n = std::to_string(cached);
+    if (cached > 0)
+        s += "vec3 rsl_cachedL[" + n + "], rsl_cachedCl[" + n + "], rsl_cachedOl[" + n + "];\n"
+             "bool rsl_cached[" + n + "], rsl_cachedLit[" + n + "];\n"
+             "bool rsl_cacheSet = false;\nvec3 rsl_cacheP, rsl_cacheN;\n";
+    s += "bool rsl_evalLight(int light, vec3 Ps, vec3 Ns, out vec3 L, out vec3 Cl, out vec3 Ol)\n{\n"
+         "    if (rsl_lights[2 * light].z != 0.0) { L = Cl = Ol = vec3(0.0); return false; }  // ambient\n";
+    if (cached > 0)
+        s += "    if (!rsl_cacheSet || Ps != rsl_cacheP || Ns != rsl_cacheN) {\n"
+             "        rsl_cacheSet = true;\n        rsl_cacheP = Ps;\n        rsl_cacheN = Ns;\n"
+             "        for (int k = 0; k < " + n + "; ++k) rsl_cached[k] = false;\n    }\n"
+             "    if (light < " + n + ") {\n"
+             "        if (!rsl_cached[light]) {\n"
+             "            rsl_cachedLit[light] = rsl_runLight(light, Ps, Ns, rsl_cachedL[light], rsl_cachedCl[light], rsl_cachedOl[light]);\n"
+             "            rsl_cached[light] = true;\n        }\n"
+             "        L = rsl_cachedL[light];\n        Cl = rsl_cachedCl[light];\n        Ol = rsl_cachedOl[light];\n"
+             "        return rsl_cachedLit[light];\n    }\n";
+    return s + "    return rsl_runLight(light, Ps, Ns, L, Cl, Ol);\n}\n";
+}
+
+}  // namespace
+
 std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& material, const GBufferLayout& layout,
-                                  const std::vector<const EmittedShader*>& lights, int textureCount) {
+                                  const std::vector<const EmittedShader*>& lights, int textureCount, int cachedLights) {
     const std::string& P = m.prefix;
     std::vector<const EmittedShader*> modules = lights;
     modules.push_back(&m);
@@ -646,9 +676,10 @@ std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& 
         s += "        L = g.L;\n        Cl = g.Cl;\n        Ol = g.Ol;\n        lit = g.lit;\n    }\n";
     }
     s += "    rsl_spaceRow = savedRow;\n    rsl_shaderMatrix = savedMatrix;\n    return lit;\n}\n";
-    s += "bool rsl_evalLight(int light, vec3 Ps, vec3 Ns, out vec3 L, out vec3 Cl, out vec3 Ol)\n{\n"
-         "    if (rsl_lights[2 * light].z != 0.0) { L = Cl = Ol = vec3(0.0); return false; }  // ambient\n"
-         "    return rsl_runLight(light, Ps, Ns, L, Cl, Ol);\n}\n";
+    // lightsource() reads the parameters of the light that last ran: with it, every light runs each time.
+    std::vector<MessageHook> hooks = messageHooks(modules);
+    if (std::any_of(hooks.begin(), hooks.end(), [](const MessageHook& h) { return h.function == "lightsource"; })) cachedLights = 0;
+    s += lightCache(std::clamp(cachedLights, 0, kMaxCachedLights));
     s += "vec3 rsl_ambientLight(vec3 Ps, vec3 Ns)\n{\n    vec3 sum = vec3(0.0);\n"
          "    for (int i = 0; i < rsl_push.lightCount; ++i)\n    {\n"
          "        if (rsl_lights[2 * i].z == 0.0) continue;\n        vec3 L, Cl, Ol;\n"
@@ -656,7 +687,6 @@ std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& 
     if (std::any_of(modules.begin(), modules.end(), [](const EmittedShader* x) { return hasPrelude(*x, BuiltinFamily::Texture); }))
         s += textureHooks(textureCount);
     // lightsource("name", v): the current light's output parameter of that name and type.
-    std::vector<MessageHook> hooks = messageHooks(modules);
     for (const MessageHook& h : hooks) {
         if (h.function != "lightsource") continue;
         s += messageHookSignature(h) + "\n{\n    if (rsl_currentLight < 0) return 0.0;\n"

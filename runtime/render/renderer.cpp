@@ -944,7 +944,8 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
                                                    p.displacement ? &p.displacementGBuffer : nullptr, p.displacementMovesP),
                           sl::ShaderStage::Fragment, "G-buffer stage of '" + p.shader->shader->name + "'", p.gbufferSpirv,
                           error, cache) ||
-            !compileStage(sl::rendererLightingStage(p.lighting, p.layout, gbLayout, lightModules, textureCount), sl::ShaderStage::Compute,
+            !compileStage(sl::rendererLightingStage(p.lighting, p.layout, gbLayout, lightModules, textureCount,
+                                                                         int(frame.lights.size())), sl::ShaderStage::Compute,
                           "lighting stage of '" + p.shader->shader->name + "'", p.lightingSpirv, error, cache))
             return fail(error);
         if (p.displacementMovesP &&

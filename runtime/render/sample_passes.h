@@ -67,7 +67,7 @@ struct SamplePassPush {
 // A cell refines when its representative's colour and a neighbouring cell's
 // differ by more than this (the largest channel of sqrt(c / (1 + c)): about
 // perceptual, and bounded for HDR values).
-constexpr float kRefineContrast = 0.01f;
+constexpr float kRefineContrast = 0.006f;
 
 enum class SamplePass { Elect, Scatter, Contrast, Refine, Spread, Composite, Resolve };
 constexpr SamplePass kSamplePasses[] = {SamplePass::Elect,  SamplePass::Scatter,   SamplePass::Contrast, SamplePass::Refine,
