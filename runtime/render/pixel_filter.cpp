@@ -130,6 +130,37 @@ double pixelFilterWeight(const scene::PixelFilter& f, double x, double y) {
     return (formula ? formula->weigh : gaussian)(x, y, f.width, f.height);
 }
 
+namespace {
+
+// FilterTable::separable and its factors, through the largest weight's row and column.
+void findFactors(const scene::PixelFilter& f, FilterTable& t) {
+    auto weight = [&](int di, int dj) {
+        return pixelFilterWeight(f, (di + 0.5) / t.samplesX - 0.5, (dj + 0.5) / t.samplesY - 0.5);
+    };
+    int ci = 0, cj = 0;
+    double peak = 0;
+    for (int dj = -t.reachY; dj < t.samplesY + t.reachY; ++dj)
+        for (int di = -t.reachX; di < t.samplesX + t.reachX; ++di)
+            if (std::abs(weight(di, dj)) > std::abs(peak)) {
+                peak = weight(di, dj);
+                ci = di;
+                cj = dj;
+            }
+    if (peak == 0) return;
+    std::vector<double> across, down;
+    for (int di = -t.reachX; di < t.samplesX + t.reachX; ++di) across.push_back(weight(di, cj));
+    for (int dj = -t.reachY; dj < t.samplesY + t.reachY; ++dj) down.push_back(weight(ci, dj) / peak);
+    for (int dj = -t.reachY; dj < t.samplesY + t.reachY; ++dj)
+        for (int di = -t.reachX; di < t.samplesX + t.reachX; ++di)
+            if (std::abs(weight(di, dj) - across[size_t(di + t.reachX)] * down[size_t(dj + t.reachY)]) > 1e-7 * std::abs(peak))
+                return;
+    t.separable = true;
+    t.across.assign(across.begin(), across.end());
+    t.down.assign(down.begin(), down.end());
+}
+
+}  // namespace
+
 FilterTable makeFilterTable(const scene::PixelFilter& f, int samplesX, int samplesY, const scene::Origin& where) {
     FilterTable t;
     t.samplesX = samplesX;
@@ -142,6 +173,7 @@ FilterTable makeFilterTable(const scene::PixelFilter& f, int samplesX, int sampl
             const double x = (di + 0.5) / samplesX - 0.5, y = (dj + 0.5) / samplesY - 0.5;
             t.weights[size_t(dj + t.reachY) * t.columns() + size_t(di + t.reachX)] = float(pixelFilterWeight(f, x, y));
         }
+    findFactors(f, t);
     if (!hasPixelFilterFormula(f.name)) {
         char text[256];
         std::snprintf(text, sizeof text, "\" is unknown; a gaussian %g %g is used", f.width, f.height);

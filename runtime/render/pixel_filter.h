@@ -42,6 +42,11 @@ struct FilterTable {
     // For a filter name without a formula, "file:line: " and the fallback
     // used; empty otherwise.
     std::string warning;
+    // When every weight is a column's factor times a row's (to float rounding:
+    // box, triangle, gaussian, sinc, mitchell, ... but not the radial ones),
+    // those factors, so the resolve can filter rows and then columns.
+    bool separable = false;
+    std::vector<float> across, down;  // columns() and rows() factors
 
     int columns() const { return samplesX + 2 * reachX; }
     int rows() const { return samplesY + 2 * reachY; }

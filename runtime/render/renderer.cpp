@@ -1103,19 +1103,20 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
     const scene::PixelFilter& filter = cam.filter;
     const FilterTable filterTable = makeFilterTable(filter, sx, sy, frame.origin);
     if (!filterTable.warning.empty()) result.warnings.push_back(filterTable.warning);
-    std::vector<int32_t> cells;  // per object: shading cell width, height, smooth, 0
+    std::vector<int32_t> cells;  // per object: shading cell width, height, smooth, its material
     int largestCell = 1;
     bool anySmooth = false;
-    for (const scene::Primitive& prim : frame.primitives) {
+    for (size_t i = 0; i < frame.primitives.size(); ++i) {
+        const scene::Primitive& prim = frame.primitives[i];
         const ShadingCell c = shadingCell(sx, sy, prim.attributes ? prim.attributes->shadingRate : 1.0);
         const bool smooth = prim.attributes && prim.attributes->smoothInterpolation;
-        cells.insert(cells.end(), {c.width, c.height, smooth ? 1 : 0, 0});
+        cells.insert(cells.end(), {c.width, c.height, smooth ? 1 : 0, primitiveInstance[i]});
         largestCell = std::max({largestCell, c.width, c.height});
         anySmooth = anySmooth || smooth;
     }
     const size_t gbufferBytesPerSample = size_t(gbLayout.stride()) * 4;
-    // G-buffer, colour, shaded, accumulated, opaque, list, peel, representative, refine, nearest z, depth.
-    const size_t bytesPerSample = gbufferBytesPerSample + 4 * 16 + 6 * 4;
+    // G-buffer, colour, shaded, accumulated, opaque, list, peel, representative, refine, surface, nearest z, depth.
+    const size_t bytesPerSample = gbufferBytesPerSample + 4 * 16 + 7 * 4;
     const VkPhysicalDeviceLimits& limits = device.properties.limits;
     BucketPlanInput bucketInput;
     bucketInput.xres = xres;
@@ -1175,16 +1176,23 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
     vk::Buffer* shadedbuf = buffer(bucketSamples * 16, storage, nullptr);
     vk::Buffer* repbuf = buffer(bucketSamples * 4, storage, nullptr);
     vk::Buffer* refinebuf = buffer(bucketSamples * 4, storage, nullptr);
+    vk::Buffer* surfacebuf = buffer(bucketSamples * 4, storage, nullptr);
     vk::Buffer* countbuf = buffer(instances.size() * 6 * 4, storage, nullptr);  // two rounds
     vk::Buffer* cellbuf = buffer(cells.size() * 4, storage, cells.data());
     vk::Buffer* accumbuf = buffer(bucketSamples * 16, storage, nullptr);
     vk::Buffer* opaquebuf = buffer(bucketSamples * 16, storage, nullptr);
     vk::Buffer* zbuf = buffer(bucketSamples * 4, storage, nullptr);
-    vk::Buffer* weightbuf = buffer(filterTable.weights.size() * 4, storage, filterTable.weights.data());
+    std::vector<float> weights = filterTable.weights;  // the table, then its factors (sample_passes.h)
+    weights.insert(weights.end(), filterTable.across.begin(), filterTable.across.end());
+    weights.insert(weights.end(), filterTable.down.begin(), filterTable.down.end());
+    vk::Buffer* weightbuf = buffer(weights.size() * 4, storage, weights.data());
+    const size_t bucketPixelColumns = size_t(plan.width - 2 * plan.marginX) / sx;
+    vk::Buffer* rowbuf = buffer(size_t(plan.height) * bucketPixelColumns * 16, storage, nullptr);
+    vk::Buffer* rowextrabuf = buffer(size_t(plan.height) * bucketPixelColumns * 8, storage, nullptr);
     vk::Buffer* pixbuf = buffer(size_t(bucketPixels) * 16, storage, nullptr);  // a bucket's filtered pixels
     vk::Buffer* pixzbuf = buffer(size_t(bucketPixels) * 4, storage, nullptr);
-    for (vk::Buffer* b : {vbuf, ibuf, gbuf, obuf, mbuf, tbuf, lbuf, lpbuf, cbuf, listbuf, peelbuf, shadedbuf, repbuf, refinebuf, countbuf,
-                          cellbuf, accumbuf, opaquebuf, zbuf, weightbuf, pixbuf, pixzbuf})
+    for (vk::Buffer* b : {vbuf, ibuf, gbuf, obuf, mbuf, tbuf, lbuf, lpbuf, cbuf, listbuf, peelbuf, shadedbuf, repbuf, refinebuf, surfacebuf, countbuf,
+                          cellbuf, accumbuf, opaquebuf, zbuf, weightbuf, rowbuf, rowextrabuf, pixbuf, pixzbuf})
         if (!b) return fail(error);
     for (SurfaceInstance& inst : instances) {
         vk::Buffer* u = buffer(inst.uniforms.size(), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, inst.uniforms.data());
@@ -1325,6 +1333,9 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
     sampleBindings[kBindPixelZ] = pixzbuf;
     sampleBindings[kBindShaded] = shadedbuf;
     sampleBindings[kBindRefine] = refinebuf;
+    sampleBindings[kBindSurface] = surfacebuf;
+    sampleBindings[kBindRows] = rowbuf;
+    sampleBindings[kBindRowExtras] = rowextrabuf;
     std::map<SamplePass, std::pair<vk::ComputePipeline*, size_t>> samplePipelines;  // pipeline, set
     for (const auto& [pass, pipe] : samplePipelineOf) {
         fo.sets.emplace_back();
@@ -1474,6 +1485,8 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
                     recordDraws(cmd, false, layer);
                     vk::writesToShaders(cmd, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
                                         VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+                    samplePass(cmd, SamplePass::Surfaces);
+                    computeToCompute(cmd);
                     samplePass(cmd, SamplePass::Elect);
                     vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
                 }, error))
@@ -1557,7 +1570,13 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
         // ---- the pixel filter over the bucket's samples, then the frame's imager over its pixels
         auto t0 = Clock::now();
         if (!vk::submitAndWait(device, [&](VkCommandBuffer cmd) {
-                samplePass(cmd, SamplePass::Resolve);
+                if (filterTable.separable) {
+                    samplePass(cmd, SamplePass::ResolveRows);
+                    computeToCompute(cmd);
+                    samplePass(cmd, SamplePass::ResolveColumns);
+                } else {
+                    samplePass(cmd, SamplePass::Resolve);
+                }
                 if (imager) {
                     computeToCompute(cmd);
                     sl::ImagerPush ip{b.pixelsWide, b.pixelsHigh, imager->bound.tableBase, imager->bound.shaderMatrix,

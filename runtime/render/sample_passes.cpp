@@ -27,6 +27,9 @@ std::string header(int localX, int localY) {
     buffer(kBindPixelZ, "float", "pixelZ");
     buffer(kBindShaded, "vec4", "shaded");
     buffer(kBindRefine, "int", "refine");
+    buffer(kBindSurface, "int", "surface");
+    buffer(kBindRows, "vec4", "rows");
+    buffer(kBindRowExtras, "vec2", "rowExtras");
     s += R"(layout(push_constant) uniform Push
 {
     int width, height, originX, originY, frameWidth, frameHeight;
@@ -35,8 +38,10 @@ std::string header(int localX, int localY) {
     int pixelX0, pixelY0, pixelsWide, pixelsHigh;
     int round;
 } push;
-int materialOf(int s) { return int(gbuffer[s * push.stride]); }
-int objectOf(int s) { return int(gbuffer[s * push.stride + 1]); }
+// A sample's object (-1: no surface), from the compact copy the surfaces pass
+// makes; an object has one material (shader instance) in a frame.
+int objectOf(int s) { return surface[s]; }
+int materialOf(int s) { return surface[s] < 0 ? -1 : cells[surface[s]].w; }
 )";
     return s;
 }
@@ -57,7 +62,7 @@ int findRepresentative(ivec2 cell, ivec2 size, int material, int object)
             ivec2 q = cell + ivec2(x, y);
             if (q.x < 0 || q.y < 0 || q.x >= push.width || q.y >= push.height) continue;
             int j = q.y * push.width + q.x;
-            if (materialOf(j) != material || objectOf(j) != object) continue;
+            if (objectOf(j) != object) continue;
             vec2 d = vec2(x, y) + 0.5 - centre;
             float distance = dot(d, d);
             if (distance < bestDistance) {
@@ -75,7 +80,7 @@ int representativeNear(int i, ivec2 offset, ivec2 cell, ivec2 size, int material
     ivec2 q = ivec2(i % push.width, i / push.width) + offset;
     if (q.x >= 0 && q.y >= 0 && q.x < push.width && q.y < push.height) {
         int j = q.y * push.width + q.x;
-        if (materialOf(j) == material && objectOf(j) == object && representative[j] >= 0) return representative[j];
+        if (objectOf(j) == object && representative[j] >= 0) return representative[j];
     }
     return findRepresentative(cell, size, material, object);
 }
@@ -83,6 +88,17 @@ int representativeNear(int i, ivec2 offset, ivec2 cell, ivec2 size, int material
 ivec2 cellOf(ivec2 g, ivec2 size)
 {
     return ivec2(floor(vec2(g) / vec2(size))) * size - ivec2(push.originX, push.originY);
+}
+)";
+
+// The G-buffer records' objects in a compact buffer: the passes after it look
+// at many samples' objects, and a record is many floats wide.
+constexpr const char* kSurfaces = R"(
+void main()
+{
+    int i = int(gl_GlobalInvocationID.x);
+    if (i >= push.width * push.height) return;
+    surface[i] = gbuffer[i * push.stride] < 0.0 ? -1 : int(gbuffer[i * push.stride + 1]);
 }
 )";
 
@@ -237,8 +253,7 @@ void main()
             float w = weights[(dj + push.reachY) * tableWidth + di + push.reachX];
             if (w == 0.0) continue;
             int s = (gj - push.originY) * push.width + gi - push.originX;
-            vec4 a = accum[s];
-            sum += w * (a + (1.0 - a.a) * opaque[s]);
+            sum += w * layered(s);
             weightSum += w;
         }
     }
@@ -254,10 +269,71 @@ void main()
 }
 )";
 
+// A sample's colour over all layers (bucket coordinates).
+constexpr const char* kLayered = R"(
+vec4 layered(int s)
+{
+    vec4 a = accum[s];
+    return a + (1.0 - a.a) * opaque[s];
+}
+int tableSize() { return (push.samplesX + 2 * push.reachX) * (push.samplesY + 2 * push.reachY); }
+)";
+
+// Rows: one invocation per sample row of the bucket and output pixel column.
+constexpr const char* kResolveRows = R"(
+void main()
+{
+    ivec2 p = ivec2(gl_GlobalInvocationID.xy);  // (pixel column, sample row), bucket coordinates
+    if (p.x >= push.pixelsWide || p.y >= push.height) return;
+    int column = p.x + push.pixelX0;
+    int rowStart = p.y * push.width - push.originX;
+    vec4 sum = vec4(0.0);
+    float weightSum = 0.0, z = 1.0 / 0.0;
+    for (int di = -push.reachX; di < push.samplesX + push.reachX; ++di) {
+        int gi = column * push.samplesX + di;
+        if (gi < 0 || gi >= push.frameWidth) continue;
+        float w = weights[tableSize() + di + push.reachX];
+        int s = rowStart + gi;
+        if (w != 0.0) {
+            sum += w * layered(s);
+            weightSum += w;
+        }
+        if (di >= 0 && di < push.samplesX) z = min(z, nearestZ[s]);
+    }
+    rows[p.y * push.pixelsWide + p.x] = sum;
+    rowExtras[p.y * push.pixelsWide + p.x] = vec2(weightSum, z);
+}
+)";
+
+constexpr const char* kResolveColumns = R"(
+void main()
+{
+    ivec2 p = ivec2(gl_GlobalInvocationID.xy);
+    if (p.x >= push.pixelsWide || p.y >= push.pixelsHigh) return;
+    int pixelRow = p.y + push.pixelY0;
+    int down = tableSize() + push.samplesX + 2 * push.reachX;
+    vec4 sum = vec4(0.0);
+    float weightSum = 0.0, z = 1.0 / 0.0;
+    for (int dj = -push.reachY; dj < push.samplesY + push.reachY; ++dj) {
+        int gj = pixelRow * push.samplesY + dj;
+        if (gj < 0 || gj >= push.frameHeight) continue;
+        int r = (gj - push.originY) * push.pixelsWide + p.x;
+        float w = weights[down + dj + push.reachY];
+        sum += w * rows[r];
+        weightSum += w * rowExtras[r].x;
+        if (dj >= 0 && dj < push.samplesY) z = min(z, rowExtras[r].y);
+    }
+    int o = p.y * push.pixelsWide + p.x;
+    pixels[o] = weightSum > 0.0 ? sum / weightSum : vec4(0.0);
+    pixelZ[o] = z;
+}
+)";
+
 }  // namespace
 
 const char* samplePassName(SamplePass pass) {
     switch (pass) {
+        case SamplePass::Surfaces: return "surfaces";
         case SamplePass::Elect: return "elect";
         case SamplePass::Scatter: return "scatter";
         case SamplePass::Contrast: return "contrast";
@@ -265,28 +341,33 @@ const char* samplePassName(SamplePass pass) {
         case SamplePass::Spread: return "spread";
         case SamplePass::Composite: return "composite";
         case SamplePass::Resolve: return "resolve";
+        case SamplePass::ResolveRows: return "resolve rows";
+        case SamplePass::ResolveColumns: return "resolve columns";
     }
     return "?";
 }
 
 std::string samplePassGlsl(SamplePass pass) {
     switch (pass) {
+        case SamplePass::Surfaces: return header(64, 1) + kSurfaces;
         case SamplePass::Elect: return header(64, 1) + kFindRepresentative + kElect;
         case SamplePass::Scatter: return header(64, 1) + kScatter;
         case SamplePass::Contrast: return header(64, 1) + kFindRepresentative + kContrast;
         case SamplePass::Refine: return header(64, 1) + kFindRepresentative + kRefine;
         case SamplePass::Spread: return header(64, 1) + kFindRepresentative + kSpread;
         case SamplePass::Composite: return header(64, 1) + kComposite;
-        case SamplePass::Resolve: return header(8, 8) + kResolve;
+        case SamplePass::Resolve: return header(8, 8) + kLayered + kResolve;
+        case SamplePass::ResolveRows: return header(8, 8) + kLayered + kResolveRows;
+        case SamplePass::ResolveColumns: return header(8, 8) + kLayered + kResolveColumns;
     }
     return {};
 }
 
 void samplePassGroups(SamplePass pass, const SamplePassPush& push, unsigned groups[3]) {
     groups[2] = 1;
-    if (pass == SamplePass::Resolve) {
+    if (pass == SamplePass::Resolve || pass == SamplePass::ResolveColumns || pass == SamplePass::ResolveRows) {
         groups[0] = unsigned(push.pixelsWide + 7) / 8;
-        groups[1] = unsigned(push.pixelsHigh + 7) / 8;
+        groups[1] = unsigned((pass == SamplePass::ResolveRows ? push.height : push.pixelsHigh) + 7) / 8;
         return;
     }
     groups[0] = unsigned(push.width * push.height + 63) / 64;

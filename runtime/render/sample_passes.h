@@ -1,6 +1,7 @@
 // The renderer's own compute passes over a bucket's samples (docs/renderer.md,
 // "Buckets" and "Shading sharing"): between the G-buffer pass and the image.
 //
+//   surfaces   each sample's object, from its G-buffer record into a compact buffer
 //   elect      each sample finds the representative of its shading cell: the
 //              sample nearest the cell's centre covered by the same surface;
 //              representatives are counted per material
@@ -19,7 +20,9 @@
 //   composite  a layer's colours into the frame's layers: the opaque layer
 //              kept, transparent ones accumulated front to back; the nearest depth
 //   resolve    the pixel filter over the samples (a table of weights made on
-//              the CPU in double precision), and the nearest depth per pixel
+//              the CPU in double precision), and the nearest depth per pixel;
+//              a separable filter in two passes, rows (each sample row into
+//              the bucket's pixel columns) then columns
 //
 // All of them share one set of bindings (SampleBinding) and one push-constant
 // block (SamplePassPush), defined here once for the C++ and the GLSL.
@@ -37,16 +40,19 @@ enum SampleBinding : int {
     kBindRepresentative = 2,
     kBindCounts = 3,     // ints, per round (of 3 * materials): per material its count, then its cursor, then its list offset
     kBindLists = 4,      // uint: the samples each material's lighting pass shades
-    kBindCells = 5,      // ivec4 per object: shading cell width, height (samples), smooth, 0
+    kBindCells = 5,      // ivec4 per object: shading cell width, height (samples), smooth, its material
     kBindAccum = 6,      // vec4 per sample: the transparent layers composited so far
     kBindOpaque = 7,     // vec4 per sample: the opaque layer
     kBindNearestZ = 8,   // float per sample: the nearest surface's camera-space z
-    kBindWeights = 9,    // float: the pixel filter table (pixel_filter.h)
+    kBindWeights = 9,    // float: the pixel filter table (pixel_filter.h), then its across and down factors
     kBindPixels = 10,    // vec4 per output pixel of the bucket
     kBindPixelZ = 11,    // float per output pixel of the bucket
     kBindShaded = 12,    // vec4 per sample: every sample's colour after the spread
     kBindRefine = 13,    // int per sample: 1 at a representative whose cell refines; 2 at a sample the refinement shades
-    kSampleBindingCount = 14,
+    kBindSurface = 14,   // int per sample: its object, -1 where no surface
+    kBindRows = 15,      // vec4 per sample row and output pixel column: the rows pass's sums
+    kBindRowExtras = 16, // vec2 for each of them: the weights' sum, the nearest depth of the pixel's own samples
+    kSampleBindingCount = 17,
 };
 
 struct SamplePassPush {
@@ -69,9 +75,11 @@ struct SamplePassPush {
 // perceptual, and bounded for HDR values).
 constexpr float kRefineContrast = 0.006f;
 
-enum class SamplePass { Elect, Scatter, Contrast, Refine, Spread, Composite, Resolve };
-constexpr SamplePass kSamplePasses[] = {SamplePass::Elect,  SamplePass::Scatter,   SamplePass::Contrast, SamplePass::Refine,
-                                        SamplePass::Spread, SamplePass::Composite, SamplePass::Resolve};
+enum class SamplePass { Surfaces, Elect, Scatter, Contrast, Refine, Spread, Composite, Resolve, ResolveRows, ResolveColumns };
+constexpr SamplePass kSamplePasses[] = {SamplePass::Surfaces,  SamplePass::Elect,   SamplePass::Scatter,
+                                        SamplePass::Contrast,  SamplePass::Refine,  SamplePass::Spread,
+                                        SamplePass::Composite, SamplePass::Resolve, SamplePass::ResolveRows,
+                                        SamplePass::ResolveColumns};
 
 const char* samplePassName(SamplePass pass);
 // GLSL 4.50 compute source of a pass.
