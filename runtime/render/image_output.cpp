@@ -121,8 +121,11 @@ io::ImageToWrite displayImage(const Image& image, const scene::Display& display,
                 v = image.rgba[p * 4 + 3];
             } else {
                 v = image.rgba[p * 4 + (ch == "R" ? 0 : ch == "G" ? 1 : 2)];
-                // Exposure: gain, then gamma (RiExposure).
-                v = float(std::pow(std::max(0.0, camera.exposureGain * v), 1.0 / camera.exposureGamma));
+                // Exposure: gain, then gamma (RiExposure). A filter's negative lobes may make a value
+                // negative: kept as it is at gamma 1, where no power needs it positive.
+                v = camera.exposureGamma == 1.0
+                        ? float(camera.exposureGain * v)
+                        : float(std::pow(std::max(0.0, camera.exposureGain * v), 1.0 / camera.exposureGamma));
             }
             if (quantize) {
                 v = std::round(float(q.one) * v + float(q.dither) * ditherAt(p * nc + c) * 2.0f);

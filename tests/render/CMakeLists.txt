@@ -31,3 +31,8 @@ add_test(NAME RenderBench
   COMMAND ${SHADETREE_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/render_bench_test.py
           --slrender $<TARGET_FILE:slrender> --shared ${SHADETREE_SHARED_DIR})
 set_tests_properties(RenderBench PROPERTIES TIMEOUT 600)
+
+# Every pixel filter through the resolve pass, against its formula in double precision.
+add_test(NAME PixelFilterResolve
+  COMMAND ${SHADETREE_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/filters_test.py --slrender $<TARGET_FILE:slrender>)
+set_tests_properties(PixelFilterResolve PROPERTIES TIMEOUT 600)
