@@ -5,7 +5,9 @@
 //   - hand-written: one GLSL compute shader over a buffer of G-buffer-like
 //     samples (P and N in camera space), all lights in one loop;
 //   - slrender: a generated RIB of a plastic plane filling the frame under
-//     the same lights at the same samples, `--stats`'s lighting pass time;
+//     the same lights at the same samples, `--stats`'s lighting pass time,
+//     at the ShadingRate that shades every sample (its shading sharing would
+//     otherwise shade a quarter of them at 2x2);
 //   - the real case: refscenes' manylights.rib (64 point lights and an
 //     ambient one, plastic spheres on a matte plane) against the hand-written
 //     shader at the same sample and light counts.
@@ -135,14 +137,18 @@ std::vector<Sample> makeSamples(const Setup& s) {
     return out;
 }
 
+// The ShadingRate that shades every sample (one sample a shading cell), so
+// slrender's lighting pass does the hand-written shader's work exactly.
+double perSampleShadingRate(const Setup& s) { return 1.0 / (double(s.samples) * s.samples); }
+
 std::string ribFor(const Setup& s, const std::vector<PointLight>& lights) {
     std::string rib = "# lightloop_bench: a plastic plane filling the frame under " + std::to_string(s.lights) +
                       " point lights.\n";
     char line[512];
     std::snprintf(line, sizeof line,
-                  "Display \"lightloop.exr\" \"exr\" \"rgba\"\nFormat %d %d 1\nPixelSamples %d %d\nShadingRate 1\n"
+                  "Display \"lightloop.exr\" \"exr\" \"rgba\"\nFormat %d %d 1\nPixelSamples %d %d\nShadingRate %g\n"
                   "Projection \"perspective\" \"fov\" [%g]\nWorldBegin\n",
-                  s.width, s.height, s.samples, s.samples, kFov);
+                  s.width, s.height, s.samples, s.samples, perSampleShadingRate(s), kFov);
     rib += line;
     for (size_t k = 0; k < lights.size(); ++k) {
         const PointLight& l = lights[k];
@@ -304,7 +310,7 @@ double largestError(const std::vector<Sample>& samples, const Timing& t, const s
 std::optional<double> slrenderLightingMs(const Setup& s, const fs::path& folder, const std::string& rib,
                                          const fs::path& out, std::string& error) {
     const std::string cmd = "cd '" + folder.string() + "' && env -u SHADETREE_VALIDATE '" + s.slrender + "' '" + rib +
-                            "' -o '" + out.string() + "' --stats 2>&1";
+                            "' -o '" + out.string() + "' --shading-rate " + std::to_string(perSampleShadingRate(s)) + " --stats 2>&1";
     std::vector<double> times;
     for (int run = 0; run <= s.runs; ++run) {
         FILE* p = popen(cmd.c_str(), "r");
@@ -438,7 +444,7 @@ int main(int argc, char** argv) {
         m.width = 320, m.height = 240, m.samples = 2, m.lights = 64;
         const std::vector<PointLight> mlights = makeLights(m);
         std::vector<Sample> msamples = makeSamples(m);
-        std::optional<double> mreal = slrenderLightingMs(s, s.refscenes, "scenes/manylights.rib", tmp / "manylights.exr", error);
+        std::optional<double> mreal = slrenderLightingMs(m, s.refscenes, "scenes/manylights.rib", tmp / "manylights.exr", error);
         if (!mreal) fail(error);
         // The plane does not reach the top of the frame: light as many samples as it covers.
         const auto means = mreal ? channelMeans(tmp / "manylights.exr") : std::nullopt;
