@@ -362,12 +362,27 @@ struct SampleBounds {
 
 // The sample-grid bounds of the vertices `indices[first .. first + count)` name,
 // a sample of slack around them; everywhere when one lies at or behind the eye.
-SampleBounds sampleBounds(const geometry::Mesh& mesh, size_t first, size_t count, const Projection& proj, int sx, int sy) {
+// `reach`: how far (camera space) displacement may move them; the corners of
+// their box grown by it are bounded instead.
+SampleBounds sampleBounds(const geometry::Mesh& mesh, size_t first, size_t count, const Projection& proj, int sx, int sy,
+                          double reach = 0) {
+    std::vector<glm::dvec3> points;
+    if (reach > 0) {
+        glm::dvec3 lo(1e300), hi(-1e300);
+        for (size_t k = first; k < first + count; ++k) {
+            lo = glm::min(lo, glm::dvec3(mesh.P[mesh.indices[k]]));
+            hi = glm::max(hi, glm::dvec3(mesh.P[mesh.indices[k]]));
+        }
+        lo -= reach;
+        hi += reach;
+        for (int c = 0; c < 8; ++c) points.emplace_back(c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z);
+    } else {
+        for (size_t k = first; k < first + count; ++k) points.emplace_back(mesh.P[mesh.indices[k]]);
+    }
     SampleBounds b{1e30, 1e30, -1e30, -1e30};
-    for (size_t k = first; k < first + count; ++k) {
-        const glm::vec3& p = mesh.P[mesh.indices[k]];
+    for (const glm::dvec3& p : points) {
         if (p.z <= proj.nearClip * 0.5) return SampleBounds::everywhere();
-        const glm::dvec4 r = glm::dvec4(glm::dvec3(p), 1.0) * proj.cameraToRaster;
+        const glm::dvec4 r = glm::dvec4(p, 1.0) * proj.cameraToRaster;
         const double x = r.x / r.w * sx, y = r.y / r.w * sy;
         b.x0 = std::min(b.x0, x);
         b.y0 = std::min(b.y0, y);
@@ -1082,12 +1097,14 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
             if (mv.name == "Os")
                 for (float o : mv.values) transparent = transparent || o < 1.0f;
         // Chunks of a mesh, each with its bounds, so that a bucket draws only what reaches it.
-        // Displaced triangles move within bounds not known here: drawn in every bucket.
+        // Displaced triangles move within their displacementbound; without one, anywhere.
         for (int first = 0; first < int(mesh.triangleCount()); first += kTrianglesPerChunk) {
             const int count = std::min(kTrianglesPerChunk, int(mesh.triangleCount()) - first);
-            const SampleBounds bounds = program.displacementMovesP
-                                            ? SampleBounds::everywhere()
-                                            : sampleBounds(mesh, size_t(first) * 3, size_t(count) * 3, proj, sx, sy);
+            const bool unbounded = program.displacementMovesP && displacementBound[i] <= 0;
+            const SampleBounds bounds =
+                unbounded ? SampleBounds::everywhere()
+                          : sampleBounds(mesh, size_t(first) * 3, size_t(count) * 3, proj, sx, sy,
+                                         program.displacementMovesP ? displacementBound[i] : 0.0);
             draws.push_back({primitiveInstance[i], int(i), firstVertex, firstIndex + 3 * first, count, transparent, bounds});
         }
         stats.triangles += mesh.triangleCount();
@@ -1440,6 +1457,36 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
         std::memcpy(&u, &f, 4);
         return u;
     };
+    // One submission, its time added to `into` (on lavapipe, what the GPU took). It starts by
+    // making the writes of the submissions before it visible: the passes run one after another.
+    auto timed = [&](double& into, const std::function<void(VkCommandBuffer)>& record) {
+        constexpr VkPipelineStageFlags passes =
+            VK_PIPELINE_STAGE_TRANSFER_BIT | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT;
+        const auto t0 = Clock::now();
+        const bool ok = vk::submitAndWait(device, [&](VkCommandBuffer cmd) {
+            vk::writesToShaders(cmd, passes, passes);
+            record(cmd);
+        }, error);
+        into += msSince(t0);
+        return ok;
+    };
+    // Instance k's lighting pass over `count` shading points of the lists from `first`.
+    auto dispatchLighting = [&](VkCommandBuffer cmd, int k, int first, int count) {
+        const SurfaceInstance& inst = instances[k];
+        const SurfaceProgram& p = programs[inst.program];
+        bindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.lightingPipeline, lightingSet[k]);
+        sl::LightingPush lp{};
+        lp.listOffset = first;
+        lp.count = count;
+        lp.lightCount = int(frame.lights.size());
+        lp.shaderMatrix = inst.shaderMatrix;
+        lp.stringTableBase = inst.tableBase;
+        lp.stringCount = int(inst.strings.size());
+        lp.objectLightBase = objectLightBase;
+        for (size_t m = 0; m < lightPrograms.size(); ++m) lp.lightModuleBase[m] = lightPrograms[m].tableBase;
+        vkCmdPushConstants(cmd, p.lightingPipeline.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof lp, &lp);
+        vkCmdDispatch(cmd, uint32_t((count + 63) / 64), 1, 1);
+    };
     const bool anyTransparent = std::any_of(draws.begin(), draws.end(), [](const Draw& d) { return d.transparent; });
     Image& img = result.image;
     img.width = xres;
@@ -1461,8 +1508,7 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
         int layers = 0;
         for (int layer = 0; layer <= (anyTransparent ? kMaxTransparentLayers : 0); ++layer) {
             sp.layer = layer;
-            auto t0 = Clock::now();
-            if (!vk::submitAndWait(device, [&](VkCommandBuffer cmd) {
+            if (!timed(stats.depthMs, [&](VkCommandBuffer cmd) {
                     // Every sample starts as "no surface" (material -1).
                     vkCmdFillBuffer(cmd, gbuf->buffer, 0, VK_WHOLE_SIZE, bits(-1.0f));
                     if (layer == 0) {
@@ -1475,23 +1521,20 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
                     vk::writesToShaders(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT,
                                         VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
                     recordDraws(cmd, true, layer);
-                }, error))
+                }))
                 return fail(error);
-            stats.depthMs += msSince(t0);
-            t0 = Clock::now();
             std::memset(counts, 0, size_t(materialCount) * 6 * 4);
-            if (!vk::submitAndWait(device, [&](VkCommandBuffer cmd) {
+            if (!timed(stats.gbufferMs, [&](VkCommandBuffer cmd) {
                     vkCmdFillBuffer(cmd, refinebuf->buffer, 0, VK_WHOLE_SIZE, 0);
                     recordDraws(cmd, false, layer);
-                    vk::writesToShaders(cmd, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
-                                        VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+                }) ||
+                !timed(stats.sharingMs, [&](VkCommandBuffer cmd) {
                     samplePass(cmd, SamplePass::Surfaces);
                     computeToCompute(cmd);
                     samplePass(cmd, SamplePass::Elect);
                     vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
-                }, error))
+                }))
                 return fail(error);
-            stats.gbufferMs += msSince(t0);
 
             // ---- pixel lists: each material's shading points, after those of the materials before it
             // (round 0: the cells' representatives; round 1: the refinement's, after them).
@@ -1508,51 +1551,31 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
             lists(0);
             if (layer > 0 && total == 0) break;  // nothing more to peel
             ++layers;
-            auto lighting = [&](VkCommandBuffer cmd, int round) {
+            // A round of shading points: scattered into the lists, then each material's lighting dispatch.
+            auto shade = [&](int round) {
                 sp.round = round;
-                samplePass(cmd, SamplePass::Scatter);
-                computeToCompute(cmd);
-                for (int k = 0; k < materialCount; ++k) {
-                    if (listRange[k].second == 0) continue;
-                    const SurfaceInstance& inst = instances[k];
-                    const SurfaceProgram& p = programs[inst.program];
-                    bindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.lightingPipeline, lightingSet[k]);
-                    sl::LightingPush lp{};
-                    lp.listOffset = listRange[k].first;
-                    lp.count = listRange[k].second;
-                    lp.lightCount = int(frame.lights.size());
-                    lp.shaderMatrix = inst.shaderMatrix;
-                    lp.stringTableBase = inst.tableBase;
-                    lp.stringCount = int(inst.strings.size());
-                    lp.objectLightBase = objectLightBase;
-                    for (size_t m = 0; m < lightPrograms.size(); ++m) lp.lightModuleBase[m] = lightPrograms[m].tableBase;
-                    vkCmdPushConstants(cmd, p.lightingPipeline.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof lp, &lp);
-                    vkCmdDispatch(cmd, uint32_t((lp.count + 63) / 64), 1, 1);
-                }
-                computeToCompute(cmd);
+                return timed(stats.sharingMs, [&](VkCommandBuffer cmd) { samplePass(cmd, SamplePass::Scatter); }) &&
+                       timed(stats.lightingMs, [&](VkCommandBuffer cmd) {
+                           for (int k = 0; k < materialCount; ++k)
+                               if (listRange[k].second) dispatchLighting(cmd, k, listRange[k].first, listRange[k].second);
+                       });
             };
-            t0 = Clock::now();
-            if (!vk::submitAndWait(device, [&](VkCommandBuffer cmd) {
-                    lighting(cmd, 0);
+            if (!shade(0) || !timed(stats.sharingMs, [&](VkCommandBuffer cmd) {
                     samplePass(cmd, SamplePass::Contrast);
                     computeToCompute(cmd);
                     samplePass(cmd, SamplePass::Refine);
                     vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
-                }, error))
+                }))
                 return fail(error);
             const int cellPoints = total;
             lists(1);
             stats.refinedPoints += size_t(total - cellPoints);
-            if (total > cellPoints && !vk::submitAndWait(device, [&](VkCommandBuffer cmd) { lighting(cmd, 1); }, error))
-                return fail(error);
+            if (total > cellPoints && !shade(1)) return fail(error);
             stats.shadingPoints += size_t(total);
-            stats.lightingMs += msSince(t0);
 
             // ---- every sample's colour, each object's atmosphere over it, then into the layers
-            t0 = Clock::now();
-            if (!vk::submitAndWait(device, [&](VkCommandBuffer cmd) {
-                    samplePass(cmd, SamplePass::Spread);
-                    computeToCompute(cmd);
+            if (!timed(stats.sharingMs, [&](VkCommandBuffer cmd) { samplePass(cmd, SamplePass::Spread); }) ||
+                !timed(stats.atmosphereMs, [&](VkCommandBuffer cmd) {
                     for (size_t k = 0; k < atmospheres.size(); ++k) {
                         const ScreenInstance& si = atmospheres[k];
                         sl::VolumePush vp{plan.width * plan.height, objectAtmosphereBase, int(k), si.bound.tableBase,
@@ -1560,16 +1583,14 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
                         screenPass(cmd, si, &vp, sizeof vp, uint32_t((vp.count + 63) / 64), 1);
                         computeToCompute(cmd);
                     }
-                    samplePass(cmd, SamplePass::Composite);
-                }, error))
+                }) ||
+                !timed(stats.resolveMs, [&](VkCommandBuffer cmd) { samplePass(cmd, SamplePass::Composite); }))
                 return fail(error);
-            stats.atmosphereMs += msSince(t0);
         }
         stats.layers = std::max(stats.layers, layers);
 
         // ---- the pixel filter over the bucket's samples, then the frame's imager over its pixels
-        auto t0 = Clock::now();
-        if (!vk::submitAndWait(device, [&](VkCommandBuffer cmd) {
+        if (!timed(stats.resolveMs, [&](VkCommandBuffer cmd) {
                 if (filterTable.separable) {
                     samplePass(cmd, SamplePass::ResolveRows);
                     computeToCompute(cmd);
@@ -1577,15 +1598,17 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
                 } else {
                     samplePass(cmd, SamplePass::Resolve);
                 }
-                if (imager) {
-                    computeToCompute(cmd);
-                    sl::ImagerPush ip{b.pixelsWide, b.pixelsHigh, imager->bound.tableBase, imager->bound.shaderMatrix,
-                                      b.pixelX0, b.pixelY0};
-                    screenPass(cmd, *imager, &ip, sizeof ip, uint32_t((b.pixelsWide + 7) / 8), uint32_t((b.pixelsHigh + 7) / 8));
-                }
                 vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
-            }, error))
+            }))
             return fail(error);
+        if (imager && !timed(stats.imagerMs, [&](VkCommandBuffer cmd) {
+                sl::ImagerPush ip{b.pixelsWide, b.pixelsHigh, imager->bound.tableBase, imager->bound.shaderMatrix,
+                                  b.pixelX0, b.pixelY0};
+                screenPass(cmd, *imager, &ip, sizeof ip, uint32_t((b.pixelsWide + 7) / 8), uint32_t((b.pixelsHigh + 7) / 8));
+                vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+            }))
+            return fail(error);
+        const auto t0 = Clock::now();
         const float* pixels = static_cast<const float*>(pixbuf->mapped);
         const float* pixelZ = static_cast<const float*>(pixzbuf->mapped);
         for (int y = 0; y < b.pixelsHigh; ++y) {

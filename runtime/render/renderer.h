@@ -24,7 +24,9 @@ struct RenderOptions {
 };
 
 struct RenderStats {
-    double compileMs = 0, setupMs = 0, depthMs = 0, gbufferMs = 0, lightingMs = 0, atmosphereMs = 0, resolveMs = 0, imagerMs = 0;
+    // sharing: the sample passes that pick, list and spread the shading points; resolve: compositing and the filter.
+    double compileMs = 0, setupMs = 0, depthMs = 0, gbufferMs = 0, sharingMs = 0, lightingMs = 0, atmosphereMs = 0,
+           resolveMs = 0, imagerMs = 0;
     int gbufferFloatsPerSample = 0;
     std::vector<std::string> gbufferFields;  // what the G-buffer holds
     int graphicsPipelines = 0, computePipelines = 0;

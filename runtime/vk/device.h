@@ -93,7 +93,8 @@ bool submitAndWait(const Device& device, const std::function<void(VkCommandBuffe
 // Records a barrier after which the writes of shaders at `stage` are visible
 // to the host's reads once the submission's fence has signalled.
 void shaderWritesToHost(VkCommandBuffer cmd, VkPipelineStageFlags stage);
-// Makes shader and transfer writes of `from` visible to shader reads and writes of `to`.
+// Makes the shader and transfer writes of the stages `from` visible to the shader reads and writes, and
+// transfer writes, of the stages `to`.
 void writesToShaders(VkCommandBuffer cmd, VkPipelineStageFlags from, VkPipelineStageFlags to);
 
 // "VK_ERROR_OUT_OF_DEVICE_MEMORY" and so on.

@@ -41,9 +41,10 @@ void printStats(const shadetree::render::RenderStats& s, int frame) {
     std::printf("  shadow maps:");
     for (size_t k = 0; k < s.shadowMaps.size(); ++k) std::printf("%s %s", k ? "," : "", s.shadowMaps[k].c_str());
     std::printf("%s\n", s.shadowMaps.empty() ? " none" : "");
-    std::printf("  times (ms): compile %.1f, setup %.1f, depth %.1f, G-buffer %.1f, lighting %.1f, atmosphere %.1f, "
-                "resolve %.1f, imager %.1f\n",
-                s.compileMs, s.setupMs, s.depthMs, s.gbufferMs, s.lightingMs, s.atmosphereMs, s.resolveMs, s.imagerMs);
+    std::printf("  times (ms): compile %.1f, setup %.1f, depth %.1f, G-buffer %.1f, sharing %.1f, lighting %.1f, "
+                "atmosphere %.1f, resolve %.1f, imager %.1f\n",
+                s.compileMs, s.setupMs, s.depthMs, s.gbufferMs, s.sharingMs, s.lightingMs, s.atmosphereMs, s.resolveMs,
+                s.imagerMs);
 }
 
 // The command line's size and quality for the frames that write the final
