@@ -5,6 +5,9 @@
 namespace shadetree::render {
 namespace {
 
+// The GLSL block below lists SamplePassPush's fields in order.
+static_assert(sizeof(SamplePassPush) == 19 * sizeof(int), "SamplePassPush and the passes' push block differ");
+
 // The bindings and push constants every pass declares (sample_passes.h).
 std::string header(int localX, int localY) {
     std::string s = "#version 450\n#define REFINE_CONTRAST " + std::to_string(kRefineContrast) + "\n";
