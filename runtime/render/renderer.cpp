@@ -1162,7 +1162,9 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
     stats.buckets = int(plan.buckets.size());
     stats.bucketWidth = plan.width;
     stats.bucketHeight = plan.height;
-    const int bucketPixels = (plan.width - 2 * plan.marginX) / sx * ((plan.height - 2 * plan.marginY) / sy);
+    // A bucket's output pixels at most (its samples less the margins).
+    const size_t bucketPixelColumns = size_t(plan.width - 2 * plan.marginX) / sx;
+    const size_t bucketPixels = bucketPixelColumns * size_t((plan.height - 2 * plan.marginY) / sy);
 
     // ---- GPU resources
     FrameObjects fo(device);
@@ -1203,11 +1205,10 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
     weights.insert(weights.end(), filterTable.across.begin(), filterTable.across.end());
     weights.insert(weights.end(), filterTable.down.begin(), filterTable.down.end());
     vk::Buffer* weightbuf = buffer(weights.size() * 4, storage, weights.data());
-    const size_t bucketPixelColumns = size_t(plan.width - 2 * plan.marginX) / sx;
     vk::Buffer* rowbuf = buffer(size_t(plan.height) * bucketPixelColumns * 16, storage, nullptr);
     vk::Buffer* rowextrabuf = buffer(size_t(plan.height) * bucketPixelColumns * 8, storage, nullptr);
-    vk::Buffer* pixbuf = buffer(size_t(bucketPixels) * 16, storage, nullptr);  // a bucket's filtered pixels
-    vk::Buffer* pixzbuf = buffer(size_t(bucketPixels) * 4, storage, nullptr);
+    vk::Buffer* pixbuf = buffer(bucketPixels * 16, storage, nullptr);  // a bucket's filtered pixels
+    vk::Buffer* pixzbuf = buffer(bucketPixels * 4, storage, nullptr);
     for (vk::Buffer* b : {vbuf, ibuf, gbuf, obuf, mbuf, tbuf, lbuf, lpbuf, cbuf, listbuf, peelbuf, shadedbuf, repbuf, refinebuf, surfacebuf, countbuf,
                           cellbuf, accumbuf, opaquebuf, zbuf, weightbuf, rowbuf, rowextrabuf, pixbuf, pixzbuf})
         if (!b) return fail(error);

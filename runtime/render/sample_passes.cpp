@@ -50,12 +50,12 @@ int materialOf(int s) { return surface[s] < 0 ? -1 : cells[surface[s]].w; }
 }
 
 // The representative of the shading cell `cell` (its first sample, bucket
-// coordinates) for a surface: the sample nearest the cell's centre that the
-// same material and object cover, the first in scan order among equals; -1
+// coordinates) for an object: the sample nearest the cell's centre that it
+// covers (an object has one material), the first in scan order among equals; -1
 // when none does. Buckets start on cell boundaries, so a cell lies wholly in
 // one bucket and the choice is the same in every bucket.
 constexpr const char* kFindRepresentative = R"(
-int findRepresentative(ivec2 cell, ivec2 size, int material, int object)
+int findRepresentative(ivec2 cell, ivec2 size, int object)
 {
     int best = -1;
     float bestDistance = 1e30;
@@ -78,14 +78,14 @@ int findRepresentative(ivec2 cell, ivec2 size, int material, int object)
 // The representative, for sample i's surface, of the cell `offset` samples
 // from i's (its first sample at `cell`): most often the one the sample at the
 // same place there already found.
-int representativeNear(int i, ivec2 offset, ivec2 cell, ivec2 size, int material, int object)
+int representativeNear(int i, ivec2 offset, ivec2 cell, ivec2 size, int object)
 {
     ivec2 q = ivec2(i % push.width, i / push.width) + offset;
     if (q.x >= 0 && q.y >= 0 && q.x < push.width && q.y < push.height) {
         int j = q.y * push.width + q.x;
         if (objectOf(j) == object && representative[j] >= 0) return representative[j];
     }
-    return findRepresentative(cell, size, material, object);
+    return findRepresentative(cell, size, object);
 }
 // The bucket coordinates of the first sample of the cell holding sample `g` (frame coordinates).
 ivec2 cellOf(ivec2 g, ivec2 size)
@@ -118,7 +118,7 @@ void main()
     int object = objectOf(i);
     ivec2 size = cells[object].xy;
     ivec2 g = ivec2(i % push.width + push.originX, i / push.width + push.originY);
-    int r = findRepresentative(cellOf(g, size), size, material, object);
+    int r = findRepresentative(cellOf(g, size), size, object);
     representative[i] = r;
     if (r == i) atomicAdd(counts[material], 1);
 }
@@ -148,13 +148,13 @@ void main()
 {
     int i = int(gl_GlobalInvocationID.x);
     if (i >= push.width * push.height || representative[i] != i) return;
-    int material = materialOf(i), object = objectOf(i);
+    int object = objectOf(i);
     ivec2 size = cells[object].xy;
     ivec2 c = cellOf(ivec2(i % push.width + push.originX, i / push.width + push.originY), size);
     float worst = 0.0;
     const ivec2 neighbours[4] = ivec2[4](ivec2(-1, 0), ivec2(1, 0), ivec2(0, -1), ivec2(0, 1));
     for (int k = 0; k < 4; ++k) {
-        int q = representativeNear(i, neighbours[k] * size, c + neighbours[k] * size, size, material, object);
+        int q = representativeNear(i, neighbours[k] * size, c + neighbours[k] * size, size, object);
         if (q >= 0) worst = max(worst, contrast(color[i], color[q]));
     }
     refine[i] = worst > REFINE_CONTRAST ? 1 : 0;
@@ -171,7 +171,7 @@ void main()
     int material = materialOf(i), object = objectOf(i);
     ivec2 quarter = max(cells[object].xy / 2, ivec2(1));
     int q = findRepresentative(cellOf(ivec2(i % push.width + push.originX, i / push.width + push.originY), quarter),
-                               quarter, material, object);
+                               quarter, object);
     representative[i] = -2 - q;
     if (q == i && i != r) {
         refine[i] = 2;
@@ -204,7 +204,6 @@ void main()
         shaded[i] = color[r];
         return;
     }
-    int material = materialOf(i);
     ivec2 g = ivec2(i % push.width + push.originX, i / push.width + push.originY);
     vec2 representativeAt = vec2(cell.xy / 2) + 0.5 - vec2(1 - (cell.xy & 1));
     vec2 f = (vec2(g) + 0.5 - representativeAt) / vec2(cell.xy);
@@ -215,8 +214,7 @@ void main()
     for (int k = 0; k < 4; ++k) {
         ivec2 c = ivec2(c0) + ivec2(k & 1, k >> 1);
         int q = c == own ? r
-                         : representativeNear(i, (c - own) * cell.xy, c * cell.xy - ivec2(push.originX, push.originY), cell.xy,
-                                              material, object);
+                         : representativeNear(i, (c - own) * cell.xy, c * cell.xy - ivec2(push.originX, push.originY), cell.xy, object);
         float weight = ((k & 1) != 0 ? w.x : 1.0 - w.x) * ((k >> 1) != 0 ? w.y : 1.0 - w.y);
         sum += weight * color[q >= 0 ? q : r];
     }
