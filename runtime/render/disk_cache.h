@@ -1,6 +1,6 @@
 // What a second run of the same scene need not redo, kept on disk: SPIR-V by
-// the hash of the GLSL it came from, and the Vulkan pipeline cache of the
-// device. The folder is $SHADETREE_CACHE_DIR, else $XDG_CACHE_HOME/shadetree,
+// the hash of the GLSL it came from, the Vulkan pipeline cache of the device,
+// and made textures by the hash of their inputs (texture_jobs.h). The folder is $SHADETREE_CACHE_DIR, else $XDG_CACHE_HOME/shadetree,
 // else ~/.cache/shadetree; SHADETREE_CACHE=0 turns the cache off. Entries
 // are written under a temporary name and renamed, so a crash never leaves a
 // torn entry, and an unreadable entry is simply a miss.

@@ -302,12 +302,16 @@ bool compileStage(const std::string& glsl, sl::ShaderStage stage, const std::str
         if (in) text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     }
     // SPIR-V by the hash of what produced it (the format tag changes when the compiler's output would).
-    const std::string key = DiskCache::hash(std::string("shadetree-spirv-1 ") + sl::stageSuffix(stage) + "\n" + text);
+    const std::string key = DiskCache::hash(std::string("shadetree-spirv-2 optimized ") + sl::stageSuffix(stage) + "\n" + text);
     if (std::optional<std::vector<uint32_t>> cached = cache.loadSpirv(key)) {
         words = std::move(*cached);
         return true;
     }
-    sl::SpirvResult r = sl::compileGlslToSpirv(text, stage);
+    // Optimised once here, and cached: lavapipe spends three times as long
+    // turning the unoptimised SPIR-V of a large stage into a pipeline, every run.
+    sl::SpirvOptions options;
+    options.optimize = true;
+    sl::SpirvResult r = sl::compileGlslToSpirv(text, stage, options);
     if (r.ok) cache.storeSpirv(key, r.words);
     if (!r.ok) {
         error = "internal error: the " + what + " does not compile:";

@@ -4,6 +4,7 @@
 #include <xxhash.h>
 
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -102,14 +103,54 @@ bool alreadyMade(const std::string& output, const std::string& key) {
     return io::readTiffDescription(output).find(key) != std::string::npos;
 }
 
-TextureJobResult makeTextureFile(const scene::TextureJob& job);
+// The disk cache's copy of a made file, by its key.
+std::string cacheName(const std::string& key) { return "textures/" + key.substr(std::strlen(kKeyPrefix)) + ".tif"; }
+
+// Writes `bytes` to `target` through a temporary file beside it; false (and
+// nothing written) when that fails.
+bool writeBeside(const fs::path& target, const std::vector<char>& bytes) {
+    fs::path tmp = target;
+    tmp.replace_filename("." + target.filename().string() + ".cached.tmp");
+    std::error_code ec;
+    {
+        std::ofstream out(tmp, std::ios::binary);
+        if (!out.write(bytes.data(), std::streamsize(bytes.size()))) {
+            out.close();
+            fs::remove(tmp, ec);
+            return false;
+        }
+    }
+    fs::rename(tmp, target, ec);
+    if (ec) fs::remove(tmp, ec);
+    return !ec;
+}
+
+// Puts the cache's copy of the file `key` names at `output`; false when the
+// cache has none (or a copy that is not what the key says).
+bool restoreFromCache(const DiskCache& cache, const std::string& key, const std::string& output) {
+    if (key.empty()) return false;
+    const std::vector<char> bytes = cache.loadBlob(cacheName(key));
+    if (bytes.empty() || !writeBeside(output, bytes)) return false;
+    if (alreadyMade(output, key)) return true;
+    std::error_code ec;
+    fs::remove(output, ec);  // a damaged copy: make it again
+    return false;
+}
+
+void storeInCache(const DiskCache& cache, const std::string& key, const std::string& output) {
+    std::ifstream in(output, std::ios::binary);
+    if (key.empty() || !in) return;
+    cache.storeBlob(cacheName(key), std::vector<char>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
+}
+
+TextureJobResult makeTextureFile(const scene::TextureJob& job, const DiskCache& cache);
 
 }  // namespace
 
 // A MakeShadow that fails is a warning: the frames after it render, and
 // lookups of a shadow map that cannot be read are lit (docs/renderer.md).
-TextureJobResult runTextureJob(const scene::TextureJob& job) {
-    TextureJobResult r = makeTextureFile(job);
+TextureJobResult runTextureJob(const scene::TextureJob& job, const DiskCache& cache) {
+    TextureJobResult r = makeTextureFile(job, cache);
     if (r.ok || job.kind != scene::TextureJob::Kind::Shadow) return r;
     const std::string at = job.origin.prefix();
     const std::string message = r.error.compare(0, at.size(), at) == 0 ? r.error.substr(at.size()) : r.error;
@@ -121,7 +162,7 @@ TextureJobResult runTextureJob(const scene::TextureJob& job) {
 
 namespace {
 
-TextureJobResult makeTextureFile(const scene::TextureJob& job) {
+TextureJobResult makeTextureFile(const scene::TextureJob& job, const DiskCache& cache) {
     TextureJobResult r;
     const std::string at = job.origin.prefix();
     const std::string request = requestName(job.kind);
@@ -143,6 +184,10 @@ TextureJobResult makeTextureFile(const scene::TextureJob& job) {
     if (alreadyMade(job.output, make.description)) {
         r.ok = true;
         r.upToDate = true;
+        return r;
+    }
+    if (restoreFromCache(cache, make.description, job.output)) {
+        r.ok = r.upToDate = r.restored = true;
         return r;
     }
 
@@ -171,6 +216,7 @@ TextureJobResult makeTextureFile(const scene::TextureJob& job) {
         fs::remove(tmp, ec);
         return r;
     }
+    storeInCache(cache, make.description, job.output);
     r.ok = true;
     return r;
 }

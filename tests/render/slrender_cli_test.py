@@ -4,6 +4,7 @@ half-written images, --stats, and the same bytes from the same scene.
     slrender_cli_test.py --slrender build/bin/slrender --shared ../shared
 """
 import argparse
+import glob
 import math
 import os
 import shutil
@@ -42,8 +43,11 @@ class Cli(unittest.TestCase):
             f.write(text)
         return path
 
-    def run_slrender(self, *args):
+    def run_slrender(self, *args, own_cache=False):
+        """own_cache: a disk cache of this test's own (the shared one may hold textures made by other tests)."""
         env = dict(os.environ, SHADETREE_VALIDATE="1")
+        if own_cache:
+            env["SHADETREE_CACHE_DIR"] = os.path.join(self.dir, "cache")
         return subprocess.run([ARGS.slrender, *args], cwd=self.dir, env=env, capture_output=True, text=True, timeout=300)
 
     def leftovers(self):
@@ -649,7 +653,8 @@ FrameEnd
         shutil.copy(os.path.join(ARGS.shared, "refscenes", "textures", "checker.tif"), self.dir)
         self.write("make.rib", 'MakeTexture "checker.tif" "checker.tex" "periodic" "periodic" "box" 1 1\n'
                    + SCENE.format(surface="plastic"))
-        env = dict(os.environ, SHADETREE_VALIDATE="1", SHADETREE_OIIO_MODULE=os.path.join(self.dir, "nosuch.so"))
+        env = dict(os.environ, SHADETREE_VALIDATE="1", SHADETREE_OIIO_MODULE=os.path.join(self.dir, "nosuch.so"),
+                   SHADETREE_CACHE="0")
         r = subprocess.run([ARGS.slrender, "make.rib"], cwd=self.dir, env=env, capture_output=True, text=True, timeout=300)
         self.assertEqual(r.returncode, 1)
         self.assertIn("make.rib:1: MakeTexture: cannot load the OpenImageIO module libshadetree_oiio.so", r.stderr)
@@ -664,7 +669,7 @@ FrameEnd
         made = os.path.join(self.dir, "made.tex")
         def run(t="clamp"):
             self.write("make.rib", request.format(t=t) + scene)
-            r = self.run_slrender("make.rib", "--stats")
+            r = self.run_slrender("make.rib", "--stats", own_cache=True)
             self.assertEqual(r.returncode, 0, r.stderr)
             return r.stdout
         first = run()
@@ -686,6 +691,42 @@ FrameEnd
         self.assertNotIn("up to date", run(t="periodic"))
         self.assertNotEqual(os.path.getmtime(made), 1e9)
         self.assertEqual(self.pixels("made.tex")[0], [1.0, 0.0, 0.0])
+
+    def test_a_deleted_made_texture_comes_back_from_the_cache(self):
+        shutil.copy(os.path.join(ARGS.shared, "refscenes", "textures", "checker.tif"), os.path.join(self.dir, "src.tif"))
+        self.write("make.rib", 'MakeTexture "src.tif" "made.tex" "periodic" "periodic" "gaussian" 2 2\n' +
+                   SCENE.format(surface="paintedplastic").replace(
+                       'Surface "paintedplastic"', 'Surface "paintedplastic" "texturename" ["made.tex"]'))
+        made = os.path.join(self.dir, "made.tex")
+        def run():
+            r, opened = self.loaded_libraries("make.rib", "--stats", "-o", "out.exr",
+                                              env_extra={"SHADETREE_CACHE_DIR": os.path.join(self.dir, "cache")})
+            self.assertEqual(r.returncode, 0, r.stderr)
+            return r.stdout, any("shadetree_oiio" in l for l in opened)
+        first, loaded = run()
+        self.assertNotIn("up to date", first)
+        self.assertTrue(loaded)
+        with open(made, "rb") as f:
+            made_bytes = f.read()
+        image = self.pixels("out.exr")
+        # Deleted: the cache's copy comes back, byte for byte, without OpenImageIO.
+        os.remove(made)
+        second, loaded = run()
+        self.assertIn("make.rib:1: 'made.tex' is up to date (made from the same inputs and options, copied from the cache)", second)
+        self.assertFalse(loaded)
+        with open(made, "rb") as f:
+            self.assertEqual(f.read(), made_bytes)
+        self.assertEqual(self.pixels("out.exr"), image)
+        # A damaged copy in the cache is not used: the texture is made again.
+        os.remove(made)
+        for entry in glob.glob(os.path.join(self.dir, "cache", "textures", "*.tif")):
+            with open(entry, "wb") as f:
+                f.write(b"II*\0 not a texture")
+        third, loaded = run()
+        self.assertNotIn("up to date", third)
+        self.assertTrue(loaded)
+        self.assertEqual(self.pixels("out.exr"), image)
+        self.assertEqual(self.leftovers(), [])
 
     def test_the_same_scene_gives_the_same_bytes(self):
         self.write("ok.rib", SCENE.format(surface="plastic"))

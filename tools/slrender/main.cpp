@@ -216,16 +216,18 @@ int main(int argc, char** argv) {
     // One renderer for every frame: shaders compile once, and it is gone before the device.
     auto renderer = std::make_unique<shadetree::render::Renderer>(device, options);
 
+    const shadetree::render::DiskCache textureCache;  // made textures, by their inputs and options
     int status = 0;
     for (size_t i = 0; i < rib.scene.steps.size() && status == 0; ++i) {
         const shadetree::scene::Step& step = rib.scene.steps[i];
         if (step.textureJob) {
             // Texture making runs in scene order: a later frame may read what it makes.
-            shadetree::render::TextureJobResult t = shadetree::render::runTextureJob(*step.textureJob);
+            shadetree::render::TextureJobResult t = shadetree::render::runTextureJob(*step.textureJob, textureCache);
             for (const std::string& w : t.warnings) std::cerr << w << "\n";
             if (stats && t.upToDate)
-                std::printf("%s'%s' is up to date (made from the same inputs and options)\n",
-                            step.textureJob->origin.prefix().c_str(), step.textureJob->output.c_str());
+                std::printf("%s'%s' is up to date (made from the same inputs and options%s)\n",
+                            step.textureJob->origin.prefix().c_str(), step.textureJob->output.c_str(),
+                            t.restored ? ", copied from the cache" : "");
             if (!t.ok) {
                 std::cerr << "slrender: error: " << t.error << "\n";
                 status = kExitErrors;
