@@ -22,6 +22,7 @@
 #include "runtime/render/buckets.h"
 #include "runtime/render/camera.h"
 #include "runtime/render/disk_cache.h"
+#include "runtime/render/pipeline_store.h"
 #include "runtime/render/pixel_filter.h"
 #include "runtime/render/sample_passes.h"
 #include "runtime/render/shader_library.h"
@@ -211,8 +212,9 @@ struct SurfaceProgram {
     sl::EmittedShader displacementGBuffer, displacementTessellation;  // prefix "D_"
     sl::MaterialLayout layout;
     std::vector<uint32_t> vertexSpirv, tessControlSpirv, tessEvaluationSpirv, depthSpirv, gbufferSpirv, lightingSpirv;
-    vk::GraphicsPipeline depthPipeline, gbufferPipeline;
-    vk::ComputePipeline lightingPipeline;
+    const vk::GraphicsPipeline* depthPipeline = nullptr;  // kept in the renderer's PipelineStore
+    const vk::GraphicsPipeline* gbufferPipeline = nullptr;
+    const vk::ComputePipeline* lightingPipeline = nullptr;
 };
 
 struct SurfaceInstance {
@@ -246,7 +248,7 @@ struct ScreenProgram {
     const CompiledShader* shader = nullptr;
     sl::EmittedShader module;
     std::vector<uint32_t> spirv;
-    vk::ComputePipeline pipeline;
+    const vk::ComputePipeline* pipeline = nullptr;  // kept in the renderer's PipelineStore
 };
 
 // A module instance bound for the GPU: its uniform block, the index of its
@@ -269,17 +271,12 @@ struct ScreenInstance {
 struct FrameObjects {
     const vk::Device& device;
     std::deque<vk::Buffer> buffers;  // a deque: pointers to its buffers stay valid as it grows
-    std::vector<vk::GraphicsPipeline*> graphics;
-    std::vector<vk::ComputePipeline*> compute;
-    std::deque<vk::ComputePipeline> ownPipelines;  // the frame's own (the rest live in its programs), listed in `compute`
     std::deque<vk::DescriptorSet> sets;
     std::vector<vk::SampledImage> images;
     vk::DepthTarget depth;
     explicit FrameObjects(const vk::Device& d) : device(d) {}
     ~FrameObjects() {
         for (vk::DescriptorSet& s : sets) vk::destroyDescriptorSet(device, s);
-        for (vk::GraphicsPipeline* p : graphics) vk::destroyComputePipeline(device, *p);
-        for (vk::ComputePipeline* p : compute) vk::destroyComputePipeline(device, *p);
         for (vk::Buffer& b : buffers) vk::destroyBuffer(device, b);
         for (vk::SampledImage& im : images) vk::destroySampledImage(device, im);
         vk::destroyDepthTarget(device, depth);
@@ -328,27 +325,6 @@ constexpr int kPatchesPerDraw = 16;
 constexpr int kMaxPixelSamples = 16;
 // Transparent surfaces behind each other that a sample composites (depth peeling).
 constexpr int kMaxTransparentLayers = 8;
-
-// Runs `jobs` on every core; false with the first failing job's error.
-bool runOnEveryCore(std::vector<std::function<bool(std::string&)>>& jobs, std::string& error) {
-    std::vector<std::string> errors(jobs.size());
-    std::vector<char> ok(jobs.size(), 0);
-    std::atomic<size_t> next{0};
-    auto work = [&] {
-        for (size_t k; (k = next++) < jobs.size();) ok[k] = jobs[k](errors[k]) ? 1 : 0;
-    };
-    const size_t threads = std::min<size_t>(std::max(1u, std::thread::hardware_concurrency()), jobs.size());
-    std::vector<std::thread> helpers;
-    for (size_t t = 1; t < threads; ++t) helpers.emplace_back(work);
-    work();
-    for (std::thread& t : helpers) t.join();
-    for (size_t k = 0; k < jobs.size(); ++k)
-        if (!ok[k]) {
-            error = errors[k];
-            return false;
-        }
-    return true;
-}
 
 // Triangles per draw: a mesh's chunks are culled against each bucket by their bounds.
 constexpr int kTrianglesPerChunk = 4096;
@@ -421,6 +397,7 @@ struct RendererState {
     std::string pipelineCacheName;
     VkPipelineCache pipelineCache = VK_NULL_HANDLE;  // null when the driver has none
     std::map<std::vector<std::string>, std::unique_ptr<ShaderLibrary>> libraries;  // by search path
+    std::unique_ptr<PipelineStore> pipelines;
 
     RendererState(const vk::Device& d, RenderOptions o) : device(d), options(std::move(o)) {
         pipelineCacheName = "pipelines-" + std::to_string(device.properties.vendorID) + "-" +
@@ -435,8 +412,10 @@ struct RendererState {
             info.pInitialData = nullptr;
             if (vkCreatePipelineCache(device.device, &info, nullptr, &pipelineCache) != VK_SUCCESS) pipelineCache = VK_NULL_HANDLE;
         }
+        pipelines = std::make_unique<PipelineStore>(device, pipelineCache);
     }
     ~RendererState() {
+        pipelines.reset();
         if (!pipelineCache) return;
         size_t size = 0;
         if (vkGetPipelineCacheData(device.device, pipelineCache, &size, nullptr) == VK_SUCCESS && size) {
@@ -1252,8 +1231,9 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
     lightingResources.pushConstantSize = sizeof(sl::LightingPush);
     gbufferResources.sampledImageCount = uint32_t(textureCount);  // set 2 only when the frame binds textures
     lightingResources.sampledImageCount = uint32_t(textureCount);
-    // Pipelines compile on every core (lavapipe compiles each one with LLVM).
-    std::vector<std::function<bool(std::string&)>> pipelineJobs;
+    // Pipelines: kept from earlier frames where nothing that makes them changed, the rest made on every core.
+    PipelineStore& store = *state.pipelines;
+    store.beginFrame();
     for (SurfaceProgram& p : programs) {
         vk::GraphicsPipelineDesc z;
         z.vertex = p.vertexSpirv;
@@ -1265,54 +1245,39 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
         z.width = uint32_t(plan.width);
         z.height = uint32_t(plan.height);
         z.depthCompare = VK_COMPARE_OP_GREATER;  // reversed depth: 1 at the near plane
-        z.cache = state.pipelineCache;
         vk::GraphicsPipelineDesc d = z;
         d.fragment = p.gbufferSpirv;
         d.renderPass = fo.depth.loadPass;
         d.depthWrite = false;
         d.depthCompare = VK_COMPARE_OP_EQUAL;  // only the visible surface writes its record
-        fo.graphics.push_back(&p.depthPipeline);
-        fo.graphics.push_back(&p.gbufferPipeline);
-        fo.compute.push_back(&p.lightingPipeline);
-        pipelineJobs.push_back([&, z](std::string& e) { return vk::createGraphicsPipeline(device, z, p.depthPipeline, e); });
-        pipelineJobs.push_back([&, d](std::string& e) { return vk::createGraphicsPipeline(device, d, p.gbufferPipeline, e); });
-        pipelineJobs.push_back([&](std::string& e) {
-            return vk::createComputePipeline(device, p.lightingSpirv, lightingResources, p.lightingPipeline, e, "main",
-                                             state.pipelineCache);
-        });
+        p.depthPipeline = store.graphics(z);
+        p.gbufferPipeline = store.graphics(d);
+        p.lightingPipeline = store.compute(p.lightingSpirv, lightingResources);
     }
     vk::ComputeLayout screenResources(6);
     screenResources.uniformBuffer = true;
     screenResources.pushConstantSize = uint32_t(std::max(sizeof(sl::VolumePush), sizeof(sl::ImagerPush)));
     screenResources.sampledImageCount = uint32_t(textureCount);
-    for (ScreenProgram& sp : screenPrograms) {
-        fo.compute.push_back(&sp.pipeline);
-        pipelineJobs.push_back([&](std::string& e) {
-            return vk::createComputePipeline(device, sp.spirv, screenResources, sp.pipeline, e, "main", state.pipelineCache);
-        });
-    }
-    // The sample passes (sample_passes.h), each with its set (made with the other sets).
-    std::map<SamplePass, vk::ComputePipeline*> samplePipelineOf;
+    for (ScreenProgram& sp : screenPrograms) sp.pipeline = store.compute(sp.spirv, screenResources);
+    // The sample passes (sample_passes.h), each with its set (made with the other sets); of the
+    // resolve passes only those of the frame's filter.
+    std::map<SamplePass, const vk::ComputePipeline*> samplePipelineOf;
     std::deque<std::vector<uint32_t>> samplePassSpirv;
     vk::ComputeLayout sampleResources(kSampleBindingCount);
     sampleResources.pushConstantSize = sizeof(SamplePassPush);
     for (SamplePass pass : kSamplePasses) {
+        const bool separablePass = pass == SamplePass::ResolveRows || pass == SamplePass::ResolveColumns;
+        if ((pass == SamplePass::Resolve && filterTable.separable) || (separablePass && !filterTable.separable)) continue;
         samplePassSpirv.emplace_back();
         if (!compileStage(samplePassGlsl(pass), sl::ShaderStage::Compute, std::string(samplePassName(pass)) + " pass",
                           samplePassSpirv.back(), error, cache))
             return fail(error);
-        fo.ownPipelines.emplace_back();
-        vk::ComputePipeline& pipe = fo.ownPipelines.back();
-        const std::vector<uint32_t>& words = samplePassSpirv.back();
-        fo.compute.push_back(&pipe);
-        samplePipelineOf[pass] = &pipe;
-        pipelineJobs.push_back([&](std::string& e) {
-            return vk::createComputePipeline(device, words, sampleResources, pipe, e, "main", state.pipelineCache);
-        });
+        samplePipelineOf[pass] = store.compute(samplePassSpirv.back(), sampleResources);
     }
-    if (!runOnEveryCore(pipelineJobs, error)) return fail(error);
+    if (!store.makeRequested(error)) return fail(error);
     stats.graphicsPipelines = 2 * int(programs.size());
-    stats.computePipelines = int(programs.size() + screenPrograms.size());
+    stats.computePipelines = int(programs.size() + screenPrograms.size() + samplePipelineOf.size());
+    stats.pipelinesMade = store.madeThisFrame();
 
     // Descriptor sets: one per surface instance for each pass (its uniform block differs).
     const vk::Buffer* gbufferBindings[7] = {vbuf, ibuf, gbuf, obuf, mbuf, tbuf, peelbuf};
@@ -1321,11 +1286,11 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
     for (size_t k = 0; k < instances.size(); ++k) {
         const SurfaceProgram& p = programs[instances[k].program];
         fo.sets.emplace_back();
-        if (!vk::createStorageBufferSet(device, p.gbufferPipeline, gbufferBindings, fo.sets.back(), error, &instances[k].ubo, imagePtrs))
+        if (!vk::createStorageBufferSet(device, *p.gbufferPipeline, gbufferBindings, fo.sets.back(), error, &instances[k].ubo, imagePtrs))
             return fail(error);
         gbufferSet[k] = fo.sets.size() - 1;
         fo.sets.emplace_back();
-        if (!vk::createStorageBufferSet(device, p.lightingPipeline, lightingBindings, fo.sets.back(), error, &instances[k].ubo, imagePtrs))
+        if (!vk::createStorageBufferSet(device, *p.lightingPipeline, lightingBindings, fo.sets.back(), error, &instances[k].ubo, imagePtrs))
             return fail(error);
         lightingSet[k] = fo.sets.size() - 1;
     }
@@ -1334,7 +1299,7 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
         const vk::Buffer* atmosphereBindings[6] = {gbuf, shadedbuf, shadedbuf, obuf, mbuf, tbuf};
         const vk::Buffer* imagerBindings[6] = {pixbuf, pixbuf, pixbuf, obuf, mbuf, tbuf};
         fo.sets.emplace_back();
-        if (!vk::createStorageBufferSet(device, screenPrograms[si->program].pipeline, volume ? atmosphereBindings : imagerBindings,
+        if (!vk::createStorageBufferSet(device, *screenPrograms[si->program].pipeline, volume ? atmosphereBindings : imagerBindings,
                                         fo.sets.back(), error, si->ubo, imagePtrs))
             return fail(error);
         si->set = fo.sets.size() - 1;
@@ -1358,13 +1323,12 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
     sampleBindings[kBindSurface] = surfacebuf;
     sampleBindings[kBindRows] = rowbuf;
     sampleBindings[kBindRowExtras] = rowextrabuf;
-    std::map<SamplePass, std::pair<vk::ComputePipeline*, size_t>> samplePipelines;  // pipeline, set
+    std::map<SamplePass, std::pair<const vk::ComputePipeline*, size_t>> samplePipelines;  // pipeline, set
     for (const auto& [pass, pipe] : samplePipelineOf) {
         fo.sets.emplace_back();
         if (!vk::createStorageBufferSet(device, *pipe, sampleBindings, fo.sets.back(), error)) return fail(error);
         samplePipelines[pass] = {pipe, fo.sets.size() - 1};
     }
-    stats.computePipelines += int(fo.ownPipelines.size());
     stats.setupMs = msSince(setupStart) - stageMs;
 
     // ---- per bucket: depth pre-pass and G-buffer pass, shading, compositing, the filter
@@ -1398,7 +1362,7 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
                 continue;
             const SurfaceInstance& inst = instances[d.instance];
             const SurfaceProgram& p = programs[inst.program];
-            const vk::GraphicsPipeline& pipe = depthOnly ? p.depthPipeline : p.gbufferPipeline;
+            const vk::GraphicsPipeline& pipe = depthOnly ? *p.depthPipeline : *p.gbufferPipeline;
             bindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipe, gbufferSet[d.instance]);
             push.firstVertex = d.firstVertex;
             push.firstIndex = d.firstIndex;
@@ -1452,7 +1416,7 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
     // One screen pass: instance `si` with its push constants over a grid of groups.
     auto screenPass = [&](VkCommandBuffer cmd, const ScreenInstance& si, const void* pushData, uint32_t pushSize,
                           uint32_t groupsX, uint32_t groupsY) {
-        const vk::ComputePipeline& pipe = screenPrograms[si.program].pipeline;
+        const vk::ComputePipeline& pipe = *screenPrograms[si.program].pipeline;
         bindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipe, si.set);
         vkCmdPushConstants(cmd, pipe.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, pushSize, pushData);
         vkCmdDispatch(cmd, groupsX, groupsY, 1);
@@ -1479,7 +1443,7 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
     auto dispatchLighting = [&](VkCommandBuffer cmd, int k, int first, int count) {
         const SurfaceInstance& inst = instances[k];
         const SurfaceProgram& p = programs[inst.program];
-        bindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.lightingPipeline, lightingSet[k]);
+        bindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, *p.lightingPipeline, lightingSet[k]);
         sl::LightingPush lp{};
         lp.listOffset = first;
         lp.count = count;
@@ -1489,7 +1453,7 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
         lp.stringCount = int(inst.strings.size());
         lp.objectLightBase = objectLightBase;
         for (size_t m = 0; m < lightPrograms.size(); ++m) lp.lightModuleBase[m] = lightPrograms[m].tableBase;
-        vkCmdPushConstants(cmd, p.lightingPipeline.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof lp, &lp);
+        vkCmdPushConstants(cmd, p.lightingPipeline->layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof lp, &lp);
         vkCmdDispatch(cmd, uint32_t((count + 63) / 64), 1, 1);
     };
     const bool anyTransparent = std::any_of(draws.begin(), draws.end(), [](const Draw& d) { return d.transparent; });

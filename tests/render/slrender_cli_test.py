@@ -728,6 +728,39 @@ FrameEnd
         self.assertEqual(self.pixels("out.exr"), image)
         self.assertEqual(self.leftovers(), [])
 
+    def test_later_frames_keep_the_pipelines_of_earlier_ones(self):
+        frame = """FrameBegin {n}
+Format 32 24 1
+PixelSamples 2 2
+Display "f{n}.exr" "exr" "rgba"
+Projection "perspective" "fov" [40]
+Translate 0 0 4
+WorldBegin
+  LightSource "distantlight" 1
+  Surface "plastic" "Kd" [{kd}]
+  Sphere 1 -1 1 360
+WorldEnd
+FrameEnd
+"""
+        self.write("frames.rib", frame.format(n=1, kd=0.5) + frame.format(n=2, kd=0.5) + frame.format(n=3, kd=1.0)
+                   + frame.replace("Format 32 24", "Format 48 24").format(n=4, kd=1.0))
+        r = self.run_slrender("frames.rib", "--stats")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        made = [l.split("(")[1].split(")")[0] for l in r.stdout.splitlines() if "pipelines:" in l]
+        self.assertEqual(len(made), 4, r.stdout)
+        self.assertTrue(made[0].endswith(" made, 0 kept from earlier frames"), made)
+        # The same frame again, and one whose parameters differ (they are uniforms, not code): nothing made.
+        self.assertTrue(made[1].startswith("0 made"), made)
+        self.assertTrue(made[2].startswith("0 made"), made)
+        # Another image width: the geometry passes' viewport differs, so their two pipelines are made again.
+        self.assertTrue(made[3].startswith("2 made"), made)
+        self.assertEqual(self.pixels("f1.exr"), self.pixels("f2.exr"))
+        self.assertNotEqual(self.pixels("f2.exr"), self.pixels("f3.exr"))
+        # A kept pipeline renders what a new one does: frame 3 against the same frame rendered alone.
+        self.write("alone.rib", frame.format(n=3, kd=1.0).replace('"f3.exr"', '"alone.exr"'))
+        self.assertEqual(self.run_slrender("alone.rib").returncode, 0)
+        self.assertEqual(self.pixels("f3.exr"), self.pixels("alone.exr"))
+
     def test_the_same_scene_gives_the_same_bytes(self):
         self.write("ok.rib", SCENE.format(surface="plastic"))
         self.assertEqual(self.run_slrender("ok.rib", "-o", "a.exr").returncode, 0)

@@ -1,0 +1,142 @@
+#include "pipeline_store.h"
+
+#define XXH_INLINE_ALL
+#include <xxhash.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstring>
+#include <thread>
+
+namespace shadetree::render {
+
+namespace {
+
+// Runs `jobs` on every core; false with the first failing job's error.
+bool runOnEveryCore(std::vector<std::function<bool(std::string&)>>& jobs, std::vector<char>& ok, std::string& error) {
+    std::vector<std::string> errors(jobs.size());
+    ok.assign(jobs.size(), 0);
+    std::atomic<size_t> next{0};
+    auto work = [&] {
+        for (size_t k; (k = next++) < jobs.size();) ok[k] = jobs[k](errors[k]) ? 1 : 0;
+    };
+    const size_t threads = std::min<size_t>(std::max(1u, std::thread::hardware_concurrency()), jobs.size());
+    std::vector<std::thread> helpers;
+    for (size_t t = 1; t < threads; ++t) helpers.emplace_back(work);
+    work();
+    for (std::thread& t : helpers) t.join();
+    for (size_t k = 0; k < jobs.size(); ++k)
+        if (!ok[k]) {
+            error = errors[k];
+            return false;
+        }
+    return true;
+}
+
+// A key from the bytes of what makes a pipeline.
+class KeyBuilder {
+public:
+    template <typename T>
+    KeyBuilder& add(const T& value) {
+        const auto* p = reinterpret_cast<const char*>(&value);
+        bytes_.insert(bytes_.end(), p, p + sizeof value);
+        return *this;
+    }
+    KeyBuilder& add(std::span<const uint32_t> words) {
+        const XXH128_hash_t h = XXH3_128bits(words.data(), words.size_bytes());
+        return add(h.high64).add(h.low64).add(words.size());
+    }
+    KeyBuilder& add(const vk::ComputeLayout& l) {
+        return add(l.storageBufferCount).add(l.uniformBuffer).add(l.pushConstantSize).add(l.sampledImageCount);
+    }
+    std::string key() const { return std::string(bytes_.begin(), bytes_.end()); }
+
+private:
+    std::vector<char> bytes_;
+};
+
+}  // namespace
+
+PipelineStore::~PipelineStore() {
+    for (auto& [key, e] : entries_) vk::destroyComputePipeline(device_, *e.pipeline);
+}
+
+void PipelineStore::beginFrame() {
+    ++frame_;
+    madeThisFrame_ = usedThisFrame_ = 0;
+    for (auto it = entries_.begin(); it != entries_.end();) {
+        if (it->second.lastFrame + kFramesKept < frame_) {
+            vk::destroyComputePipeline(device_, *it->second.pipeline);
+            it = entries_.erase(it);
+        } else {
+            ++it;
+        }
+    }
+}
+
+PipelineStore::Entry& PipelineStore::find(const std::string& key) {
+    Entry& e = entries_[key];
+    if (e.lastFrame != frame_) ++usedThisFrame_;
+    e.lastFrame = frame_;
+    return e;
+}
+
+const vk::ComputePipeline* PipelineStore::compute(const std::vector<uint32_t>& spirv, const vk::ComputeLayout& layout) {
+    const std::string key = KeyBuilder().add('c').add(std::span<const uint32_t>(spirv)).add(layout).key();
+    Entry& e = find(key);
+    if (!e.pipeline) {
+        e.pipeline = std::make_unique<vk::GraphicsPipeline>();
+        vk::ComputePipeline* p = e.pipeline.get();
+        requested_.push_back([this, p, &spirv, layout](std::string& error) {
+            return vk::createComputePipeline(device_, spirv, layout, *p, error, "main", cache_);
+        });
+        requestedKeys_.push_back(key);
+    }
+    return e.pipeline.get();
+}
+
+const vk::GraphicsPipeline* PipelineStore::graphics(const vk::GraphicsPipelineDesc& desc) {
+    // Render passes of the same formats are compatible: the pass itself is not part of the key.
+    const std::string key = KeyBuilder()
+                                .add('g')
+                                .add(desc.vertex)
+                                .add(desc.fragment)
+                                .add(desc.tessControl)
+                                .add(desc.tessEvaluation)
+                                .add(desc.layout)
+                                .add(desc.width)
+                                .add(desc.height)
+                                .add(desc.depthWrite)
+                                .add(desc.depthCompare)
+                                .add(desc.cullBackFaces)
+                                .key();
+    Entry& e = find(key);
+    if (!e.pipeline) {
+        e.pipeline = std::make_unique<vk::GraphicsPipeline>();
+        vk::GraphicsPipeline* p = e.pipeline.get();
+        vk::GraphicsPipelineDesc d = desc;
+        d.cache = cache_;
+        requested_.push_back([this, p, d](std::string& error) { return vk::createGraphicsPipeline(device_, d, *p, error); });
+        requestedKeys_.push_back(key);
+    }
+    return e.pipeline.get();
+}
+
+bool PipelineStore::makeRequested(std::string& error) {
+    std::vector<char> ok;
+    const bool all = runOnEveryCore(requested_, ok, error);
+    for (size_t k = 0; k < requested_.size(); ++k) {
+        if (ok[k]) {
+            ++madeThisFrame_;
+            continue;
+        }
+        auto it = entries_.find(requestedKeys_[k]);
+        vk::destroyComputePipeline(device_, *it->second.pipeline);  // what a failed creation left
+        entries_.erase(it);
+    }
+    requested_.clear();
+    requestedKeys_.clear();
+    return all;
+}
+
+}  // namespace shadetree::render
