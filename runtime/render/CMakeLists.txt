@@ -9,6 +9,9 @@ add_library(shadetree_render STATIC
   camera.cpp
   shader_library.cpp
   renderer.cpp
+  frame_binding.cpp
+  frame_geometry.cpp
+  frame_passes.cpp
   image_output.cpp
   disk_cache.cpp
   texture_jobs.cpp

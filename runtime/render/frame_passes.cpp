@@ -1,0 +1,529 @@
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include "runtime/render/frame_renderer.h"
+
+namespace shadetree::render {
+
+namespace {
+
+// Camera -> the clip space of one bucket: the frame's clip space scaled and
+// moved so that the bucket's sample grid spans [-1, 1].
+glm::mat4 bucketClip(const glm::mat4& cameraToClip, int frameWidth, int frameHeight, const BucketPlan& plan, const Bucket& b) {
+    glm::dmat4 t(1.0);
+    t[0][0] = double(frameWidth) / plan.width;
+    t[3][0] = double(frameWidth - 2 * b.originX - plan.width) / plan.width;
+    t[1][1] = double(frameHeight) / plan.height;
+    t[3][1] = double(frameHeight - 2 * b.originY - plan.height) / plan.height;
+    return glm::mat4(t * glm::dmat4(cameraToClip));
+}
+
+}  // namespace
+
+namespace {
+
+VkSamplerAddressMode addressMode(const std::string& wrap) {
+    if (wrap == "periodic") return VK_SAMPLER_ADDRESS_MODE_REPEAT;
+    if (wrap == "clamp") return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    if (wrap == "mirror") return VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT;
+    return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER;  // "black"
+}
+
+uint32_t bits(float f) {
+    uint32_t u;
+    std::memcpy(&u, &f, 4);
+    return u;
+}
+
+void computeToCompute(VkCommandBuffer cmd) {
+    vk::writesToShaders(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+                        VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+}
+
+// The resources of the geometry passes' and the lighting pass's pipelines (bindings: render_stages.h).
+vk::ComputeLayout gbufferResources(int textureCount) {
+    vk::ComputeLayout l(7);
+    l.uniformBuffer = true;
+    l.pushConstantSize = sizeof(sl::GBufferPush);
+    l.sampledImageCount = uint32_t(textureCount);  // set 2 only when the frame binds textures
+    return l;
+}
+
+vk::ComputeLayout lightingResources(int textureCount) {
+    vk::ComputeLayout l(8);
+    l.uniformBuffer = true;
+    l.pushConstantSize = sizeof(sl::LightingPush);
+    l.sampledImageCount = uint32_t(textureCount);
+    return l;
+}
+
+vk::ComputeLayout screenResources(int textureCount) {
+    vk::ComputeLayout l(6);
+    l.uniformBuffer = true;
+    l.pushConstantSize = uint32_t(std::max(sizeof(sl::VolumePush), sizeof(sl::ImagerPush)));
+    l.sampledImageCount = uint32_t(textureCount);
+    return l;
+}
+
+}  // namespace
+
+// The frame's buffers: the scene's (with their data), and a bucket's per-sample ones.
+bool FrameRenderer::createBuffers() {
+    auto buffer = [&](size_t bytes, VkBufferUsageFlags usage, const void* data) -> vk::Buffer* {
+        fo.buffers.emplace_back();
+        vk::Buffer& b = fo.buffers.back();
+        if (!vk::createBuffer(device, std::max<size_t>(bytes, 16), usage, b, error)) return nullptr;
+        // Buffers without data are filled or written by the GPU before they are read.
+        if (data) {
+            std::memcpy(b.mapped, data, bytes);
+            std::memset(static_cast<char*>(b.mapped) + bytes, 0, b.size - bytes);
+        }
+        return &b;
+    };
+    const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+    const size_t gbufferBytesPerSample = size_t(gbLayout.stride()) * 4;
+    buf.vertices = buffer(vertices.size() * 4, storage, vertices.data());
+    buf.indices = buffer(indices.size() * 4, storage, indices.data());
+    buf.gbuffer = buffer(bucketSamples * gbufferBytesPerSample, storage, nullptr);
+    buf.objects = buffer(objects.size() * 4, storage, objects.data());
+    buf.matrices = buffer(matrices.size() * 4, storage, matrices.data());
+    if (tables.empty()) tables.push_back(-1);
+    buf.tables = buffer(tables.size() * 4, storage, tables.data());
+    buf.lights = buffer(lightRecords.size() * 4, storage, lightRecords.data());
+    buf.lightParams = buffer(lightParams.size() * 4, storage, lightParams.data());
+    buf.color = buffer(bucketSamples * 16, storage, nullptr);
+    buf.lists = buffer(bucketSamples * 4, storage, nullptr);
+    buf.peel = buffer(bucketSamples * 4, storage, nullptr);  // the depth of the last peeled layer
+    buf.shaded = buffer(bucketSamples * 16, storage, nullptr);
+    buf.representative = buffer(bucketSamples * 4, storage, nullptr);
+    buf.refine = buffer(bucketSamples * 4, storage, nullptr);
+    buf.surface = buffer(bucketSamples * 4, storage, nullptr);
+    buf.counts = buffer(instances.size() * 6 * 4, storage, nullptr);  // two rounds
+    buf.cells = buffer(cells.size() * 4, storage, cells.data());
+    buf.accum = buffer(bucketSamples * 16, storage, nullptr);
+    buf.opaque = buffer(bucketSamples * 16, storage, nullptr);
+    buf.nearestZ = buffer(bucketSamples * 4, storage, nullptr);
+    std::vector<float> weights = filterTable.weights;  // the table, then its factors (sample_passes.h)
+    weights.insert(weights.end(), filterTable.across.begin(), filterTable.across.end());
+    weights.insert(weights.end(), filterTable.down.begin(), filterTable.down.end());
+    buf.weights = buffer(weights.size() * 4, storage, weights.data());
+    buf.rows = buffer(size_t(plan.height) * bucketPixelColumns * 16, storage, nullptr);
+    buf.rowExtras = buffer(size_t(plan.height) * bucketPixelColumns * 8, storage, nullptr);
+    buf.pixels = buffer(bucketPixels * 16, storage, nullptr);  // a bucket's filtered pixels
+    buf.pixelZ = buffer(bucketPixels * 4, storage, nullptr);
+    for (vk::Buffer* b : {buf.vertices, buf.indices, buf.gbuffer, buf.objects, buf.matrices, buf.tables, buf.lights,
+                          buf.lightParams, buf.color, buf.lists, buf.peel, buf.shaded, buf.representative, buf.refine,
+                          buf.surface, buf.counts, buf.cells, buf.accum, buf.opaque, buf.nearestZ, buf.weights, buf.rows,
+                          buf.rowExtras, buf.pixels, buf.pixelZ})
+        if (!b) return fail(error);
+    for (SurfaceInstance& inst : instances) {
+        vk::Buffer* u = buffer(inst.uniforms.size(), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, inst.uniforms.data());
+        if (!u) return fail(error);
+        inst.ubo = *u;
+    }
+    for (ScreenInstance* si : screenInstances) {
+        si->ubo = buffer(si->bound.uniforms.size(), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, si->bound.uniforms.data());
+        if (!si->ubo) return fail(error);
+    }
+    return true;
+}
+
+// The depth target of a bucket, and the frame's textures as sampled images.
+bool FrameRenderer::createImages() {
+    if (!vk::createDepthTarget(device, uint32_t(plan.width), uint32_t(plan.height), fo.depth, error)) return fail(error);
+    fo.images.reserve(textures.size());
+    for (const TextureFile& t : textures) {
+        std::vector<vk::ImageLevel> levels;
+        for (const TextureLevel& l : t.levels) levels.push_back({uint32_t(l.width), uint32_t(l.height), l.rgba.data()});
+        fo.images.emplace_back();
+        if (!vk::createSampledImage(device, levels, addressMode(t.wrapS), addressMode(t.wrapT), fo.images.back(), error))
+            return fail(error);
+    }
+    return true;
+}
+
+// Pipelines: kept from earlier frames where nothing that makes them changed, the rest made on every core.
+bool FrameRenderer::createPipelines() {
+    PipelineStore& store = *state.pipelines;
+    store.beginFrame();
+    for (SurfaceProgram& p : programs) {
+        vk::GraphicsPipelineDesc z;
+        z.vertex = p.vertexSpirv;
+        z.tessControl = p.tessControlSpirv;
+        z.tessEvaluation = p.tessEvaluationSpirv;
+        z.fragment = p.depthSpirv;
+        z.layout = gbufferResources(textureCount);
+        z.renderPass = fo.depth.clearPass;
+        z.width = uint32_t(plan.width);
+        z.height = uint32_t(plan.height);
+        z.depthCompare = VK_COMPARE_OP_GREATER;  // reversed depth: 1 at the near plane
+        vk::GraphicsPipelineDesc d = z;
+        d.fragment = p.gbufferSpirv;
+        d.renderPass = fo.depth.loadPass;
+        d.depthWrite = false;
+        d.depthCompare = VK_COMPARE_OP_EQUAL;  // only the visible surface writes its record
+        p.depthPipeline = store.graphics(z);
+        p.gbufferPipeline = store.graphics(d);
+        p.lightingPipeline = store.compute(p.lightingSpirv, lightingResources(textureCount));
+    }
+    for (ScreenProgram& program : screenPrograms) program.pipeline = store.compute(program.spirv, screenResources(textureCount));
+    // The sample passes (sample_passes.h); of the resolve passes only those of the frame's filter.
+    vk::ComputeLayout sampleResources(kSampleBindingCount);
+    sampleResources.pushConstantSize = sizeof(SamplePassPush);
+    for (SamplePass pass : kSamplePasses) {
+        const bool separablePass = pass == SamplePass::ResolveRows || pass == SamplePass::ResolveColumns;
+        if ((pass == SamplePass::Resolve && filterTable.separable) || (separablePass && !filterTable.separable)) continue;
+        samplePassSpirv.emplace_back();
+        if (!compileStage(samplePassGlsl(pass), sl::ShaderStage::Compute, std::string(samplePassName(pass)) + " pass",
+                          samplePassSpirv.back(), error, state.cache))
+            return fail(error);
+        samplePipelines[pass] = {store.compute(samplePassSpirv.back(), sampleResources), 0};
+    }
+    if (!store.makeRequested(error)) return fail(error);
+    stats.graphicsPipelines = 2 * int(programs.size());
+    stats.computePipelines = int(programs.size() + screenPrograms.size() + samplePipelines.size());
+    stats.pipelinesMade = store.madeThisFrame();
+    return true;
+}
+
+// Descriptor sets: one per surface instance for each pass (its uniform block differs), one per
+// screen instance, and one for all the sample passes.
+bool FrameRenderer::createDescriptorSets() {
+    std::vector<const vk::SampledImage*> imagePtrs;
+    for (const vk::SampledImage& im : fo.images) imagePtrs.push_back(&im);
+    const vk::Buffer* gbufferBindings[7] = {buf.vertices, buf.indices, buf.gbuffer, buf.objects, buf.matrices, buf.tables, buf.peel};
+    const vk::Buffer* lightingBindings[8] = {buf.gbuffer, buf.lists,    buf.color,  buf.objects,
+                                             buf.matrices, buf.tables, buf.lights, buf.lightParams};
+    gbufferSet.resize(instances.size());
+    lightingSet.resize(instances.size());
+    for (size_t k = 0; k < instances.size(); ++k) {
+        const SurfaceProgram& p = programs[instances[k].program];
+        fo.sets.emplace_back();
+        if (!vk::createStorageBufferSet(device, *p.gbufferPipeline, gbufferBindings, fo.sets.back(), error, &instances[k].ubo, imagePtrs))
+            return fail(error);
+        gbufferSet[k] = fo.sets.size() - 1;
+        fo.sets.emplace_back();
+        if (!vk::createStorageBufferSet(device, *p.lightingPipeline, lightingBindings, fo.sets.back(), error, &instances[k].ubo, imagePtrs))
+            return fail(error);
+        lightingSet[k] = fo.sets.size() - 1;
+    }
+    for (ScreenInstance* si : screenInstances) {
+        const bool volume = screenPrograms[si->program].shader->shader->shaderType == sl::ShaderType::Volume;
+        const vk::Buffer* atmosphereBindings[6] = {buf.gbuffer, buf.shaded, buf.shaded, buf.objects, buf.matrices, buf.tables};
+        const vk::Buffer* imagerBindings[6] = {buf.pixels, buf.pixels, buf.pixels, buf.objects, buf.matrices, buf.tables};
+        fo.sets.emplace_back();
+        if (!vk::createStorageBufferSet(device, *screenPrograms[si->program].pipeline, volume ? atmosphereBindings : imagerBindings,
+                                        fo.sets.back(), error, si->ubo, imagePtrs))
+            return fail(error);
+        si->set = fo.sets.size() - 1;
+    }
+    const vk::Buffer* sampleBindings[kSampleBindingCount];
+    sampleBindings[kBindGBuffer] = buf.gbuffer;
+    sampleBindings[kBindColor] = buf.color;
+    sampleBindings[kBindRepresentative] = buf.representative;
+    sampleBindings[kBindCounts] = buf.counts;
+    sampleBindings[kBindLists] = buf.lists;
+    sampleBindings[kBindCells] = buf.cells;
+    sampleBindings[kBindAccum] = buf.accum;
+    sampleBindings[kBindOpaque] = buf.opaque;
+    sampleBindings[kBindNearestZ] = buf.nearestZ;
+    sampleBindings[kBindWeights] = buf.weights;
+    sampleBindings[kBindPixels] = buf.pixels;
+    sampleBindings[kBindPixelZ] = buf.pixelZ;
+    sampleBindings[kBindShaded] = buf.shaded;
+    sampleBindings[kBindRefine] = buf.refine;
+    sampleBindings[kBindSurface] = buf.surface;
+    sampleBindings[kBindRows] = buf.rows;
+    sampleBindings[kBindRowExtras] = buf.rowExtras;
+    for (auto& [pass, pipeAndSet] : samplePipelines) {
+        fo.sets.emplace_back();
+        if (!vk::createStorageBufferSet(device, *pipeAndSet.first, sampleBindings, fo.sets.back(), error)) return fail(error);
+        pipeAndSet.second = fo.sets.size() - 1;
+    }
+    return true;
+}
+
+// ---- the passes
+
+// A pipeline and its descriptor sets fo.sets[set] (set 2 only when the frame binds textures).
+void FrameRenderer::bindPipeline(VkCommandBuffer cmd, VkPipelineBindPoint point, const vk::ComputePipeline& pipe, size_t set) {
+    vkCmdBindPipeline(cmd, point, pipe.pipeline);
+    const vk::DescriptorSet& ds = fo.sets[set];
+    const VkDescriptorSet sets[3] = {ds.set, ds.uniformSet, ds.imageSet};
+    const uint32_t count = pipe.sampledImageCount ? 3 : pipe.uniformBuffer ? 2 : 1;
+    vkCmdBindDescriptorSets(cmd, point, pipe.layout, 0, count, sets, 0, nullptr);
+}
+
+// The draws of one bucket's layer: its depth (depthOnly) or its G-buffer records.
+void FrameRenderer::recordDraws(VkCommandBuffer cmd, bool depthOnly, int layer) {
+    VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+    begin.renderPass = depthOnly ? fo.depth.clearPass : fo.depth.loadPass;
+    begin.framebuffer = depthOnly ? fo.depth.clearFramebuffer : fo.depth.loadFramebuffer;
+    begin.renderArea = {{0, 0}, {uint32_t(plan.width), uint32_t(plan.height)}};
+    VkClearValue clear{};
+    clear.depthStencil = {0.0f, 0};
+    begin.clearValueCount = 1;
+    begin.pClearValues = &clear;
+    vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+    for (const Draw& d : draws) {
+        // Transparent layers draw the opaque surfaces' depth (so nothing behind them is
+        // peeled) and the transparent surfaces peeled against the layer before.
+        if (layer == 0 ? d.transparent : !d.transparent && !depthOnly) continue;
+        if (!d.bounds.overlaps(bucket->originX, bucket->originY, bucket->originX + plan.width, bucket->originY + plan.height))
+            continue;
+        const SurfaceInstance& inst = instances[d.instance];
+        const SurfaceProgram& p = programs[inst.program];
+        const vk::GraphicsPipeline& pipe = depthOnly ? *p.depthPipeline : *p.gbufferPipeline;
+        bindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipe, gbufferSet[d.instance]);
+        push.firstVertex = d.firstVertex;
+        push.firstIndex = d.firstIndex;
+        push.objectId = d.object;
+        push.materialId = d.instance;
+        push.vertexStride = p.layout.vertex.stride;
+        push.shaderMatrix = inst.shaderMatrix;
+        push.stringTableBase = inst.tableBase;
+        const scene::Attributes* attr = frame.primitives[d.object].attributes.get();
+        push.oneSided = attr && !attr->twoSided ? 1 : 0;
+        push.tessellationScale = float(1.0 / (sx * std::sqrt(std::max(attr ? attr->shadingRate : 1.0, 1e-4))));
+        push.displacementBound = displacementBound[d.object];
+        push.displacementMatrix = inst.displacementMatrix;
+        push.displacementTableBase = inst.displacementTableBase;
+        push.peel = layer > 0 && d.transparent ? 1 : 0;
+        vkCmdPushConstants(cmd, pipe.layout, pipe.stages, 0, sizeof push, &push);
+        // Tessellated patches go in small batches: lavapipe silently drops the patches of a
+        // draw beyond its budget of generated vertices (seen with 850 patches at level 16,
+        // and 8 at level 64); docs/renderer.md.
+        const int batch = p.displacementMovesP ? kPatchesPerDraw : d.triangles;
+        for (int first = 0; first < d.triangles; first += batch)
+            vkCmdDraw(cmd, uint32_t(3 * std::min(batch, d.triangles - first)), 1, uint32_t(3 * first), 0);
+    }
+    vkCmdEndRenderPass(cmd);
+}
+
+void FrameRenderer::samplePass(VkCommandBuffer cmd, SamplePass pass) {
+    const auto& [pipe, set] = samplePipelines[pass];
+    bindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, *pipe, set);
+    vkCmdPushConstants(cmd, pipe->layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof sp, &sp);
+    unsigned groups[3];
+    samplePassGroups(pass, sp, groups);
+    vkCmdDispatch(cmd, groups[0], groups[1], groups[2]);
+}
+
+// One screen pass: instance `si` with its push constants over a grid of groups.
+void FrameRenderer::screenPass(VkCommandBuffer cmd, const ScreenInstance& si, const void* pushData, uint32_t pushSize,
+                               uint32_t groupsX, uint32_t groupsY) {
+    const vk::ComputePipeline& pipe = *screenPrograms[si.program].pipeline;
+    bindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipe, si.set);
+    vkCmdPushConstants(cmd, pipe.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, pushSize, pushData);
+    vkCmdDispatch(cmd, groupsX, groupsY, 1);
+}
+
+// One submission, its time added to `into` (on lavapipe, what the GPU took). It starts by
+// making the writes of the submissions before it visible: the passes run one after another.
+bool FrameRenderer::timed(double& into, const std::function<void(VkCommandBuffer)>& record) {
+    constexpr VkPipelineStageFlags passes =
+        VK_PIPELINE_STAGE_TRANSFER_BIT | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT;
+    const auto t0 = Clock::now();
+    const bool ok = vk::submitAndWait(device, [&](VkCommandBuffer cmd) {
+        vk::writesToShaders(cmd, passes, passes);
+        record(cmd);
+    }, error);
+    into += msSince(t0);
+    return ok;
+}
+
+// Instance k's lighting pass over `count` shading points of the lists from `first`.
+void FrameRenderer::dispatchLighting(VkCommandBuffer cmd, int k, int first, int count) {
+    const SurfaceInstance& inst = instances[k];
+    const SurfaceProgram& p = programs[inst.program];
+    bindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, *p.lightingPipeline, lightingSet[k]);
+    sl::LightingPush lp{};
+    lp.listOffset = first;
+    lp.count = count;
+    lp.lightCount = int(frame.lights.size());
+    lp.shaderMatrix = inst.shaderMatrix;
+    lp.stringTableBase = inst.tableBase;
+    lp.stringCount = int(inst.strings.size());
+    lp.objectLightBase = objectLightBase;
+    for (size_t m = 0; m < lightPrograms.size(); ++m) lp.lightModuleBase[m] = lightPrograms[m].tableBase;
+    vkCmdPushConstants(cmd, p.lightingPipeline->layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof lp, &lp);
+    vkCmdDispatch(cmd, uint32_t((count + 63) / 64), 1, 1);
+}
+
+// Every bucket: its layers (the opaque one, then the peeled transparent ones), then its
+// pixels, filtered, into the image.
+bool FrameRenderer::renderBuckets() {
+    push.width = plan.width;
+    push.height = plan.height;
+    sp.width = plan.width;
+    sp.height = plan.height;
+    sp.frameWidth = W;
+    sp.frameHeight = H;
+    sp.stride = gbLayout.stride();
+    const sl::RecordField* pField = gbLayout.common.find("P");
+    sp.zOffset = pField ? pField->offset + 2 : -1;
+    sp.materials = int(instances.size());
+    sp.samplesX = sx;
+    sp.samplesY = sy;
+    sp.reachX = filterTable.reachX;
+    sp.reachY = filterTable.reachY;
+    const bool anyTransparent = std::any_of(draws.begin(), draws.end(), [](const Draw& d) { return d.transparent; });
+    Image& img = result.image;
+    img.width = xres;
+    img.height = yres;
+    img.rgba.assign(size_t(xres) * yres * 4, 0.0f);
+    img.z.assign(size_t(xres) * yres, std::numeric_limits<float>::infinity());
+    for (const Bucket& b : plan.buckets) {
+        bucket = &b;
+        const glm::mat4 clip = bucketClip(proj.cameraToClip, W, H, plan, b);
+        std::memcpy(push.cameraToClip, &clip[0][0], sizeof push.cameraToClip);
+        sp.originX = b.originX;
+        sp.originY = b.originY;
+        sp.pixelX0 = b.pixelX0;
+        sp.pixelY0 = b.pixelY0;
+        sp.pixelsWide = b.pixelsWide;
+        sp.pixelsHigh = b.pixelsHigh;
+        int layers = 0;
+        for (int layer = 0; layer <= (anyTransparent ? kMaxTransparentLayers : 0); ++layer) {
+            bool more = true;
+            if (!renderLayer(layer, layers, more)) return false;
+            if (!more) break;
+        }
+        stats.layers = std::max(stats.layers, layers);
+        if (!resolveBucket(b)) return false;
+    }
+    return true;
+}
+
+// One layer of a bucket: its depth, G-buffer, shading points (the cells' representatives, then
+// the refinement's), their lighting, every sample's colour and atmosphere, composited into the
+// layers. `more`: false when the layer holds nothing (no more to peel).
+// A layer's depth, then its G-buffer records, each sample's surface and its cell's representative
+// (counted per material, for the host to lay out the lists).
+bool FrameRenderer::drawLayer(int layer) {
+    if (!timed(stats.depthMs, [&](VkCommandBuffer cmd) {
+            // Every sample starts as "no surface" (material -1).
+            vkCmdFillBuffer(cmd, buf.gbuffer->buffer, 0, VK_WHOLE_SIZE, bits(-1.0f));
+            if (layer == 0) {
+                // Reversed depth lies in [0, 1]: nothing is peeled yet.
+                vkCmdFillBuffer(cmd, buf.peel->buffer, 0, VK_WHOLE_SIZE, bits(2.0f));
+                vkCmdFillBuffer(cmd, buf.nearestZ->buffer, 0, VK_WHOLE_SIZE, bits(std::numeric_limits<float>::infinity()));
+                vkCmdFillBuffer(cmd, buf.accum->buffer, 0, VK_WHOLE_SIZE, 0);
+                vkCmdFillBuffer(cmd, buf.opaque->buffer, 0, VK_WHOLE_SIZE, 0);
+            }
+            vk::writesToShaders(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                                VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+            recordDraws(cmd, true, layer);
+        }))
+        return fail(error);
+    std::memset(buf.counts->mapped, 0, instances.size() * 6 * 4);
+    if (!timed(stats.gbufferMs, [&](VkCommandBuffer cmd) {
+            vkCmdFillBuffer(cmd, buf.refine->buffer, 0, VK_WHOLE_SIZE, 0);
+            recordDraws(cmd, false, layer);
+        }) ||
+        !timed(stats.sharingMs, [&](VkCommandBuffer cmd) {
+            samplePass(cmd, SamplePass::Surfaces);
+            computeToCompute(cmd);
+            samplePass(cmd, SamplePass::Elect);
+            vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+        }))
+        return fail(error);
+    return true;
+}
+
+bool FrameRenderer::renderLayer(int layer, int& layers, bool& more) {
+    sp.layer = layer;
+    if (!drawLayer(layer)) return false;
+    int32_t* counts = static_cast<int32_t*>(buf.counts->mapped);
+    const int materialCount = int(instances.size());
+    // ---- pixel lists: each material's shading points, after those of the materials before it
+    // (round 0: the cells' representatives; round 1: the refinement's, after them).
+    int total = 0;
+    std::vector<std::pair<int, int>> listRange(instances.size());
+    auto lists = [&](int round) {
+        int* c = counts + 3 * materialCount * round;
+        for (int k = 0; k < materialCount; ++k) {
+            listRange[k] = {total, c[k]};
+            c[2 * materialCount + k] = total;
+            total += c[k];
+        }
+    };
+    lists(0);
+    if (layer > 0 && total == 0) {
+        more = false;  // nothing more to peel
+        return true;
+    }
+    ++layers;
+    // A round of shading points: scattered into the lists, then each material's lighting dispatch.
+    auto shade = [&](int round) {
+        sp.round = round;
+        return timed(stats.sharingMs, [&](VkCommandBuffer cmd) { samplePass(cmd, SamplePass::Scatter); }) &&
+               timed(stats.lightingMs, [&](VkCommandBuffer cmd) {
+                   for (int k = 0; k < materialCount; ++k)
+                       if (listRange[k].second) dispatchLighting(cmd, k, listRange[k].first, listRange[k].second);
+               });
+    };
+    if (!shade(0) || !timed(stats.sharingMs, [&](VkCommandBuffer cmd) {
+            samplePass(cmd, SamplePass::Contrast);
+            computeToCompute(cmd);
+            samplePass(cmd, SamplePass::Refine);
+            vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+        }))
+        return fail(error);
+    const int cellPoints = total;
+    lists(1);
+    stats.refinedPoints += size_t(total - cellPoints);
+    if (total > cellPoints && !shade(1)) return fail(error);
+    stats.shadingPoints += size_t(total);
+
+    // ---- every sample's colour, each object's atmosphere over it, then into the layers
+    if (!timed(stats.sharingMs, [&](VkCommandBuffer cmd) { samplePass(cmd, SamplePass::Spread); }) ||
+        !timed(stats.atmosphereMs, [&](VkCommandBuffer cmd) {
+            for (size_t k = 0; k < atmospheres.size(); ++k) {
+                const ScreenInstance& si = atmospheres[k];
+                sl::VolumePush vp{plan.width * plan.height, objectAtmosphereBase, int(k), si.bound.tableBase,
+                                  si.bound.shaderMatrix};
+                screenPass(cmd, si, &vp, sizeof vp, uint32_t((vp.count + 63) / 64), 1);
+                computeToCompute(cmd);
+            }
+        }) ||
+        !timed(stats.resolveMs, [&](VkCommandBuffer cmd) { samplePass(cmd, SamplePass::Composite); }))
+        return fail(error);
+    return true;
+}
+
+// The pixel filter over the bucket's samples, then the frame's imager over its pixels, into the image.
+bool FrameRenderer::resolveBucket(const Bucket& b) {
+    if (!timed(stats.resolveMs, [&](VkCommandBuffer cmd) {
+            if (filterTable.separable) {
+                samplePass(cmd, SamplePass::ResolveRows);
+                computeToCompute(cmd);
+                samplePass(cmd, SamplePass::ResolveColumns);
+            } else {
+                samplePass(cmd, SamplePass::Resolve);
+            }
+            vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+        }))
+        return fail(error);
+    if (imager && !timed(stats.imagerMs, [&](VkCommandBuffer cmd) {
+            sl::ImagerPush ip{b.pixelsWide, b.pixelsHigh, imager->bound.tableBase, imager->bound.shaderMatrix,
+                              b.pixelX0, b.pixelY0};
+            screenPass(cmd, *imager, &ip, sizeof ip, uint32_t((b.pixelsWide + 7) / 8), uint32_t((b.pixelsHigh + 7) / 8));
+            vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+        }))
+        return fail(error);
+    const auto t0 = Clock::now();
+    const float* pixels = static_cast<const float*>(buf.pixels->mapped);
+    const float* pixelZ = static_cast<const float*>(buf.pixelZ->mapped);
+    for (int y = 0; y < b.pixelsHigh; ++y) {
+        const size_t to = size_t(b.pixelY0 + y) * xres + b.pixelX0, from = size_t(y) * b.pixelsWide;
+        std::memcpy(&result.image.rgba[to * 4], pixels + from * 4, size_t(b.pixelsWide) * 16);
+        std::memcpy(&result.image.z[to], pixelZ + from, size_t(b.pixelsWide) * 4);
+    }
+    stats.resolveMs += msSince(t0);
+    return true;
+}
+
+}  // namespace shadetree::render

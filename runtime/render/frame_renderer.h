@@ -1,0 +1,363 @@
+// The renderer's inside (not a public header): what a Renderer keeps across
+// frames, and FrameRenderer, which renders one frame in phases along the
+// pipeline (docs/renderer.md):
+//
+//   plan      the sample grid, the shaders the frame uses, the G-buffer layout
+//             (renderer.cpp)
+//   bind      parameters, spaces, string and light tables, textures
+//             (frame_binding.cpp)
+//   stages    the GLSL of every stage, to SPIR-V (renderer.cpp)
+//   geometry  tessellation into meshes and their draws, the bucket plan
+//             (frame_geometry.cpp)
+//   GPU       buffers, images, pipelines, descriptor sets; then per bucket
+//             the passes (frame_passes.cpp)
+#pragma once
+
+#include <chrono>
+#include <deque>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "compiler/bindtime.h"
+#include "compiler/glsl_abi.h"
+#include "compiler/render_stages.h"
+#include "compiler/spirv.h"
+#include "runtime/geometry/mesh.h"
+#include "runtime/render/buckets.h"
+#include "runtime/render/camera.h"
+#include "runtime/render/disk_cache.h"
+#include "runtime/render/pipeline_store.h"
+#include "runtime/render/pixel_filter.h"
+#include "runtime/render/renderer.h"
+#include "runtime/render/sample_passes.h"
+#include "runtime/render/shader_library.h"
+#include "runtime/render/texture_files.h"
+#include "runtime/vk/pipelines.h"
+#include "runtime/vk/resources.h"
+
+namespace shadetree::render {
+
+using Clock = std::chrono::steady_clock;
+inline double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+// Samples per pixel per direction at most (the sample grid's size stays within what a device holds).
+constexpr int kMaxPixelSamples = 16;
+// Transparent surfaces behind each other that a sample composites (depth peeling).
+constexpr int kMaxTransparentLayers = 8;
+// Tessellated patches per draw (frame_passes.cpp says why).
+constexpr int kPatchesPerDraw = 16;
+// Triangles per draw: a mesh's chunks are culled against each bucket by their bounds.
+constexpr int kTrianglesPerChunk = 4096;
+// What a bucket's per-sample buffers may take together (docs/renderer.md, "Buckets").
+constexpr size_t kBucketBudgetBytes = size_t(256) << 20;
+
+// What a Renderer keeps across frames.
+struct RendererState {
+    const vk::Device& device;
+    RenderOptions options;
+    DiskCache cache;  // from the environment
+    std::string pipelineCacheName;
+    VkPipelineCache pipelineCache = VK_NULL_HANDLE;  // null when the driver has none
+    std::map<std::vector<std::string>, std::unique_ptr<ShaderLibrary>> libraries;  // by search path
+    std::unique_ptr<PipelineStore> pipelines;
+
+    RendererState(const vk::Device& d, RenderOptions o) : device(d), options(std::move(o)) {
+        pipelineCacheName = "pipelines-" + std::to_string(device.properties.vendorID) + "-" +
+                            std::to_string(device.properties.deviceID) + "-" +
+                            std::to_string(device.properties.driverVersion) + ".bin";
+        std::vector<char> blob = cache.loadBlob(pipelineCacheName);
+        VkPipelineCacheCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
+        info.initialDataSize = blob.size();
+        info.pInitialData = blob.empty() ? nullptr : blob.data();
+        if (vkCreatePipelineCache(device.device, &info, nullptr, &pipelineCache) != VK_SUCCESS) {
+            info.initialDataSize = 0;  // data the driver refuses: start empty
+            info.pInitialData = nullptr;
+            if (vkCreatePipelineCache(device.device, &info, nullptr, &pipelineCache) != VK_SUCCESS) pipelineCache = VK_NULL_HANDLE;
+        }
+        pipelines = std::make_unique<PipelineStore>(device, pipelineCache);
+    }
+    ~RendererState() {
+        pipelines.reset();
+        if (!pipelineCache) return;
+        size_t size = 0;
+        if (vkGetPipelineCacheData(device.device, pipelineCache, &size, nullptr) == VK_SUCCESS && size) {
+            std::vector<char> blob(size);
+            if (vkGetPipelineCacheData(device.device, pipelineCache, &size, blob.data()) == VK_SUCCESS) {
+                blob.resize(size);
+                cache.storeBlob(pipelineCacheName, blob);
+            }
+        }
+        vkDestroyPipelineCache(device.device, pipelineCache, nullptr);
+    }
+    ShaderLibrary& library(const std::vector<std::string>& searchPath) {
+        std::unique_ptr<ShaderLibrary>& l = libraries[searchPath];
+        if (!l) l = std::make_unique<ShaderLibrary>(searchPath, options.includeDirs);
+        return *l;
+    }
+};
+
+// A glm matrix (RenderMan's row-vector convention) as the GLSL mat4 the
+// prelude uses with `v * M`: the same memory layout, in float.
+void putMatrix(std::vector<float>& out, const scene::Matrix& m);
+
+// GLSL of a stage to SPIR-V (optimised, through the disk cache); false with
+// `error` naming `what` when it does not compile.
+bool compileStage(const std::string& glsl, sl::ShaderStage stage, const std::string& what, std::vector<uint32_t>& words,
+                  std::string& error, const DiskCache& cache);
+
+// One instance's parameters evaluated for the GPU: values by member, the
+// rsl_defaults bits, and the bind-time string calls.
+struct BoundParams {
+    std::map<std::string, std::vector<float>> floats;  // by Params member
+    uint32_t defaultsMask = 0;
+    std::vector<int> stringCalls;
+};
+
+// `overrides`: a primitive's constant variables named like the shader's
+// uniform parameters, which take their place (RISpec 3.2 section 5: primitive
+// variables bind to shader parameters of the same name). They are in object
+// space: `objectToCamera` moves points, vectors and normals.
+BoundParams bindParams(const CompiledShader& shader, const sl::EmittedShader& module,
+                       const scene::ShaderInstance* instance, const scene::Matrix& worldToCamera,
+                       sl::StringTable& strings, std::vector<std::string>& warnings,
+                       const std::vector<scene::Value>& overrides = {}, const scene::Matrix& objectToCamera = scene::Matrix(1.0));
+
+// A shader compiled for the renderer: modules, layout, SPIR-V and pipelines.
+// A surface with its displacement (if any) is one program: the displacement
+// runs in its G-buffer stage and, when it moves P, its tessellation stages.
+struct SurfaceProgram {
+    const CompiledShader* shader = nullptr;
+    const CompiledShader* displacement = nullptr;
+    bool displacementMovesP = false;  // true displacement: tessellated; else bump only
+    sl::EmittedShader gbuffer, lighting;
+    sl::EmittedShader displacementGBuffer, displacementTessellation;  // prefix "D_"
+    sl::MaterialLayout layout;
+    std::vector<uint32_t> vertexSpirv, tessControlSpirv, tessEvaluationSpirv, depthSpirv, gbufferSpirv, lightingSpirv;
+    const vk::GraphicsPipeline* depthPipeline = nullptr;  // kept in the renderer's PipelineStore
+    const vk::GraphicsPipeline* gbufferPipeline = nullptr;
+    const vk::ComputePipeline* lightingPipeline = nullptr;
+};
+
+struct SurfaceInstance {
+    int program = 0;
+    const scene::ShaderInstance* instance = nullptr;
+    const scene::ShaderInstance* displacement = nullptr;
+    int displacementMatrix = 0, displacementTableBase = 0;
+    // A primitive's constant variables that replace uniform parameters; such
+    // a primitive gets an instance of its own.
+    std::vector<scene::Value> overrides;
+    scene::Matrix overridesToCamera{1.0};
+    sl::StringTable strings;
+    std::vector<std::byte> uniforms;
+    int shaderMatrix = 0;
+    int tableBase = 0;
+    vk::Buffer ubo;
+    std::vector<uint32_t> samples;  // the G-buffer samples it covers
+};
+
+struct LightProgram {
+    const CompiledShader* shader = nullptr;
+    sl::EmittedShader module;
+    sl::StringTable strings;  // shared by its instances
+    std::map<int, std::pair<std::string, std::string>> textureIds;  // names its instances look up (and where), by id
+    std::set<int> shadowIds;  // those of them that shadow() looks up
+    int tableBase = 0;
+};
+
+// A volume (atmosphere) or imager shader's screen pass, and its instances.
+struct ScreenProgram {
+    const CompiledShader* shader = nullptr;
+    sl::EmittedShader module;
+    std::vector<uint32_t> spirv;
+    const vk::ComputePipeline* pipeline = nullptr;  // kept in the renderer's PipelineStore
+};
+
+// A module instance bound for the GPU: its uniform block, the index of its
+// shader->camera matrix, its rows in the tables buffer.
+struct BoundModule {
+    sl::StringTable strings;
+    std::vector<std::byte> uniforms;
+    int shaderMatrix = 0, tableBase = 0;
+};
+
+struct ScreenInstance {
+    int program = 0;
+    const scene::ShaderInstance* instance = nullptr;
+    BoundModule bound;
+    vk::Buffer* ubo = nullptr;
+    size_t set = 0;
+};
+
+// Every Vulkan object of a frame, freed in reverse whatever happens.
+struct FrameObjects {
+    const vk::Device& device;
+    std::deque<vk::Buffer> buffers;  // a deque: pointers to its buffers stay valid as it grows
+    std::deque<vk::DescriptorSet> sets;
+    std::vector<vk::SampledImage> images;
+    vk::DepthTarget depth;
+    explicit FrameObjects(const vk::Device& d) : device(d) {}
+    ~FrameObjects() {
+        for (vk::DescriptorSet& s : sets) vk::destroyDescriptorSet(device, s);
+        for (vk::Buffer& b : buffers) vk::destroyBuffer(device, b);
+        for (vk::SampledImage& im : images) vk::destroySampledImage(device, im);
+        vk::destroyDepthTarget(device, depth);
+    }
+};
+
+// A rectangle of the frame's sample grid, in samples.
+struct SampleBounds {
+    double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    static SampleBounds everywhere() { return {-1e30, -1e30, 1e30, 1e30}; }
+    bool overlaps(double bx0, double by0, double bx1, double by1) const {
+        return x0 <= bx1 && bx0 <= x1 && y0 <= by1 && by0 <= y1;
+    }
+};
+
+
+// One primitive's chunk of triangles, drawn in the buckets its bounds reach.
+struct Draw {
+    int instance, object;
+    int firstVertex, firstIndex, triangles;
+    bool transparent;  // Opacity or a primitive's Os below 1: drawn in the peeled layers
+    SampleBounds bounds;  // where its triangles land in the frame's sample grid
+};
+
+// The frame's GPU buffers (bindings: render_stages.h, sample_passes.h).
+struct FrameBuffers {
+    vk::Buffer *vertices = nullptr, *indices = nullptr, *gbuffer = nullptr, *objects = nullptr, *matrices = nullptr,
+               *tables = nullptr, *lights = nullptr, *lightParams = nullptr;
+    // Per bucket sample (sample_passes.h names each).
+    vk::Buffer *color = nullptr, *lists = nullptr, *peel = nullptr, *shaded = nullptr, *representative = nullptr,
+               *refine = nullptr, *surface = nullptr, *counts = nullptr, *cells = nullptr, *accum = nullptr,
+               *opaque = nullptr, *nearestZ = nullptr, *weights = nullptr, *rows = nullptr, *rowExtras = nullptr,
+               *pixels = nullptr, *pixelZ = nullptr;
+};
+
+// Renders one frame: run() calls the phases in order, each of which may fail
+// (with result.error set) and stop the frame.
+class FrameRenderer {
+public:
+    FrameRenderer(RendererState& state, const scene::Frame& frame, const std::string& baseDir);
+    FrameResult run();
+
+private:
+    bool fail(std::string e);
+
+    // plan (renderer.cpp)
+    bool planSampleGrid();
+    bool findShaders();
+    bool findSurfaces();
+    bool findLights();
+    bool findScreenPrograms();
+    const CompiledShader* findShader(const std::string& name, sl::ShaderType type, const scene::Origin& origin);
+    int screenProgram(const scene::ShaderInstance& si, sl::ShaderType type);
+    void layOutGBuffer();
+    bool compileStages();
+    // bind (frame_binding.cpp)
+    void bindInstances();
+    void bindLights();
+    void bindSurfaces();
+    void bindScreenPasses();
+    void bindShadowsAndObjects();
+    int addSpace(const scene::Matrix& toCamera);
+    int spaceRow(const sl::StringTable& strings);
+    void textureNames(const CompiledShader& shader, const sl::EmittedShader& module, const scene::ShaderInstance* instance,
+                      const BoundParams& b, sl::StringTable& strings, std::map<int, std::pair<std::string, std::string>>& ids,
+                      std::set<int>& shadowIds);
+    void textureRow(int base, const sl::StringTable& strings, const std::map<int, std::pair<std::string, std::string>>& ids,
+                    const std::set<int>& shadowIds, const std::string& shaderName, const char* shaderKind);
+    int textureSlotOf(const std::string& name, bool shadow, const std::string& at, const std::string& shaderName);
+    BoundModule bindModule(const CompiledShader& shader, const sl::EmittedShader& module, const scene::ShaderInstance& instance,
+                           const char* kind);
+    // geometry (frame_geometry.cpp)
+    bool buildGeometry();
+    void putVertexRecords(const geometry::Mesh& mesh, const SurfaceInstance& inst, const scene::Attributes* attr, float* rec);
+    bool planFrameBuckets();
+    // GPU (frame_passes.cpp)
+    bool createBuffers();
+    bool createImages();
+    bool createPipelines();
+    bool createDescriptorSets();
+    bool renderBuckets();
+    bool renderLayer(int layer, int& layers, bool& more);
+    bool drawLayer(int layer);
+    bool resolveBucket(const Bucket& b);
+    void bindPipeline(VkCommandBuffer cmd, VkPipelineBindPoint point, const vk::ComputePipeline& pipe, size_t set);
+    void recordDraws(VkCommandBuffer cmd, bool depthOnly, int layer);
+    void samplePass(VkCommandBuffer cmd, SamplePass pass);
+    void screenPass(VkCommandBuffer cmd, const ScreenInstance& si, const void* pushData, uint32_t pushSize, uint32_t groupsX,
+                    uint32_t groupsY);
+    void dispatchLighting(VkCommandBuffer cmd, int k, int first, int count);
+    bool timed(double& into, const std::function<void(VkCommandBuffer)>& record);
+
+    RendererState& state;
+    const vk::Device& device;
+    const scene::Frame& frame;
+    const scene::Camera& cam;
+    const std::string& baseDir;
+    FrameResult result;
+    RenderStats& stats;
+    std::string error;
+    Clock::time_point start, setupStart;
+    double frontMs = 0, stageMs = 0;
+
+    // The sample grid: pixels, samples per pixel, samples.
+    int xres = 0, yres = 0, sx = 1, sy = 1, W = 0, H = 0;
+    Projection proj;
+
+    // Shaders: surface programs and their instances (per primitive), lights, screen passes.
+    ShaderLibrary* library = nullptr;
+    std::vector<SurfaceProgram> programs;
+    std::vector<SurfaceInstance> instances;
+    std::vector<int> primitiveInstance;
+    std::vector<LightProgram> lightPrograms;
+    std::vector<int> lightProgramOf;
+    std::vector<const sl::EmittedShader*> lightModules;
+    std::vector<ScreenProgram> screenPrograms;
+    std::map<std::string, int> screenProgramByName;
+    std::vector<ScreenInstance> atmospheres;
+    std::vector<int> objectAtmosphere;
+    std::optional<ScreenInstance> imager;
+    std::vector<ScreenInstance*> screenInstances;  // the atmospheres, then the imager
+    sl::GBufferLayout gbLayout;
+
+    // Bound: matrices and tables (render_stages.h), textures, light records and parameters.
+    scene::Matrix worldToCamera{1.0}, cameraToWorld{1.0};
+    std::vector<float> matrices;
+    std::map<std::string, int> namedSpace;
+    std::vector<int> tables;
+    std::vector<TextureFile> textures;
+    std::map<std::string, int> textureSlot;  // by name; -1: unreadable
+    std::set<std::pair<std::string, std::string>> shadowChecked;  // (map, shader), warned about once
+    std::set<std::string> shadowStats;
+    std::vector<float> lightRecords, lightParams;
+    std::vector<std::string> lightCategories;
+    int textureCount = 0, objectLightBase = 0, objectAtmosphereBase = 0;
+
+    // Geometry and buckets.
+    std::vector<float> vertices, objects;
+    std::vector<uint32_t> indices;
+    std::vector<Draw> draws;
+    std::vector<float> displacementBound;  // per object, in camera space
+    FilterTable filterTable;
+    std::vector<int32_t> cells;  // per object: shading cell width, height, smooth, its material
+    BucketPlan plan;
+    size_t bucketSamples = 0, bucketPixelColumns = 0, bucketPixels = 0;
+
+    // GPU objects, and the passes' state.
+    FrameObjects fo;
+    FrameBuffers buf;
+    std::vector<size_t> gbufferSet, lightingSet;  // per instance, in fo.sets
+    std::map<SamplePass, std::pair<const vk::ComputePipeline*, size_t>> samplePipelines;  // pipeline, set
+    std::deque<std::vector<uint32_t>> samplePassSpirv;
+    sl::GBufferPush push{};
+    SamplePassPush sp{};
+    const Bucket* bucket = nullptr;
+};
+
+}  // namespace shadetree::render
