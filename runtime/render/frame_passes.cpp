@@ -370,6 +370,7 @@ bool FrameRenderer::renderBuckets() {
     sp.reachX = filterTable.reachX;
     sp.reachY = filterTable.reachY;
     const bool anyTransparent = std::any_of(draws.begin(), draws.end(), [](const Draw& d) { return d.transparent; });
+    sp.layered = anyTransparent ? 1 : 0;
     Image& img = result.image;
     img.width = xres;
     img.height = yres;
@@ -406,7 +407,7 @@ bool FrameRenderer::drawLayer(int layer) {
     if (!timed(stats.depthMs, [&](VkCommandBuffer cmd) {
             // Every sample starts as "no surface" (material -1).
             vkCmdFillBuffer(cmd, buf.gbuffer->buffer, 0, VK_WHOLE_SIZE, bits(-1.0f));
-            if (layer == 0) {
+            if (layer == 0 && sp.layered) {
                 // Reversed depth lies in [0, 1]: nothing is peeled yet.
                 vkCmdFillBuffer(cmd, buf.peel->buffer, 0, VK_WHOLE_SIZE, bits(2.0f));
                 vkCmdFillBuffer(cmd, buf.nearestZ->buffer, 0, VK_WHOLE_SIZE, bits(std::numeric_limits<float>::infinity()));
@@ -489,7 +490,7 @@ bool FrameRenderer::renderLayer(int layer, int& layers, bool& more) {
                 computeToCompute(cmd);
             }
         }) ||
-        !timed(stats.resolveMs, [&](VkCommandBuffer cmd) { samplePass(cmd, SamplePass::Composite); }))
+        (sp.layered && !timed(stats.resolveMs, [&](VkCommandBuffer cmd) { samplePass(cmd, SamplePass::Composite); })))
         return fail(error);
     return true;
 }

@@ -6,7 +6,7 @@ namespace shadetree::render {
 namespace {
 
 // The GLSL block below lists SamplePassPush's fields in order.
-static_assert(sizeof(SamplePassPush) == 19 * sizeof(int), "SamplePassPush and the passes' push block differ");
+static_assert(sizeof(SamplePassPush) == 20 * sizeof(int), "SamplePassPush and the passes' push block differ");
 
 // The bindings and push constants every pass declares (sample_passes.h).
 std::string header(int localX, int localY) {
@@ -39,7 +39,7 @@ std::string header(int localX, int localY) {
     int stride, zOffset, materials, layer;
     int samplesX, samplesY, reachX, reachY;
     int pixelX0, pixelY0, pixelsWide, pixelsHigh;
-    int round;
+    int round, layered;
 } push;
 // A sample's object (-1: no surface), from the compact copy the surfaces pass
 // makes; an object has one material (shader instance) in a frame.
@@ -262,7 +262,7 @@ void main()
     for (int dj = 0; dj < push.samplesY; ++dj)
         for (int di = 0; di < push.samplesX; ++di) {
             int s = (pixel.y * push.samplesY + dj - push.originY) * push.width + pixel.x * push.samplesX + di - push.originX;
-            z = min(z, nearestZ[s]);
+            z = min(z, nearestDepth(s));
         }
     int o = p.y * push.pixelsWide + p.x;
     pixels[o] = weightSum > 0.0 ? sum / weightSum : vec4(0.0);
@@ -274,8 +274,14 @@ void main()
 constexpr const char* kLayered = R"(
 vec4 layered(int s)
 {
+    if (push.layered == 0) return shaded[s];
     vec4 a = accum[s];
     return a + (1.0 - a.a) * opaque[s];
+}
+float nearestDepth(int s)
+{
+    if (push.layered != 0) return nearestZ[s];
+    return push.zOffset < 0 || surface[s] < 0 ? 1.0 / 0.0 : gbuffer[s * push.stride + push.zOffset];
 }
 int tableSize() { return (push.samplesX + 2 * push.reachX) * (push.samplesY + 2 * push.reachY); }
 )";
@@ -299,7 +305,7 @@ void main()
             sum += w * layered(s);
             weightSum += w;
         }
-        if (di >= 0 && di < push.samplesX) z = min(z, nearestZ[s]);
+        if (di >= 0 && di < push.samplesX) z = min(z, nearestDepth(s));
     }
     rows[p.y * push.pixelsWide + p.x] = sum;
     rowExtras[p.y * push.pixelsWide + p.x] = vec2(weightSum, z);

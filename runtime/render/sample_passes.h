@@ -19,6 +19,8 @@
 //              neighbouring cells' representatives), into kBindShaded
 //   composite  a layer's colours into the frame's layers: the opaque layer
 //              kept, transparent ones accumulated front to back; the nearest depth
+//              (only in frames with transparent layers: else the resolve reads
+//              the one layer's colours and depths where they are)
 //   resolve    the pixel filter over the samples (a table of weights made on
 //              the CPU in double precision), and the nearest depth per pixel;
 //              a separable filter in two passes, rows (each sample row into
@@ -68,6 +70,9 @@ struct SamplePassPush {
     int pixelX0, pixelY0;         // the bucket's first output pixel
     int pixelsWide, pixelsHigh;   // its output pixels
     int round;                    // scatter: 0 the cells' representatives, 1 the refinement's
+    // 0: the frame has one layer (nothing transparent), which the resolve reads from kBindShaded and
+    // the G-buffer's depth, with no composite pass; 1: it reads the composited layers
+    int layered;
 };
 
 // A cell refines when its representative's colour and a neighbouring cell's
