@@ -320,18 +320,41 @@ void FrameRenderer::screenPass(VkCommandBuffer cmd, const ScreenInstance& si, co
     vkCmdDispatch(cmd, groupsX, groupsY, 1);
 }
 
-// One submission, its time added to `into` (on lavapipe, what the GPU took). It starts by
-// making the writes of the submissions before it visible: the passes run one after another.
-bool FrameRenderer::timed(double& into, const std::function<void(VkCommandBuffer)>& record) {
-    constexpr VkPipelineStageFlags passes =
+// The passes in one submission, each one's GPU time (from timestamps) added to its stat. Each
+// starts with a barrier over the writes before it: they run one after another. Where the device
+// has no timestamps, each pass is a submission of its own, timed by the wall clock around it.
+bool FrameRenderer::submitPasses(const std::vector<TimedPass>& passes) {
+    constexpr VkPipelineStageFlags stages =
         VK_PIPELINE_STAGE_TRANSFER_BIT | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT;
+    const vk::GpuTimer& timer = state.gpuTimer;
+    stats.gpuTimestamps = timer.available();
+    auto record = [&](VkCommandBuffer cmd, const TimedPass& pass, uint32_t mark) {
+        vk::writesToShaders(cmd, stages, stages);
+        vk::markGpuTimer(cmd, timer, mark);
+        pass.record(cmd);
+    };
+    if (!timer.available()) {
+        for (const TimedPass& pass : passes) {
+            const auto t0 = Clock::now();
+            if (!vk::submitAndWait(device, [&](VkCommandBuffer cmd) { record(cmd, pass, 0); }, error)) return false;
+            *pass.into += msSince(t0);
+        }
+        return true;
+    }
     const auto t0 = Clock::now();
+    const uint32_t count = uint32_t(std::min<size_t>(passes.size(), kMaxPassesPerSubmission));
     const bool ok = vk::submitAndWait(device, [&](VkCommandBuffer cmd) {
-        vk::writesToShaders(cmd, passes, passes);
-        record(cmd);
+        vk::resetGpuTimer(cmd, timer);
+        for (uint32_t k = 0; k < count; ++k) record(cmd, passes[k], k);
+        vk::markGpuTimer(cmd, timer, count);
     }, error);
-    into += msSince(t0);
-    return ok;
+    if (!ok) return false;
+    const std::vector<double> at = vk::gpuTimerMarksMs(device, timer, count + 1);
+    for (uint32_t k = 0; k < count; ++k) *passes[k].into += at[k + 1] - at[k];
+    stats.submitMs += std::max(0.0, msSince(t0) - at[count]);
+    if (count < passes.size())
+        return submitPasses(std::vector<TimedPass>(passes.begin() + count, passes.end()));
+    return true;
 }
 
 // Instance k's lighting pass over `count` shading points of the lists from `first`.
@@ -402,38 +425,40 @@ bool FrameRenderer::renderBuckets() {
 // the refinement's), their lighting, every sample's colour and atmosphere, composited into the
 // layers. `more`: false when the layer holds nothing (no more to peel).
 // A layer's depth, then its G-buffer records, each sample's surface and its cell's representative
-// (counted per material, for the host to lay out the lists).
+// (counted per material, for the host to lay out the lists): one submission.
 bool FrameRenderer::drawLayer(int layer) {
-    if (!timed(stats.depthMs, [&](VkCommandBuffer cmd) {
-            // Every sample starts as "no surface" (material -1).
-            vkCmdFillBuffer(cmd, buf.gbuffer->buffer, 0, VK_WHOLE_SIZE, bits(-1.0f));
-            if (layer == 0 && sp.layered) {
-                // Reversed depth lies in [0, 1]: nothing is peeled yet.
-                vkCmdFillBuffer(cmd, buf.peel->buffer, 0, VK_WHOLE_SIZE, bits(2.0f));
-                vkCmdFillBuffer(cmd, buf.nearestZ->buffer, 0, VK_WHOLE_SIZE, bits(std::numeric_limits<float>::infinity()));
-                vkCmdFillBuffer(cmd, buf.accum->buffer, 0, VK_WHOLE_SIZE, 0);
-                vkCmdFillBuffer(cmd, buf.opaque->buffer, 0, VK_WHOLE_SIZE, 0);
-            }
-            vk::writesToShaders(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT,
-                                VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
-            recordDraws(cmd, true, layer);
-        }))
-        return fail(error);
     std::memset(buf.counts->mapped, 0, instances.size() * 6 * 4);
-    if (!timed(stats.gbufferMs, [&](VkCommandBuffer cmd) {
-            vkCmdFillBuffer(cmd, buf.refine->buffer, 0, VK_WHOLE_SIZE, 0);
-            recordDraws(cmd, false, layer);
-        }) ||
-        !timed(stats.sharingMs, [&](VkCommandBuffer cmd) {
-            samplePass(cmd, SamplePass::Surfaces);
-            computeToCompute(cmd);
-            samplePass(cmd, SamplePass::Elect);
-            vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
-        }))
-        return fail(error);
+    auto depth = [&](VkCommandBuffer cmd) {
+        // Every sample starts as "no surface" (material -1).
+        vkCmdFillBuffer(cmd, buf.gbuffer->buffer, 0, VK_WHOLE_SIZE, bits(-1.0f));
+        if (layer == 0 && sp.layered) {
+            // Reversed depth lies in [0, 1]: nothing is peeled yet.
+            vkCmdFillBuffer(cmd, buf.peel->buffer, 0, VK_WHOLE_SIZE, bits(2.0f));
+            vkCmdFillBuffer(cmd, buf.nearestZ->buffer, 0, VK_WHOLE_SIZE, bits(std::numeric_limits<float>::infinity()));
+            vkCmdFillBuffer(cmd, buf.accum->buffer, 0, VK_WHOLE_SIZE, 0);
+            vkCmdFillBuffer(cmd, buf.opaque->buffer, 0, VK_WHOLE_SIZE, 0);
+        }
+        vk::writesToShaders(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                            VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+        recordDraws(cmd, true, layer);
+    };
+    auto gbuffer = [&](VkCommandBuffer cmd) {
+        vkCmdFillBuffer(cmd, buf.refine->buffer, 0, VK_WHOLE_SIZE, 0);
+        recordDraws(cmd, false, layer);
+    };
+    auto elect = [&](VkCommandBuffer cmd) {
+        samplePass(cmd, SamplePass::Surfaces);
+        computeToCompute(cmd);
+        samplePass(cmd, SamplePass::Elect);
+        vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+    };
+    if (!submitPasses({{&stats.depthMs, depth}, {&stats.gbufferMs, gbuffer}, {&stats.sharingMs, elect}})) return fail(error);
     return true;
 }
 
+// A layer: drawn; its shading points (the cells' representatives, then the refinement's) lit; every
+// sample's colour and atmosphere; composited into the layers. In a frame of one layer the bucket's
+// resolve joins the last submission. `more`: false when the layer holds nothing (no more to peel).
 bool FrameRenderer::renderLayer(int layer, int& layers, bool& more) {
     sp.layer = layer;
     if (!drawLayer(layer)) return false;
@@ -458,63 +483,86 @@ bool FrameRenderer::renderLayer(int layer, int& layers, bool& more) {
     }
     ++layers;
     // A round of shading points: scattered into the lists, then each material's lighting dispatch.
-    auto shade = [&](int round) {
-        sp.round = round;
-        return timed(stats.sharingMs, [&](VkCommandBuffer cmd) { samplePass(cmd, SamplePass::Scatter); }) &&
-               timed(stats.lightingMs, [&](VkCommandBuffer cmd) {
-                   for (int k = 0; k < materialCount; ++k)
-                       if (listRange[k].second) dispatchLighting(cmd, k, listRange[k].first, listRange[k].second);
-               });
+    auto scatter = [&](int round) {
+        return [this, round](VkCommandBuffer cmd) {
+            sp.round = round;
+            samplePass(cmd, SamplePass::Scatter);
+        };
     };
-    if (!shade(0) || !timed(stats.sharingMs, [&](VkCommandBuffer cmd) {
-            samplePass(cmd, SamplePass::Contrast);
-            computeToCompute(cmd);
-            samplePass(cmd, SamplePass::Refine);
-            vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
-        }))
+    const std::vector<std::pair<int, int>> ranges0 = listRange;
+    auto light = [&](const std::vector<std::pair<int, int>>& ranges) {
+        return [this, &ranges, materialCount](VkCommandBuffer cmd) {
+            for (int k = 0; k < materialCount; ++k)
+                if (ranges[k].second) dispatchLighting(cmd, k, ranges[k].first, ranges[k].second);
+        };
+    };
+    auto refine = [&](VkCommandBuffer cmd) {
+        samplePass(cmd, SamplePass::Contrast);
+        computeToCompute(cmd);
+        samplePass(cmd, SamplePass::Refine);
+        vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+    };
+    if (!submitPasses({{&stats.sharingMs, scatter(0)}, {&stats.lightingMs, light(ranges0)}, {&stats.sharingMs, refine}}))
         return fail(error);
     const int cellPoints = total;
     lists(1);
     stats.refinedPoints += size_t(total - cellPoints);
-    if (total > cellPoints && !shade(1)) return fail(error);
     stats.shadingPoints += size_t(total);
 
-    // ---- every sample's colour, each object's atmosphere over it, then into the layers
-    if (!timed(stats.sharingMs, [&](VkCommandBuffer cmd) { samplePass(cmd, SamplePass::Spread); }) ||
-        !timed(stats.atmosphereMs, [&](VkCommandBuffer cmd) {
-            for (size_t k = 0; k < atmospheres.size(); ++k) {
-                const ScreenInstance& si = atmospheres[k];
-                sl::VolumePush vp{plan.width * plan.height, objectAtmosphereBase, int(k), si.bound.tableBase,
-                                  si.bound.shaderMatrix};
-                screenPass(cmd, si, &vp, sizeof vp, uint32_t((vp.count + 63) / 64), 1);
-                computeToCompute(cmd);
-            }
-        }) ||
-        (sp.layered && !timed(stats.resolveMs, [&](VkCommandBuffer cmd) { samplePass(cmd, SamplePass::Composite); })))
-        return fail(error);
+    // ---- the refinement's points, every sample's colour, each object's atmosphere over it, then into the layers
+    std::vector<TimedPass> passes;
+    if (total > cellPoints) {
+        passes.push_back({&stats.sharingMs, scatter(1)});
+        passes.push_back({&stats.lightingMs, light(listRange)});
+    }
+    passes.push_back({&stats.sharingMs, [&](VkCommandBuffer cmd) { samplePass(cmd, SamplePass::Spread); }});
+    if (!atmospheres.empty())
+        passes.push_back({&stats.atmosphereMs, [&](VkCommandBuffer cmd) {
+                              for (size_t k = 0; k < atmospheres.size(); ++k) {
+                                  const ScreenInstance& si = atmospheres[k];
+                                  sl::VolumePush vp{plan.width * plan.height, objectAtmosphereBase, int(k),
+                                                    si.bound.tableBase, si.bound.shaderMatrix};
+                                  screenPass(cmd, si, &vp, sizeof vp, uint32_t((vp.count + 63) / 64), 1);
+                                  computeToCompute(cmd);
+                              }
+                          }});
+    if (sp.layered)
+        passes.push_back({&stats.resolveMs, [&](VkCommandBuffer cmd) { samplePass(cmd, SamplePass::Composite); }});
+    else
+        resolvePasses(*bucket, passes);
+    if (!submitPasses(passes)) return fail(error);
     return true;
 }
 
-// The pixel filter over the bucket's samples, then the frame's imager over its pixels, into the image.
+// The pixel filter over the bucket's samples, then the frame's imager over its pixels.
+void FrameRenderer::resolvePasses(const Bucket& b, std::vector<TimedPass>& passes) {
+    passes.push_back({&stats.resolveMs, [&](VkCommandBuffer cmd) {
+                          if (filterTable.separable) {
+                              samplePass(cmd, SamplePass::ResolveRows);
+                              computeToCompute(cmd);
+                              samplePass(cmd, SamplePass::ResolveColumns);
+                          } else {
+                              samplePass(cmd, SamplePass::Resolve);
+                          }
+                          vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+                      }});
+    if (imager)
+        passes.push_back({&stats.imagerMs, [&](VkCommandBuffer cmd) {
+                              sl::ImagerPush ip{b.pixelsWide, b.pixelsHigh, imager->bound.tableBase,
+                                                imager->bound.shaderMatrix, b.pixelX0, b.pixelY0};
+                              screenPass(cmd, *imager, &ip, sizeof ip, uint32_t((b.pixelsWide + 7) / 8),
+                                         uint32_t((b.pixelsHigh + 7) / 8));
+                              vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+                          }});
+}
+
+// The bucket's filtered pixels into the image (resolved first when the frame has layers to composite).
 bool FrameRenderer::resolveBucket(const Bucket& b) {
-    if (!timed(stats.resolveMs, [&](VkCommandBuffer cmd) {
-            if (filterTable.separable) {
-                samplePass(cmd, SamplePass::ResolveRows);
-                computeToCompute(cmd);
-                samplePass(cmd, SamplePass::ResolveColumns);
-            } else {
-                samplePass(cmd, SamplePass::Resolve);
-            }
-            vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
-        }))
-        return fail(error);
-    if (imager && !timed(stats.imagerMs, [&](VkCommandBuffer cmd) {
-            sl::ImagerPush ip{b.pixelsWide, b.pixelsHigh, imager->bound.tableBase, imager->bound.shaderMatrix,
-                              b.pixelX0, b.pixelY0};
-            screenPass(cmd, *imager, &ip, sizeof ip, uint32_t((b.pixelsWide + 7) / 8), uint32_t((b.pixelsHigh + 7) / 8));
-            vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
-        }))
-        return fail(error);
+    if (sp.layered) {
+        std::vector<TimedPass> passes;
+        resolvePasses(b, passes);
+        if (!submitPasses(passes)) return fail(error);
+    }
     const auto t0 = Clock::now();
     const float* pixels = static_cast<const float*>(buf.pixels->mapped);
     const float* pixelZ = static_cast<const float*>(buf.pixelZ->mapped);

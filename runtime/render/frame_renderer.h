@@ -55,6 +55,8 @@ constexpr int kPatchesPerDraw = 16;
 constexpr int kTrianglesPerChunk = 4096;
 // What a bucket's per-sample buffers may take together (docs/renderer.md, "Buckets").
 constexpr size_t kBucketBudgetBytes = size_t(256) << 20;
+// The most passes a submission times (the GPU timer's marks, less one).
+constexpr uint32_t kMaxPassesPerSubmission = 16;
 
 // What a Renderer keeps across frames.
 struct RendererState {
@@ -65,6 +67,7 @@ struct RendererState {
     VkPipelineCache pipelineCache = VK_NULL_HANDLE;  // null when the driver has none
     std::map<std::vector<std::string>, std::unique_ptr<ShaderLibrary>> libraries;  // by search path
     std::unique_ptr<PipelineStore> pipelines;
+    vk::GpuTimer gpuTimer;  // times each submission of the passes (no pool: the device has no timestamps)
 
     RendererState(const vk::Device& d, RenderOptions o) : device(d), options(std::move(o)) {
         pipelineCacheName = "pipelines-" + std::to_string(device.properties.vendorID) + "-" +
@@ -80,9 +83,12 @@ struct RendererState {
             if (vkCreatePipelineCache(device.device, &info, nullptr, &pipelineCache) != VK_SUCCESS) pipelineCache = VK_NULL_HANDLE;
         }
         pipelines = std::make_unique<PipelineStore>(device, pipelineCache);
+        std::string ignored;  // without a query pool the passes are timed by the wall clock
+        vk::createGpuTimer(device, kMaxPassesPerSubmission + 1, gpuTimer, ignored);
     }
     ~RendererState() {
         pipelines.reset();
+        vk::destroyGpuTimer(device, gpuTimer);
         if (!pipelineCache) return;
         size_t size = 0;
         if (vkGetPipelineCacheData(device.device, pipelineCache, &size, nullptr) == VK_SUCCESS && size) {
@@ -227,6 +233,12 @@ struct Draw {
     SampleBounds bounds;  // where its triangles land in the frame's sample grid
 };
 
+// A pass of a submission: what it records, and the stat its GPU time adds to.
+struct TimedPass {
+    double* into;
+    std::function<void(VkCommandBuffer)> record;
+};
+
 // The frame's GPU buffers (bindings: render_stages.h, sample_passes.h).
 struct FrameBuffers {
     vk::Buffer *vertices = nullptr, *indices = nullptr, *gbuffer = nullptr, *objects = nullptr, *matrices = nullptr,
@@ -287,13 +299,14 @@ private:
     bool renderLayer(int layer, int& layers, bool& more);
     bool drawLayer(int layer);
     bool resolveBucket(const Bucket& b);
+    void resolvePasses(const Bucket& b, std::vector<TimedPass>& passes);
     void bindPipeline(VkCommandBuffer cmd, VkPipelineBindPoint point, const vk::ComputePipeline& pipe, size_t set);
     void recordDraws(VkCommandBuffer cmd, bool depthOnly, int layer);
     void samplePass(VkCommandBuffer cmd, SamplePass pass);
     void screenPass(VkCommandBuffer cmd, const ScreenInstance& si, const void* pushData, uint32_t pushSize, uint32_t groupsX,
                     uint32_t groupsY);
     void dispatchLighting(VkCommandBuffer cmd, int k, int first, int count);
-    bool timed(double& into, const std::function<void(VkCommandBuffer)>& record);
+    bool submitPasses(const std::vector<TimedPass>& passes);
 
     RendererState& state;
     const vk::Device& device;

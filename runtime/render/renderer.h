@@ -27,6 +27,10 @@ struct RenderStats {
     // sharing: the sample passes that pick, list and spread the shading points; resolve: compositing and the filter.
     double compileMs = 0, setupMs = 0, depthMs = 0, gbufferMs = 0, sharingMs = 0, lightingMs = 0, atmosphereMs = 0,
            resolveMs = 0, imagerMs = 0;
+    // The pass times above are the GPU's, from timestamp queries (else the wall time around each
+    // submission); submitMs: what submitting and waiting added to them.
+    bool gpuTimestamps = false;
+    double submitMs = 0;
     int gbufferFloatsPerSample = 0;
     std::vector<std::string> gbufferFields;  // what the G-buffer holds
     int graphicsPipelines = 0, computePipelines = 0;

@@ -217,6 +217,13 @@ bool choosePhysicalDevice(const DeviceOptions& options, Device& device, std::str
     vkGetPhysicalDeviceProperties(device.physicalDevice, &device.properties);
     vkGetPhysicalDeviceMemoryProperties(device.physicalDevice, &device.memoryProperties);
     device.queueFamily = *chooseQueueFamily(device.physicalDevice, &device.queueHasGraphics);
+    {
+        uint32_t count = 0;
+        vkGetPhysicalDeviceQueueFamilyProperties(device.physicalDevice, &count, nullptr);
+        std::vector<VkQueueFamilyProperties> families(count);
+        vkGetPhysicalDeviceQueueFamilyProperties(device.physicalDevice, &count, families.data());
+        device.timestampValidBits = device.queueFamily < count ? families[device.queueFamily].timestampValidBits : 0;
+    }
     return true;
 }
 
@@ -476,6 +483,46 @@ const char* resultName(VkResult result) {
 #undef SHADETREE_RESULT
     default: return "VK_ERROR_(unlisted)";
     }
+}
+
+bool createGpuTimer(const Device& device, uint32_t marks, GpuTimer& timer, std::string& error) {
+    timer = GpuTimer{};
+    if (device.timestampValidBits == 0 || device.properties.limits.timestampPeriod <= 0) return true;  // none: unavailable
+    VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+    info.queryType = VK_QUERY_TYPE_TIMESTAMP;
+    info.queryCount = marks;
+    if (VkResult r = vkCreateQueryPool(device.device, &info, nullptr, &timer.pool); r != VK_SUCCESS) {
+        timer.pool = VK_NULL_HANDLE;
+        error = fail("vkCreateQueryPool", r);
+        return false;
+    }
+    timer.marks = marks;
+    return true;
+}
+
+void destroyGpuTimer(const Device& device, GpuTimer& timer) {
+    if (timer.pool) vkDestroyQueryPool(device.device, timer.pool, nullptr);
+    timer = GpuTimer{};
+}
+
+void resetGpuTimer(VkCommandBuffer cmd, const GpuTimer& timer) {
+    if (timer.pool) vkCmdResetQueryPool(cmd, timer.pool, 0, timer.marks);
+}
+
+void markGpuTimer(VkCommandBuffer cmd, const GpuTimer& timer, uint32_t mark) {
+    if (timer.pool && mark < timer.marks) vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, timer.pool, mark);
+}
+
+std::vector<double> gpuTimerMarksMs(const Device& device, const GpuTimer& timer, uint32_t marks) {
+    std::vector<uint64_t> ticks(std::min(marks, timer.marks), 0);
+    std::vector<double> ms(ticks.size(), 0.0);
+    if (ticks.empty() || vkGetQueryPoolResults(device.device, timer.pool, 0, uint32_t(ticks.size()), ticks.size() * 8,
+                                               ticks.data(), 8, VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT) != VK_SUCCESS)
+        return ms;
+    const uint64_t mask = device.timestampValidBits >= 64 ? ~uint64_t(0) : (uint64_t(1) << device.timestampValidBits) - 1;
+    for (size_t k = 0; k < ticks.size(); ++k)
+        ms[k] = double((ticks[k] - ticks[0]) & mask) * device.properties.limits.timestampPeriod * 1e-6;
+    return ms;
 }
 
 }  // namespace shadetree::vk

@@ -43,6 +43,7 @@ struct Device {
     VkPhysicalDeviceFeatures enabledFeatures{};
     uint32_t queueFamily = 0;
     bool queueHasGraphics = false;
+    uint32_t timestampValidBits = 0;  // of `queue`'s family: 0 when it has no timestamps
     VkDevice device = VK_NULL_HANDLE;
     VkQueue queue = VK_NULL_HANDLE;
     VkCommandPool commandPool = VK_NULL_HANDLE;  // for submitAndWait, on `queue`'s family
@@ -89,6 +90,21 @@ double gpuTimeLimitSeconds();
 // from the driver as VK_ERROR_DEVICE_LOST, an error. Not for concurrent use
 // on one Device.
 bool submitAndWait(const Device& device, const std::function<void(VkCommandBuffer)>& record, std::string& error);
+
+// The GPU's times at marks in a command buffer, from timestamp queries (a
+// pool of `marks`). Where the queue has no timestamps the timer has no pool:
+// it records nothing and reads 0 (`available()` says which).
+struct GpuTimer {
+    VkQueryPool pool = VK_NULL_HANDLE;
+    uint32_t marks = 0;
+    bool available() const { return pool != VK_NULL_HANDLE; }
+};
+bool createGpuTimer(const Device& device, uint32_t marks, GpuTimer& timer, std::string& error);
+void destroyGpuTimer(const Device& device, GpuTimer& timer);
+void resetGpuTimer(VkCommandBuffer cmd, const GpuTimer& timer);  // outside a render pass, before the first mark
+void markGpuTimer(VkCommandBuffer cmd, const GpuTimer& timer, uint32_t mark);  // once every command before it is done
+// Each of the first `marks` marks' time after mark 0, in ms, once the submission has finished.
+std::vector<double> gpuTimerMarksMs(const Device& device, const GpuTimer& timer, uint32_t marks);
 
 // Records a barrier after which the writes of shaders at `stage` are visible
 // to the host's reads once the submission's fence has signalled.

@@ -46,6 +46,10 @@ void printStats(const shadetree::render::RenderStats& s, int frame) {
                 "atmosphere %.1f, resolve %.1f, imager %.1f\n",
                 s.compileMs, s.setupMs, s.depthMs, s.gbufferMs, s.sharingMs, s.lightingMs, s.atmosphereMs, s.resolveMs,
                 s.imagerMs);
+    if (s.gpuTimestamps)
+        std::printf("  pass times: GPU timestamps; submitting and waiting took %.1f ms more\n", s.submitMs);
+    else
+        std::printf("  pass times: the wall clock around each submission (the device has no timestamps)\n");
 }
 
 // The command line's size and quality for the frames that write the final
