@@ -11,6 +11,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import time
 import unittest
 
 ARGS = None
@@ -727,6 +728,20 @@ FrameEnd
         self.assertTrue(loaded)
         self.assertEqual(self.pixels("out.exr"), image)
         self.assertEqual(self.leftovers(), [])
+
+    def test_stats_time_the_passes_with_gpu_timestamps(self):
+        self.write("ok.rib", SCENE.format(surface="plastic"))
+        started = time.monotonic()
+        r = self.run_slrender("ok.rib", "--stats")
+        wall_ms = (time.monotonic() - started) * 1000
+        self.assertEqual(r.returncode, 0, r.stderr)
+        # lavapipe's queue has timestamps: the passes are timed by them.
+        self.assertIn("pass times: GPU timestamps; submitting and waiting took", r.stdout)
+        times = next(l for l in r.stdout.splitlines() if "times (ms):" in l).split(":", 1)[1]
+        ms = {name: float(value) for name, _, value in (t.strip().rpartition(" ") for t in times.split(","))}
+        for name in ("depth", "G-buffer", "sharing", "lighting", "resolve"):
+            self.assertGreater(ms[name], 0.0, (name, times))
+        self.assertLess(sum(ms.values()), wall_ms, times)
 
     def test_later_frames_keep_the_pipelines_of_earlier_ones(self):
         frame = """FrameBegin {n}
