@@ -148,7 +148,16 @@ bool FrameRenderer::createImages() {
 bool FrameRenderer::createPipelines() {
     PipelineStore& store = *state.pipelines;
     store.beginFrame();
-    for (SurfaceProgram& p : programs) {
+    // Which programs draw depth with their fragment test (one-sided or peeled draws).
+    const bool anyTransparent = std::any_of(draws.begin(), draws.end(), [](const Draw& d) { return d.transparent; });
+    std::vector<char> depthTested(programs.size(), 0);
+    for (const Draw& d : draws) {
+        const scene::Attributes* attr = frame.primitives[d.object].attributes.get();
+        if (anyTransparent || (attr && !attr->twoSided)) depthTested[instances[d.instance].program] = 1;
+    }
+    stats.graphicsPipelines = 0;
+    for (size_t k = 0; k < programs.size(); ++k) {
+        SurfaceProgram& p = programs[k];
         vk::GraphicsPipelineDesc z;
         z.vertex = p.vertexSpirv;
         z.tessControl = p.tessControlSpirv;
@@ -164,7 +173,11 @@ bool FrameRenderer::createPipelines() {
         d.renderPass = fo.depth.loadPass;
         d.depthWrite = false;
         d.depthCompare = VK_COMPARE_OP_EQUAL;  // only the visible surface writes its record
-        p.depthPipeline = store.graphics(z);
+        p.depthPipeline = depthTested[k] ? store.graphics(z) : nullptr;
+        vk::GraphicsPipelineDesc plain = z;
+        plain.fragment = {};
+        p.depthOnlyPipeline = store.graphics(plain);
+        stats.graphicsPipelines += depthTested[k] ? 3 : 2;
         p.gbufferPipeline = store.graphics(d);
         p.lightingPipeline = store.compute(p.lightingSpirv, lightingResources(textureCount));
     }
@@ -182,9 +195,9 @@ bool FrameRenderer::createPipelines() {
         samplePipelines[pass] = {store.compute(samplePassSpirv.back(), sampleResources), 0};
     }
     if (!store.makeRequested(error)) return fail(error);
-    stats.graphicsPipelines = 2 * int(programs.size());
     stats.computePipelines = int(programs.size() + screenPrograms.size() + samplePipelines.size());
     stats.pipelinesMade = store.madeThisFrame();
+    stats.pipelinesKept = store.usedThisFrame() - store.madeThisFrame();
     return true;
 }
 
@@ -275,7 +288,12 @@ void FrameRenderer::recordDraws(VkCommandBuffer cmd, bool depthOnly, int layer) 
             continue;
         const SurfaceInstance& inst = instances[d.instance];
         const SurfaceProgram& p = programs[inst.program];
-        const vk::GraphicsPipeline& pipe = depthOnly ? *p.depthPipeline : *p.gbufferPipeline;
+        const scene::Attributes* attr = frame.primitives[d.object].attributes.get();
+        push.oneSided = attr && !attr->twoSided ? 1 : 0;
+        push.peel = layer > 0 && d.transparent ? 1 : 0;
+        const vk::GraphicsPipeline& pipe = !depthOnly                       ? *p.gbufferPipeline
+                                           : push.oneSided || push.peel ? *p.depthPipeline
+                                                                          : *p.depthOnlyPipeline;
         bindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipe, gbufferSet[d.instance]);
         push.firstVertex = d.firstVertex;
         push.firstIndex = d.firstIndex;
@@ -284,13 +302,10 @@ void FrameRenderer::recordDraws(VkCommandBuffer cmd, bool depthOnly, int layer) 
         push.vertexStride = p.layout.vertex.stride;
         push.shaderMatrix = inst.shaderMatrix;
         push.stringTableBase = inst.tableBase;
-        const scene::Attributes* attr = frame.primitives[d.object].attributes.get();
-        push.oneSided = attr && !attr->twoSided ? 1 : 0;
         push.tessellationScale = float(1.0 / (sx * std::sqrt(std::max(attr ? attr->shadingRate : 1.0, 1e-4))));
         push.displacementBound = displacementBound[d.object];
         push.displacementMatrix = inst.displacementMatrix;
         push.displacementTableBase = inst.displacementTableBase;
-        push.peel = layer > 0 && d.transparent ? 1 : 0;
         vkCmdPushConstants(cmd, pipe.layout, pipe.stages, 0, sizeof push, &push);
         // Tessellated patches go in small batches: lavapipe silently drops the patches of a
         // draw beyond its budget of generated vertices (seen with 850 patches at level 16,
@@ -429,21 +444,23 @@ bool FrameRenderer::renderBuckets() {
 bool FrameRenderer::drawLayer(int layer) {
     std::memset(buf.counts->mapped, 0, instances.size() * 6 * 4);
     auto depth = [&](VkCommandBuffer cmd) {
-        // Every sample starts as "no surface" (material -1).
-        vkCmdFillBuffer(cmd, buf.gbuffer->buffer, 0, VK_WHOLE_SIZE, bits(-1.0f));
         if (layer == 0 && sp.layered) {
             // Reversed depth lies in [0, 1]: nothing is peeled yet.
             vkCmdFillBuffer(cmd, buf.peel->buffer, 0, VK_WHOLE_SIZE, bits(2.0f));
             vkCmdFillBuffer(cmd, buf.nearestZ->buffer, 0, VK_WHOLE_SIZE, bits(std::numeric_limits<float>::infinity()));
             vkCmdFillBuffer(cmd, buf.accum->buffer, 0, VK_WHOLE_SIZE, 0);
             vkCmdFillBuffer(cmd, buf.opaque->buffer, 0, VK_WHOLE_SIZE, 0);
+            vk::writesToShaders(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                                VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
         }
-        vk::writesToShaders(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT,
-                            VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
         recordDraws(cmd, true, layer);
     };
     auto gbuffer = [&](VkCommandBuffer cmd) {
+        // Every sample starts as "no surface" (material -1).
+        vkCmdFillBuffer(cmd, buf.gbuffer->buffer, 0, VK_WHOLE_SIZE, bits(-1.0f));
         vkCmdFillBuffer(cmd, buf.refine->buffer, 0, VK_WHOLE_SIZE, 0);
+        vk::writesToShaders(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                            VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
         recordDraws(cmd, false, layer);
     };
     auto elect = [&](VkCommandBuffer cmd) {

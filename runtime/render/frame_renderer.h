@@ -145,6 +145,9 @@ struct SurfaceProgram {
     sl::MaterialLayout layout;
     std::vector<uint32_t> vertexSpirv, tessControlSpirv, tessEvaluationSpirv, depthSpirv, gbufferSpirv, lightingSpirv;
     const vk::GraphicsPipeline* depthPipeline = nullptr;  // kept in the renderer's PipelineStore
+    // The depth pass without a fragment stage, for the draws that need no test of their own there
+    // (two-sided, not peeled): the rasterizer tests and writes depth early.
+    const vk::GraphicsPipeline* depthOnlyPipeline = nullptr;
     const vk::GraphicsPipeline* gbufferPipeline = nullptr;
     const vk::ComputePipeline* lightingPipeline = nullptr;
 };

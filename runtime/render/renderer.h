@@ -34,7 +34,8 @@ struct RenderStats {
     int gbufferFloatsPerSample = 0;
     std::vector<std::string> gbufferFields;  // what the G-buffer holds
     int graphicsPipelines = 0, computePipelines = 0;
-    int pipelinesMade = 0;  // of them, those made for this frame (the rest kept from earlier frames)
+    int pipelinesMade = 0;  // distinct pipelines made for this frame
+    int pipelinesKept = 0;  // and those kept from earlier frames
     int samplesX = 0, samplesY = 0;          // the sample grid
     size_t triangles = 0;
     int tessellatedPrimitives = 0;  // true displacement: through the tessellation stages

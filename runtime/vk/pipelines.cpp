@@ -426,7 +426,7 @@ bool createGraphicsPipeline(const Device& device, const GraphicsPipelineDesc& de
         code.push_back({VK_SHADER_STAGE_TESSELLATION_CONTROL_BIT, desc.tessControl});
         code.push_back({VK_SHADER_STAGE_TESSELLATION_EVALUATION_BIT, desc.tessEvaluation});
     }
-    code.push_back({VK_SHADER_STAGE_FRAGMENT_BIT, desc.fragment});
+    if (!desc.fragment.empty()) code.push_back({VK_SHADER_STAGE_FRAGMENT_BIT, desc.fragment});
     std::vector<VkShaderModule> modules(code.size(), VK_NULL_HANDLE);
     std::vector<VkPipelineShaderStageCreateInfo> stages(code.size(), {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO});
     auto destroyModules = [&] {
@@ -443,6 +443,9 @@ bool createGraphicsPipeline(const Device& device, const GraphicsPipelineDesc& de
         stages[k].pName = "main";
         pipeline.stages |= code[k].stage;
     }
+    // A depth-only pipeline's layout still names the fragment stage: its descriptor sets and push
+    // constants are then those of the same pass's pipelines with one.
+    pipeline.stages |= VK_SHADER_STAGE_FRAGMENT_BIT;
     VkResult r = createPipelineLayout(device, desc.layout, pipeline.stages, pipeline, error);
     if (r == VK_SUCCESS) {
         // Vertices are pulled from storage buffers: no vertex input state.

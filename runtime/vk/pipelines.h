@@ -76,7 +76,7 @@ struct GraphicsPipeline : ComputePipeline {
 };
 
 struct GraphicsPipelineDesc {
-    std::span<const uint32_t> vertex, fragment;  // SPIR-V
+    std::span<const uint32_t> vertex, fragment;  // SPIR-V; no fragment: a depth-only pipeline
     // Both or neither: tessellation of triangle patches (3 control points).
     std::span<const uint32_t> tessControl, tessEvaluation;
     ComputeLayout layout;
