@@ -21,7 +21,6 @@ add_library(shadetree_compiler STATIC
   emit_glsl.cpp
   stages.cpp
   backend.cpp
-  render_stages.cpp
   bindtime.cpp
   dot.cpp
 )

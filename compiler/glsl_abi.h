@@ -26,6 +26,11 @@ int predefinedStringId(std::string_view text);
 // spline) are passed as T[kMaxBuiltinArray] followed by an int count.
 inline constexpr int kMaxBuiltinArray = 64;
 
+// Where every stage's std140 block of uniform parameters lives (docs/abi.md):
+// the default harness's and the renderer's stages alike.
+inline constexpr int kUniformBlockSet = 1;
+inline constexpr int kUniformBlockBinding = 0;
+
 // An RSL name as a GLSL identifier part: as it is, unless it is longer than
 // GLSL compilers take (glslang: 1024 characters); then its first 48
 // characters and a hash of the whole, so distinct names stay distinct.

@@ -132,7 +132,8 @@ std::string uniformBlock(const EmittedShader& m, const EmittedShader* nested) {
         const std::string members = uniformMembers(*nested);
         s += "struct " + nested->prefix + "Uniforms\n{\n" + (members.empty() ? "    float unused;\n" : members) + "};\n";
     }
-    s += "layout(std140, set = 1, binding = 0) uniform " + m.prefix + "Uniforms\n{\n";
+    s += "layout(std140, set = " + std::to_string(kUniformBlockSet) + ", binding = " + std::to_string(kUniformBlockBinding) +
+         ") uniform " + m.prefix + "Uniforms\n{\n";
     const std::string members = uniformMembers(m);
     s += members.empty() ? "    float unused;\n" : members;
     if (nested) s += "    " + nested->prefix + "Uniforms " + nested->prefix + "part;\n";

@@ -1,5 +1,5 @@
 // Pieces of stage assembly shared by the default harness (stages.cpp) and
-// the renderer's stages (render_stages.cpp).
+// the renderer's stages (runtime/render/render_stages.cpp).
 #pragma once
 
 #include <string>

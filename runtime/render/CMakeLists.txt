@@ -15,6 +15,7 @@ add_library(shadetree_render STATIC
   texture_files.cpp
   buckets.cpp
   sample_passes.cpp
+  render_stages.cpp
 )
 target_include_directories(shadetree_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shadetree_render PUBLIC shadetree_pixel_filter shadetree_runtime shadetree_scene shadetree_geometry shadetree_compiler

@@ -16,13 +16,13 @@
 
 #include "compiler/bindtime.h"
 #include "compiler/glsl_abi.h"
-#include "compiler/render_stages.h"
 #include "compiler/spirv.h"
 #include "runtime/geometry/mesh.h"
 #include "runtime/render/buckets.h"
 #include "runtime/render/camera.h"
 #include "runtime/render/disk_cache.h"
 #include "runtime/render/pixel_filter.h"
+#include "runtime/render/render_stages.h"
 #include "runtime/render/sample_passes.h"
 #include "runtime/render/shader_library.h"
 #include "runtime/render/texture_files.h"
@@ -209,7 +209,7 @@ struct SurfaceProgram {
     bool displacementMovesP = false;  // true displacement: tessellated; else bump only
     sl::EmittedShader gbuffer, lighting;
     sl::EmittedShader displacementGBuffer, displacementTessellation;  // prefix "D_"
-    sl::MaterialLayout layout;
+    MaterialLayout layout;
     std::vector<uint32_t> vertexSpirv, tessControlSpirv, tessEvaluationSpirv, depthSpirv, gbufferSpirv, lightingSpirv;
     vk::GraphicsPipeline depthPipeline, gbufferPipeline;
     vk::ComputePipeline lightingPipeline;
@@ -601,8 +601,9 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
         if (!lightProgramByName.count(name)) {
             const CompiledShader* c = findShader(name, sl::ShaderType::Light, l.shader.origin);
             if (!c) return fail(error);
-            if (lightPrograms.size() >= 10)
-                return fail(l.shader.origin.prefix() + "more than 10 different light shaders in one frame are not supported");
+            if (lightPrograms.size() >= size_t(kMaxLightModules))
+                return fail(l.shader.origin.prefix() + "more than " + std::to_string(kMaxLightModules) +
+                            " different light shaders in one frame are not supported");
             LightProgram lp;
             lp.shader = c;
             lp.module = emitModule(*c, sl::EmitMode::NoDerivatives, "L" + std::to_string(lightPrograms.size()) + "_");
@@ -664,9 +665,9 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
             p.displacementGBuffer = emitModule(*p.displacement, sl::EmitMode::Derivatives, "D_");
             p.displacementTessellation = emitModule(*p.displacement, sl::EmitMode::NoDerivatives, "D_");
         }
-        p.layout = sl::materialLayout(p.gbuffer, p.lighting, p.displacement ? &p.displacementGBuffer : nullptr);
+        p.layout = materialLayout(p.gbuffer, p.lighting, p.displacement ? &p.displacementGBuffer : nullptr);
         maxExtras = std::max(maxExtras, p.layout.extras.stride);
-        for (const std::string& g : sl::gbufferGlobals(p.lighting))
+        for (const std::string& g : render::gbufferGlobals(p.lighting))
             if (std::find(gbufferGlobals.begin(), gbufferGlobals.end(), g) == gbufferGlobals.end()) gbufferGlobals.push_back(g);
     }
     // The lights see the surface normal when any light reads N.
@@ -674,7 +675,7 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
         if (std::find(lp.module.globals.begin(), lp.module.globals.end(), "N") != lp.module.globals.end() &&
             std::find(gbufferGlobals.begin(), gbufferGlobals.end(), "N") == gbufferGlobals.end())
             gbufferGlobals.push_back("N");
-    const sl::GBufferLayout gbLayout = sl::gbufferLayout(gbufferGlobals, maxExtras);
+    const GBufferLayout gbLayout = gbufferLayout(gbufferGlobals, maxExtras);
     stats.gbufferFloatsPerSample = gbLayout.stride();
     for (const sl::RecordField& f : gbLayout.common.fields) stats.gbufferFields.push_back(f.name);
     if (maxExtras) stats.gbufferFields.push_back("per-material (" + std::to_string(maxExtras) + " floats)");
@@ -684,20 +685,28 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
     const DiskCache& cache = state.cache;
     const auto setupStart = Clock::now();
     const double frontMs = msSince(start);  // parsing and emitting the modules
-    // ---- matrices: world, screen, raster, NDC (each to current and back), then shaders and coordinate systems
-    std::vector<float> matrices;
+    // ---- matrices: the fixed rows (MatrixRow: world, screen, raster, NDC, each to current and back; the
+    // frame's constants), then shaders and coordinate systems
+    std::vector<float> matrices(16 * kFixedMatrixRows);
+    auto setMatrix = [&](int row, const scene::Matrix& m) {
+        std::vector<float> floats;
+        putMatrix(floats, m);
+        std::copy(floats.begin(), floats.end(), matrices.begin() + 16 * row);
+    };
     const scene::Matrix worldToCamera = cam.worldToCamera, cameraToWorld = glm::inverse(cam.worldToCamera);
-    putMatrix(matrices, worldToCamera);
-    putMatrix(matrices, cameraToWorld);
-    for (const scene::Matrix& toScreenLike : {proj.cameraToScreen, proj.cameraToRaster, proj.cameraToNdc}) {
-        putMatrix(matrices, glm::inverse(toScreenLike));
-        putMatrix(matrices, toScreenLike);
+    setMatrix(kMatrixWorld, worldToCamera);
+    setMatrix(kMatrixWorld + 1, cameraToWorld);
+    const std::pair<int, scene::Matrix> screenLike[] = {
+        {kMatrixScreen, proj.cameraToScreen}, {kMatrixRaster, proj.cameraToRaster}, {kMatrixNdc, proj.cameraToNdc}};
+    for (const auto& [row, toScreenLike] : screenLike) {
+        setMatrix(row, glm::inverse(toScreenLike));
+        setMatrix(row + 1, toScreenLike);
     }
     {
         scene::Matrix constants(0.0);
         constants[0][0] = cam.nearClip;
         constants[0][1] = cam.farClip;
-        putMatrix(matrices, constants);  // the GLSL mat4's column 0 is (near, far, 0, 0)
+        setMatrix(kFrameConstants, constants);  // the GLSL mat4's column 0 is (near, far, 0, 0)
     }
     auto addSpace = [&](const scene::Matrix& toCamera) {
         int index = int(matrices.size() / 16);
@@ -709,7 +718,7 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
     for (const auto& [name, toWorld] : frame.coordinateSystems) namedSpace[name] = addSpace(toWorld * worldToCamera);
 
     // ---- instances: parameters, string tables
-    std::vector<int> tables{-1};  // [0]: where the shadow row starts (set once the textures are read)
+    std::vector<int> tables{-1};  // [kShadowRowEntry]: where the shadow row starts (set once the textures are read)
     // Each module's row is preceded by one int: where its texture row starts (-1: none yet).
     auto spaceRow = [&](const sl::StringTable& strings) {
         tables.push_back(-1);
@@ -841,7 +850,7 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
         LightProgram& lp = lightPrograms[lightProgramOf[i]];
         BoundParams b = bindParams(*lp.shader, lp.module, &l.shader, worldToCamera, lp.strings, result.warnings);
         textureNames(*lp.shader, lp.module, &l.shader, b, lp.strings, lp.textureIds, lp.shadowIds);
-        const sl::RecordLayout packed = sl::packedParamLayout(lp.module);
+        const RecordLayout packed = packedParamLayout(lp.module);
         const int base = int(lightParams.size());
         lightParams.resize(lightParams.size() + std::max(packed.stride, 1), 0.0f);
         for (const sl::ParamMember& pm : lp.module.params) {
@@ -866,8 +875,13 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
             category = lp.strings.text(int(it->second[0]));
         lightCategories.push_back(category);
         const int shaderMatrix = addSpace(l.shader.shaderToWorld * worldToCamera);
-        lightRecords.insert(lightRecords.end(), {float(lightProgramOf[i]), float(base), lp.module.hasIlluminate ? 0.0f : 1.0f,
-                                                 flag("__nondiffuse"), flag("__nonspecular"), float(shaderMatrix), 0.0f, 0.0f});
+        float* record = &*lightRecords.insert(lightRecords.end(), kLightRecordFloats, 0.0f);
+        record[kLightModule] = float(lightProgramOf[i]);
+        record[kLightParamBase] = float(base);
+        record[kLightAmbient] = lp.module.hasIlluminate ? 0.0f : 1.0f;
+        record[kLightNonDiffuse] = flag("__nondiffuse");
+        record[kLightNonSpecular] = flag("__nonspecular");
+        record[kLightShaderMatrix] = float(shaderMatrix);
     }
     for (LightProgram& lp : lightPrograms) lp.tableBase = spaceRow(lp.strings);
     for (LightProgram& lp : lightPrograms)
@@ -886,7 +900,7 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
         if (p.displacement) {
             // The displacement's parameters follow the surface's in the block; its strings have a row of their own.
             BoundModule d = bindModule(*p.displacement, p.displacementGBuffer, *inst.displacement, "displacement");
-            inst.uniforms.resize(sl::displacementUniformOffset(p.lighting));
+            inst.uniforms.resize(displacementUniformOffset(p.lighting));
             inst.uniforms.insert(inst.uniforms.end(), d.uniforms.begin(), d.uniforms.end());
             inst.displacementMatrix = d.shaderMatrix;
             inst.displacementTableBase = d.tableBase;
@@ -926,7 +940,7 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
     const int textureCount = int(textures.size());
     // The shadow row (docs/renderer.md): per texture slot, the index of its current -> shadow-screen
     // matrix (the next one: current -> shadow camera), -1 for a texture that is no usable shadow map.
-    tables[0] = int(tables.size());
+    tables[kShadowRowEntry] = int(tables.size());
     for (const TextureFile& t : textures) {
         if (!t.shadow || !t.worldToCamera || !t.worldToScreen) {
             tables.push_back(-1);
@@ -955,22 +969,22 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
     const auto compileStart = Clock::now();
     for (SurfaceProgram& p : programs) {
         const int stride = p.layout.vertex.stride;
-        if (!compileStage(sl::rendererVertexStage(stride), sl::ShaderStage::Vertex,
+        if (!compileStage(rendererVertexStage(stride), sl::ShaderStage::Vertex,
                           "vertex stage of '" + p.shader->shader->name + "'", p.vertexSpirv, error, cache) ||
-            !compileStage(sl::rendererDepthStage(stride), sl::ShaderStage::Fragment,
+            !compileStage(rendererDepthStage(stride), sl::ShaderStage::Fragment,
                           "depth stage of '" + p.shader->shader->name + "'", p.depthSpirv, error, cache) ||
-            !compileStage(sl::rendererGBufferStage(p.gbuffer, p.layout, gbLayout, textureCount,
-                                                   p.displacement ? &p.displacementGBuffer : nullptr, p.displacementMovesP),
+            !compileStage(rendererGBufferStage(p.gbuffer, p.layout, gbLayout, textureCount,
+                                               p.displacement ? &p.displacementGBuffer : nullptr, p.displacementMovesP),
                           sl::ShaderStage::Fragment, "G-buffer stage of '" + p.shader->shader->name + "'", p.gbufferSpirv,
                           error, cache) ||
-            !compileStage(sl::rendererLightingStage(p.lighting, p.layout, gbLayout, lightModules, textureCount,
-                                                                         int(frame.lights.size())), sl::ShaderStage::Compute,
+            !compileStage(rendererLightingStage(p.lighting, p.layout, gbLayout, lightModules, textureCount,
+                                                                     int(frame.lights.size())), sl::ShaderStage::Compute,
                           "lighting stage of '" + p.shader->shader->name + "'", p.lightingSpirv, error, cache))
             return fail(error);
         if (p.displacementMovesP &&
-            (!compileStage(sl::rendererTessControlStage(stride), sl::ShaderStage::TessControl,
+            (!compileStage(rendererTessControlStage(stride), sl::ShaderStage::TessControl,
                            "tessellation control stage of '" + p.displacement->shader->name + "'", p.tessControlSpirv, error, cache) ||
-             !compileStage(sl::rendererTessEvaluationStage(p.displacementTessellation, p.lighting, p.layout, textureCount),
+             !compileStage(rendererTessEvaluationStage(p.displacementTessellation, p.lighting, p.layout, textureCount),
                            sl::ShaderStage::TessEvaluation, "tessellation evaluation stage of '" + p.displacement->shader->name + "'",
                            p.tessEvaluationSpirv, error, cache)))
             return fail(error);
@@ -978,8 +992,8 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
 
     for (ScreenProgram& sp : screenPrograms) {
         const bool volume = sp.shader->shader->shaderType == sl::ShaderType::Volume;
-        const std::string glsl = volume ? sl::rendererVolumeStage(sp.module, gbLayout, textureCount)
-                                        : sl::rendererImagerStage(sp.module, textureCount);
+        const std::string glsl = volume ? rendererVolumeStage(sp.module, gbLayout, textureCount)
+                                        : rendererImagerStage(sp.module, textureCount);
         if (!compileStage(glsl, sl::ShaderStage::Compute,
                           std::string(volume ? "atmosphere" : "imager") + " stage of '" + sp.shader->shader->name + "'",
                           sp.spirv, error, cache))
@@ -1032,7 +1046,7 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
         if (mesh.triangleCount() == 0) continue;
         const SurfaceInstance& inst = instances[primitiveInstance[i]];
         const SurfaceProgram& p = programs[inst.program];
-        const sl::RecordLayout& vl = p.layout.vertex;
+        const RecordLayout& vl = p.layout.vertex;
         // Records start at a multiple of the stride, so a record index addresses them.
         while (vertices.size() % vl.stride) vertices.push_back(0.0f);
         const int firstVertex = int(vertices.size() / vl.stride);
@@ -1244,12 +1258,12 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
     for (const vk::SampledImage& im : fo.images) imagePtrs.push_back(&im);
 
     // ---- pipelines, through the device's pipeline cache (on disk)
-    vk::ComputeLayout gbufferResources(7);
+    vk::ComputeLayout gbufferResources(kGBufferBindingCount);
     gbufferResources.uniformBuffer = true;
-    gbufferResources.pushConstantSize = sizeof(sl::GBufferPush);
-    vk::ComputeLayout lightingResources(8);
+    gbufferResources.pushConstantSize = sizeof(GBufferPush);
+    vk::ComputeLayout lightingResources(kLightingBindingCount);
     lightingResources.uniformBuffer = true;
-    lightingResources.pushConstantSize = sizeof(sl::LightingPush);
+    lightingResources.pushConstantSize = sizeof(LightingPush);
     gbufferResources.sampledImageCount = uint32_t(textureCount);  // set 2 only when the frame binds textures
     lightingResources.sampledImageCount = uint32_t(textureCount);
     // Pipelines compile on every core (lavapipe compiles each one with LLVM).
@@ -1281,9 +1295,9 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
                                              state.pipelineCache);
         });
     }
-    vk::ComputeLayout screenResources(6);
+    vk::ComputeLayout screenResources(kScreenBindingCount);
     screenResources.uniformBuffer = true;
-    screenResources.pushConstantSize = uint32_t(std::max(sizeof(sl::VolumePush), sizeof(sl::ImagerPush)));
+    screenResources.pushConstantSize = uint32_t(std::max(sizeof(VolumePush), sizeof(ImagerPush)));
     screenResources.sampledImageCount = uint32_t(textureCount);
     for (ScreenProgram& sp : screenPrograms) {
         fo.compute.push_back(&sp.pipeline);
@@ -1315,8 +1329,23 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
     stats.computePipelines = int(programs.size() + screenPrograms.size());
 
     // Descriptor sets: one per surface instance for each pass (its uniform block differs).
-    const vk::Buffer* gbufferBindings[7] = {vbuf, ibuf, gbuf, obuf, mbuf, tbuf, peelbuf};
-    const vk::Buffer* lightingBindings[8] = {gbuf, listbuf, cbuf, obuf, mbuf, tbuf, lbuf, lpbuf};
+    const vk::Buffer* gbufferBindings[kGBufferBindingCount] = {};  // a binding left unfilled is reported missing
+    gbufferBindings[kGBufferBindVertices] = vbuf;
+    gbufferBindings[kGBufferBindIndices] = ibuf;
+    gbufferBindings[kGBufferBindGBuffer] = gbuf;
+    gbufferBindings[kGBufferBindObjects] = obuf;
+    gbufferBindings[kGBufferBindMatrices] = mbuf;
+    gbufferBindings[kGBufferBindTables] = tbuf;
+    gbufferBindings[kGBufferBindPeel] = peelbuf;
+    const vk::Buffer* lightingBindings[kLightingBindingCount] = {};
+    lightingBindings[kLightingBindGBuffer] = gbuf;
+    lightingBindings[kLightingBindLists] = listbuf;
+    lightingBindings[kLightingBindColor] = cbuf;
+    lightingBindings[kLightingBindObjects] = obuf;
+    lightingBindings[kLightingBindMatrices] = mbuf;
+    lightingBindings[kLightingBindTables] = tbuf;
+    lightingBindings[kLightingBindLights] = lbuf;
+    lightingBindings[kLightingBindLightParams] = lpbuf;
     std::vector<size_t> gbufferSet(instances.size()), lightingSet(instances.size());
     for (size_t k = 0; k < instances.size(); ++k) {
         const SurfaceProgram& p = programs[instances[k].program];
@@ -1331,8 +1360,20 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
     }
     for (ScreenInstance* si : screenInstances) {
         const bool volume = screenPrograms[si->program].shader->shader->shaderType == sl::ShaderType::Volume;
-        const vk::Buffer* atmosphereBindings[6] = {gbuf, shadedbuf, shadedbuf, obuf, mbuf, tbuf};
-        const vk::Buffer* imagerBindings[6] = {pixbuf, pixbuf, pixbuf, obuf, mbuf, tbuf};
+        // The screen passes share a layout: a binding a pass leaves unused gets any buffer.
+        const vk::Buffer* atmosphereBindings[kScreenBindingCount];
+        std::fill(std::begin(atmosphereBindings), std::end(atmosphereBindings), gbuf);
+        atmosphereBindings[kAtmosphereBindGBuffer] = gbuf;
+        atmosphereBindings[kAtmosphereBindColor] = shadedbuf;
+        atmosphereBindings[kAtmosphereBindObjects] = obuf;
+        atmosphereBindings[kAtmosphereBindMatrices] = mbuf;
+        atmosphereBindings[kAtmosphereBindTables] = tbuf;
+        const vk::Buffer* imagerBindings[kScreenBindingCount];
+        std::fill(std::begin(imagerBindings), std::end(imagerBindings), pixbuf);
+        imagerBindings[kImagerBindPixels] = pixbuf;
+        imagerBindings[kImagerBindObjects] = obuf;
+        imagerBindings[kImagerBindMatrices] = mbuf;
+        imagerBindings[kImagerBindTables] = tbuf;
         fo.sets.emplace_back();
         if (!vk::createStorageBufferSet(device, screenPrograms[si->program].pipeline, volume ? atmosphereBindings : imagerBindings,
                                         fo.sets.back(), error, si->ubo, imagePtrs))
@@ -1368,7 +1409,7 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
     stats.setupMs = msSince(setupStart) - stageMs;
 
     // ---- per bucket: depth pre-pass and G-buffer pass, shading, compositing, the filter
-    sl::GBufferPush push{};
+    GBufferPush push{};
     push.width = plan.width;
     push.height = plan.height;
     // A pipeline and its descriptor sets fo.sets[set] (set 2 only when the frame binds textures).
@@ -1480,7 +1521,7 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
         const SurfaceInstance& inst = instances[k];
         const SurfaceProgram& p = programs[inst.program];
         bindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.lightingPipeline, lightingSet[k]);
-        sl::LightingPush lp{};
+        LightingPush lp{};
         lp.listOffset = first;
         lp.count = count;
         lp.lightCount = int(frame.lights.size());
@@ -1583,8 +1624,8 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
                 !timed(stats.atmosphereMs, [&](VkCommandBuffer cmd) {
                     for (size_t k = 0; k < atmospheres.size(); ++k) {
                         const ScreenInstance& si = atmospheres[k];
-                        sl::VolumePush vp{plan.width * plan.height, objectAtmosphereBase, int(k), si.bound.tableBase,
-                                          si.bound.shaderMatrix};
+                        VolumePush vp{plan.width * plan.height, objectAtmosphereBase, int(k), si.bound.tableBase,
+                                      si.bound.shaderMatrix};
                         screenPass(cmd, si, &vp, sizeof vp, uint32_t((vp.count + 63) / 64), 1);
                         computeToCompute(cmd);
                     }
@@ -1607,8 +1648,8 @@ FrameResult renderFrame(RendererState& state, const scene::Frame& frame, const s
             }))
             return fail(error);
         if (imager && !timed(stats.imagerMs, [&](VkCommandBuffer cmd) {
-                sl::ImagerPush ip{b.pixelsWide, b.pixelsHigh, imager->bound.tableBase, imager->bound.shaderMatrix,
-                                  b.pixelX0, b.pixelY0};
+                ImagerPush ip{b.pixelsWide, b.pixelsHigh, imager->bound.tableBase, imager->bound.shaderMatrix,
+                              b.pixelX0, b.pixelY0};
                 screenPass(cmd, *imager, &ip, sizeof ip, uint32_t((b.pixelsWide + 7) / 8), uint32_t((b.pixelsHigh + 7) / 8));
                 vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
             }))

@@ -1,6 +1,6 @@
 // The shaders a scene names, found along the shader search path as NAME.sl,
 // compiled once per process (keyed by path and content) and emitted as the
-// modules the renderer's stages link (compiler/render_stages.h).
+// modules the renderer's stages link (runtime/render/render_stages.h).
 #pragma once
 
 #include <map>

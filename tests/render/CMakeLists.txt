@@ -36,3 +36,13 @@ set_tests_properties(RenderBench PROPERTIES TIMEOUT 600)
 add_test(NAME PixelFilterResolve
   COMMAND ${SHADETREE_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/filters_test.py --slrender $<TARGET_FILE:slrender>)
 set_tests_properties(PixelFilterResolve PROPERTIES TIMEOUT 600)
+
+# The renderer's stages compile for every shader we have (render_stages_test.cpp).
+foreach(name render_stages_test)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE shadetree_render GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    SHADETREE_SHARED_DIR="${SHADETREE_SHARED_DIR}"
+    SHADETREE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endforeach()

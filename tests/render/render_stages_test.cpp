@@ -6,10 +6,12 @@
 #include <filesystem>
 
 #include "compiler/backend.h"
-#include "compiler/render_stages.h"
+#include "runtime/render/render_stages.h"
 
-namespace shadetree::sl {
+namespace shadetree::render {
 namespace {
+
+using namespace sl;
 
 namespace fs = std::filesystem;
 
@@ -56,7 +58,7 @@ TEST(RenderStages, EverySurfaceWithEveryLightCompiles) {
     for (const EmittedShader& l : lights)
         if (l.name == "shadowspot") EXPECT_EQ(l.shadows, std::vector<std::string>{"shadowname"});
         else EXPECT_TRUE(l.shadows.empty()) << l.name;
-    ASSERT_LE(lights.size(), 10u);  // LightingPush has room for 10 light modules
+    ASSERT_LE(lights.size(), size_t(kMaxLightModules));  // LightingPush's room for light modules
     std::vector<const EmittedShader*> lightPtrs;
     for (const EmittedShader& l : lights) lightPtrs.push_back(&l);
     int surfaces = 0;
@@ -94,4 +96,4 @@ TEST(RenderStages, EverySurfaceWithEveryLightCompiles) {
 }
 
 }  // namespace
-}  // namespace shadetree::sl
+}  // namespace shadetree::render

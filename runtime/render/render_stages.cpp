@@ -2,12 +2,23 @@
 
 #include <algorithm>
 
-#include "globals.h"
-#include "stages_internal.h"
+#include "compiler/globals.h"
+#include "compiler/stages_internal.h"
 
-namespace shadetree::sl {
+namespace shadetree::render {
 
-using namespace stages;
+using namespace sl;
+using namespace sl::stages;
+
+std::string pushConstantBlockGlsl(std::span<const PushMember> members) {
+    std::string s = "layout(push_constant) uniform RslPush\n{\n";
+    for (const PushMember& m : members) {
+        s += "    " + std::string(m.glslType) + " " + std::string(m.name);
+        if (m.arrayLength > 0) s += "[" + std::to_string(m.arrayLength) + "]";
+        s += ";\n";
+    }
+    return s + "} rsl_push;\n";
+}
 
 const RecordField* RecordLayout::find(const std::string& name) const {
     for (const RecordField& f : fields)
@@ -49,11 +60,24 @@ std::string loadParam(const std::string& target, const ParamMember& m, const std
     return "    " + target + " = " + readFloats(buf, base, offset, c, t) + ";\n";
 }
 
-constexpr const char* kSceneBufferDecls = R"(layout(std430, set = 0, binding = 3) readonly buffer RslObjects { mat4 rsl_objects[]; };
-layout(std430, set = 0, binding = 4) readonly buffer RslMatrices { mat4 rsl_matrices[]; };
-layout(std430, set = 0, binding = 5) readonly buffer RslTables { int rsl_tables[]; };
-)";
-std::string sceneBuffers() { return "#define RSL_FRAME_CONSTANTS " + std::to_string(kFrameConstants) + "\n" + kSceneBufferDecls; }
+// A storage buffer of set 0: `[access] buffer <block> { <type> <name>[]; };` at `binding`.
+std::string storageBuffer(int binding, const char* access, const char* block, const char* type, const char* name) {
+    return "layout(std430, set = " + std::to_string(kBufferSet) + ", binding = " + std::to_string(binding) + ") " + access +
+           (*access ? " " : "") + "buffer " + block + " { " + type + " " + name + "[]; };\n";
+}
+
+// The scene's buffers (SceneBinding) and the fixed rows of the matrices buffer (MatrixRow).
+std::string sceneBuffers() {
+    std::string s;
+    const std::pair<const char*, int> rows[] = {{"WORLD", kMatrixWorld}, {"SCREEN", kMatrixScreen}, {"RASTER", kMatrixRaster},
+                                                {"NDC", kMatrixNdc}, {"FRAME_CONSTANTS", kFrameConstants}};
+    for (const auto& [name, row] : rows) s += "#define RSL_MATRIX_" + std::string(name) + " " + std::to_string(row) + "\n";
+    s += "#define RSL_SHADOW_ROW_ENTRY " + std::to_string(kShadowRowEntry) + "\n";
+    s += storageBuffer(kSceneBindObjects, "readonly", "RslObjects", "mat4", "rsl_objects");
+    s += storageBuffer(kSceneBindMatrices, "readonly", "RslMatrices", "mat4", "rsl_matrices");
+    s += storageBuffer(kSceneBindTables, "readonly", "RslTables", "int", "rsl_tables");
+    return s;
+}
 
 // Spaces from the scene (docs/renderer.md): fixed spaces by their predefined
 // ids, "object" from the object's matrices, "shader" from the running
@@ -67,17 +91,17 @@ mat4 rsl_space(int space, bool toCurrent)
     if (space == rsl_str_current || space == rsl_str_camera) return mat4(1.0);
     if (space == rsl_str_object) return rsl_objects[2 * rsl_objectId + k];
     if (space == rsl_str_shader) return rsl_matrices[rsl_shaderMatrix + k];
-    if (space == rsl_str_world) return rsl_matrices[0 + k];
-    if (space == rsl_str_screen) return rsl_matrices[2 + k];
-    if (space == rsl_str_raster) return rsl_matrices[4 + k];
-    if (space == rsl_str_NDC) return rsl_matrices[6 + k];
+    if (space == rsl_str_world) return rsl_matrices[RSL_MATRIX_WORLD + k];
+    if (space == rsl_str_screen) return rsl_matrices[RSL_MATRIX_SCREEN + k];
+    if (space == rsl_str_raster) return rsl_matrices[RSL_MATRIX_RASTER + k];
+    if (space == rsl_str_NDC) return rsl_matrices[RSL_MATRIX_NDC + k];
     int m = rsl_tables[rsl_spaceRow + space];
     return m < 0 ? mat4(1.0) : rsl_matrices[m + k];
 }
 mat4 rsl_toCurrent(int space) { return rsl_space(space, true); }
 mat4 rsl_fromCurrent(int space) { return rsl_space(space, false); }
 // The frame's constants (rsl_matrices[kFrameConstants]): column 0 is (near, far).
-vec2 rsl_clipping() { return rsl_matrices[RSL_FRAME_CONSTANTS][0].xy; }
+vec2 rsl_clipping() { return rsl_matrices[RSL_MATRIX_FRAME_CONSTANTS][0].xy; }
 )";
 
 // Textures (docs/renderer.md): the running module's texture row maps a string
@@ -101,7 +125,8 @@ vec4 rsl_textureChannels(vec4 c, int channel, float fill)
 }
 )";
     if (textureCount > 0) {
-        s += "layout(set = 2, binding = 0) uniform sampler2D rsl_textures[" + std::to_string(textureCount) + "];\n";
+        s += "layout(set = " + std::to_string(kTextureSet) + ", binding = " + std::to_string(kTextureBinding) +
+             ") uniform sampler2D rsl_textures[" + std::to_string(textureCount) + "];\n";
         s += "vec4 rsl_textureGrad(int slot, vec2 st, vec2 dx, vec2 dy)\n{\n    switch (slot)\n    {\n";
         for (int k = 0; k < textureCount; ++k)
             s += "    case " + std::to_string(k) + ": return textureGrad(rsl_textures[" + std::to_string(k) + "], st, dx, dy);\n";
@@ -148,11 +173,11 @@ vec4 rsl_environmentSample(int name, int channel, vec3 R, vec3 dRdx, vec3 dRdy, 
     dy += vec2(0.0, o.tblur);
     return rsl_textureChannels(rsl_textureGrad(slot, st, dx, dy), channel, o.fill);
 }
-// Shadow maps (docs/renderer.md). rsl_tables[0] is where the shadow row
+// Shadow maps (docs/renderer.md). rsl_tables[RSL_SHADOW_ROW_ENTRY] is where the shadow row
 // starts: per texture slot, the index of its current -> shadow-screen matrix
 // (screen x, y in [-1, 1] over the map, y up), followed by current -> shadow
 // camera; -1 where the slot holds no usable shadow map.
-int rsl_shadowMatrix(int slot) { return slot < 0 ? -1 : rsl_tables[rsl_tables[0] + slot]; }
+int rsl_shadowMatrix(int slot) { return slot < 0 ? -1 : rsl_tables[rsl_tables[RSL_SHADOW_ROW_ENTRY] + slot]; }
 // (s, t) in the map ((0, 0): the top-left corner, the first row uploaded) and w (> 0 in front).
 vec3 rsl_shadowST(int m, vec3 P)
 {
@@ -315,22 +340,18 @@ namespace {
 int attributeVectors(int stride) { return std::max(1, (stride + 3) / 4); }
 
 // The push constants of every stage of the G-buffer pipelines (GBufferPush).
-constexpr const char* kGBufferPushBlock = R"(layout(push_constant) uniform RslPush
-{
-    mat4 cameraToClip;
-    int width, firstVertex, firstIndex, objectId, materialId, vertexStride, shaderMatrix, stringTableBase, oneSided;
-    int height;
-    float tessellationScale, displacementBound;
-    int displacementMatrix, displacementTableBase;
-    int peel;
-} rsl_push;
-)";
+std::string gbufferPushBlock() { return pushConstantBlockGlsl(kGBufferPushMembers); }
+
+// The vertex records and their indices.
+std::string vertexBuffers() {
+    return storageBuffer(kGBufferBindVertices, "readonly", "RslVertices", "float", "rsl_vertices") +
+           storageBuffer(kGBufferBindIndices, "readonly", "RslIndices", "uint", "rsl_indices");
+}
 
 // Depth peeling (docs/renderer.md): a transparent layer's fragments must lie
 // strictly behind the layer before it, whose depth (reversed: larger is
 // nearer) the peel buffer holds per sample.
-constexpr const char* kPeelBuffer =
-    "layout(std430, set = 0, binding = 6) buffer RslPeel { float rsl_peel[]; };\n";
+std::string peelBuffer() { return storageBuffer(kGBufferBindPeel, "", "RslPeel", "float", "rsl_peel"); }
 constexpr const char* kPeelTest =
     "    int rsl_sample = int(gl_FragCoord.y) * rsl_push.width + int(gl_FragCoord.x);\n"
     "    if (rsl_push.peel != 0 && gl_FragCoord.z >= rsl_peel[rsl_sample])\n"
@@ -358,10 +379,7 @@ std::string attr3(int offset) { return "vec3(" + attr(offset) + ", " + attr(offs
 // agree exactly for the EQUAL test.
 std::string rendererVertexStage(int vertexStride) {
     const std::string n = std::to_string(attributeVectors(vertexStride));
-    return R"(#version 450
-layout(std430, set = 0, binding = 0) readonly buffer RslVertices { float rsl_vertices[]; };
-layout(std430, set = 0, binding = 1) readonly buffer RslIndices { uint rsl_indices[]; };
-)" + std::string(kGBufferPushBlock) + R"(layout(location = 0) out vec4 rsl_attr[)" + n + R"(];
+    return "#version 450\n" + vertexBuffers() + gbufferPushBlock() + R"(layout(location = 0) out vec4 rsl_attr[)" + n + R"(];
 void main()
 {
     int v = int(rsl_indices[rsl_push.firstIndex + gl_VertexIndex]) + rsl_push.firstVertex;
@@ -435,7 +453,7 @@ std::string recordGeometry(const MaterialLayout& material, bool derivatives) {
 // end points only, so the triangles on both sides of it cut it alike.
 std::string rendererTessControlStage(int vertexStride) {
     const std::string n = std::to_string(attributeVectors(vertexStride));
-    return "#version 450\nlayout(vertices = 3) out;\n" + std::string(kGBufferPushBlock) +
+    return "#version 450\nlayout(vertices = 3) out;\n" + gbufferPushBlock() +
            "layout(location = 0) in vec4 rsl_in[][" + n + "];\n"
            "layout(location = 0) out vec4 rsl_out[][" + n + "];\n" +
            R"(// An edge's level from its length as if it faced the eye: foreshortened
@@ -479,7 +497,7 @@ std::string rendererTessEvaluationStage(const EmittedShader& displacement, const
     std::string s = header(false);
     s += "layout(triangles, equal_spacing, ccw) in;\n";
     s += sceneBuffers();
-    s += kGBufferPushBlock;
+    s += gbufferPushBlock();
     s += "layout(location = 0) in vec4 rsl_in[][" + n + "];\n";
     s += "layout(location = 0) out vec4 rsl_attrOut[" + n + "];\n";
     s += modulesWithoutLights({&displacement}, textureCount);
@@ -495,7 +513,7 @@ std::string rendererTessEvaluationStage(const EmittedShader& displacement, const
 }
 
 std::string rendererDepthStage(int vertexStride) {
-    return "#version 450\n" + std::string(kGBufferPushBlock) + kPeelBuffer +
+    return "#version 450\n" + gbufferPushBlock() + peelBuffer() +
            "layout(location = 0) in vec4 rsl_attr[" + std::to_string(attributeVectors(vertexStride)) + "];\n"
            "void main()\n{\n" + std::string(kOneSidedTest) + kPeelTest + "}\n";
 }
@@ -505,12 +523,11 @@ std::string rendererGBufferStage(const EmittedShader& m, const MaterialLayout& m
     const std::string& P = m.prefix;
     std::string s = header(true);
     s += "layout(early_fragment_tests) in;\n";
-    s += "layout(std430, set = 0, binding = 0) readonly buffer RslVertices { float rsl_vertices[]; };\n";
-    s += "layout(std430, set = 0, binding = 1) readonly buffer RslIndices { uint rsl_indices[]; };\n";
-    s += "layout(std430, set = 0, binding = 2) buffer RslGBuffer { float rsl_gbuffer[]; };\n";
+    s += vertexBuffers();
+    s += storageBuffer(kGBufferBindGBuffer, "", "RslGBuffer", "float", "rsl_gbuffer");
     s += sceneBuffers();
-    s += kGBufferPushBlock;
-    s += kPeelBuffer;
+    s += gbufferPushBlock();
+    s += peelBuffer();
     s += "layout(location = 0) in vec4 rsl_attr[" + std::to_string(attributeVectors(material.vertex.stride)) + "];\n";
     s += modulesWithoutLights(displacement ? std::vector<const EmittedShader*>{displacement, &m}
                                            : std::vector<const EmittedShader*>{&m},
@@ -591,6 +608,13 @@ std::string rendererGBufferStage(const EmittedShader& m, const MaterialLayout& m
 
 namespace {
 
+// Field `f` of the record of light `light` (a GLSL int expression) in the lights buffer.
+static_assert(kLightRecordFloats % 4 == 0, "light records are whole vec4s");
+std::string lightField(const std::string& light, LightRecordField f) {
+    return "rsl_lights[" + std::to_string(kLightRecordFloats / 4) + " * " + light + " + " + std::to_string(f / 4) + "]." +
+           "xyzw"[f % 4];
+}
+
 // rsl_evalLight: a non-ambient light's result at (Ps, Ns). The first `cached`
 // lights keep their result at the point they last ran at (a light shader is a
 // function of Ps and Ns), so diffuse(), specular() and the illuminance loops
@@ -603,7 +627,7 @@ std::string lightCache(int cached) {
              "bool rsl_cached[" + n + "], rsl_cachedLit[" + n + "];\n"
              "bool rsl_cacheSet = false;\nvec3 rsl_cacheP, rsl_cacheN;\n";
     s += "bool rsl_evalLight(int light, vec3 Ps, vec3 Ns, out vec3 L, out vec3 Cl, out vec3 Ol)\n{\n"
-         "    if (rsl_lights[2 * light].z != 0.0) { L = Cl = Ol = vec3(0.0); return false; }  // ambient\n";
+         "    if (" + lightField("light", kLightAmbient) + " != 0.0) { L = Cl = Ol = vec3(0.0); return false; }\n";
     if (cached > 0)
         s += "    if (!rsl_cacheSet || Ps != rsl_cacheP || Ns != rsl_cacheN) {\n"
              "        rsl_cacheSet = true;\n        rsl_cacheP = Ps;\n        rsl_cacheN = Ns;\n"
@@ -626,24 +650,22 @@ std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& 
     modules.push_back(&m);
     std::string s = header(false);
     s += "layout(local_size_x = 64) in;\n";
-    s += "layout(std430, set = 0, binding = 0) readonly buffer RslGBuffer { float rsl_gbuffer[]; };\n";
-    s += "layout(std430, set = 0, binding = 1) readonly buffer RslLists { uint rsl_lists[]; };\n";
-    s += "layout(std430, set = 0, binding = 2) buffer RslColor { vec4 rsl_color[]; };\n";
+    s += storageBuffer(kLightingBindGBuffer, "readonly", "RslGBuffer", "float", "rsl_gbuffer");
+    s += storageBuffer(kLightingBindLists, "readonly", "RslLists", "uint", "rsl_lists");
+    s += storageBuffer(kLightingBindColor, "", "RslColor", "vec4", "rsl_color");
     s += sceneBuffers();
-    s += "layout(std430, set = 0, binding = 6) readonly buffer RslLights { vec4 rsl_lights[]; };\n";
-    s += "layout(std430, set = 0, binding = 7) readonly buffer RslLightParams { float rsl_lightParams[]; };\n";
-    s += "layout(push_constant) uniform RslPush\n{\n"
-         "    int listOffset, count, lightCount, shaderMatrix, stringTableBase, stringCount, objectLightBase;\n"
-         "    int lightModuleBase[10];\n} rsl_push;\n";
+    s += storageBuffer(kLightingBindLights, "readonly", "RslLights", "vec4", "rsl_lights");
+    s += storageBuffer(kLightingBindLightParams, "readonly", "RslLightParams", "float", "rsl_lightParams");
+    s += pushConstantBlockGlsl(kLightingPushMembers);
     s += preludeAndModules(modules);
     s += "#line 1 \"<renderer>\"\n";
     s += kSceneSpaceHooks;
     s += "int rsl_lightCount() { return rsl_push.lightCount; }\n";
-    // Light records: (module, parameter base, ambient, __nondiffuse), (__nonspecular, shader matrix, -, -).
+    // Light records: LightRecordField (stage_abi.h).
     s += "bool rsl_lightInCategory(int light, int category)\n{\n"
          "    return rsl_tables[rsl_push.stringTableBase + rsl_push.stringCount * (1 + light) + category] != 0;\n}\n";
-    s += "float rsl_lightNonDiffuse(int light) { return rsl_lights[2 * light].w; }\n";
-    s += "float rsl_lightNonSpecular(int light) { return rsl_lights[2 * light + 1].x; }\n";
+    s += "float rsl_lightNonDiffuse(int light) { return " + lightField("light", kLightNonDiffuse) + "; }\n";
+    s += "float rsl_lightNonSpecular(int light) { return " + lightField("light", kLightNonSpecular) + "; }\n";
     // Each light module's last evaluated parameters, for lightsource().
     for (const EmittedShader* l : lights) s += l->prefix + "Params " + l->prefix + "last;\n";
     // Runs light `light`'s shader at Ps.
@@ -651,9 +673,10 @@ std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& 
     s += "    L = Cl = Ol = vec3(0.0);\n";
     // Illuminate: a light switched off for this object does not reach it.
     s += "    if (rsl_tables[rsl_push.objectLightBase + rsl_objectId * rsl_push.lightCount + light] == 0) return false;\n";
-    s += "    int module = int(rsl_lights[2 * light].x);\n    int pbase = int(rsl_lights[2 * light].y);\n";
+    s += "    int module = int(" + lightField("light", kLightModule) + ");\n    int pbase = int(" +
+         lightField("light", kLightParamBase) + ");\n";
     s += "    int savedRow = rsl_spaceRow, savedMatrix = rsl_shaderMatrix;\n";
-    s += "    rsl_shaderMatrix = int(rsl_lights[2 * light + 1].y);\n    bool lit = false;\n";
+    s += "    rsl_shaderMatrix = int(" + lightField("light", kLightShaderMatrix) + ");\n    bool lit = false;\n";
     s += "    L = Cl = Ol = vec3(0.0);\n";
     for (size_t k = 0; k < lights.size(); ++k) {
         const EmittedShader& l = *lights[k];
@@ -682,7 +705,7 @@ std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& 
     s += lightCache(std::clamp(cachedLights, 0, kMaxCachedLights));
     s += "vec3 rsl_ambientLight(vec3 Ps, vec3 Ns)\n{\n    vec3 sum = vec3(0.0);\n"
          "    for (int i = 0; i < rsl_push.lightCount; ++i)\n    {\n"
-         "        if (rsl_lights[2 * i].z == 0.0) continue;\n        vec3 L, Cl, Ol;\n"
+         "        if (" + lightField("i", kLightAmbient) + " == 0.0) continue;\n        vec3 L, Cl, Ol;\n"
          "        if (rsl_runLight(i, Ps, Ns, L, Cl, Ol)) sum += Cl;\n    }\n    return sum;\n}\n";
     if (std::any_of(modules.begin(), modules.end(), [](const EmittedShader* x) { return hasPrelude(*x, BuiltinFamily::Texture); }))
         s += textureHooks(textureCount);
@@ -690,7 +713,7 @@ std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& 
     for (const MessageHook& h : hooks) {
         if (h.function != "lightsource") continue;
         s += messageHookSignature(h) + "\n{\n    if (rsl_currentLight < 0) return 0.0;\n"
-             "    int module = int(rsl_lights[2 * rsl_currentLight].x);\n";
+             "    int module = int(" + lightField("rsl_currentLight", kLightModule) + ");\n";
         for (size_t k = 0; k < lights.size(); ++k)
             for (const ParamMember& pm : lights[k]->params) {
                 if (!pm.isOutput || pm.glslType != h.glslType) continue;
@@ -765,9 +788,9 @@ bool readsGlobal(const EmittedShader& m, const char* g) { return std::find(m.glo
 std::string rendererVolumeStage(const EmittedShader& m, const GBufferLayout& layout, int textureCount) {
     std::string s = header(false);
     s += "layout(local_size_x = 64) in;\n";
-    s += "layout(std430, set = 0, binding = 0) readonly buffer RslGBuffer { float rsl_gbuffer[]; };\n";
-    s += "layout(std430, set = 0, binding = 1) buffer RslColor { vec4 rsl_color[]; };\n";
-    s += "layout(push_constant) uniform RslPush\n{\n    int count, objectTableBase, instance, stringTableBase, shaderMatrix;\n} rsl_push;\n";
+    s += storageBuffer(kAtmosphereBindGBuffer, "readonly", "RslGBuffer", "float", "rsl_gbuffer");
+    s += storageBuffer(kAtmosphereBindColor, "", "RslColor", "vec4", "rsl_color");
+    s += pushConstantBlockGlsl(kVolumePushMembers);
     s += screenPassCommon(m, textureCount);
     const RecordField* P = layout.common.find("P");
     const std::string at = P ? readFloats("rsl_gbuffer", "base", P->offset, 3, BaseType::Float) : "vec3(0.0)";
@@ -789,8 +812,8 @@ std::string rendererVolumeStage(const EmittedShader& m, const GBufferLayout& lay
 std::string rendererImagerStage(const EmittedShader& m, int textureCount) {
     std::string s = header(false);
     s += "layout(local_size_x = 8, local_size_y = 8) in;\n";
-    s += "layout(std430, set = 0, binding = 0) buffer RslPixels { vec4 rsl_pixels[]; };\n";
-    s += "layout(push_constant) uniform RslPush\n{\n    int width, height, stringTableBase, shaderMatrix, originX, originY;\n} rsl_push;\n";
+    s += storageBuffer(kImagerBindPixels, "", "RslPixels", "vec4", "rsl_pixels");
+    s += pushConstantBlockGlsl(kImagerPushMembers);
     s += screenPassCommon(m, textureCount);
     s += "void main()\n{\n    ivec2 xy = ivec2(gl_GlobalInvocationID.xy);\n"
          "    if (xy.x >= rsl_push.width || xy.y >= rsl_push.height) return;\n"
@@ -805,4 +828,4 @@ std::string rendererImagerStage(const EmittedShader& m, int textureCount) {
     return s;
 }
 
-}  // namespace shadetree::sl
+}  // namespace shadetree::render

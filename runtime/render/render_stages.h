@@ -1,0 +1,104 @@
+// The renderer's stages (docs/abi.md, docs/renderer.md): the same emitted
+// modules as sl2glsl's, with hooks that read the scene instead of the
+// default harness. Their bindings, push constants and the fixed rows of the
+// scene's buffers are stage_abi.h's.
+//
+// Data layout, all float records (std430 float arrays) so any set of fields fits:
+//   vertex record   per mesh vertex, what the G-buffer stage interpolates (P first)
+//   G-buffer record per pixel sample: material, object, the globals some
+//                   surface of the scene reads, then a per-material part
+//                   (stored derivative sites and varying parameters)
+// The tables buffer (ints): rsl_tables[kShadowRowEntry] is where the shadow row starts,
+// one int per bound texture slot: the index in the matrices buffer of that
+// shadow map's current -> shadow-screen matrix (screen x, y in [-1, 1] over
+// the map, y up), followed by current -> shadow camera; -1 for a slot that
+// holds no usable shadow map (shadow() of it is lit). The rest are the
+// modules' rows (spaces, texture slots, light categories) and the objects'
+// Illuminate rows, found through the push constants.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "compiler/emit_glsl.h"
+#include "compiler/stages.h"
+#include "runtime/render/stage_abi.h"
+
+namespace shadetree::render {
+
+struct RecordLayout {
+    std::vector<sl::RecordField> fields;
+    int stride = 0;
+    const sl::RecordField* find(const std::string& name) const;
+    void add(const std::string& name, int components);
+};
+
+// The G-buffer: `common` (material and object ids, then globals) and a
+// per-material tail of `extraFloats` floats at `extraOffset`.
+struct GBufferLayout {
+    RecordLayout common;
+    int extraOffset = 0;
+    int extraFloats = 0;
+    int stride() const { return extraOffset + extraFloats; }
+};
+
+struct MaterialLayout {
+    RecordLayout vertex;  // what meshes with this material carry per vertex
+    RecordLayout extras;  // this material's sites and varying parameters, offsets within the tail
+};
+
+// The globals a surface's lighting module reads per sample (what the
+// G-buffer must hold for it; I and E are derived from P).
+std::vector<std::string> gbufferGlobals(const sl::EmittedShader& lighting);
+// `displacement`: the G-buffer stage's displacement module, when the surface has one.
+MaterialLayout materialLayout(const sl::EmittedShader& gbuffer, const sl::EmittedShader& lighting,
+                              const sl::EmittedShader* displacement = nullptr);
+GBufferLayout gbufferLayout(const std::vector<std::string>& globals, int maxExtraFloats);
+
+// The packed float layout of a module's parameters in the light-parameter
+// buffer: every member of its Params struct in order, strings as their id.
+RecordLayout packedParamLayout(const sl::EmittedShader& module);
+
+// The vertex stage of the depth pre-pass and the G-buffer pass for meshes
+// of `vertexStride` floats per vertex record: pulls the record, projects P,
+// passes the record on as varyings. And the pre-pass's fragment stage.
+std::string rendererVertexStage(int vertexStride);
+std::string rendererDepthStage(int vertexStride);
+// A surface's G-buffer fragment stage. `textureCount`: the frame's bound
+// textures, `uniform sampler2D rsl_textures[N]` at kTextureSet when above 0 (a stage with the texture prelude declares them); a module's
+// texture row (string id -> slot, -1 for none) starts at the table entry
+// just before its space row says.
+// `displacement` (prefix "D_", with derivatives) runs first; its uniform
+// parameters follow the surface's in the block (displacementUniformOffset).
+std::string rendererGBufferStage(const sl::EmittedShader& gbuffer, const MaterialLayout& material,
+                                 const GBufferLayout& layout, int textureCount = 0,
+                                 const sl::EmittedShader* displacement = nullptr, bool displacementMovesP = false);
+// Where a displacement's uniform parameters start in the instance's block.
+inline uint32_t displacementUniformOffset(const sl::EmittedShader& surface) { return std::max<uint32_t>(16, surface.uniformBlockSize); }
+// The tessellation stages of displaced surfaces (displacement without derivatives).
+std::string rendererTessControlStage(int vertexStride);
+std::string rendererTessEvaluationStage(const sl::EmittedShader& displacement, const sl::EmittedShader& surface,
+                                        const MaterialLayout& material, int textureCount = 0);
+// A surface's lighting pass with the scene's light shaders linked in;
+// lights[k] must have been emitted with prefix "L<k>_".
+// `cachedLights`: how many of the frame's lights keep their result at the
+// shading point they last ran at (diffuse(), specular() and the illuminance
+// loops of one point then run each light once); 0 for none.
+std::string rendererLightingStage(const sl::EmittedShader& lighting, const MaterialLayout& material,
+                                  const GBufferLayout& layout, const std::vector<const sl::EmittedShader*>& lights,
+                                  int textureCount = 0, int cachedLights = 0);
+// The most lights a lighting stage keeps results of (private memory per invocation).
+inline constexpr int kMaxCachedLights = 256;
+
+// The screen passes (docs/renderer.md).
+// Atmosphere: a volume shader over the G-buffer samples whose object's entry
+// (rsl_tables[objectTableBase + object]) names this instance; P and I from
+// the sample, Ci and Oi the lit colour (AtmosphereBinding).
+std::string rendererVolumeStage(const sl::EmittedShader& volume, const GBufferLayout& layout, int textureCount = 0);
+// Imager: over the filtered pixels (kImagerBindPixels, premultiplied RGBA, a
+// bucket's), P the pixel centre in raster space.
+std::string rendererImagerStage(const sl::EmittedShader& imager, int textureCount = 0);
+
+}  // namespace shadetree::render

@@ -1,0 +1,243 @@
+// The contract between the renderer's C++ and the GLSL of its stages
+// (render_stages.h, docs/abi.md), defined once: the descriptor bindings of
+// each pass, its push-constant block and the fixed rows of the scene's
+// buffers. The stages' GLSL is written from these definitions, the renderer
+// binds and fills its buffers by them, and tests/render/stage_abi_test.cpp
+// checks the compiled SPIR-V against them.
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "compiler/glsl_abi.h"
+
+namespace shadetree::render {
+
+// Descriptor sets, as vk::ComputeLayout provides them: set 0 holds the pass's
+// storage buffers (the binding enums below), set 1 the instance's uniform
+// block (the compiler writes it), set 2 the frame's textures
+// (`uniform sampler2D rsl_textures[N]`).
+inline constexpr int kBufferSet = 0;
+inline constexpr int kUniformSet = sl::kUniformBlockSet;
+inline constexpr int kUniformBinding = sl::kUniformBlockBinding;
+inline constexpr int kTextureSet = 2;
+inline constexpr int kTextureBinding = 0;
+
+// The scene's buffers, at the same bindings in every pass that reads them.
+enum SceneBinding : int {
+    kSceneBindObjects = 3,   // mat4 pairs per object: object -> camera, camera -> object
+    kSceneBindMatrices = 4,  // mat4: the fixed rows (MatrixRow), then shader spaces, named spaces, shadow maps
+    kSceneBindTables = 5,    // int: the tables (render_stages.h)
+};
+
+// Set 0 of the depth pre-pass and the G-buffer pass (every stage of their pipelines).
+enum GBufferBinding : int {
+    kGBufferBindVertices = 0,  // float: the vertex records
+    kGBufferBindIndices = 1,   // uint
+    kGBufferBindGBuffer = 2,   // float: a record per sample
+    kGBufferBindObjects = kSceneBindObjects,
+    kGBufferBindMatrices = kSceneBindMatrices,
+    kGBufferBindTables = kSceneBindTables,
+    kGBufferBindPeel = 6,      // float per sample: the depth of the layer in front (depth peeling)
+    kGBufferBindingCount = 7,
+};
+
+// Set 0 of the lighting pass.
+enum LightingBinding : int {
+    kLightingBindGBuffer = 0,
+    kLightingBindLists = 1,        // uint: the samples each material shades
+    kLightingBindColor = 2,        // vec4 per sample: the lit colour
+    kLightingBindObjects = kSceneBindObjects,
+    kLightingBindMatrices = kSceneBindMatrices,
+    kLightingBindTables = kSceneBindTables,
+    kLightingBindLights = 6,       // the light records (LightRecordField)
+    kLightingBindLightParams = 7,  // float: the lights' packed parameters (packedParamLayout)
+    kLightingBindingCount = 8,
+};
+
+// Set 0 of the screen passes; the atmosphere and imager passes share one
+// pipeline layout, so their counts are equal and a binding one of them
+// leaves unused still gets a buffer.
+enum AtmosphereBinding : int {
+    kAtmosphereBindGBuffer = 0,
+    kAtmosphereBindColor = 1,  // vec4 per sample, read and written
+    kAtmosphereBindObjects = kSceneBindObjects,
+    kAtmosphereBindMatrices = kSceneBindMatrices,
+    kAtmosphereBindTables = kSceneBindTables,
+    kAtmosphereBindingCount = 6,
+};
+enum ImagerBinding : int {
+    kImagerBindPixels = 0,  // vec4 per filtered pixel (a bucket's), premultiplied, read and written
+    kImagerBindObjects = kSceneBindObjects,
+    kImagerBindMatrices = kSceneBindMatrices,
+    kImagerBindTables = kSceneBindTables,
+    kImagerBindingCount = 6,
+};
+static_assert(int(kAtmosphereBindingCount) == int(kImagerBindingCount), "the screen passes share one pipeline layout");
+inline constexpr int kScreenBindingCount = kAtmosphereBindingCount;
+
+// The bindings each pass may declare, for checks over all of them (stage_abi_test).
+inline constexpr int kGBufferBindings[] = {kGBufferBindVertices, kGBufferBindIndices, kGBufferBindGBuffer,
+                                           kGBufferBindObjects,  kGBufferBindMatrices, kGBufferBindTables,
+                                           kGBufferBindPeel};
+inline constexpr int kLightingBindings[] = {kLightingBindGBuffer, kLightingBindLists,  kLightingBindColor,
+                                            kLightingBindObjects, kLightingBindMatrices, kLightingBindTables,
+                                            kLightingBindLights,  kLightingBindLightParams};
+inline constexpr int kAtmosphereBindings[] = {kAtmosphereBindGBuffer, kAtmosphereBindColor, kAtmosphereBindObjects,
+                                              kAtmosphereBindMatrices, kAtmosphereBindTables};
+inline constexpr int kImagerBindings[] = {kImagerBindPixels, kImagerBindObjects, kImagerBindMatrices, kImagerBindTables};
+
+// The first rows of the matrices buffer: each fixed space to current, then
+// back; then the frame's constants, column 0 (near, far clipping).
+enum MatrixRow : int {
+    kMatrixWorld = 0,
+    kMatrixScreen = 2,
+    kMatrixRaster = 4,
+    kMatrixNdc = 6,
+    kFrameConstants = 8,
+    kFixedMatrixRows = 9,  // the shaders' and named spaces follow
+};
+
+// rsl_tables[kShadowRowEntry]: where the shadow row starts (render_stages.h).
+inline constexpr int kShadowRowEntry = 0;
+
+// A light's record in the lights buffer, kLightRecordFloats floats (two vec4 in GLSL).
+enum LightRecordField : int {
+    kLightModule = 0,        // the light module of the lighting stage (its "L<k>_" prefix)
+    kLightParamBase = 1,     // where its parameters start in the light-parameter buffer
+    kLightAmbient = 2,       // 1 for an ambient light (no illuminate or solar)
+    kLightNonDiffuse = 3,    // its __nondiffuse
+    kLightNonSpecular = 4,   // its __nonspecular
+    kLightShaderMatrix = 5,  // its shader -> camera matrix (and +1 the inverse)
+    kLightRecordFloats = 8,
+};
+
+// One member of a push-constant block: its GLSL declaration and where the
+// C++ struct holds it (the name is the same in both).
+struct PushMember {
+    std::string_view glslType;  // "int", "float" or "mat4"
+    std::string_view name;
+    int arrayLength = 0;        // 0: not an array
+    size_t offset = 0;          // offsetof in the C++ struct
+};
+
+// The GLSL layout of a push-constant block (std430): a member's size and alignment in bytes.
+constexpr size_t pushMemberAlignment(const PushMember& m) { return m.glslType == "mat4" ? 16 : 4; }
+constexpr size_t pushMemberSize(const PushMember& m) {
+    return (m.glslType == "mat4" ? 64 : 4) * size_t(m.arrayLength > 0 ? m.arrayLength : 1);
+}
+// True when `members`, in order, lie where GLSL puts them and fill a struct
+// of `structSize` bytes: the C++ struct and the block written from the same
+// list then agree, member for member.
+constexpr bool pushMembersMatch(std::span<const PushMember> members, size_t structSize) {
+    size_t end = 0;
+    for (const PushMember& m : members) {
+        const size_t align = pushMemberAlignment(m);
+        if (m.offset != (end + align - 1) / align * align) return false;
+        end = m.offset + pushMemberSize(m);
+    }
+    return end == structSize;
+}
+// `layout(push_constant) uniform RslPush { ... } rsl_push;` with `members`.
+std::string pushConstantBlockGlsl(std::span<const PushMember> members);
+
+// Push constants of the G-buffer pipeline (vertex and fragment stages).
+struct GBufferPush {
+    float cameraToClip[16];  // column-major GLSL mat4, for `clip = M * vec4(P, 1)`
+    int width;               // of the sample grid
+    int firstVertex;         // in vertex records
+    int firstIndex;          // in indices
+    int objectId;
+    int materialId;
+    int vertexStride;        // floats per vertex record
+    int shaderMatrix;        // index of the instance's shader->camera matrix (and +1 its inverse)
+    int stringTableBase;     // the material's rows in the tables buffer
+    int oneSided;            // Sides 1: fragments whose geometric normal faces away are dropped
+    int height;              // of the sample grid
+    float tessellationScale; // levels per sample of edge length: 1 / (samples per pixel * sqrt(ShadingRate))
+    float displacementBound; // how far displacement may move P (camera space); 0: unbounded
+    int displacementMatrix;  // the displacement instance's shader->camera matrix
+    int displacementTableBase;  // its rows in the tables buffer
+    int peel;                // a transparent layer: draw only behind the depth in the peel buffer, and write it
+};
+inline constexpr PushMember kGBufferPushMembers[] = {
+    {"mat4", "cameraToClip", 0, offsetof(GBufferPush, cameraToClip)},
+    {"int", "width", 0, offsetof(GBufferPush, width)},
+    {"int", "firstVertex", 0, offsetof(GBufferPush, firstVertex)},
+    {"int", "firstIndex", 0, offsetof(GBufferPush, firstIndex)},
+    {"int", "objectId", 0, offsetof(GBufferPush, objectId)},
+    {"int", "materialId", 0, offsetof(GBufferPush, materialId)},
+    {"int", "vertexStride", 0, offsetof(GBufferPush, vertexStride)},
+    {"int", "shaderMatrix", 0, offsetof(GBufferPush, shaderMatrix)},
+    {"int", "stringTableBase", 0, offsetof(GBufferPush, stringTableBase)},
+    {"int", "oneSided", 0, offsetof(GBufferPush, oneSided)},
+    {"int", "height", 0, offsetof(GBufferPush, height)},
+    {"float", "tessellationScale", 0, offsetof(GBufferPush, tessellationScale)},
+    {"float", "displacementBound", 0, offsetof(GBufferPush, displacementBound)},
+    {"int", "displacementMatrix", 0, offsetof(GBufferPush, displacementMatrix)},
+    {"int", "displacementTableBase", 0, offsetof(GBufferPush, displacementTableBase)},
+    {"int", "peel", 0, offsetof(GBufferPush, peel)},
+};
+static_assert(pushMembersMatch(kGBufferPushMembers, sizeof(GBufferPush)), "GBufferPush and kGBufferPushMembers differ");
+
+// Push constants of the lighting pipeline.
+inline constexpr int kMaxLightModules = 10;
+struct LightingPush {
+    int listOffset;       // into the pixel lists
+    int count;            // samples of this material
+    int lightCount;
+    int shaderMatrix;     // index of the instance's shader->camera matrix (and +1 its inverse)
+    int stringTableBase;  // the material's rows in the tables buffer: a space row, then categories
+    int stringCount;      // strings in the material's table (the row length)
+    int objectLightBase;  // rows of lightCount ints per object: 1 where the light is on for it (Illuminate)
+    int lightModuleBase[kMaxLightModules];  // per light module: its space row in the tables buffer
+};
+inline constexpr PushMember kLightingPushMembers[] = {
+    {"int", "listOffset", 0, offsetof(LightingPush, listOffset)},
+    {"int", "count", 0, offsetof(LightingPush, count)},
+    {"int", "lightCount", 0, offsetof(LightingPush, lightCount)},
+    {"int", "shaderMatrix", 0, offsetof(LightingPush, shaderMatrix)},
+    {"int", "stringTableBase", 0, offsetof(LightingPush, stringTableBase)},
+    {"int", "stringCount", 0, offsetof(LightingPush, stringCount)},
+    {"int", "objectLightBase", 0, offsetof(LightingPush, objectLightBase)},
+    {"int", "lightModuleBase", kMaxLightModules, offsetof(LightingPush, lightModuleBase)},
+};
+static_assert(pushMembersMatch(kLightingPushMembers, sizeof(LightingPush)), "LightingPush and kLightingPushMembers differ");
+
+// Push constants of the atmosphere pass.
+struct VolumePush {
+    int count;            // samples
+    int objectTableBase;  // per object: its atmosphere instance (-1: none)
+    int instance;
+    int stringTableBase;
+    int shaderMatrix;
+};
+inline constexpr PushMember kVolumePushMembers[] = {
+    {"int", "count", 0, offsetof(VolumePush, count)},
+    {"int", "objectTableBase", 0, offsetof(VolumePush, objectTableBase)},
+    {"int", "instance", 0, offsetof(VolumePush, instance)},
+    {"int", "stringTableBase", 0, offsetof(VolumePush, stringTableBase)},
+    {"int", "shaderMatrix", 0, offsetof(VolumePush, shaderMatrix)},
+};
+static_assert(pushMembersMatch(kVolumePushMembers, sizeof(VolumePush)), "VolumePush and kVolumePushMembers differ");
+
+// Push constants of the imager pass.
+struct ImagerPush {
+    int width, height;     // of the pixels in kImagerBindPixels (a bucket's)
+    int stringTableBase;
+    int shaderMatrix;
+    int originX, originY;  // their first pixel in the image
+};
+inline constexpr PushMember kImagerPushMembers[] = {
+    {"int", "width", 0, offsetof(ImagerPush, width)},
+    {"int", "height", 0, offsetof(ImagerPush, height)},
+    {"int", "stringTableBase", 0, offsetof(ImagerPush, stringTableBase)},
+    {"int", "shaderMatrix", 0, offsetof(ImagerPush, shaderMatrix)},
+    {"int", "originX", 0, offsetof(ImagerPush, originX)},
+    {"int", "originY", 0, offsetof(ImagerPush, originY)},
+};
+static_assert(pushMembersMatch(kImagerPushMembers, sizeof(ImagerPush)), "ImagerPush and kImagerPushMembers differ");
+
+}  // namespace shadetree::render
