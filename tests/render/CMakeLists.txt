@@ -37,8 +37,9 @@ add_test(NAME PixelFilterResolve
   COMMAND ${SHADETREE_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/filters_test.py --slrender $<TARGET_FILE:slrender>)
 set_tests_properties(PixelFilterResolve PROPERTIES TIMEOUT 600)
 
-# The renderer's stages compile for every shader we have (render_stages_test.cpp).
-foreach(name render_stages_test)
+# The renderer's stages compile for every shader we have (render_stages_test.cpp),
+# and their SPIR-V agrees with the C++ side of the contract (stage_abi_test.cpp).
+foreach(name render_stages_test stage_abi_test)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE shadetree_render GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
