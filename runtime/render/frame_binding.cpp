@@ -167,23 +167,33 @@ std::vector<std::byte> uniformBlockBytes(const sl::EmittedShader& module, const 
 // Binds the frame for the GPU: matrices (world, screen, raster, NDC, each to current and back, then
 // shader and coordinate systems), the tables (render_stages.h), textures, light records.
 void FrameRenderer::bindInstances() {
+    // The fixed rows (MatrixRow: world, screen, raster, NDC, each to current and back; the frame's
+    // constants), then shaders and coordinate systems.
+    matrices.assign(16 * kFixedMatrixRows, 0.0f);
+    auto setMatrix = [&](int row, const scene::Matrix& m) {
+        std::vector<float> floats;
+        putMatrix(floats, m);
+        std::copy(floats.begin(), floats.end(), matrices.begin() + 16 * row);
+    };
     worldToCamera = cam.worldToCamera;
     cameraToWorld = glm::inverse(cam.worldToCamera);
-    putMatrix(matrices, worldToCamera);
-    putMatrix(matrices, cameraToWorld);
-    for (const scene::Matrix& toScreenLike : {proj.cameraToScreen, proj.cameraToRaster, proj.cameraToNdc}) {
-        putMatrix(matrices, glm::inverse(toScreenLike));
-        putMatrix(matrices, toScreenLike);
+    setMatrix(kMatrixWorld, worldToCamera);
+    setMatrix(kMatrixWorld + 1, cameraToWorld);
+    const std::pair<int, scene::Matrix> screenLike[] = {
+        {kMatrixScreen, proj.cameraToScreen}, {kMatrixRaster, proj.cameraToRaster}, {kMatrixNdc, proj.cameraToNdc}};
+    for (const auto& [row, toScreenLike] : screenLike) {
+        setMatrix(row, glm::inverse(toScreenLike));
+        setMatrix(row + 1, toScreenLike);
     }
     {
         scene::Matrix constants(0.0);
         constants[0][0] = cam.nearClip;
         constants[0][1] = cam.farClip;
-        putMatrix(matrices, constants);  // the GLSL mat4's column 0 is (near, far, 0, 0)
+        setMatrix(kFrameConstants, constants);  // the GLSL mat4's column 0 is (near, far, 0, 0)
     }
     for (const auto& [name, toWorld] : frame.coordinateSystems) namedSpace[name] = addSpace(toWorld * worldToCamera);
 
-    tables = {-1};  // [0]: where the shadow row starts (set once the textures are read)
+    tables = {-1};  // [kShadowRowEntry]: where the shadow row starts (set once the textures are read)
     bindLights();
     bindSurfaces();
     bindScreenPasses();
@@ -326,7 +336,7 @@ void FrameRenderer::bindLights() {
         LightProgram& lp = lightPrograms[lightProgramOf[i]];
         BoundParams b = bindParams(*lp.shader, lp.module, &l.shader, worldToCamera, lp.strings, result.warnings);
         textureNames(*lp.shader, lp.module, &l.shader, b, lp.strings, lp.textureIds, lp.shadowIds);
-        const sl::RecordLayout packed = sl::packedParamLayout(lp.module);
+        const RecordLayout packed = packedParamLayout(lp.module);
         const int base = int(lightParams.size());
         lightParams.resize(lightParams.size() + std::max(packed.stride, 1), 0.0f);
         for (const sl::ParamMember& pm : lp.module.params) {
@@ -351,8 +361,13 @@ void FrameRenderer::bindLights() {
             category = lp.strings.text(int(it->second[0]));
         lightCategories.push_back(category);
         const int shaderMatrix = addSpace(l.shader.shaderToWorld * worldToCamera);
-        lightRecords.insert(lightRecords.end(), {float(lightProgramOf[i]), float(base), lp.module.hasIlluminate ? 0.0f : 1.0f,
-                                                 flag("__nondiffuse"), flag("__nonspecular"), float(shaderMatrix), 0.0f, 0.0f});
+        float* record = &*lightRecords.insert(lightRecords.end(), kLightRecordFloats, 0.0f);
+        record[kLightModule] = float(lightProgramOf[i]);
+        record[kLightParamBase] = float(base);
+        record[kLightAmbient] = lp.module.hasIlluminate ? 0.0f : 1.0f;
+        record[kLightNonDiffuse] = flag("__nondiffuse");
+        record[kLightNonSpecular] = flag("__nonspecular");
+        record[kLightShaderMatrix] = float(shaderMatrix);
     }
     for (LightProgram& lp : lightPrograms) lp.tableBase = spaceRow(lp.strings);
     for (LightProgram& lp : lightPrograms)
@@ -375,7 +390,7 @@ void FrameRenderer::bindSurfaces() {
         if (p.displacement) {
             // The displacement's parameters follow the surface's in the block; its strings have a row of their own.
             BoundModule d = bindModule(*p.displacement, p.displacementGBuffer, *inst.displacement, "displacement");
-            inst.uniforms.resize(sl::displacementUniformOffset(p.lighting));
+            inst.uniforms.resize(displacementUniformOffset(p.lighting));
             inst.uniforms.insert(inst.uniforms.end(), d.uniforms.begin(), d.uniforms.end());
             inst.displacementMatrix = d.shaderMatrix;
             inst.displacementTableBase = d.tableBase;
@@ -421,7 +436,7 @@ void FrameRenderer::bindShadowsAndObjects() {
     textureCount = int(textures.size());
     // The shadow row (docs/renderer.md): per texture slot, the index of its current -> shadow-screen
     // matrix (the next one: current -> shadow camera), -1 for a texture that is no usable shadow map.
-    tables[0] = int(tables.size());
+    tables[kShadowRowEntry] = int(tables.size());
     for (const TextureFile& t : textures) {
         if (!t.shadow || !t.worldToCamera || !t.worldToScreen) {
             tables.push_back(-1);

@@ -51,7 +51,7 @@ SampleBounds sampleBounds(const geometry::Mesh& mesh, size_t first, size_t count
 void FrameRenderer::putVertexRecords(const geometry::Mesh& mesh, const SurfaceInstance& inst, const scene::Attributes* attr,
                                      float* rec) {
     const SurfaceProgram& p = programs[inst.program];
-    const sl::RecordLayout& vl = p.layout.vertex;
+    const RecordLayout& vl = p.layout.vertex;
     const size_t n = mesh.vertexCount();
     // The value of a varying parameter that no primitive variable gives: the instance's.
     BoundParams defaults;
@@ -145,7 +145,7 @@ bool FrameRenderer::buildGeometry() {
         if (mesh.triangleCount() == 0) continue;
         const SurfaceInstance& inst = instances[primitiveInstance[i]];
         const SurfaceProgram& p = programs[inst.program];
-        const sl::RecordLayout& vl = p.layout.vertex;
+        const RecordLayout& vl = p.layout.vertex;
         // Records start at a multiple of the stride, so a record index addresses them.
         while (vertices.size() % vl.stride) vertices.push_back(0.0f);
         const int firstVertex = int(vertices.size() / vl.stride);

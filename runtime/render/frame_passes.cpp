@@ -44,25 +44,25 @@ void computeToCompute(VkCommandBuffer cmd) {
 
 // The resources of the geometry passes' and the lighting pass's pipelines (bindings: render_stages.h).
 vk::ComputeLayout gbufferResources(int textureCount) {
-    vk::ComputeLayout l(7);
+    vk::ComputeLayout l(kGBufferBindingCount);
     l.uniformBuffer = true;
-    l.pushConstantSize = sizeof(sl::GBufferPush);
+    l.pushConstantSize = sizeof(GBufferPush);
     l.sampledImageCount = uint32_t(textureCount);  // set 2 only when the frame binds textures
     return l;
 }
 
 vk::ComputeLayout lightingResources(int textureCount) {
-    vk::ComputeLayout l(8);
+    vk::ComputeLayout l(kLightingBindingCount);
     l.uniformBuffer = true;
-    l.pushConstantSize = sizeof(sl::LightingPush);
+    l.pushConstantSize = sizeof(LightingPush);
     l.sampledImageCount = uint32_t(textureCount);
     return l;
 }
 
 vk::ComputeLayout screenResources(int textureCount) {
-    vk::ComputeLayout l(6);
+    vk::ComputeLayout l(kScreenBindingCount);
     l.uniformBuffer = true;
-    l.pushConstantSize = uint32_t(std::max(sizeof(sl::VolumePush), sizeof(sl::ImagerPush)));
+    l.pushConstantSize = uint32_t(std::max(sizeof(VolumePush), sizeof(ImagerPush)));
     l.sampledImageCount = uint32_t(textureCount);
     return l;
 }
@@ -206,9 +206,23 @@ bool FrameRenderer::createPipelines() {
 bool FrameRenderer::createDescriptorSets() {
     std::vector<const vk::SampledImage*> imagePtrs;
     for (const vk::SampledImage& im : fo.images) imagePtrs.push_back(&im);
-    const vk::Buffer* gbufferBindings[7] = {buf.vertices, buf.indices, buf.gbuffer, buf.objects, buf.matrices, buf.tables, buf.peel};
-    const vk::Buffer* lightingBindings[8] = {buf.gbuffer, buf.lists,    buf.color,  buf.objects,
-                                             buf.matrices, buf.tables, buf.lights, buf.lightParams};
+    const vk::Buffer* gbufferBindings[kGBufferBindingCount] = {};  // a binding left unfilled is reported missing
+    gbufferBindings[kGBufferBindVertices] = buf.vertices;
+    gbufferBindings[kGBufferBindIndices] = buf.indices;
+    gbufferBindings[kGBufferBindGBuffer] = buf.gbuffer;
+    gbufferBindings[kGBufferBindObjects] = buf.objects;
+    gbufferBindings[kGBufferBindMatrices] = buf.matrices;
+    gbufferBindings[kGBufferBindTables] = buf.tables;
+    gbufferBindings[kGBufferBindPeel] = buf.peel;
+    const vk::Buffer* lightingBindings[kLightingBindingCount] = {};
+    lightingBindings[kLightingBindGBuffer] = buf.gbuffer;
+    lightingBindings[kLightingBindLists] = buf.lists;
+    lightingBindings[kLightingBindColor] = buf.color;
+    lightingBindings[kLightingBindObjects] = buf.objects;
+    lightingBindings[kLightingBindMatrices] = buf.matrices;
+    lightingBindings[kLightingBindTables] = buf.tables;
+    lightingBindings[kLightingBindLights] = buf.lights;
+    lightingBindings[kLightingBindLightParams] = buf.lightParams;
     gbufferSet.resize(instances.size());
     lightingSet.resize(instances.size());
     for (size_t k = 0; k < instances.size(); ++k) {
@@ -224,8 +238,20 @@ bool FrameRenderer::createDescriptorSets() {
     }
     for (ScreenInstance* si : screenInstances) {
         const bool volume = screenPrograms[si->program].shader->shader->shaderType == sl::ShaderType::Volume;
-        const vk::Buffer* atmosphereBindings[6] = {buf.gbuffer, buf.shaded, buf.shaded, buf.objects, buf.matrices, buf.tables};
-        const vk::Buffer* imagerBindings[6] = {buf.pixels, buf.pixels, buf.pixels, buf.objects, buf.matrices, buf.tables};
+        // The screen passes share a layout: a binding a pass leaves unused gets any buffer.
+        const vk::Buffer* atmosphereBindings[kScreenBindingCount];
+        std::fill(std::begin(atmosphereBindings), std::end(atmosphereBindings), buf.gbuffer);
+        atmosphereBindings[kAtmosphereBindGBuffer] = buf.gbuffer;
+        atmosphereBindings[kAtmosphereBindColor] = buf.shaded;
+        atmosphereBindings[kAtmosphereBindObjects] = buf.objects;
+        atmosphereBindings[kAtmosphereBindMatrices] = buf.matrices;
+        atmosphereBindings[kAtmosphereBindTables] = buf.tables;
+        const vk::Buffer* imagerBindings[kScreenBindingCount];
+        std::fill(std::begin(imagerBindings), std::end(imagerBindings), buf.pixels);
+        imagerBindings[kImagerBindPixels] = buf.pixels;
+        imagerBindings[kImagerBindObjects] = buf.objects;
+        imagerBindings[kImagerBindMatrices] = buf.matrices;
+        imagerBindings[kImagerBindTables] = buf.tables;
         fo.sets.emplace_back();
         if (!vk::createStorageBufferSet(device, *screenPrograms[si->program].pipeline, volume ? atmosphereBindings : imagerBindings,
                                         fo.sets.back(), error, si->ubo, imagePtrs))
@@ -377,7 +403,7 @@ void FrameRenderer::dispatchLighting(VkCommandBuffer cmd, int k, int first, int 
     const SurfaceInstance& inst = instances[k];
     const SurfaceProgram& p = programs[inst.program];
     bindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, *p.lightingPipeline, lightingSet[k]);
-    sl::LightingPush lp{};
+    LightingPush lp{};
     lp.listOffset = first;
     lp.count = count;
     lp.lightCount = int(frame.lights.size());
@@ -537,7 +563,7 @@ bool FrameRenderer::renderLayer(int layer, int& layers, bool& more) {
         passes.push_back({&stats.atmosphereMs, [&](VkCommandBuffer cmd) {
                               for (size_t k = 0; k < atmospheres.size(); ++k) {
                                   const ScreenInstance& si = atmospheres[k];
-                                  sl::VolumePush vp{plan.width * plan.height, objectAtmosphereBase, int(k),
+                                  VolumePush vp{plan.width * plan.height, objectAtmosphereBase, int(k),
                                                     si.bound.tableBase, si.bound.shaderMatrix};
                                   screenPass(cmd, si, &vp, sizeof vp, uint32_t((vp.count + 63) / 64), 1);
                                   computeToCompute(cmd);
@@ -565,7 +591,7 @@ void FrameRenderer::resolvePasses(const Bucket& b, std::vector<TimedPass>& passe
                       }});
     if (imager)
         passes.push_back({&stats.imagerMs, [&](VkCommandBuffer cmd) {
-                              sl::ImagerPush ip{b.pixelsWide, b.pixelsHigh, imager->bound.tableBase,
+                              ImagerPush ip{b.pixelsWide, b.pixelsHigh, imager->bound.tableBase,
                                                 imager->bound.shaderMatrix, b.pixelX0, b.pixelY0};
                               screenPass(cmd, *imager, &ip, sizeof ip, uint32_t((b.pixelsWide + 7) / 8),
                                          uint32_t((b.pixelsHigh + 7) / 8));

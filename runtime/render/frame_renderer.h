@@ -25,7 +25,7 @@
 
 #include "compiler/bindtime.h"
 #include "compiler/glsl_abi.h"
-#include "compiler/render_stages.h"
+#include "runtime/render/render_stages.h"
 #include "compiler/spirv.h"
 #include "runtime/geometry/mesh.h"
 #include "runtime/render/buckets.h"
@@ -142,7 +142,7 @@ struct SurfaceProgram {
     bool displacementMovesP = false;  // true displacement: tessellated; else bump only
     sl::EmittedShader gbuffer, lighting;
     sl::EmittedShader displacementGBuffer, displacementTessellation;  // prefix "D_"
-    sl::MaterialLayout layout;
+    MaterialLayout layout;
     std::vector<uint32_t> vertexSpirv, tessControlSpirv, tessEvaluationSpirv, depthSpirv, gbufferSpirv, lightingSpirv;
     const vk::GraphicsPipeline* depthPipeline = nullptr;  // kept in the renderer's PipelineStore
     // The depth pass without a fragment stage, for the draws that need no test of their own there
@@ -242,7 +242,7 @@ struct TimedPass {
     std::function<void(VkCommandBuffer)> record;
 };
 
-// The frame's GPU buffers (bindings: render_stages.h, sample_passes.h).
+// The frame's GPU buffers (bindings: stage_abi.h, sample_passes.h).
 struct FrameBuffers {
     vk::Buffer *vertices = nullptr, *indices = nullptr, *gbuffer = nullptr, *objects = nullptr, *matrices = nullptr,
                *tables = nullptr, *lights = nullptr, *lightParams = nullptr;
@@ -340,9 +340,9 @@ private:
     std::vector<int> objectAtmosphere;
     std::optional<ScreenInstance> imager;
     std::vector<ScreenInstance*> screenInstances;  // the atmospheres, then the imager
-    sl::GBufferLayout gbLayout;
+    GBufferLayout gbLayout;
 
-    // Bound: matrices and tables (render_stages.h), textures, light records and parameters.
+    // Bound: matrices and tables (stage_abi.h), textures, light records and parameters.
     scene::Matrix worldToCamera{1.0}, cameraToWorld{1.0};
     std::vector<float> matrices;
     std::map<std::string, int> namedSpace;
@@ -371,7 +371,7 @@ private:
     std::vector<size_t> gbufferSet, lightingSet;  // per instance, in fo.sets
     std::map<SamplePass, std::pair<const vk::ComputePipeline*, size_t>> samplePipelines;  // pipeline, set
     std::deque<std::vector<uint32_t>> samplePassSpirv;
-    sl::GBufferPush push{};
+    GBufferPush push{};
     SamplePassPush sp{};
     const Bucket* bucket = nullptr;
 };

@@ -236,8 +236,9 @@ bool FrameRenderer::findLights() {
         if (!lightProgramByName.count(name)) {
             const CompiledShader* c = findShader(name, sl::ShaderType::Light, l.shader.origin);
             if (!c) return fail(error);
-            if (lightPrograms.size() >= 10)
-                return fail(l.shader.origin.prefix() + "more than 10 different light shaders in one frame are not supported");
+            if (lightPrograms.size() >= size_t(kMaxLightModules))
+                return fail(l.shader.origin.prefix() + "more than " + std::to_string(kMaxLightModules) +
+                            " different light shaders in one frame are not supported");
             LightProgram lp;
             lp.shader = c;
             lp.module = emitModule(*c, sl::EmitMode::NoDerivatives, "L" + std::to_string(lightPrograms.size()) + "_");
@@ -290,9 +291,9 @@ void FrameRenderer::layOutGBuffer() {
             p.displacementGBuffer = emitModule(*p.displacement, sl::EmitMode::Derivatives, "D_");
             p.displacementTessellation = emitModule(*p.displacement, sl::EmitMode::NoDerivatives, "D_");
         }
-        p.layout = sl::materialLayout(p.gbuffer, p.lighting, p.displacement ? &p.displacementGBuffer : nullptr);
+        p.layout = materialLayout(p.gbuffer, p.lighting, p.displacement ? &p.displacementGBuffer : nullptr);
         maxExtras = std::max(maxExtras, p.layout.extras.stride);
-        for (const std::string& g : sl::gbufferGlobals(p.lighting))
+        for (const std::string& g : render::gbufferGlobals(p.lighting))
             if (std::find(gbufferGlobals.begin(), gbufferGlobals.end(), g) == gbufferGlobals.end()) gbufferGlobals.push_back(g);
     }
     // The lights see the surface normal when any light reads N.
@@ -300,7 +301,7 @@ void FrameRenderer::layOutGBuffer() {
         if (std::find(lp.module.globals.begin(), lp.module.globals.end(), "N") != lp.module.globals.end() &&
             std::find(gbufferGlobals.begin(), gbufferGlobals.end(), "N") == gbufferGlobals.end())
             gbufferGlobals.push_back("N");
-    gbLayout = sl::gbufferLayout(gbufferGlobals, maxExtras);
+    gbLayout = gbufferLayout(gbufferGlobals, maxExtras);
     stats.gbufferFloatsPerSample = gbLayout.stride();
     for (const sl::RecordField& f : gbLayout.common.fields) stats.gbufferFields.push_back(f.name);
     if (maxExtras) stats.gbufferFields.push_back("per-material (" + std::to_string(maxExtras) + " floats)");
@@ -314,22 +315,22 @@ bool FrameRenderer::compileStages() {
     const auto compileStart = Clock::now();
     for (SurfaceProgram& p : programs) {
         const int stride = p.layout.vertex.stride;
-        if (!compileStage(sl::rendererVertexStage(stride), sl::ShaderStage::Vertex,
+        if (!compileStage(rendererVertexStage(stride), sl::ShaderStage::Vertex,
                           "vertex stage of '" + p.shader->shader->name + "'", p.vertexSpirv, error, cache) ||
-            !compileStage(sl::rendererDepthStage(stride), sl::ShaderStage::Fragment,
+            !compileStage(rendererDepthStage(stride), sl::ShaderStage::Fragment,
                           "depth stage of '" + p.shader->shader->name + "'", p.depthSpirv, error, cache) ||
-            !compileStage(sl::rendererGBufferStage(p.gbuffer, p.layout, gbLayout, textureCount,
+            !compileStage(rendererGBufferStage(p.gbuffer, p.layout, gbLayout, textureCount,
                                                    p.displacement ? &p.displacementGBuffer : nullptr, p.displacementMovesP),
                           sl::ShaderStage::Fragment, "G-buffer stage of '" + p.shader->shader->name + "'", p.gbufferSpirv,
                           error, cache) ||
-            !compileStage(sl::rendererLightingStage(p.lighting, p.layout, gbLayout, lightModules, textureCount,
+            !compileStage(rendererLightingStage(p.lighting, p.layout, gbLayout, lightModules, textureCount,
                                                                          int(frame.lights.size())), sl::ShaderStage::Compute,
                           "lighting stage of '" + p.shader->shader->name + "'", p.lightingSpirv, error, cache))
             return fail(error);
         if (p.displacementMovesP &&
-            (!compileStage(sl::rendererTessControlStage(stride), sl::ShaderStage::TessControl,
+            (!compileStage(rendererTessControlStage(stride), sl::ShaderStage::TessControl,
                            "tessellation control stage of '" + p.displacement->shader->name + "'", p.tessControlSpirv, error, cache) ||
-             !compileStage(sl::rendererTessEvaluationStage(p.displacementTessellation, p.lighting, p.layout, textureCount),
+             !compileStage(rendererTessEvaluationStage(p.displacementTessellation, p.lighting, p.layout, textureCount),
                            sl::ShaderStage::TessEvaluation, "tessellation evaluation stage of '" + p.displacement->shader->name + "'",
                            p.tessEvaluationSpirv, error, cache)))
             return fail(error);
@@ -337,8 +338,8 @@ bool FrameRenderer::compileStages() {
 
     for (ScreenProgram& sp : screenPrograms) {
         const bool volume = sp.shader->shader->shaderType == sl::ShaderType::Volume;
-        const std::string glsl = volume ? sl::rendererVolumeStage(sp.module, gbLayout, textureCount)
-                                        : sl::rendererImagerStage(sp.module, textureCount);
+        const std::string glsl = volume ? rendererVolumeStage(sp.module, gbLayout, textureCount)
+                                        : rendererImagerStage(sp.module, textureCount);
         if (!compileStage(glsl, sl::ShaderStage::Compute,
                           std::string(volume ? "atmosphere" : "imager") + " stage of '" + sp.shader->shader->name + "'",
                           sp.spirv, error, cache))
