@@ -19,6 +19,7 @@ add_library(shadetree_render STATIC
   buckets.cpp
   sample_passes.cpp
   pipeline_store.cpp
+  parallel.cpp
   render_stages.cpp
 )
 target_include_directories(shadetree_render PUBLIC ${PROJECT_SOURCE_DIR})

@@ -3,6 +3,7 @@
 
 #include "runtime/geometry/mesh.h"
 #include "runtime/render/frame_renderer.h"
+#include "runtime/render/parallel.h"
 
 namespace shadetree::render {
 
@@ -111,6 +112,19 @@ void FrameRenderer::putVertexRecords(const geometry::Mesh& mesh, const SurfaceIn
 
 // Every primitive tessellated into the vertex and index buffers, its chunks of triangles as draws.
 bool FrameRenderer::buildGeometry() {
+    // Tessellation is independent per primitive: on every core, then assembled in order.
+    std::vector<geometry::TessellationResult> meshes(frame.primitives.size());
+    forEachOnEveryCore(frame.primitives.size(), [&](size_t i) {
+        const scene::Primitive& prim = frame.primitives[i];
+        geometry::Dicing dicing;
+        dicing.objectToCamera = prim.objectToWorld * worldToCamera;
+        dicing.cameraToRaster = proj.cameraToRaster;
+        dicing.shadingRate = prim.attributes ? prim.attributes->shadingRate : 1.0;
+        // A displaced primitive is diced by length (geometry::Dicing says why); the
+        // tessellation stages cut its triangles to micropolygons of the shading rate.
+        dicing.displaced = programs[instances[primitiveInstance[i]].program].displacementMovesP;
+        meshes[i] = geometry::tessellate(prim, dicing);
+    });
     displacementBound.assign(frame.primitives.size(), 0.0f);
     for (size_t i = 0; i < frame.primitives.size(); ++i) {
         const scene::Primitive& prim = frame.primitives[i];
@@ -130,15 +144,8 @@ bool FrameRenderer::buildGeometry() {
         }
         putMatrix(objects, objectToCamera);
         putMatrix(objects, glm::inverse(objectToCamera));
-        geometry::Dicing dicing;
-        dicing.objectToCamera = objectToCamera;
-        dicing.cameraToRaster = proj.cameraToRaster;
-        dicing.shadingRate = prim.attributes ? prim.attributes->shadingRate : 1.0;
-        // A displaced primitive is diced by length (geometry::Dicing says why); the
-        // tessellation stages cut its triangles to micropolygons of the shading rate.
         const SurfaceProgram& program = programs[instances[primitiveInstance[i]].program];
-        dicing.displaced = program.displacementMovesP;
-        geometry::TessellationResult t = geometry::tessellate(prim, dicing);
+        const geometry::TessellationResult& t = meshes[i];
         for (const std::string& w : t.warnings) result.warnings.push_back(w);
         if (!t.ok) return fail(t.error);
         const geometry::Mesh& mesh = t.mesh;

@@ -4,34 +4,13 @@
 #include <xxhash.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cstring>
-#include <thread>
+
+#include "runtime/render/parallel.h"
 
 namespace shadetree::render {
 
 namespace {
-
-// Runs `jobs` on every core; false with the first failing job's error.
-bool runOnEveryCore(std::vector<std::function<bool(std::string&)>>& jobs, std::vector<char>& ok, std::string& error) {
-    std::vector<std::string> errors(jobs.size());
-    ok.assign(jobs.size(), 0);
-    std::atomic<size_t> next{0};
-    auto work = [&] {
-        for (size_t k; (k = next++) < jobs.size();) ok[k] = jobs[k](errors[k]) ? 1 : 0;
-    };
-    const size_t threads = std::min<size_t>(std::max(1u, std::thread::hardware_concurrency()), jobs.size());
-    std::vector<std::thread> helpers;
-    for (size_t t = 1; t < threads; ++t) helpers.emplace_back(work);
-    work();
-    for (std::thread& t : helpers) t.join();
-    for (size_t k = 0; k < jobs.size(); ++k)
-        if (!ok[k]) {
-            error = errors[k];
-            return false;
-        }
-    return true;
-}
 
 // A key from the bytes of what makes a pipeline.
 class KeyBuilder {
@@ -123,13 +102,17 @@ const vk::GraphicsPipeline* PipelineStore::graphics(const vk::GraphicsPipelineDe
 }
 
 bool PipelineStore::makeRequested(std::string& error) {
-    std::vector<char> ok;
-    const bool all = runOnEveryCore(requested_, ok, error);
+    std::vector<char> ok(requested_.size(), 0);
+    std::vector<std::string> errors(requested_.size());
+    forEachOnEveryCore(requested_.size(), [&](size_t k) { ok[k] = requested_[k](errors[k]) ? 1 : 0; });
+    bool all = true;
     for (size_t k = 0; k < requested_.size(); ++k) {
         if (ok[k]) {
             ++madeThisFrame_;
             continue;
         }
+        if (all) error = errors[k];
+        all = false;
         auto it = entries_.find(requestedKeys_[k]);
         vk::destroyComputePipeline(device_, *it->second.pipeline);  // what a failed creation left
         entries_.erase(it);
