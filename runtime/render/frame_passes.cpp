@@ -144,7 +144,9 @@ bool FrameRenderer::createImages() {
     return true;
 }
 
-// Pipelines: kept from earlier frames where nothing that makes them changed, the rest made on every core.
+// Pipelines: kept from earlier frames where nothing that makes them changed, the rest made on
+// every core. Those of the geometry and sample passes are made now; the lighting and screen
+// passes' (the largest) in the background while the first layer draws (finishPipelines).
 bool FrameRenderer::createPipelines() {
     PipelineStore& store = *state.pipelines;
     store.beginFrame();
@@ -177,11 +179,9 @@ bool FrameRenderer::createPipelines() {
         vk::GraphicsPipelineDesc plain = z;
         plain.fragment = {};
         p.depthOnlyPipeline = store.graphics(plain);
-        stats.graphicsPipelines += depthTested[k] ? 3 : 2;
         p.gbufferPipeline = store.graphics(d);
-        p.lightingPipeline = store.compute(p.lightingSpirv, lightingResources(textureCount));
+        stats.graphicsPipelines += depthTested[k] ? 3 : 2;
     }
-    for (ScreenProgram& program : screenPrograms) program.pipeline = store.compute(program.spirv, screenResources(textureCount));
     // The sample passes (sample_passes.h); of the resolve passes only those of the frame's filter.
     vk::ComputeLayout sampleResources(kSampleBindingCount);
     sampleResources.pushConstantSize = sizeof(SamplePassPush);
@@ -195,17 +195,37 @@ bool FrameRenderer::createPipelines() {
         samplePipelines[pass] = {store.compute(samplePassSpirv.back(), sampleResources), 0};
     }
     if (!store.makeRequested(error)) return fail(error);
+    for (SurfaceProgram& p : programs) p.lightingPipeline = store.compute(p.lightingSpirv, lightingResources(textureCount));
+    for (ScreenProgram& program : screenPrograms) program.pipeline = store.compute(program.spirv, screenResources(textureCount));
+    store.makeRequestedInBackground();
+    pipelinesPending = true;
     stats.computePipelines = int(programs.size() + screenPrograms.size() + samplePipelines.size());
-    stats.pipelinesMade = store.madeThisFrame();
-    stats.pipelinesKept = store.usedThisFrame() - store.madeThisFrame();
     return true;
 }
 
-// Descriptor sets: one per surface instance for each pass (its uniform block differs), one per
-// screen instance, and one for all the sample passes.
+// Waits for the pipelines made in the background, then makes their descriptor sets.
+bool FrameRenderer::finishPipelines() {
+    if (!pipelinesPending) return true;
+    const auto t0 = Clock::now();
+    pipelinesPending = false;
+    PipelineStore& store = *state.pipelines;
+    const bool ok = store.finishBackground(error);
+    stats.setupMs += msSince(t0);
+    stats.pipelinesMade = store.madeThisFrame();
+    stats.pipelinesKept = store.usedThisFrame() - store.madeThisFrame();
+    return ok ? createShadingSets() : fail(error);
+}
+
+std::vector<const vk::SampledImage*> FrameRenderer::sampledImages() const {
+    std::vector<const vk::SampledImage*> images;
+    for (const vk::SampledImage& im : fo.images) images.push_back(&im);
+    return images;
+}
+
+// Descriptor sets of the geometry passes (one per surface instance: its uniform block differs)
+// and one for all the sample passes.
 bool FrameRenderer::createDescriptorSets() {
-    std::vector<const vk::SampledImage*> imagePtrs;
-    for (const vk::SampledImage& im : fo.images) imagePtrs.push_back(&im);
+    const std::vector<const vk::SampledImage*> imagePtrs = sampledImages();
     const vk::Buffer* gbufferBindings[kGBufferBindingCount] = {};  // a binding left unfilled is reported missing
     gbufferBindings[kGBufferBindVertices] = buf.vertices;
     gbufferBindings[kGBufferBindIndices] = buf.indices;
@@ -214,6 +234,44 @@ bool FrameRenderer::createDescriptorSets() {
     gbufferBindings[kGBufferBindMatrices] = buf.matrices;
     gbufferBindings[kGBufferBindTables] = buf.tables;
     gbufferBindings[kGBufferBindPeel] = buf.peel;
+    gbufferSet.resize(instances.size());
+    for (size_t k = 0; k < instances.size(); ++k) {
+        const SurfaceProgram& p = programs[instances[k].program];
+        fo.sets.emplace_back();
+        if (!vk::createStorageBufferSet(device, *p.gbufferPipeline, gbufferBindings, fo.sets.back(), error, &instances[k].ubo, imagePtrs))
+            return fail(error);
+        gbufferSet[k] = fo.sets.size() - 1;
+    }
+    const vk::Buffer* sampleBindings[kSampleBindingCount];
+    sampleBindings[kBindGBuffer] = buf.gbuffer;
+    sampleBindings[kBindColor] = buf.color;
+    sampleBindings[kBindRepresentative] = buf.representative;
+    sampleBindings[kBindCounts] = buf.counts;
+    sampleBindings[kBindLists] = buf.lists;
+    sampleBindings[kBindCells] = buf.cells;
+    sampleBindings[kBindAccum] = buf.accum;
+    sampleBindings[kBindOpaque] = buf.opaque;
+    sampleBindings[kBindNearestZ] = buf.nearestZ;
+    sampleBindings[kBindWeights] = buf.weights;
+    sampleBindings[kBindPixels] = buf.pixels;
+    sampleBindings[kBindPixelZ] = buf.pixelZ;
+    sampleBindings[kBindShaded] = buf.shaded;
+    sampleBindings[kBindRefine] = buf.refine;
+    sampleBindings[kBindSurface] = buf.surface;
+    sampleBindings[kBindRows] = buf.rows;
+    sampleBindings[kBindRowExtras] = buf.rowExtras;
+    for (auto& [pass, pipeAndSet] : samplePipelines) {
+        fo.sets.emplace_back();
+        if (!vk::createStorageBufferSet(device, *pipeAndSet.first, sampleBindings, fo.sets.back(), error)) return fail(error);
+        pipeAndSet.second = fo.sets.size() - 1;
+    }
+    return true;
+}
+
+// Descriptor sets of the lighting passes (one per surface instance) and the screen passes (one
+// per instance), once their pipelines are made.
+bool FrameRenderer::createShadingSets() {
+    const std::vector<const vk::SampledImage*> imagePtrs = sampledImages();
     const vk::Buffer* lightingBindings[kLightingBindingCount] = {};
     lightingBindings[kLightingBindGBuffer] = buf.gbuffer;
     lightingBindings[kLightingBindLists] = buf.lists;
@@ -223,14 +281,9 @@ bool FrameRenderer::createDescriptorSets() {
     lightingBindings[kLightingBindTables] = buf.tables;
     lightingBindings[kLightingBindLights] = buf.lights;
     lightingBindings[kLightingBindLightParams] = buf.lightParams;
-    gbufferSet.resize(instances.size());
     lightingSet.resize(instances.size());
     for (size_t k = 0; k < instances.size(); ++k) {
         const SurfaceProgram& p = programs[instances[k].program];
-        fo.sets.emplace_back();
-        if (!vk::createStorageBufferSet(device, *p.gbufferPipeline, gbufferBindings, fo.sets.back(), error, &instances[k].ubo, imagePtrs))
-            return fail(error);
-        gbufferSet[k] = fo.sets.size() - 1;
         fo.sets.emplace_back();
         if (!vk::createStorageBufferSet(device, *p.lightingPipeline, lightingBindings, fo.sets.back(), error, &instances[k].ubo, imagePtrs))
             return fail(error);
@@ -257,29 +310,6 @@ bool FrameRenderer::createDescriptorSets() {
                                         fo.sets.back(), error, si->ubo, imagePtrs))
             return fail(error);
         si->set = fo.sets.size() - 1;
-    }
-    const vk::Buffer* sampleBindings[kSampleBindingCount];
-    sampleBindings[kBindGBuffer] = buf.gbuffer;
-    sampleBindings[kBindColor] = buf.color;
-    sampleBindings[kBindRepresentative] = buf.representative;
-    sampleBindings[kBindCounts] = buf.counts;
-    sampleBindings[kBindLists] = buf.lists;
-    sampleBindings[kBindCells] = buf.cells;
-    sampleBindings[kBindAccum] = buf.accum;
-    sampleBindings[kBindOpaque] = buf.opaque;
-    sampleBindings[kBindNearestZ] = buf.nearestZ;
-    sampleBindings[kBindWeights] = buf.weights;
-    sampleBindings[kBindPixels] = buf.pixels;
-    sampleBindings[kBindPixelZ] = buf.pixelZ;
-    sampleBindings[kBindShaded] = buf.shaded;
-    sampleBindings[kBindRefine] = buf.refine;
-    sampleBindings[kBindSurface] = buf.surface;
-    sampleBindings[kBindRows] = buf.rows;
-    sampleBindings[kBindRowExtras] = buf.rowExtras;
-    for (auto& [pass, pipeAndSet] : samplePipelines) {
-        fo.sets.emplace_back();
-        if (!vk::createStorageBufferSet(device, *pipeAndSet.first, sampleBindings, fo.sets.back(), error)) return fail(error);
-        pipeAndSet.second = fo.sets.size() - 1;
     }
     return true;
 }
@@ -545,6 +575,7 @@ bool FrameRenderer::renderLayer(int layer, int& layers, bool& more) {
         samplePass(cmd, SamplePass::Refine);
         vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
     };
+    if (!finishPipelines()) return false;
     if (!submitPasses({{&stats.sharingMs, scatter(0)}, {&stats.lightingMs, light(ranges0)}, {&stats.sharingMs, refine}}))
         return fail(error);
     const int cellPoints = total;

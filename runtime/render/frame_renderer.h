@@ -259,6 +259,7 @@ class FrameRenderer {
 public:
     FrameRenderer(RendererState& state, const scene::Frame& frame, const std::string& baseDir);
     FrameResult run();
+    ~FrameRenderer();  // waits for the pipelines still being made for it
 
 private:
     bool fail(std::string e);
@@ -298,6 +299,9 @@ private:
     bool createImages();
     bool createPipelines();
     bool createDescriptorSets();
+    bool finishPipelines();
+    bool createShadingSets();
+    std::vector<const vk::SampledImage*> sampledImages() const;
     bool renderBuckets();
     bool renderLayer(int layer, int& layers, bool& more);
     bool drawLayer(int layer);
@@ -371,6 +375,7 @@ private:
     std::vector<size_t> gbufferSet, lightingSet;  // per instance, in fo.sets
     std::map<SamplePass, std::pair<const vk::ComputePipeline*, size_t>> samplePipelines;  // pipeline, set
     std::deque<std::vector<uint32_t>> samplePassSpirv;
+    bool pipelinesPending = false;  // the lighting and screen pipelines are being made in the background
     GBufferPush push{};
     SamplePassPush sp{};
     const Bucket* bucket = nullptr;

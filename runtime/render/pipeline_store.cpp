@@ -37,10 +37,13 @@ private:
 }  // namespace
 
 PipelineStore::~PipelineStore() {
+    if (background_) background_->thread.join();
     for (auto& [key, e] : entries_) vk::destroyComputePipeline(device_, *e.pipeline);
 }
 
 void PipelineStore::beginFrame() {
+    std::string ignored;  // a batch a failed frame left in the background
+    finishBackground(ignored);
     ++frame_;
     madeThisFrame_ = usedThisFrame_ = 0;
     for (auto it = entries_.begin(); it != entries_.end();) {
@@ -101,25 +104,56 @@ const vk::GraphicsPipeline* PipelineStore::graphics(const vk::GraphicsPipelineDe
     return e.pipeline.get();
 }
 
-bool PipelineStore::makeRequested(std::string& error) {
-    std::vector<char> ok(requested_.size(), 0);
-    std::vector<std::string> errors(requested_.size());
-    forEachOnEveryCore(requested_.size(), [&](size_t k) { ok[k] = requested_[k](errors[k]) ? 1 : 0; });
+std::unique_ptr<PipelineStore::Batch> PipelineStore::takeRequested() {
+    auto batch = std::make_unique<Batch>();
+    batch->jobs = std::move(requested_);
+    batch->keys = std::move(requestedKeys_);
+    requested_.clear();
+    requestedKeys_.clear();
+    batch->ok.assign(batch->jobs.size(), 0);
+    batch->errors.resize(batch->jobs.size());
+    return batch;
+}
+
+void PipelineStore::make(Batch& batch) {
+    forEachOnEveryCore(batch.jobs.size(), [&](size_t k) { batch.ok[k] = batch.jobs[k](batch.errors[k]) ? 1 : 0; });
+}
+
+// Counts what a batch made and forgets what it could not make.
+bool PipelineStore::settle(Batch& batch, std::string& error) {
     bool all = true;
-    for (size_t k = 0; k < requested_.size(); ++k) {
-        if (ok[k]) {
+    for (size_t k = 0; k < batch.jobs.size(); ++k) {
+        if (batch.ok[k]) {
             ++madeThisFrame_;
             continue;
         }
-        if (all) error = errors[k];
+        if (all) error = batch.errors[k];
         all = false;
-        auto it = entries_.find(requestedKeys_[k]);
+        auto it = entries_.find(batch.keys[k]);
         vk::destroyComputePipeline(device_, *it->second.pipeline);  // what a failed creation left
         entries_.erase(it);
     }
-    requested_.clear();
-    requestedKeys_.clear();
     return all;
+}
+
+bool PipelineStore::makeRequested(std::string& error) {
+    std::unique_ptr<Batch> batch = takeRequested();
+    make(*batch);
+    return settle(*batch, error);
+}
+
+void PipelineStore::makeRequestedInBackground() {
+    background_ = takeRequested();
+    Batch* batch = background_.get();
+    batch->thread = std::thread([batch] { make(*batch); });
+}
+
+bool PipelineStore::finishBackground(std::string& error) {
+    if (!background_) return true;
+    background_->thread.join();
+    const bool ok = settle(*background_, error);
+    background_.reset();
+    return ok;
 }
 
 }  // namespace shadetree::render

@@ -11,6 +11,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "runtime/vk/pipelines.h"
@@ -36,6 +37,11 @@ public:
     // Makes the pipelines requested since the last call, on every core (lavapipe
     // compiles each one); false with the first error, and the failed ones are forgotten.
     bool makeRequested(std::string& error);
+    // The same on a thread of its own while the caller goes on (pipeline creation may run beside
+    // other Vulkan work); those pipelines must not be used before finishBackground(), which
+    // waits for them. At most one batch is in the background at a time.
+    void makeRequestedInBackground();
+    bool finishBackground(std::string& error);
 
     int madeThisFrame() const { return madeThisFrame_; }
     int usedThisFrame() const { return usedThisFrame_; }
@@ -45,13 +51,24 @@ private:
         std::unique_ptr<vk::GraphicsPipeline> pipeline;  // a compute pipeline is one with no graphics stages
         uint64_t lastFrame = 0;
     };
+    struct Batch {
+        std::vector<std::function<bool(std::string&)>> jobs;
+        std::vector<std::string> keys;
+        std::vector<char> ok;
+        std::vector<std::string> errors;
+        std::thread thread;  // making them, for a background batch
+    };
     Entry& find(const std::string& key);
+    std::unique_ptr<Batch> takeRequested();
+    static void make(Batch& batch);
+    bool settle(Batch& batch, std::string& error);
 
     const vk::Device& device_;
     VkPipelineCache cache_;
     std::map<std::string, Entry> entries_;
     std::vector<std::function<bool(std::string&)>> requested_;
     std::vector<std::string> requestedKeys_;
+    std::unique_ptr<Batch> background_;
     uint64_t frame_ = 0;
     int madeThisFrame_ = 0, usedThisFrame_ = 0;
 };

@@ -64,6 +64,11 @@ FrameResult Renderer::render(const scene::Frame& frame, const std::string& baseD
 FrameRenderer::FrameRenderer(RendererState& s, const scene::Frame& f, const std::string& dir)
     : state(s), device(s.device), frame(f), cam(f.camera), baseDir(dir), stats(result.stats), fo(s.device) {}
 
+FrameRenderer::~FrameRenderer() {
+    std::string ignored;  // a frame that failed before it needed them
+    if (pipelinesPending) state.pipelines->finishBackground(ignored);
+}
+
 bool FrameRenderer::fail(std::string e) {
     result.ok = false;
     result.error = std::move(e);
