@@ -615,36 +615,20 @@ std::string lightField(const std::string& light, LightRecordField f) {
            "xyzw"[f % 4];
 }
 
-// rsl_evalLight: a non-ambient light's result at (Ps, Ns). The first `cached`
-// lights keep their result at the point they last ran at (a light shader is a
-// function of Ps and Ns), so diffuse(), specular() and the illuminance loops
-// of one shading point run each light once.
-std::string lightCache(int cached) {
-    std::string s;
-    const std::string n = std::to_string(cached);
-    if (cached > 0)
-        s += "vec3 rsl_cachedL[" + n + "], rsl_cachedCl[" + n + "], rsl_cachedOl[" + n + "];\n"
-             "bool rsl_cached[" + n + "], rsl_cachedLit[" + n + "];\n"
-             "bool rsl_cacheSet = false;\nvec3 rsl_cacheP, rsl_cacheN;\n";
-    s += "bool rsl_evalLight(int light, vec3 Ps, vec3 Ns, out vec3 L, out vec3 Cl, out vec3 Ol)\n{\n"
-         "    if (" + lightField("light", kLightAmbient) + " != 0.0) { L = Cl = Ol = vec3(0.0); return false; }\n";
-    if (cached > 0)
-        s += "    if (!rsl_cacheSet || Ps != rsl_cacheP || Ns != rsl_cacheN) {\n"
-             "        rsl_cacheSet = true;\n        rsl_cacheP = Ps;\n        rsl_cacheN = Ns;\n"
-             "        for (int k = 0; k < " + n + "; ++k) rsl_cached[k] = false;\n    }\n"
-             "    if (light < " + n + ") {\n"
-             "        if (!rsl_cached[light]) {\n"
-             "            rsl_cachedLit[light] = rsl_runLight(light, Ps, Ns, rsl_cachedL[light], rsl_cachedCl[light], rsl_cachedOl[light]);\n"
-             "            rsl_cached[light] = true;\n        }\n"
-             "        L = rsl_cachedL[light];\n        Cl = rsl_cachedCl[light];\n        Ol = rsl_cachedOl[light];\n"
-             "        return rsl_cachedLit[light];\n    }\n";
-    return s + "    return rsl_runLight(light, Ps, Ns, L, Cl, Ol);\n}\n";
+// rsl_evalLight: a non-ambient light's result at (Ps, Ns). diffuse(), specular()
+// and the illuminance loops of a shading point each run the lights again:
+// keeping their results in private arrays was slower on lavapipe, for point
+// lights and shadowed spot lights alike (the arrays live in memory there).
+std::string evalLight() {
+    return "bool rsl_evalLight(int light, vec3 Ps, vec3 Ns, out vec3 L, out vec3 Cl, out vec3 Ol)\n{\n"
+           "    if (" + lightField("light", kLightAmbient) + " != 0.0) { L = Cl = Ol = vec3(0.0); return false; }\n"
+           "    return rsl_runLight(light, Ps, Ns, L, Cl, Ol);\n}\n";
 }
 
 }  // namespace
 
 std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& material, const GBufferLayout& layout,
-                                  const std::vector<const EmittedShader*>& lights, int textureCount, int cachedLights) {
+                                  const std::vector<const EmittedShader*>& lights, int textureCount) {
     const std::string& P = m.prefix;
     std::vector<const EmittedShader*> modules = lights;
     modules.push_back(&m);
@@ -699,10 +683,8 @@ std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& 
         s += "        L = g.L;\n        Cl = g.Cl;\n        Ol = g.Ol;\n        lit = g.lit;\n    }\n";
     }
     s += "    rsl_spaceRow = savedRow;\n    rsl_shaderMatrix = savedMatrix;\n    return lit;\n}\n";
-    // lightsource() reads the parameters of the light that last ran: with it, every light runs each time.
     std::vector<MessageHook> hooks = messageHooks(modules);
-    if (std::any_of(hooks.begin(), hooks.end(), [](const MessageHook& h) { return h.function == "lightsource"; })) cachedLights = 0;
-    s += lightCache(std::clamp(cachedLights, 0, kMaxCachedLights));
+    s += evalLight();
     s += "vec3 rsl_ambientLight(vec3 Ps, vec3 Ns)\n{\n    vec3 sum = vec3(0.0);\n"
          "    for (int i = 0; i < rsl_push.lightCount; ++i)\n    {\n"
          "        if (" + lightField("i", kLightAmbient) + " == 0.0) continue;\n        vec3 L, Cl, Ol;\n"

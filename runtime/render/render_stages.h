@@ -83,14 +83,9 @@ std::string rendererTessEvaluationStage(const sl::EmittedShader& displacement, c
                                         const MaterialLayout& material, int textureCount = 0);
 // A surface's lighting pass with the scene's light shaders linked in;
 // lights[k] must have been emitted with prefix "L<k>_".
-// `cachedLights`: how many of the frame's lights keep their result at the
-// shading point they last ran at (diffuse(), specular() and the illuminance
-// loops of one point then run each light once); 0 for none.
 std::string rendererLightingStage(const sl::EmittedShader& lighting, const MaterialLayout& material,
                                   const GBufferLayout& layout, const std::vector<const sl::EmittedShader*>& lights,
-                                  int textureCount = 0, int cachedLights = 0);
-// The most lights a lighting stage keeps results of (private memory per invocation).
-inline constexpr int kMaxCachedLights = 256;
+                                  int textureCount = 0);
 
 // The screen passes (docs/renderer.md).
 // Atmosphere: a volume shader over the G-buffer samples whose object's entry

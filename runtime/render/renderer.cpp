@@ -328,8 +328,8 @@ bool FrameRenderer::compileStages() {
                                                    p.displacement ? &p.displacementGBuffer : nullptr, p.displacementMovesP),
                           sl::ShaderStage::Fragment, "G-buffer stage of '" + p.shader->shader->name + "'", p.gbufferSpirv,
                           error, cache) ||
-            !compileStage(rendererLightingStage(p.lighting, p.layout, gbLayout, lightModules, textureCount,
-                                                                         int(frame.lights.size())), sl::ShaderStage::Compute,
+            !compileStage(rendererLightingStage(p.lighting, p.layout, gbLayout, lightModules, textureCount),
+                          sl::ShaderStage::Compute,
                           "lighting stage of '" + p.shader->shader->name + "'", p.lightingSpirv, error, cache))
             return fail(error);
         if (p.displacementMovesP &&

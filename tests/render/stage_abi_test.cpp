@@ -261,7 +261,7 @@ TEST_F(StageAbi, LightingPassAgreesWithTheContract) {
     const MaterialLayout material = materialLayout(surface, lighting);
     const GBufferLayout layout = gbufferLayout(gbufferGlobals(lighting), material.extras.stride);
     expectAllBindings(kLightingPass, checkStage(kLightingPass, "lighting",
-                                                rendererLightingStage(lighting, material, layout, {&point, &spot}, kTextures, 2),
+                                                rendererLightingStage(lighting, material, layout, {&point, &spot}, kTextures),
                                                 ShaderStage::Compute));
 }
 
