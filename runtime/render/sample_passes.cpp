@@ -5,6 +5,11 @@
 namespace shadetree::render {
 namespace {
 
+// Work group sizes: per sample, and per pixel (a square). lavapipe runs a work
+// group as one call of its compiled shader, so larger groups cost less per sample.
+constexpr int kSampleGroup = 64;
+constexpr int kPixelGroup = 8;
+
 // The GLSL block below lists SamplePassPush's fields in order.
 static_assert(sizeof(SamplePassPush) == 20 * sizeof(int), "SamplePassPush and the passes' push block differ");
 
@@ -53,10 +58,17 @@ int materialOf(int s) { return surface[s] < 0 ? -1 : cells[surface[s]].w; }
 // coordinates) for an object: the sample nearest the cell's centre that it
 // covers (an object has one material), the first in scan order among equals; -1
 // when none does. Buckets start on cell boundaries, so a cell lies wholly in
-// one bucket and the choice is the same in every bucket.
+// one bucket and the choice is the same in every bucket. Cells are a power of
+// two a side, so the first of the samples nearest the centre is at
+// (size - 1) / 2: where the object covers it (inside a surface, nearly
+// always) it is the answer without looking at the rest of the cell.
 constexpr const char* kFindRepresentative = R"(
 int findRepresentative(ivec2 cell, ivec2 size, int object)
 {
+    ivec2 middle = cell + (size - 1) / 2;
+    if (middle.x >= 0 && middle.y >= 0 && middle.x < push.width && middle.y < push.height &&
+        objectOf(middle.y * push.width + middle.x) == object)
+        return middle.y * push.width + middle.x;
     int best = -1;
     float bestDistance = 1e30;
     vec2 centre = vec2(size) * 0.5;
@@ -356,16 +368,16 @@ const char* samplePassName(SamplePass pass) {
 
 std::string samplePassGlsl(SamplePass pass) {
     switch (pass) {
-        case SamplePass::Surfaces: return header(64, 1) + kSurfaces;
-        case SamplePass::Elect: return header(64, 1) + kFindRepresentative + kElect;
-        case SamplePass::Scatter: return header(64, 1) + kScatter;
-        case SamplePass::Contrast: return header(64, 1) + kFindRepresentative + kContrast;
-        case SamplePass::Refine: return header(64, 1) + kFindRepresentative + kRefine;
-        case SamplePass::Spread: return header(64, 1) + kFindRepresentative + kSpread;
-        case SamplePass::Composite: return header(64, 1) + kComposite;
-        case SamplePass::Resolve: return header(8, 8) + kLayered + kResolve;
-        case SamplePass::ResolveRows: return header(8, 8) + kLayered + kResolveRows;
-        case SamplePass::ResolveColumns: return header(8, 8) + kLayered + kResolveColumns;
+        case SamplePass::Surfaces: return header(kSampleGroup, 1) + kSurfaces;
+        case SamplePass::Elect: return header(kSampleGroup, 1) + kFindRepresentative + kElect;
+        case SamplePass::Scatter: return header(kSampleGroup, 1) + kScatter;
+        case SamplePass::Contrast: return header(kSampleGroup, 1) + kFindRepresentative + kContrast;
+        case SamplePass::Refine: return header(kSampleGroup, 1) + kFindRepresentative + kRefine;
+        case SamplePass::Spread: return header(kSampleGroup, 1) + kFindRepresentative + kSpread;
+        case SamplePass::Composite: return header(kSampleGroup, 1) + kComposite;
+        case SamplePass::Resolve: return header(kPixelGroup, kPixelGroup) + kLayered + kResolve;
+        case SamplePass::ResolveRows: return header(kPixelGroup, kPixelGroup) + kLayered + kResolveRows;
+        case SamplePass::ResolveColumns: return header(kPixelGroup, kPixelGroup) + kLayered + kResolveColumns;
     }
     return {};
 }
@@ -373,11 +385,11 @@ std::string samplePassGlsl(SamplePass pass) {
 void samplePassGroups(SamplePass pass, const SamplePassPush& push, unsigned groups[3]) {
     groups[2] = 1;
     if (pass == SamplePass::Resolve || pass == SamplePass::ResolveColumns || pass == SamplePass::ResolveRows) {
-        groups[0] = unsigned(push.pixelsWide + 7) / 8;
-        groups[1] = unsigned((pass == SamplePass::ResolveRows ? push.height : push.pixelsHigh) + 7) / 8;
+        groups[0] = unsigned(push.pixelsWide + kPixelGroup - 1) / kPixelGroup;
+        groups[1] = unsigned((pass == SamplePass::ResolveRows ? push.height : push.pixelsHigh) + kPixelGroup - 1) / kPixelGroup;
         return;
     }
-    groups[0] = unsigned(push.width * push.height + 63) / 64;
+    groups[0] = unsigned(push.width * push.height + kSampleGroup - 1) / kSampleGroup;
     groups[1] = 1;
 }
 
