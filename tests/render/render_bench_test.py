@@ -60,11 +60,12 @@ frame 1: 1 materials, 0 lights, 100 triangles, 1x1 samples per pixel
 frame 2: 3 materials, 2 lights, 5000 triangles, 4x2 samples per pixel
   G-buffer: 60 bytes per sample: material object P Os N
   times (ms): compile 10.0, setup 20.0, depth 30.0, G-buffer 40.0, lighting 50.5, newpass 7.5
+  pass times: GPU timestamps; submitting and waiting took 1.5 ms more
 """
         passes, frame, device = bench.parse_stats(stdout)
         self.assertEqual(passes, {"compile": 11.0, "setup": 22.0, "depth": 33.0, "G-buffer": 44.0,
                                   "lighting": 50.5, "newpass": 7.5})
-        self.assertEqual(frame, {"triangles": 5000, "samples": "4x2", "gbuffer_bytes": 60})
+        self.assertEqual(frame, {"triangles": 5000, "samples": "4x2", "gbuffer_bytes": 60, "timer": "GPU timestamps"})
         self.assertEqual(device, "llvmpipe (LLVM 15.0.6, 256 bits) (Vulkan 1.3.230)")
 
     def test_the_aqsis_variant_changes_only_the_final_frame(self):
