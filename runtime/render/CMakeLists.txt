@@ -20,6 +20,8 @@ add_library(shadetree_render STATIC
   sample_passes.cpp
   pipeline_store.cpp
   parallel.cpp
+  mesh_cache.cpp
+  buffer_pool.cpp
   render_stages.cpp
 )
 target_include_directories(shadetree_render PUBLIC ${PROJECT_SOURCE_DIR})

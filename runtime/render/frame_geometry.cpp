@@ -113,7 +113,8 @@ void FrameRenderer::putVertexRecords(const geometry::Mesh& mesh, const SurfaceIn
 // Every primitive tessellated into the vertex and index buffers, its chunks of triangles as draws.
 bool FrameRenderer::buildGeometry() {
     // Tessellation is independent per primitive: on every core, then assembled in order.
-    std::vector<geometry::TessellationResult> meshes(frame.primitives.size());
+    std::vector<MeshCache::Mesh> meshes(frame.primitives.size());
+    state.meshes.beginFrame();
     forEachOnEveryCore(frame.primitives.size(), [&](size_t i) {
         const scene::Primitive& prim = frame.primitives[i];
         geometry::Dicing dicing;
@@ -123,8 +124,10 @@ bool FrameRenderer::buildGeometry() {
         // A displaced primitive is diced by length (geometry::Dicing says why); the
         // tessellation stages cut its triangles to micropolygons of the shading rate.
         dicing.displaced = programs[instances[primitiveInstance[i]].program].displacementMovesP;
-        meshes[i] = geometry::tessellate(prim, dicing);
+        meshes[i] = state.meshes.tessellate(prim, dicing);
     });
+    stats.meshesKept = state.meshes.keptThisFrame();
+    stats.meshesMade = int(frame.primitives.size()) - stats.meshesKept;
     displacementBound.assign(frame.primitives.size(), 0.0f);
     for (size_t i = 0; i < frame.primitives.size(); ++i) {
         const scene::Primitive& prim = frame.primitives[i];
@@ -145,7 +148,7 @@ bool FrameRenderer::buildGeometry() {
         putMatrix(objects, objectToCamera);
         putMatrix(objects, glm::inverse(objectToCamera));
         const SurfaceProgram& program = programs[instances[primitiveInstance[i]].program];
-        const geometry::TessellationResult& t = meshes[i];
+        const geometry::TessellationResult& t = *meshes[i];
         for (const std::string& w : t.warnings) result.warnings.push_back(w);
         if (!t.ok) return fail(t.error);
         const geometry::Mesh& mesh = t.mesh;

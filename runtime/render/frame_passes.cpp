@@ -72,9 +72,10 @@ vk::ComputeLayout screenResources(int textureCount) {
 // The frame's buffers: the scene's (with their data), and a bucket's per-sample ones.
 bool FrameRenderer::createBuffers() {
     auto buffer = [&](size_t bytes, VkBufferUsageFlags usage, const void* data) -> vk::Buffer* {
-        fo.buffers.emplace_back();
-        vk::Buffer& b = fo.buffers.back();
-        if (!vk::createBuffer(device, std::max<size_t>(bytes, 16), usage, b, error)) return nullptr;
+        const BufferPool::Key key{std::max<size_t>(bytes, 16), usage};
+        fo.buffers.emplace_back(key, vk::Buffer{});
+        vk::Buffer& b = fo.buffers.back().second;
+        if (!fo.pool.take(key.first, key.second, b, error)) return nullptr;
         // Buffers without data are filled or written by the GPU before they are read.
         if (data) {
             std::memcpy(b.mapped, data, bytes);
@@ -127,6 +128,8 @@ bool FrameRenderer::createBuffers() {
         si->ubo = buffer(si->bound.uniforms.size(), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, si->bound.uniforms.data());
         if (!si->ubo) return fail(error);
     }
+    stats.buffersMade = fo.pool.madeThisFrame();
+    stats.buffersKept = fo.pool.keptThisFrame();
     return true;
 }
 

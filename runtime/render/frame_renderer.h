@@ -29,8 +29,10 @@
 #include "compiler/spirv.h"
 #include "runtime/geometry/mesh.h"
 #include "runtime/render/buckets.h"
+#include "runtime/render/buffer_pool.h"
 #include "runtime/render/camera.h"
 #include "runtime/render/disk_cache.h"
+#include "runtime/render/mesh_cache.h"
 #include "runtime/render/pipeline_store.h"
 #include "runtime/render/pixel_filter.h"
 #include "runtime/render/renderer.h"
@@ -67,6 +69,8 @@ struct RendererState {
     VkPipelineCache pipelineCache = VK_NULL_HANDLE;  // null when the driver has none
     std::map<std::vector<std::string>, std::unique_ptr<ShaderLibrary>> libraries;  // by search path
     std::unique_ptr<PipelineStore> pipelines;
+    std::unique_ptr<BufferPool> buffers;
+    MeshCache meshes;
     vk::GpuTimer gpuTimer;  // times each submission of the passes (no pool: the device has no timestamps)
 
     RendererState(const vk::Device& d, RenderOptions o) : device(d), options(std::move(o)) {
@@ -83,11 +87,13 @@ struct RendererState {
             if (vkCreatePipelineCache(device.device, &info, nullptr, &pipelineCache) != VK_SUCCESS) pipelineCache = VK_NULL_HANDLE;
         }
         pipelines = std::make_unique<PipelineStore>(device, pipelineCache);
+        buffers = std::make_unique<BufferPool>(device);
         std::string ignored;  // without a query pool the passes are timed by the wall clock
         vk::createGpuTimer(device, kMaxPassesPerSubmission + 1, gpuTimer, ignored);
     }
     ~RendererState() {
         pipelines.reset();
+        buffers.reset();
         vk::destroyGpuTimer(device, gpuTimer);
         if (!pipelineCache) return;
         size_t size = 0;
@@ -203,16 +209,18 @@ struct ScreenInstance {
 };
 
 // Every Vulkan object of a frame, freed in reverse whatever happens.
+// Its buffers go back to the renderer's BufferPool.
 struct FrameObjects {
     const vk::Device& device;
-    std::deque<vk::Buffer> buffers;  // a deque: pointers to its buffers stay valid as it grows
+    BufferPool& pool;
+    std::deque<std::pair<BufferPool::Key, vk::Buffer>> buffers;  // a deque: pointers to them stay valid as it grows
     std::deque<vk::DescriptorSet> sets;
     std::vector<vk::SampledImage> images;
     vk::DepthTarget depth;
-    explicit FrameObjects(const vk::Device& d) : device(d) {}
+    FrameObjects(const vk::Device& d, BufferPool& p) : device(d), pool(p) {}
     ~FrameObjects() {
         for (vk::DescriptorSet& s : sets) vk::destroyDescriptorSet(device, s);
-        for (vk::Buffer& b : buffers) vk::destroyBuffer(device, b);
+        pool.endFrame(std::vector<std::pair<BufferPool::Key, vk::Buffer>>(buffers.begin(), buffers.end()));
         for (vk::SampledImage& im : images) vk::destroySampledImage(device, im);
         vk::destroyDepthTarget(device, depth);
     }

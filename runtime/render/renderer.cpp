@@ -62,7 +62,7 @@ FrameResult Renderer::render(const scene::Frame& frame, const std::string& baseD
 }
 
 FrameRenderer::FrameRenderer(RendererState& s, const scene::Frame& f, const std::string& dir)
-    : state(s), device(s.device), frame(f), cam(f.camera), baseDir(dir), stats(result.stats), fo(s.device) {}
+    : state(s), device(s.device), frame(f), cam(f.camera), baseDir(dir), stats(result.stats), fo(s.device, *s.buffers) {}
 
 FrameRenderer::~FrameRenderer() {
     std::string ignored;  // a frame that failed before it needed them

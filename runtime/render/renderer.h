@@ -36,6 +36,8 @@ struct RenderStats {
     int graphicsPipelines = 0, computePipelines = 0;
     int pipelinesMade = 0;  // distinct pipelines made for this frame
     int pipelinesKept = 0;  // and those kept from earlier frames
+    int meshesMade = 0, meshesKept = 0;
+    int buffersMade = 0, buffersKept = 0;  // GPU buffers made for this frame, and kept from the previous one  // primitives tessellated for this frame, and taken from earlier frames
     int samplesX = 0, samplesY = 0;          // the sample grid
     size_t triangles = 0;
     int tessellatedPrimitives = 0;  // true displacement: through the tessellation stages

@@ -776,6 +776,39 @@ FrameEnd
         self.assertEqual(self.run_slrender("alone.rib").returncode, 0)
         self.assertEqual(self.pixels("f3.exr"), self.pixels("alone.exr"))
 
+    def test_later_frames_keep_meshes_and_buffers_where_nothing_they_depend_on_changed(self):
+        self.write("world.rib", 'Surface "plastic"\nSphere 1 -1 1 360\nTranslate 1 0 1\nCylinder 0.5 -0.5 0.5 360\n')
+        frame = """FrameBegin {n}
+Format 48 32 1
+Display "f{n}.exr" "exr" "rgba"
+Projection "perspective" "fov" [40]
+Translate 0 0 {z}
+WorldBegin
+  LightSource "{light}" 1
+  ReadArchive "world.rib"
+WorldEnd
+FrameEnd
+"""
+        frames = [frame.format(n=1, z=5, light="distantlight"), frame.format(n=2, z=5, light="pointlight"),
+                  frame.format(n=3, z=6, light="pointlight")]
+        self.write("frames.rib", "".join(frames))
+        r = self.run_slrender("frames.rib", "--stats")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        meshes = [l.strip() for l in r.stdout.splitlines() if l.strip().startswith("meshes:")]
+        buffers = [l.strip() for l in r.stdout.splitlines() if l.strip().startswith("buffers:")]
+        self.assertEqual(meshes[0], "meshes: 2 tessellated, 0 kept from earlier frames")
+        # Another light, the same primitives and camera: the meshes are kept.
+        self.assertEqual(meshes[1], "meshes: 0 tessellated, 2 kept from earlier frames")
+        # The camera moved: diced again.
+        self.assertEqual(meshes[2], "meshes: 2 tessellated, 0 kept from earlier frames")
+        self.assertTrue(buffers[0].endswith(" made, 0 kept from the frame before"), buffers)
+        kept = int(buffers[1].split(",")[1].split()[0])
+        self.assertGreater(kept, 10, buffers)  # the per-sample buffers, of the same sizes
+        # What kept meshes and buffers render is what fresh ones do.
+        self.write("alone.rib", frames[1].replace('"f2.exr"', '"alone.exr"'))
+        self.assertEqual(self.run_slrender("alone.rib").returncode, 0)
+        self.assertEqual(self.pixels("f2.exr"), self.pixels("alone.exr"))
+
     def test_the_same_scene_gives_the_same_bytes(self):
         self.write("ok.rib", SCENE.format(surface="plastic"))
         self.assertEqual(self.run_slrender("ok.rib", "-o", "a.exr").returncode, 0)
