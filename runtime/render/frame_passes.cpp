@@ -237,6 +237,7 @@ bool FrameRenderer::createDescriptorSets() {
     gbufferBindings[kGBufferBindMatrices] = buf.matrices;
     gbufferBindings[kGBufferBindTables] = buf.tables;
     gbufferBindings[kGBufferBindPeel] = buf.peel;
+    gbufferBindings[kGBufferBindSurface] = buf.surface;
     gbufferSet.resize(instances.size());
     for (size_t k = 0; k < instances.size(); ++k) {
         const SurfaceProgram& p = programs[instances[k].program];
@@ -299,6 +300,7 @@ bool FrameRenderer::createShadingSets() {
         std::fill(std::begin(atmosphereBindings), std::end(atmosphereBindings), buf.gbuffer);
         atmosphereBindings[kAtmosphereBindGBuffer] = buf.gbuffer;
         atmosphereBindings[kAtmosphereBindColor] = buf.shaded;
+        atmosphereBindings[kAtmosphereBindSurface] = buf.surface;
         atmosphereBindings[kAtmosphereBindObjects] = buf.objects;
         atmosphereBindings[kAtmosphereBindMatrices] = buf.matrices;
         atmosphereBindings[kAtmosphereBindTables] = buf.tables;
@@ -515,16 +517,14 @@ bool FrameRenderer::drawLayer(int layer) {
         recordDraws(cmd, true, layer);
     };
     auto gbuffer = [&](VkCommandBuffer cmd) {
-        // Every sample starts as "no surface" (material -1).
-        vkCmdFillBuffer(cmd, buf.gbuffer->buffer, 0, VK_WHOLE_SIZE, bits(-1.0f));
+        // Every sample starts as "no surface" (object -1); the records of the others are written.
+        vkCmdFillBuffer(cmd, buf.surface->buffer, 0, VK_WHOLE_SIZE, 0xFFFFFFFFu);
         vkCmdFillBuffer(cmd, buf.refine->buffer, 0, VK_WHOLE_SIZE, 0);
         vk::writesToShaders(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT,
                             VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
         recordDraws(cmd, false, layer);
     };
     auto elect = [&](VkCommandBuffer cmd) {
-        samplePass(cmd, SamplePass::Surfaces);
-        computeToCompute(cmd);
         samplePass(cmd, SamplePass::Elect);
         vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
     };

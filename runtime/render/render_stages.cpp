@@ -525,6 +525,7 @@ std::string rendererGBufferStage(const EmittedShader& m, const MaterialLayout& m
     s += "layout(early_fragment_tests) in;\n";
     s += vertexBuffers();
     s += storageBuffer(kGBufferBindGBuffer, "", "RslGBuffer", "float", "rsl_gbuffer");
+    s += storageBuffer(kGBufferBindSurface, "writeonly", "RslSurface", "int", "rsl_surface");
     s += sceneBuffers();
     s += gbufferPushBlock();
     s += peelBuffer();
@@ -576,7 +577,10 @@ std::string rendererGBufferStage(const EmittedShader& m, const MaterialLayout& m
     s += "    " + P + "Globals before = g;\n";
     s += "    " + P + "shade(g, p);\n";
     // The record: what the lighting pass reads, as it was before shading.
-    s += "    int base = (int(gl_FragCoord.y) * rsl_push.width + int(gl_FragCoord.x)) * " + std::to_string(layout.stride()) + ";\n";
+    // The object in its compact buffer too: the passes after look at many samples' objects.
+    s += "    int rsl_at = int(gl_FragCoord.y) * rsl_push.width + int(gl_FragCoord.x);\n";
+    s += "    rsl_surface[rsl_at] = rsl_push.objectId;\n";
+    s += "    int base = rsl_at * " + std::to_string(layout.stride()) + ";\n";
     s += "    rsl_gbuffer[base] = float(rsl_push.materialId);\n    rsl_gbuffer[base + 1] = float(rsl_push.objectId);\n";
     s += "    if (rsl_push.peel != 0) rsl_peel[int(gl_FragCoord.y) * rsl_push.width + int(gl_FragCoord.x)] = gl_FragCoord.z;\n";
     for (const RecordField& f : layout.common.fields) {
@@ -772,6 +776,7 @@ std::string rendererVolumeStage(const EmittedShader& m, const GBufferLayout& lay
     s += "layout(local_size_x = 64) in;\n";
     s += storageBuffer(kAtmosphereBindGBuffer, "readonly", "RslGBuffer", "float", "rsl_gbuffer");
     s += storageBuffer(kAtmosphereBindColor, "", "RslColor", "vec4", "rsl_color");
+    s += storageBuffer(kAtmosphereBindSurface, "readonly", "RslSurface", "int", "rsl_surface");
     s += pushConstantBlockGlsl(kVolumePushMembers);
     s += screenPassCommon(m, textureCount);
     const RecordField* P = layout.common.find("P");
@@ -779,8 +784,8 @@ std::string rendererVolumeStage(const EmittedShader& m, const GBufferLayout& lay
     s += "void main()\n{\n    int i = int(gl_GlobalInvocationID.x);\n    if (i >= rsl_push.count) return;\n";
     s += "    int base = i * " + std::to_string(layout.stride()) + ";\n";
     // Samples with no surface keep their colour: the atmosphere lies between the eye and a surface.
-    s += "    if (rsl_gbuffer[base] < 0.0) return;\n";
-    s += "    rsl_objectId = int(rsl_gbuffer[base + 1]);\n";
+    s += "    rsl_objectId = rsl_surface[i];\n";
+    s += "    if (rsl_objectId < 0) return;\n";
     s += "    if (rsl_tables[rsl_push.objectTableBase + rsl_objectId] != rsl_push.instance) return;\n";
     s += "    rsl_spaceRow = rsl_push.stringTableBase;\n    rsl_shaderMatrix = rsl_push.shaderMatrix;\n";
     s += "    vec4 c = rsl_color[i];\n    vec3 surfaceP = " + at + ";\n";

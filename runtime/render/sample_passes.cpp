@@ -46,8 +46,8 @@ std::string header(int localX, int localY) {
     int pixelX0, pixelY0, pixelsWide, pixelsHigh;
     int round, layered;
 } push;
-// A sample's object (-1: no surface), from the compact copy the surfaces pass
-// makes; an object has one material (shader instance) in a frame.
+// A sample's object (-1: no surface), from the compact buffer the G-buffer
+// pass writes; an object has one material (shader instance) in a frame.
 int objectOf(int s) { return surface[s]; }
 int materialOf(int s) { return surface[s] < 0 ? -1 : cells[surface[s]].w; }
 )";
@@ -103,17 +103,6 @@ int representativeNear(int i, ivec2 offset, ivec2 cell, ivec2 size, int object)
 ivec2 cellOf(ivec2 g, ivec2 size)
 {
     return ivec2(floor(vec2(g) / vec2(size))) * size - ivec2(push.originX, push.originY);
-}
-)";
-
-// The G-buffer records' objects in a compact buffer: the passes after it look
-// at many samples' objects, and a record is many floats wide.
-constexpr const char* kSurfaces = R"(
-void main()
-{
-    int i = int(gl_GlobalInvocationID.x);
-    if (i >= push.width * push.height) return;
-    surface[i] = gbuffer[i * push.stride] < 0.0 ? -1 : int(gbuffer[i * push.stride + 1]);
 }
 )";
 
@@ -352,7 +341,6 @@ void main()
 
 const char* samplePassName(SamplePass pass) {
     switch (pass) {
-        case SamplePass::Surfaces: return "surfaces";
         case SamplePass::Elect: return "elect";
         case SamplePass::Scatter: return "scatter";
         case SamplePass::Contrast: return "contrast";
@@ -368,7 +356,6 @@ const char* samplePassName(SamplePass pass) {
 
 std::string samplePassGlsl(SamplePass pass) {
     switch (pass) {
-        case SamplePass::Surfaces: return header(kSampleGroup, 1) + kSurfaces;
         case SamplePass::Elect: return header(kSampleGroup, 1) + kFindRepresentative + kElect;
         case SamplePass::Scatter: return header(kSampleGroup, 1) + kScatter;
         case SamplePass::Contrast: return header(kSampleGroup, 1) + kFindRepresentative + kContrast;

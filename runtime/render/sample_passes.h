@@ -1,7 +1,7 @@
 // The renderer's own compute passes over a bucket's samples (docs/renderer.md,
 // "Buckets" and "Shading sharing"): between the G-buffer pass and the image.
 //
-//   surfaces   each sample's object, from its G-buffer record into a compact buffer
+//   (the G-buffer pass writes each sample's object into a compact buffer, kBindSurface)
 //   elect      each sample finds the representative of its shading cell: the
 //              sample nearest the cell's centre covered by the same surface;
 //              representatives are counted per material
@@ -51,7 +51,7 @@ enum SampleBinding : int {
     kBindPixelZ = 11,    // float per output pixel of the bucket
     kBindShaded = 12,    // vec4 per sample: every sample's colour after the spread
     kBindRefine = 13,    // int per sample: 1 at a representative whose cell refines; 2 at a sample the refinement shades
-    kBindSurface = 14,   // int per sample: its object, -1 where no surface
+    kBindSurface = 14,   // int per sample: its object, -1 where no surface (the G-buffer pass's kGBufferBindSurface)
     kBindRows = 15,      // vec4 per sample row and output pixel column: the rows pass's sums
     kBindRowExtras = 16, // vec2 for each of them: the weights' sum, the nearest depth of the pixel's own samples
     kSampleBindingCount = 17,
@@ -80,11 +80,10 @@ struct SamplePassPush {
 // perceptual, and bounded for HDR values).
 constexpr float kRefineContrast = 0.006f;
 
-enum class SamplePass { Surfaces, Elect, Scatter, Contrast, Refine, Spread, Composite, Resolve, ResolveRows, ResolveColumns };
-constexpr SamplePass kSamplePasses[] = {SamplePass::Surfaces,  SamplePass::Elect,   SamplePass::Scatter,
-                                        SamplePass::Contrast,  SamplePass::Refine,  SamplePass::Spread,
-                                        SamplePass::Composite, SamplePass::Resolve, SamplePass::ResolveRows,
-                                        SamplePass::ResolveColumns};
+enum class SamplePass { Elect, Scatter, Contrast, Refine, Spread, Composite, Resolve, ResolveRows, ResolveColumns };
+constexpr SamplePass kSamplePasses[] = {SamplePass::Elect,     SamplePass::Scatter, SamplePass::Contrast,
+                                        SamplePass::Refine,    SamplePass::Spread,  SamplePass::Composite,
+                                        SamplePass::Resolve,   SamplePass::ResolveRows, SamplePass::ResolveColumns};
 
 const char* samplePassName(SamplePass pass);
 // GLSL 4.50 compute source of a pass.

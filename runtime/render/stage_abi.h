@@ -41,7 +41,8 @@ enum GBufferBinding : int {
     kGBufferBindMatrices = kSceneBindMatrices,
     kGBufferBindTables = kSceneBindTables,
     kGBufferBindPeel = 6,      // float per sample: the depth of the layer in front (depth peeling)
-    kGBufferBindingCount = 7,
+    kGBufferBindSurface = 7,   // int per sample: the object drawn there (filled with -1: none); the sample passes' too
+    kGBufferBindingCount = 8,
 };
 
 // Set 0 of the lighting pass.
@@ -63,6 +64,7 @@ enum LightingBinding : int {
 enum AtmosphereBinding : int {
     kAtmosphereBindGBuffer = 0,
     kAtmosphereBindColor = 1,  // vec4 per sample, read and written
+    kAtmosphereBindSurface = 2,  // int per sample: its object, -1 where none (kGBufferBindSurface)
     kAtmosphereBindObjects = kSceneBindObjects,
     kAtmosphereBindMatrices = kSceneBindMatrices,
     kAtmosphereBindTables = kSceneBindTables,
@@ -81,12 +83,12 @@ inline constexpr int kScreenBindingCount = kAtmosphereBindingCount;
 // The bindings each pass may declare, for checks over all of them (stage_abi_test).
 inline constexpr int kGBufferBindings[] = {kGBufferBindVertices, kGBufferBindIndices, kGBufferBindGBuffer,
                                            kGBufferBindObjects,  kGBufferBindMatrices, kGBufferBindTables,
-                                           kGBufferBindPeel};
+                                           kGBufferBindPeel,     kGBufferBindSurface};
 inline constexpr int kLightingBindings[] = {kLightingBindGBuffer, kLightingBindLists,  kLightingBindColor,
                                             kLightingBindObjects, kLightingBindMatrices, kLightingBindTables,
                                             kLightingBindLights,  kLightingBindLightParams};
-inline constexpr int kAtmosphereBindings[] = {kAtmosphereBindGBuffer, kAtmosphereBindColor, kAtmosphereBindObjects,
-                                              kAtmosphereBindMatrices, kAtmosphereBindTables};
+inline constexpr int kAtmosphereBindings[] = {kAtmosphereBindGBuffer, kAtmosphereBindColor, kAtmosphereBindSurface,
+                                              kAtmosphereBindObjects, kAtmosphereBindMatrices, kAtmosphereBindTables};
 inline constexpr int kImagerBindings[] = {kImagerBindPixels, kImagerBindObjects, kImagerBindMatrices, kImagerBindTables};
 
 // The first rows of the matrices buffer: each fixed space to current, then
