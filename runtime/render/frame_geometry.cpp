@@ -225,7 +225,9 @@ bool FrameRenderer::planFrameBuckets() {
     bucketInput.maxSamples = std::min({size_t(limits.maxStorageBufferRange) / std::max<size_t>(gbufferBytesPerSample, 16),
                                        size_t(limits.maxComputeWorkGroupCount[0]) * 64});
     bucketInput.maxWidth = int(std::min({limits.maxFramebufferWidth, limits.maxViewportDimensions[0], limits.maxImageDimension2D}));
-    bucketInput.maxHeight = int(std::min({limits.maxFramebufferHeight, limits.maxViewportDimensions[1], limits.maxImageDimension2D}));
+    // The per-sample passes dispatch a row of work groups per sample row.
+    bucketInput.maxHeight = int(std::min({limits.maxFramebufferHeight, limits.maxViewportDimensions[1], limits.maxImageDimension2D,
+                                          limits.maxComputeWorkGroupCount[1]}));
     if (auto it = frame.options.user.find("limits:bucketsize"); it != frame.options.user.end() && it->second.numbers.size() >= 2) {
         bucketInput.bucketWidth = int(it->second.numbers[0]);
         bucketInput.bucketHeight = int(it->second.numbers[1]);

@@ -90,9 +90,9 @@ int findRepresentative(ivec2 cell, ivec2 size, int object)
 // The representative, for sample i's surface, of the cell `offset` samples
 // from i's (its first sample at `cell`): most often the one the sample at the
 // same place there already found.
-int representativeNear(int i, ivec2 offset, ivec2 cell, ivec2 size, int object)
+int representativeNear(ivec2 at, ivec2 offset, ivec2 cell, ivec2 size, int object)
 {
-    ivec2 q = ivec2(i % push.width, i / push.width) + offset;
+    ivec2 q = at + offset;
     if (q.x >= 0 && q.y >= 0 && q.x < push.width && q.y < push.height) {
         int j = q.y * push.width + q.x;
         if (objectOf(j) == object && representative[j] >= 0) return representative[j];
@@ -109,8 +109,9 @@ ivec2 cellOf(ivec2 g, ivec2 size)
 constexpr const char* kElect = R"(
 void main()
 {
-    int i = int(gl_GlobalInvocationID.x);
-    if (i >= push.width * push.height) return;
+    ivec2 at = ivec2(gl_GlobalInvocationID.xy);  // the sample, bucket coordinates
+    if (at.x >= push.width || at.y >= push.height) return;
+    int i = at.y * push.width + at.x;
     int material = materialOf(i);
     if (material < 0) {
         representative[i] = -1;
@@ -118,7 +119,7 @@ void main()
     }
     int object = objectOf(i);
     ivec2 size = cells[object].xy;
-    ivec2 g = ivec2(i % push.width + push.originX, i / push.width + push.originY);
+    ivec2 g = at + ivec2(push.originX, push.originY);
     int r = findRepresentative(cellOf(g, size), size, object);
     representative[i] = r;
     if (r == i) atomicAdd(counts[material], 1);
@@ -128,8 +129,9 @@ void main()
 constexpr const char* kScatter = R"(
 void main()
 {
-    int i = int(gl_GlobalInvocationID.x);
-    if (i >= push.width * push.height) return;
+    ivec2 at = ivec2(gl_GlobalInvocationID.xy);  // the sample, bucket coordinates
+    if (at.x >= push.width || at.y >= push.height) return;
+    int i = at.y * push.width + at.x;
     if (push.round == 0 ? representative[i] != i : refine[i] != 2) return;
     int material = materialOf(i);
     int base = 3 * push.materials * push.round;
@@ -147,15 +149,17 @@ float contrast(vec4 a, vec4 b)
 }
 void main()
 {
-    int i = int(gl_GlobalInvocationID.x);
-    if (i >= push.width * push.height || representative[i] != i) return;
+    ivec2 at = ivec2(gl_GlobalInvocationID.xy);  // the sample, bucket coordinates
+    if (at.x >= push.width || at.y >= push.height) return;
+    int i = at.y * push.width + at.x;
+    if (representative[i] != i) return;
     int object = objectOf(i);
     ivec2 size = cells[object].xy;
-    ivec2 c = cellOf(ivec2(i % push.width + push.originX, i / push.width + push.originY), size);
+    ivec2 c = cellOf(at + ivec2(push.originX, push.originY), size);
     float worst = 0.0;
     const ivec2 neighbours[4] = ivec2[4](ivec2(-1, 0), ivec2(1, 0), ivec2(0, -1), ivec2(0, 1));
     for (int k = 0; k < 4; ++k) {
-        int q = representativeNear(i, neighbours[k] * size, c + neighbours[k] * size, size, object);
+        int q = representativeNear(at, neighbours[k] * size, c + neighbours[k] * size, size, object);
         if (q >= 0) worst = max(worst, contrast(color[i], color[q]));
     }
     refine[i] = worst > REFINE_CONTRAST ? 1 : 0;
@@ -165,13 +169,14 @@ void main()
 constexpr const char* kRefine = R"(
 void main()
 {
-    int i = int(gl_GlobalInvocationID.x);
-    if (i >= push.width * push.height) return;
+    ivec2 at = ivec2(gl_GlobalInvocationID.xy);  // the sample, bucket coordinates
+    if (at.x >= push.width || at.y >= push.height) return;
+    int i = at.y * push.width + at.x;
     int r = representative[i];
     if (r < 0 || refine[r] != 1) return;
     int material = materialOf(i), object = objectOf(i);
     ivec2 quarter = max(cells[object].xy / 2, ivec2(1));
-    int q = findRepresentative(cellOf(ivec2(i % push.width + push.originX, i / push.width + push.originY), quarter),
+    int q = findRepresentative(cellOf(at + ivec2(push.originX, push.originY), quarter),
                                quarter, object);
     representative[i] = -2 - q;
     if (q == i && i != r) {
@@ -188,8 +193,9 @@ void main()
 constexpr const char* kSpread = R"(
 void main()
 {
-    int i = int(gl_GlobalInvocationID.x);
-    if (i >= push.width * push.height) return;
+    ivec2 at = ivec2(gl_GlobalInvocationID.xy);  // the sample, bucket coordinates
+    if (at.x >= push.width || at.y >= push.height) return;
+    int i = at.y * push.width + at.x;
     int r = representative[i];
     if (r == -1) {
         shaded[i] = vec4(0.0);
@@ -205,7 +211,7 @@ void main()
         shaded[i] = color[r];
         return;
     }
-    ivec2 g = ivec2(i % push.width + push.originX, i / push.width + push.originY);
+    ivec2 g = at + ivec2(push.originX, push.originY);
     vec2 representativeAt = vec2(cell.xy / 2) + 0.5 - vec2(1 - (cell.xy & 1));
     vec2 f = (vec2(g) + 0.5 - representativeAt) / vec2(cell.xy);
     vec2 c0 = floor(f);
@@ -215,7 +221,7 @@ void main()
     for (int k = 0; k < 4; ++k) {
         ivec2 c = ivec2(c0) + ivec2(k & 1, k >> 1);
         int q = c == own ? r
-                         : representativeNear(i, (c - own) * cell.xy, c * cell.xy - ivec2(push.originX, push.originY), cell.xy, object);
+                         : representativeNear(at, (c - own) * cell.xy, c * cell.xy - ivec2(push.originX, push.originY), cell.xy, object);
         float weight = ((k & 1) != 0 ? w.x : 1.0 - w.x) * ((k >> 1) != 0 ? w.y : 1.0 - w.y);
         sum += weight * color[q >= 0 ? q : r];
     }
@@ -226,8 +232,10 @@ void main()
 constexpr const char* kComposite = R"(
 void main()
 {
-    int i = int(gl_GlobalInvocationID.x);
-    if (i >= push.width * push.height || materialOf(i) < 0) return;
+    ivec2 at = ivec2(gl_GlobalInvocationID.xy);
+    if (at.x >= push.width || at.y >= push.height) return;
+    int i = at.y * push.width + at.x;
+    if (materialOf(i) < 0) return;
     if (push.zOffset >= 0) nearestZ[i] = min(nearestZ[i], gbuffer[i * push.stride + push.zOffset]);
     vec4 c = shaded[i];
     if (push.layer == 0) opaque[i] = c;
@@ -376,8 +384,8 @@ void samplePassGroups(SamplePass pass, const SamplePassPush& push, unsigned grou
         groups[1] = unsigned((pass == SamplePass::ResolveRows ? push.height : push.pixelsHigh) + kPixelGroup - 1) / kPixelGroup;
         return;
     }
-    groups[0] = unsigned(push.width * push.height + kSampleGroup - 1) / kSampleGroup;
-    groups[1] = 1;
+    groups[0] = unsigned(push.width + kSampleGroup - 1) / kSampleGroup;  // a row of groups per sample row
+    groups[1] = unsigned(push.height);
 }
 
 }  // namespace shadetree::render
