@@ -68,6 +68,15 @@ frame 2: 3 materials, 2 lights, 5000 triangles, 4x2 samples per pixel
         self.assertEqual(frame, {"triangles": 5000, "samples": "4x2", "gbuffer_bytes": 60, "timer": "GPU timestamps"})
         self.assertEqual(device, "llvmpipe (LLVM 15.0.6, 256 bits) (Vulkan 1.3.230)")
 
+    def test_earlier_aqsis_times_come_from_the_ok_320x240_rows(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "earlier.csv")
+            with open(path, "w") as f:
+                f.write("# date: x\nscene,quality,width,height,aqsis_status,aqsis_wall_s\n"
+                        "quadrics,Q1,320,240,ok,0.125\nquadrics,Q3,320,240,failed,\nquadrics,Q1,1920,1080,ok,2.5\n")
+            self.assertEqual(bench.earlier_aqsis_times(path), {("quadrics", "Q1"): 0.125})
+            self.assertEqual(bench.earlier_aqsis_times(os.path.join(d, "none.csv")), {})
+
     def test_the_aqsis_variant_changes_only_the_final_frame(self):
         text = bench.aqsis_variant(TWO_FRAMES, "Q3", 1920, 1080, "/tmp/out.exr", "two")
         depth, final = text.split("MakeShadow")
