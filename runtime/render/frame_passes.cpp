@@ -42,7 +42,7 @@ void computeToCompute(VkCommandBuffer cmd) {
                         VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
 }
 
-// The resources of the geometry passes' and the lighting pass's pipelines (bindings: render_stages.h).
+// The resources of the geometry, lighting and screen passes' pipelines (bindings: stage_abi.h).
 vk::ComputeLayout gbufferResources(int textureCount) {
     vk::ComputeLayout l(kGBufferBindingCount);
     l.uniformBuffer = true;

@@ -25,7 +25,6 @@
 
 #include "compiler/bindtime.h"
 #include "compiler/glsl_abi.h"
-#include "runtime/render/render_stages.h"
 #include "compiler/spirv.h"
 #include "runtime/geometry/mesh.h"
 #include "runtime/render/buckets.h"
@@ -35,6 +34,7 @@
 #include "runtime/render/mesh_cache.h"
 #include "runtime/render/pipeline_store.h"
 #include "runtime/render/pixel_filter.h"
+#include "runtime/render/render_stages.h"
 #include "runtime/render/renderer.h"
 #include "runtime/render/sample_passes.h"
 #include "runtime/render/shader_library.h"
