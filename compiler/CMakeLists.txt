@@ -18,6 +18,7 @@ add_library(shadetree_compiler STATIC
   prelude.cpp
   spirv.cpp
   glsl_abi.cpp
+  light_fusion.cpp
   emit_glsl.cpp
   stages.cpp
   backend.cpp

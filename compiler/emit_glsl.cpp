@@ -17,6 +17,7 @@
 #include "builtins.h"
 #include "globals.h"
 #include "glsl_abi.h"
+#include "light_fusion.h"
 
 namespace shadetree::sl {
 
@@ -227,6 +228,7 @@ private:
     void emitIlluminate(const Stmt& s, const Expr* from, const Expr* axis, const Expr* angle, const Stmt* body);
     void emitVarDecl(const VarDeclStmt& s);
     void emitLoopControl(const LoopControlStmt& s, bool isBreak);
+    void hoistFusedLighting(const Stmt& s);
 
     // ---- expressions
     std::string val(const Expr& e);   // the RSL value (bools as float)
@@ -300,6 +302,9 @@ private:
     std::map<std::pair<BaseType, int>, std::string> padHelpers_;
     std::string helperCode_;
     const FunctionDecl* currentFunction_ = nullptr;
+    // Lighting calls of the statement being emitted whose values a fused pass
+    // over the lights computed just before it (light_fusion.h).
+    std::unordered_map<const CallExpr*, std::string> fusedLighting_;
 };
 
 // ---------------------------------------------------------------- names
@@ -576,6 +581,7 @@ void Emitter::emitLoopControl(const LoopControlStmt& s, bool isBreak) {
 
 void Emitter::emitStmt(const Stmt& s) {
     if (s.kind != StmtKind::Block && s.kind != StmtKind::FunctionDef && s.kind != StmtKind::Empty) lineDirective(s.loc);
+    hoistFusedLighting(s);
     switch (s.kind) {
         case StmtKind::Block:
             line("{");
@@ -659,6 +665,32 @@ void Emitter::emitStmt(const Stmt& s) {
         }
         case StmtKind::FunctionDef: break;  // lifted: emitted when called
         case StmtKind::Empty: break;
+    }
+}
+
+// diffuse and specular of one expression statement, declaration or return,
+// computed together before it: each light runs once for both.
+void Emitter::hoistFusedLighting(const Stmt& s) {
+    fusedLighting_.clear();
+    std::vector<const Expr*> exprs;
+    if (auto* e = s.as<ExprStmt>()) exprs.push_back(e->expr.get());
+    if (auto* d = s.as<VarDeclStmt>())
+        for (const VarDecl& v : d->vars)
+            if (v.init) exprs.push_back(v.init.get());
+    if (auto* r = s.as<ReturnStmt>()) exprs.push_back(r->value.get());
+    for (const Expr* e : exprs) {
+        if (!e) continue;
+        std::optional<FusableLighting> f = findFusableLighting(*e);
+        if (!f) continue;
+        out_.usesLights = true;
+        usePrelude(BuiltinFamily::Lighting, "rsllighting_diffuseSpecular");
+        const CallExpr& spec = *f->specular;
+        const std::string d = uniqueName("rsl_diffuse"), sp = uniqueName("rsl_specular");
+        line("vec3 " + d + ", " + sp + ";");
+        line("rsllighting_diffuseSpecular(" + val(*spec.args[0]) + ", " + val(*spec.args[1]) + ", " +
+             val(*spec.args[2]) + ", " + globalVar("P") + ", " + d + ", " + sp + ");");
+        fusedLighting_[f->diffuse] = d;
+        fusedLighting_[f->specular] = sp;
     }
 }
 
@@ -873,6 +905,7 @@ std::string Emitter::emitCast(const CastExpr& e) {
 }
 
 std::string Emitter::emitCall(const CallExpr& e) {
+    if (auto it = fusedLighting_.find(&e); it != fusedLighting_.end()) return it->second;
     if (e.function) return emitUserCall(e);
     if (e.builtin) {
         // The texture names and coordinate systems the renderer must bind.

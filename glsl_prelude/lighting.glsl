@@ -63,6 +63,27 @@ vec3 rsl_specular_c_nvf(vec3 N, vec3 V, float roughness, vec3 P)
     return C;
 }
 
+// diffuse(N) and specular(N, V, roughness) of one statement in one pass over
+// the lights, each light run once for both (compiler/light_fusion.h). The
+// sums are those of rsl_diffuse_c_n and rsl_specular_c_nvf, term for term.
+//@ requires rsl_specularbrdf_c_vnvf
+//@ rsllighting_diffuseSpecular
+void rsllighting_diffuseSpecular(vec3 N, vec3 V, float roughness, vec3 P, out vec3 D, out vec3 S)
+{
+    vec3 Nn = normalize(N);
+    D = vec3(0.0);
+    S = vec3(0.0);
+    for (int i = 0; i < rsl_lightCount(); ++i) {
+        vec3 L, Cl, Ol;
+        if (!rsl_evalLight(i, P, Nn, L, Cl, Ol)) continue;
+        vec3 Ln = normalize(-L);
+        float d = dot(Ln, Nn);
+        if (rsl_lightNonDiffuse(i) == 0.0 && d > 0.0) D += Cl * d;
+        // d >= 0 fails behind the surface and for L = 0 (NaN), as in specular().
+        if (rsl_lightNonSpecular(i) == 0.0 && d >= 0.0) S += Cl * rsl_specularbrdf_c_vnvf(Ln, Nn, V, roughness);
+    }
+}
+
 // Phong's highlight: Cl * max(0, R.L)^size with R the mirror direction of V.
 //@ rsl_phong_c_nvf
 vec3 rsl_phong_c_nvf(vec3 N, vec3 V, float size, vec3 P)

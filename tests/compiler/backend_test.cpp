@@ -165,6 +165,51 @@ TEST(BackEnd, DerivativeSitesAreStoredOnlyWhereTheyRunOnce) {
     EXPECT_EQ(j["textures"], nlohmann::json::array({"\"x.tex\""}));
 }
 
+// The lighting stage's GLSL of a one-shader source.
+std::string lightingGlsl(const std::string& source) {
+    FrontEndResult fe = compile(source);
+    EXPECT_EQ(fe.status, FrontEndStatus::Ok) << errorsOf(*fe.diagnostics);
+    BackEndResult r = compileBackEnd(fe, {});
+    EXPECT_TRUE(r.ok);
+    for (const ShaderOutput& sh : r.shaders)
+        for (const StageOutput& st : sh.stages)
+            if (st.stage == ShaderStage::Compute) return st.glsl;
+    ADD_FAILURE() << "no lighting stage";
+    return {};
+}
+
+size_t count(const std::string& text, const std::string& what) {
+    size_t n = 0;
+    for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
+}
+
+// diffuse and specular of one statement with the same N share one pass over
+// the lights; where moving them first could change what they see, or where
+// one runs only under a condition, each keeps its own.
+TEST(BackEnd, DiffuseAndSpecularOfOneStatementShareOnePassOverTheLights) {
+    const std::string fused = "rsllighting_diffuseSpecular(";
+    std::string plastic = lightingGlsl(
+        "surface s() { normal Nf = faceforward(normalize(N), I);"
+        " Ci = Cs * diffuse(Nf) + specular(Nf, -normalize(I), 0.1); }");
+    EXPECT_EQ(count(plastic, fused), 2u) << plastic;  // its definition and the one call
+    EXPECT_EQ(count(plastic, "rsl_diffuse_c_n("), 0u) << plastic;
+    EXPECT_EQ(count(plastic, "rsl_specular_c_nvf("), 0u) << plastic;
+    const char* apart[] = {
+        "surface s() { Ci = diffuse(N) + specular(normalize(N), -I, 0.1); }",      // another N
+        "surface s() { Ci = s > 0.5 ? diffuse(N) : specular(N, -I, 0.1); }",       // conditional
+        "surface s() { vector V = 0; Ci = diffuse(N) + specular(N, V = -I, 0.1); }",  // an assignment
+        "surface s() { Ci = diffuse(N); Ci += specular(N, -I, 0.1); }",            // two statements
+        "surface s() { Ci = diffuse(N) + specular(N, -I, 0.1) + diffuse(N); }",    // three calls
+    };
+    for (const char* source : apart) {
+        std::string glsl = lightingGlsl(source);
+        if (glsl.empty()) continue;
+        EXPECT_EQ(count(glsl, fused), 0u) << source << "\n" << glsl;
+        EXPECT_GE(count(glsl, "rsl_diffuse_c_n("), 2u) << source;  // definition and call
+    }
+}
+
 TEST(BackEnd, StringsAreIdsAndBindTimeCallsAreListed) {
     nlohmann::json j = reflection(
         "surface s(string mode = \"a\";) { if (mode == \"b\" || match(\"x*\", mode) != 0) Ci = 1;"

@@ -475,6 +475,36 @@ TEST_F(LightingGlsl, Specular) {
     runCheck(device, name, c);
 }
 
+// diffuse and specular of one statement in one pass over the lights
+// (rsllighting_diffuseSpecular, compiler/light_fusion.h): each sum within the
+// bounds of its own check above, and equal to what the two separate passes
+// give, to the bit: the fused loop does each light's arithmetic as they do.
+TEST_F(LightingGlsl, DiffuseAndSpecularInOnePass) {
+    const std::string diffuse = preludeNameOf("diffuse"), specular = preludeNameOf("specular");
+    Check c{{"rsllighting_diffuseSpecular", diffuse, specular},
+            "testDir = d.xyz; vec3 D, S;\n"
+            "rsllighting_diffuseSpecular(a.xyz, b.xyz, a.w, c.xyz, D, S);\n"
+            "r0.xyz = D; r1.xyz = S;\n"
+            "r2.xyz = vec3(notEqual(D, " + diffuse + "(a.xyz, c.xyz)));\n"
+            "r3.xyz = vec3(notEqual(S, " + specular + "(a.xyz, b.xyz, a.w, c.xyz)));",
+            inputsWith(kRoughness),
+            [](size_t, const KernelInput& in) {
+                Triple Nn = ref::normalize(xyz(in.a)), V = xyz(in.b);
+                double r = in.a[3];
+                Expected e = lightSum(in, true, [&](const ref::LightSample& l) {
+                    return Term{ref::dot(ref::normalize(neg(l.L)), Nn), kLinear, 16 * kEps};
+                });
+                Expected s = lightSum(in, false, [&](const ref::LightSample& l) {
+                    return specularTerm(ref::normalize(neg(l.L)), Nn, V, r);
+                });
+                for (int k = 0; k < 3; ++k) e.v[4 + k] = s.v[k], e.tol[4 + k] = s.tol[k];
+                e.set3(2, {0, 0, 0}, {0, 0, 0});
+                e.set3(3, {0, 0, 0}, {0, 0, 0});
+                return e;
+            }};
+    runCheck(device, "diffuse and specular in one pass", c);
+}
+
 // specularbrdf(L, N, V, roughness): the pure kernel, N and V as given (N of
 // length 0.5 .. 1.5, L of any length), same bounds as specular's.
 TEST_F(LightingGlsl, Specularbrdf) {
