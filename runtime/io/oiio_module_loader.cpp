@@ -7,6 +7,13 @@
 
 #include "runtime/io/oiio_module.h"
 
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#include <sanitizer/lsan_interface.h>
+#define SHADETREE_LEAK_CHECK_BEFORE_THE_MODULE_STOPS 1
+#endif
+#endif
+
 namespace shadetree::io {
 
 namespace fs = std::filesystem;
@@ -54,6 +61,14 @@ LoadResult load() {
         }
         r.module = module;
         loaded = true;
+#ifdef SHADETREE_LEAK_CHECK_BEFORE_THE_MODULE_STOPS
+        // The module's libraries stop threads of their own at exit (log4cplus, which DCMTK
+        // brings, has a pool of four). LeakSanitizer's end-of-process check can crash on a
+        // thread that is exiting while it runs ("Tracer caught signal 11"). Registered after
+        // those libraries' exit handlers, this runs before them: the check, done once, sees
+        // their threads still waiting.
+        std::atexit([] { __lsan_do_leak_check(); });
+#endif
         return r;
     }
     r.error = std::string("cannot load the OpenImageIO module ") + kModuleFile + " (" + tried + ")";
