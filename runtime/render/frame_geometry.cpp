@@ -194,6 +194,8 @@ bool FrameRenderer::buildGeometry() {
 
 // The pixel filter's table, each object's shading cells, and the buckets whose per-sample buffers fit the budget.
 bool FrameRenderer::planFrameBuckets() {
+    anyTransparent = std::any_of(draws.begin(), draws.end(), [](const Draw& d) { return d.transparent; });
+    depthOnly = scene::writesDepthOnly(frame) && !anyTransparent;
     const scene::PixelFilter& filter = cam.filter;
     filterTable = makeFilterTable(filter, sx, sy, frame.origin);
     if (!filterTable.warning.empty()) result.warnings.push_back(filterTable.warning);

@@ -154,7 +154,6 @@ bool FrameRenderer::createPipelines() {
     PipelineStore& store = *state.pipelines;
     store.beginFrame();
     // Which programs draw depth with their fragment test (one-sided or peeled draws).
-    const bool anyTransparent = std::any_of(draws.begin(), draws.end(), [](const Draw& d) { return d.transparent; });
     std::vector<char> depthTested(programs.size(), 0);
     for (const Draw& d : draws) {
         const scene::Attributes* attr = frame.primitives[d.object].attributes.get();
@@ -185,12 +184,14 @@ bool FrameRenderer::createPipelines() {
         p.gbufferPipeline = store.graphics(d);
         stats.graphicsPipelines += depthTested[k] ? 3 : 2;
     }
-    // The sample passes (sample_passes.h); of the resolve passes only those of the frame's filter.
+    // The sample passes (sample_passes.h); of the resolve passes only those of the frame's filter,
+    // and in a depth-only frame only those.
     vk::ComputeLayout sampleResources(kSampleBindingCount);
     sampleResources.pushConstantSize = sizeof(SamplePassPush);
     for (SamplePass pass : kSamplePasses) {
         const bool separablePass = pass == SamplePass::ResolveRows || pass == SamplePass::ResolveColumns;
         if ((pass == SamplePass::Resolve && filterTable.separable) || (separablePass && !filterTable.separable)) continue;
+        if (depthOnly && pass != SamplePass::Resolve && !separablePass) continue;
         samplePassSpirv.emplace_back();
         if (!compileStage(samplePassGlsl(pass), sl::ShaderStage::Compute, std::string(samplePassName(pass)) + " pass",
                           samplePassSpirv.back(), error, state.cache))
@@ -198,6 +199,12 @@ bool FrameRenderer::createPipelines() {
         samplePipelines[pass] = {store.compute(samplePassSpirv.back(), sampleResources), 0};
     }
     if (!store.makeRequested(error)) return fail(error);
+    if (depthOnly) {  // nothing is shaded: no lighting or screen pipelines
+        stats.computePipelines = int(samplePipelines.size());
+        stats.pipelinesMade = store.madeThisFrame();
+        stats.pipelinesKept = store.usedThisFrame() - store.madeThisFrame();
+        return true;
+    }
     for (SurfaceProgram& p : programs) p.lightingPipeline = store.compute(p.lightingSpirv, lightingResources(textureCount));
     for (ScreenProgram& program : screenPrograms) program.pipeline = store.compute(program.spirv, screenResources(textureCount));
     store.makeRequestedInBackground();
@@ -468,8 +475,8 @@ bool FrameRenderer::renderBuckets() {
     sp.samplesY = sy;
     sp.reachX = filterTable.reachX;
     sp.reachY = filterTable.reachY;
-    const bool anyTransparent = std::any_of(draws.begin(), draws.end(), [](const Draw& d) { return d.transparent; });
     sp.layered = anyTransparent ? 1 : 0;
+    sp.depthOnly = depthOnly ? 1 : 0;
     Image& img = result.image;
     img.width = xres;
     img.height = yres;
@@ -528,6 +535,7 @@ bool FrameRenderer::drawLayer(int layer) {
         samplePass(cmd, SamplePass::Elect);
         vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
     };
+    if (depthOnly) return submitPasses({{&stats.depthMs, depth}, {&stats.gbufferMs, gbuffer}}) || fail(error);
     if (!submitPasses({{&stats.depthMs, depth}, {&stats.gbufferMs, gbuffer}, {&stats.sharingMs, elect}})) return fail(error);
     return true;
 }
@@ -538,6 +546,12 @@ bool FrameRenderer::drawLayer(int layer) {
 bool FrameRenderer::renderLayer(int layer, int& layers, bool& more) {
     sp.layer = layer;
     if (!drawLayer(layer)) return false;
+    if (depthOnly) {  // one layer, nothing shaded: the nearest depths
+        ++layers;
+        std::vector<TimedPass> passes;
+        resolvePasses(*bucket, passes);
+        return submitPasses(passes) || fail(error);
+    }
     int32_t* counts = static_cast<int32_t*>(buf.counts->mapped);
     const int materialCount = int(instances.size());
     // ---- pixel lists: each material's shading points, after those of the materials before it
@@ -623,7 +637,7 @@ void FrameRenderer::resolvePasses(const Bucket& b, std::vector<TimedPass>& passe
                           }
                           vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
                       }});
-    if (imager)
+    if (imager && !depthOnly)
         passes.push_back({&stats.imagerMs, [&](VkCommandBuffer cmd) {
                               ImagerPush ip{b.pixelsWide, b.pixelsHigh, imager->bound.tableBase,
                                                 imager->bound.shaderMatrix, b.pixelX0, b.pixelY0};

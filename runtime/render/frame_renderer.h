@@ -371,6 +371,10 @@ private:
     std::vector<float> vertices, objects;
     std::vector<uint32_t> indices;
     std::vector<Draw> draws;
+    bool anyTransparent = false;  // some draw is transparent: the frame peels layers
+    // Every display writes depth alone (a shadow map's frame) and nothing is transparent: the
+    // frame draws depth and the G-buffer's positions, and resolves only the nearest depth per pixel.
+    bool depthOnly = false;
     std::vector<float> displacementBound;  // per object, in camera space
     FilterTable filterTable;
     std::vector<int32_t> cells;  // per object: shading cell width, height, smooth, its material

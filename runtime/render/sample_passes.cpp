@@ -11,7 +11,7 @@ constexpr int kSampleGroup = 64;
 constexpr int kPixelGroup = 8;
 
 // The GLSL block below lists SamplePassPush's fields in order.
-static_assert(sizeof(SamplePassPush) == 20 * sizeof(int), "SamplePassPush and the passes' push block differ");
+static_assert(sizeof(SamplePassPush) == 21 * sizeof(int), "SamplePassPush and the passes' push block differ");
 
 // The bindings and push constants every pass declares (sample_passes.h).
 std::string header(int localX, int localY) {
@@ -44,7 +44,7 @@ std::string header(int localX, int localY) {
     int stride, zOffset, materials, layer;
     int samplesX, samplesY, reachX, reachY;
     int pixelX0, pixelY0, pixelsWide, pixelsHigh;
-    int round, layered;
+    int round, layered, depthOnly;
 } push;
 // A sample's object (-1: no surface), from the compact buffer the G-buffer
 // pass writes; an object has one material (shader instance) in a frame.
@@ -261,7 +261,7 @@ void main()
             int gi = pixel.x * push.samplesX + di;
             if (gi < 0 || gi >= push.frameWidth) continue;
             float w = weights[(dj + push.reachY) * tableWidth + di + push.reachX];
-            if (w == 0.0) continue;
+            if (w == 0.0 || push.depthOnly != 0) continue;
             int s = (gj - push.originY) * push.width + gi - push.originX;
             sum += w * layered(s);
             weightSum += w;
@@ -310,7 +310,7 @@ void main()
         if (gi < 0 || gi >= push.frameWidth) continue;
         float w = weights[tableSize() + di + push.reachX];
         int s = rowStart + gi;
-        if (w != 0.0) {
+        if (w != 0.0 && push.depthOnly == 0) {
             sum += w * layered(s);
             weightSum += w;
         }
@@ -335,8 +335,10 @@ void main()
         if (gj < 0 || gj >= push.frameHeight) continue;
         int r = (gj - push.originY) * push.pixelsWide + p.x;
         float w = weights[down + dj + push.reachY];
-        sum += w * rows[r];
-        weightSum += w * rowExtras[r].x;
+        if (push.depthOnly == 0) {
+            sum += w * rows[r];
+            weightSum += w * rowExtras[r].x;
+        }
         if (dj >= 0 && dj < push.samplesY) z = min(z, rowExtras[r].y);
     }
     int o = p.y * push.pixelsWide + p.x;

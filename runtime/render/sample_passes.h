@@ -73,6 +73,7 @@ struct SamplePassPush {
     // 0: the frame has one layer (nothing transparent), which the resolve reads from kBindShaded and
     // the G-buffer's depth, with no composite pass; 1: it reads the composited layers
     int layered;
+    int depthOnly;  // 1: a depth-only frame (nothing shaded): the resolve writes the nearest depths, colour 0
 };
 
 // A cell refines when its representative's colour and a neighbouring cell's

@@ -613,6 +613,43 @@ FrameEnd
         self.assertGreater(lit, 0.5)
         self.assertLess(dark, 0.3 * lit, (dark, lit))
 
+    def test_a_depth_only_frame_shades_nothing_and_has_the_depths_of_a_shaded_one(self):
+        # A frame whose displays write depth alone (a shadow map's) draws depth and positions, and
+        # resolves the nearest depth per pixel: no shading points, no lighting pipelines. Its depths
+        # equal, to the bit, those of the same frame shaded and written with its colours (rgbaz).
+        frame = """Format 64 48 1
+PixelSamples 2 2
+Projection "perspective" "fov" [40]
+Translate 0 0 4
+WorldBegin
+  LightSource "distantlight" 1
+  Surface "plastic"
+  Sphere 1 -1 1 360
+  Translate 0.6 0.2 -1.5
+  Sphere 0.4 -0.4 0.4 360
+WorldEnd
+"""
+        self.write("z.rib", 'Display "z.exr" "exr" "z"\n' + frame)
+        self.write("rgbaz.rib", 'Display "rgbaz.exr" "exr" "rgbaz" "string exrpixeltype" "float"\n'
+                   'Quantize "rgba" 0 0 0 0\n' + frame)
+        depth = self.run_slrender("z.rib", "--stats")
+        self.assertEqual(depth.returncode, 0, depth.stderr)
+        self.assertIn("shading points: 0 (", depth.stdout)
+        self.assertIn("2 graphics, 2 compute", depth.stdout)  # the depth draws and the two resolve passes
+        shaded = self.run_slrender("rgbaz.rib", "--stats")
+        self.assertEqual(shaded.returncode, 0, shaded.stderr)
+        self.assertNotIn("shading points: 0 (", shaded.stdout)
+        subprocess.run(["oiiotool", os.path.join(self.dir, "rgbaz.exr"), "--ch", "Z", "-o",
+                        os.path.join(self.dir, "shaded_z.exr")], check=True, capture_output=True)
+        same = subprocess.run(["idiff", "-fail", "0", "-failpercent", "0", os.path.join(self.dir, "z.exr"),
+                               os.path.join(self.dir, "shaded_z.exr")], capture_output=True, text=True)
+        self.assertEqual(same.returncode, 0, same.stdout)
+        stats = subprocess.run(["oiiotool", os.path.join(self.dir, "z.exr"), "--printstats"],
+                               capture_output=True, text=True).stdout
+        self.assertIn("InfCount: ", stats)  # background pixels: nothing there
+        self.assertNotIn("InfCount: 0 ", stats)
+        self.assertIn("Stats Min: 2.", stats)  # the small sphere's nearest point, 2.1 from the eye
+
     def loaded_libraries(self, *args, env_extra=None):
         """slrender's run, with the shared libraries the dynamic loader opened (LD_DEBUG=libs)."""
         env = dict(os.environ, SHADETREE_VALIDATE="1", LD_DEBUG="libs", **(env_extra or {}))
