@@ -362,11 +362,11 @@ void FrameRenderer::bindLights() {
         lightCategories.push_back(category);
         const int shaderMatrix = addSpace(l.shader.shaderToWorld * worldToCamera);
         float* record = &*lightRecords.insert(lightRecords.end(), kLightRecordFloats, 0.0f);
-        record[kLightModule] = float(lightProgramOf[i]);
+        const int kind = lightProgramOf[i] | (lp.module.hasIlluminate ? 0 : kLightAmbientBit) |
+                         (flag("__nondiffuse") != 0.0f ? kLightNonDiffuseBit : 0) |
+                         (flag("__nonspecular") != 0.0f ? kLightNonSpecularBit : 0);
+        record[kLightKind] = float(kind);
         record[kLightParamBase] = float(base);
-        record[kLightAmbient] = lp.module.hasIlluminate ? 0.0f : 1.0f;
-        record[kLightNonDiffuse] = flag("__nondiffuse");
-        record[kLightNonSpecular] = flag("__nonspecular");
         record[kLightShaderMatrix] = float(shaderMatrix);
     }
     for (LightProgram& lp : lightPrograms) lp.tableBase = spaceRow(lp.strings);
@@ -448,14 +448,20 @@ void FrameRenderer::bindShadowsAndObjects() {
     }
     stats.shadowMaps.assign(shadowStats.begin(), shadowStats.end());
 
-    // Illuminate: which lights are on for each object (RISpec 4.2.1).
+    // Illuminate: which lights are on for each object (RISpec 4.2.1); no rows where all are.
     objectLightBase = int(tables.size());
+    bool allOn = true;
     for (const scene::Primitive& prim : frame.primitives)
         for (size_t li = 0; li < frame.lights.size(); ++li) {
             const scene::Attributes* a = prim.attributes.get();
             const bool on = a && li < a->lightsOn.size() ? bool(a->lightsOn[li]) : frame.lights[li].onByDefault;
             tables.push_back(on ? 1 : 0);
+            allOn = allOn && on;
         }
+    if (allOn) {
+        tables.resize(size_t(objectLightBase));
+        objectLightBase = -1;
+    }
 
     // Each object's atmosphere instance (-1: none).
     objectAtmosphereBase = int(tables.size());

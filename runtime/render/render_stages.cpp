@@ -625,8 +625,15 @@ std::string lightField(const std::string& light, LightRecordField f) {
 // lights and shadowed spot lights alike (the arrays live in memory there).
 std::string evalLight() {
     return "bool rsl_evalLight(int light, vec3 Ps, vec3 Ns, out vec3 L, out vec3 Cl, out vec3 Ol)\n{\n"
-           "    if (" + lightField("light", kLightAmbient) + " != 0.0) { L = Cl = Ol = vec3(0.0); return false; }\n"
-           "    return rsl_runLight(light, Ps, Ns, L, Cl, Ol);\n}\n";
+           "    int kind = rsl_lightKind(light);\n"
+           "    if ((kind & " + std::to_string(kLightAmbientBit) + ") != 0) { L = Cl = Ol = vec3(0.0); return false; }\n"
+           "    return rsl_runLight(light, kind, Ps, Ns, L, Cl, Ol);\n}\n";
+}
+
+// A flag of a light's kind as the hooks' 0 or 1.
+std::string lightFlagHook(const char* hook, LightKindBit bit) {
+    return std::string("float ") + hook + "(int light) { return (rsl_lightKind(light) & " + std::to_string(bit) +
+           ") != 0 ? 1.0 : 0.0; }\n";
 }
 
 }  // namespace
@@ -652,16 +659,18 @@ std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& 
     // Light records: LightRecordField (stage_abi.h).
     s += "bool rsl_lightInCategory(int light, int category)\n{\n"
          "    return rsl_tables[rsl_push.stringTableBase + rsl_push.stringCount * (1 + light) + category] != 0;\n}\n";
-    s += "float rsl_lightNonDiffuse(int light) { return " + lightField("light", kLightNonDiffuse) + "; }\n";
-    s += "float rsl_lightNonSpecular(int light) { return " + lightField("light", kLightNonSpecular) + "; }\n";
+    s += "int rsl_lightKind(int light) { return int(" + lightField("light", kLightKind) + "); }\n";
+    s += lightFlagHook("rsl_lightNonDiffuse", kLightNonDiffuseBit);
+    s += lightFlagHook("rsl_lightNonSpecular", kLightNonSpecularBit);
     // Each light module's last evaluated parameters, for lightsource().
     for (const EmittedShader* l : lights) s += l->prefix + "Params " + l->prefix + "last;\n";
     // Runs light `light`'s shader at Ps.
-    s += "bool rsl_runLight(int light, vec3 Ps, vec3 Ns, out vec3 L, out vec3 Cl, out vec3 Ol)\n{\n";
+    s += "bool rsl_runLight(int light, int kind, vec3 Ps, vec3 Ns, out vec3 L, out vec3 Cl, out vec3 Ol)\n{\n";
     s += "    L = Cl = Ol = vec3(0.0);\n";
     // Illuminate: a light switched off for this object does not reach it.
-    s += "    if (rsl_tables[rsl_push.objectLightBase + rsl_objectId * rsl_push.lightCount + light] == 0) return false;\n";
-    s += "    int module = int(" + lightField("light", kLightModule) + ");\n    int pbase = int(" +
+    s += "    if (rsl_push.objectLightBase >= 0 &&\n"
+         "        rsl_tables[rsl_push.objectLightBase + rsl_objectId * rsl_push.lightCount + light] == 0) return false;\n";
+    s += "    int module = kind & " + std::to_string(kLightModuleBits) + ";\n    int pbase = int(" +
          lightField("light", kLightParamBase) + ");\n";
     s += "    int savedRow = rsl_spaceRow, savedMatrix = rsl_shaderMatrix;\n";
     s += "    rsl_shaderMatrix = int(" + lightField("light", kLightShaderMatrix) + ");\n    bool lit = false;\n";
@@ -691,15 +700,16 @@ std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& 
     s += evalLight();
     s += "vec3 rsl_ambientLight(vec3 Ps, vec3 Ns)\n{\n    vec3 sum = vec3(0.0);\n"
          "    for (int i = 0; i < rsl_push.lightCount; ++i)\n    {\n"
-         "        if (" + lightField("i", kLightAmbient) + " == 0.0) continue;\n        vec3 L, Cl, Ol;\n"
-         "        if (rsl_runLight(i, Ps, Ns, L, Cl, Ol)) sum += Cl;\n    }\n    return sum;\n}\n";
+         "        int kind = rsl_lightKind(i);\n"
+         "        if ((kind & " + std::to_string(kLightAmbientBit) + ") == 0) continue;\n        vec3 L, Cl, Ol;\n"
+         "        if (rsl_runLight(i, kind, Ps, Ns, L, Cl, Ol)) sum += Cl;\n    }\n    return sum;\n}\n";
     if (std::any_of(modules.begin(), modules.end(), [](const EmittedShader* x) { return hasPrelude(*x, BuiltinFamily::Texture); }))
         s += textureHooks(textureCount);
     // lightsource("name", v): the current light's output parameter of that name and type.
     for (const MessageHook& h : hooks) {
         if (h.function != "lightsource") continue;
         s += messageHookSignature(h) + "\n{\n    if (rsl_currentLight < 0) return 0.0;\n"
-             "    int module = int(" + lightField("rsl_currentLight", kLightModule) + ");\n";
+             "    int module = rsl_lightKind(rsl_currentLight) & " + std::to_string(kLightModuleBits) + ";\n";
         for (size_t k = 0; k < lights.size(); ++k)
             for (const ParamMember& pm : lights[k]->params) {
                 if (!pm.isOutput || pm.glslType != h.glslType) continue;

@@ -105,15 +105,21 @@ enum MatrixRow : int {
 // rsl_tables[kShadowRowEntry]: where the shadow row starts (render_stages.h).
 inline constexpr int kShadowRowEntry = 0;
 
-// A light's record in the lights buffer, kLightRecordFloats floats (two vec4 in GLSL).
+// A light's record in the lights buffer, kLightRecordFloats floats (a vec4 in GLSL). The light
+// loop reads it for every light at every shading point, and lavapipe gathers each value read there
+// lane by lane: the record is as few values as it can be.
 enum LightRecordField : int {
-    kLightModule = 0,        // the light module of the lighting stage (its "L<k>_" prefix)
+    kLightKind = 0,          // its module of the lighting stage (its "L<k>_" prefix) and LightKindBit flags
     kLightParamBase = 1,     // where its parameters start in the light-parameter buffer
-    kLightAmbient = 2,       // 1 for an ambient light (no illuminate or solar)
-    kLightNonDiffuse = 3,    // its __nondiffuse
-    kLightNonSpecular = 4,   // its __nonspecular
-    kLightShaderMatrix = 5,  // its shader -> camera matrix (and +1 the inverse)
-    kLightRecordFloats = 8,
+    kLightShaderMatrix = 2,  // its shader -> camera matrix (and +1 the inverse)
+    kLightRecordFloats = 4,
+};
+// A light's kind: its module in the low bits, and flags above them (a small integer, held as a float).
+enum LightKindBit : int {
+    kLightModuleBits = 15,
+    kLightAmbientBit = 16,      // an ambient light (no illuminate or solar)
+    kLightNonDiffuseBit = 32,   // its __nondiffuse is not 0
+    kLightNonSpecularBit = 64,  // its __nonspecular is not 0
 };
 
 // One member of a push-constant block: its GLSL declaration and where the
@@ -186,6 +192,7 @@ static_assert(pushMembersMatch(kGBufferPushMembers, sizeof(GBufferPush)), "GBuff
 
 // Push constants of the lighting pipeline.
 inline constexpr int kMaxLightModules = 10;
+static_assert(kMaxLightModules <= kLightModuleBits + 1, "a light's kind holds its module");
 struct LightingPush {
     int listOffset;       // into the pixel lists
     int count;            // samples of this material
@@ -193,7 +200,8 @@ struct LightingPush {
     int shaderMatrix;     // index of the instance's shader->camera matrix (and +1 its inverse)
     int stringTableBase;  // the material's rows in the tables buffer: a space row, then categories
     int stringCount;      // strings in the material's table (the row length)
-    int objectLightBase;  // rows of lightCount ints per object: 1 where the light is on for it (Illuminate)
+    int objectLightBase;  // rows of lightCount ints per object: 1 where the light is on for it (Illuminate);
+                          // -1 where every light is on for every object (no rows, nothing to read)
     int lightModuleBase[kMaxLightModules];  // per light module: its space row in the tables buffer
 };
 inline constexpr PushMember kLightingPushMembers[] = {
