@@ -567,6 +567,7 @@ bool FrameRenderer::renderLayer(int layer, int& layers, bool& more) {
         }
     };
     lists(0);
+    sp.listCount = total;
     if (layer > 0 && total == 0) {
         more = false;  // nothing more to peel
         return true;

@@ -11,7 +11,7 @@ constexpr int kSampleGroup = 64;
 constexpr int kPixelGroup = 8;
 
 // The GLSL block below lists SamplePassPush's fields in order.
-static_assert(sizeof(SamplePassPush) == 21 * sizeof(int), "SamplePassPush and the passes' push block differ");
+static_assert(sizeof(SamplePassPush) == 22 * sizeof(int), "SamplePassPush and the passes' push block differ");
 
 // The bindings and push constants every pass declares (sample_passes.h).
 std::string header(int localX, int localY) {
@@ -44,7 +44,7 @@ std::string header(int localX, int localY) {
     int stride, zOffset, materials, layer;
     int samplesX, samplesY, reachX, reachY;
     int pixelX0, pixelY0, pixelsWide, pixelsHigh;
-    int round, layered, depthOnly;
+    int round, layered, depthOnly, listCount;
 } push;
 // A sample's object (-1: no surface), from the compact buffer the G-buffer
 // pass writes; an object has one material (shader instance) in a frame.
@@ -149,10 +149,12 @@ float contrast(vec4 a, vec4 b)
 }
 void main()
 {
-    ivec2 at = ivec2(gl_GlobalInvocationID.xy);  // the sample, bucket coordinates
-    if (at.x >= push.width || at.y >= push.height) return;
-    int i = at.y * push.width + at.x;
-    if (representative[i] != i) return;
+    // The representatives only, from the lists: a sample pass would run its whole body for every
+    // SIMD row of samples, most of them no representative.
+    int k = int(gl_GlobalInvocationID.x);
+    if (k >= push.listCount) return;
+    int i = int(lists[k]);
+    ivec2 at = ivec2(i % push.width, i / push.width);  // the sample, bucket coordinates
     int object = objectOf(i);
     ivec2 size = cells[object].xy;
     ivec2 c = cellOf(at + ivec2(push.originX, push.originY), size);
@@ -166,23 +168,34 @@ void main()
 }
 )";
 
+// One invocation per cell (its representative, from the lists), over the samples of a cell that
+// refines: only those cells do any work.
 constexpr const char* kRefine = R"(
 void main()
 {
-    ivec2 at = ivec2(gl_GlobalInvocationID.xy);  // the sample, bucket coordinates
-    if (at.x >= push.width || at.y >= push.height) return;
-    int i = at.y * push.width + at.x;
-    int r = representative[i];
-    if (r < 0 || refine[r] != 1) return;
-    int material = materialOf(i), object = objectOf(i);
-    ivec2 quarter = max(cells[object].xy / 2, ivec2(1));
-    int q = findRepresentative(cellOf(at + ivec2(push.originX, push.originY), quarter),
-                               quarter, object);
-    representative[i] = -2 - q;
-    if (q == i && i != r) {
-        refine[i] = 2;
-        atomicAdd(counts[3 * push.materials + material], 1);
-    }
+    int k = int(gl_GlobalInvocationID.x);
+    if (k >= push.listCount) return;
+    int r = int(lists[k]);
+    if (refine[r] != 1) return;
+    int material = materialOf(r), object = objectOf(r);
+    ivec2 size = cells[object].xy, quarter = max(size / 2, ivec2(1));
+    ivec2 origin = ivec2(push.originX, push.originY);
+    ivec2 cell = cellOf(ivec2(r % push.width, r / push.width) + origin, size);
+    int added = 0;
+    for (int y = 0; y < size.y; ++y)
+        for (int x = 0; x < size.x; ++x) {
+            ivec2 at = cell + ivec2(x, y);  // bucket coordinates
+            if (at.x < 0 || at.y < 0 || at.x >= push.width || at.y >= push.height) continue;
+            int i = at.y * push.width + at.x;
+            if (representative[i] != r) continue;  // another surface's sample, or none
+            int q = findRepresentative(cellOf(at + origin, quarter), quarter, object);
+            representative[i] = -2 - q;
+            if (q == i && i != r) {
+                refine[i] = 2;
+                ++added;
+            }
+        }
+    if (added > 0) atomicAdd(counts[3 * push.materials + material], added);
 }
 )";
 
@@ -384,6 +397,11 @@ void samplePassGroups(SamplePass pass, const SamplePassPush& push, unsigned grou
     if (pass == SamplePass::Resolve || pass == SamplePass::ResolveColumns || pass == SamplePass::ResolveRows) {
         groups[0] = unsigned(push.pixelsWide + kPixelGroup - 1) / kPixelGroup;
         groups[1] = unsigned((pass == SamplePass::ResolveRows ? push.height : push.pixelsHigh) + kPixelGroup - 1) / kPixelGroup;
+        return;
+    }
+    if (pass == SamplePass::Contrast || pass == SamplePass::Refine) {  // over the lists' entries
+        groups[0] = unsigned(push.listCount + kSampleGroup - 1) / kSampleGroup;
+        groups[1] = 1;
         return;
     }
     groups[0] = unsigned(push.width + kSampleGroup - 1) / kSampleGroup;  // a row of groups per sample row

@@ -8,8 +8,9 @@
 //   scatter    the representatives into per-material pixel lists (the
 //              lighting pass shades only them)
 //   contrast   each representative compares its colour with its neighbouring
-//              cells' (same surface): past kRefineContrast, its cell refines
-//   refine     the samples of a refining cell take the representatives of
+//              cells' (same surface): past kRefineContrast, its cell refines;
+//              one invocation per entry of the lists, not per sample
+//   refine     (per list entry too) the samples of a refining cell take the representatives of
 //              its quarters (half the cell per side, at least one sample),
 //              and those not yet shaded are counted; a second scatter and
 //              lighting pass shade them (pixels where the shading changes
@@ -74,6 +75,7 @@ struct SamplePassPush {
     // the G-buffer's depth, with no composite pass; 1: it reads the composited layers
     int layered;
     int depthOnly;  // 1: a depth-only frame (nothing shaded): the resolve writes the nearest depths, colour 0
+    int listCount;  // contrast, refine: the cells' representatives, the lists' first entries (round 0)
 };
 
 // A cell refines when its representative's colour and a neighbouring cell's
