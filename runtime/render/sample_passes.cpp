@@ -9,6 +9,8 @@ namespace {
 // group as one call of its compiled shader, so larger groups cost less per sample.
 constexpr int kSampleGroup = 64;
 constexpr int kPixelGroup = 8;
+// Output pixels per invocation of the resolve's rows pass.
+constexpr int kResolveRun = 8;
 
 // The GLSL block below lists SamplePassPush's fields in order.
 static_assert(sizeof(SamplePassPush) == 22 * sizeof(int), "SamplePassPush and the passes' push block differ");
@@ -308,29 +310,48 @@ float nearestDepth(int s)
 int tableSize() { return (push.samplesX + 2 * push.reachX) * (push.samplesY + 2 * push.reachY); }
 )";
 
-// Rows: one invocation per sample row of the bucket and output pixel column.
+// Rows: one invocation per sample row of the bucket and run of RESOLVE_RUN output pixel
+// columns. Each sample is read once for all the run's pixels its filter reaches (a pixel's taps
+// overlap its neighbours'); per pixel, its taps are summed in the same order as one at a time.
 constexpr const char* kResolveRows = R"(
 void main()
 {
-    ivec2 p = ivec2(gl_GlobalInvocationID.xy);  // (pixel column, sample row), bucket coordinates
-    if (p.x >= push.pixelsWide || p.y >= push.height) return;
-    int column = p.x + push.pixelX0;
+    ivec2 p = ivec2(gl_GlobalInvocationID.xy);  // (run of pixel columns, sample row), bucket coordinates
+    int first = p.x * RESOLVE_RUN;
+    if (first >= push.pixelsWide || p.y >= push.height) return;
     int rowStart = p.y * push.width - push.originX;
-    vec4 sum = vec4(0.0);
-    float weightSum = 0.0, z = 1.0 / 0.0;
-    for (int di = -push.reachX; di < push.samplesX + push.reachX; ++di) {
-        int gi = column * push.samplesX + di;
-        if (gi < 0 || gi >= push.frameWidth) continue;
-        float w = weights[tableSize() + di + push.reachX];
-        int s = rowStart + gi;
-        if (w != 0.0 && push.depthOnly == 0) {
-            sum += w * layered(s);
-            weightSum += w;
-        }
-        if (di >= 0 && di < push.samplesX) z = min(z, nearestDepth(s));
+    int taps = push.samplesX + 2 * push.reachX;
+    int g0 = (first + push.pixelX0) * push.samplesX - push.reachX;  // the run's first tap (frame x)
+    vec4 sum[RESOLVE_RUN];
+    float weightSum[RESOLVE_RUN], z[RESOLVE_RUN];
+    for (int j = 0; j < RESOLVE_RUN; ++j) {
+        sum[j] = vec4(0.0);
+        weightSum[j] = 0.0;
+        z[j] = 1.0 / 0.0;
     }
-    rows[p.y * push.pixelsWide + p.x] = sum;
-    rowExtras[p.y * push.pixelsWide + p.x] = vec2(weightSum, z);
+    for (int t = 0; t < (RESOLVE_RUN - 1) * push.samplesX + taps; ++t) {
+        int gi = g0 + t;
+        if (gi < 0 || gi >= push.frameWidth) continue;
+        int s = rowStart + gi;
+        vec4 c = push.depthOnly == 0 ? layered(s) : vec4(0.0);
+        bool inside = t >= push.reachX && t < push.reachX + RESOLVE_RUN * push.samplesX;
+        float d = inside ? nearestDepth(s) : 1.0 / 0.0;
+        for (int j = 0; j < RESOLVE_RUN; ++j) {
+            int tap = t - j * push.samplesX;  // of pixel first + j
+            if (tap < 0 || tap >= taps) continue;
+            float w = weights[tableSize() + tap];
+            if (w != 0.0 && push.depthOnly == 0) {
+                sum[j] += w * c;
+                weightSum[j] += w;
+            }
+            if (tap >= push.reachX && tap < push.reachX + push.samplesX) z[j] = min(z[j], d);
+        }
+    }
+    for (int j = 0; j < RESOLVE_RUN; ++j) {
+        if (first + j >= push.pixelsWide) break;
+        rows[p.y * push.pixelsWide + first + j] = sum[j];
+        rowExtras[p.y * push.pixelsWide + first + j] = vec2(weightSum[j], z[j]);
+    }
 }
 )";
 
@@ -386,7 +407,9 @@ std::string samplePassGlsl(SamplePass pass) {
         case SamplePass::Spread: return header(kSampleGroup, 1) + kFindRepresentative + kSpread;
         case SamplePass::Composite: return header(kSampleGroup, 1) + kComposite;
         case SamplePass::Resolve: return header(kPixelGroup, kPixelGroup) + kLayered + kResolve;
-        case SamplePass::ResolveRows: return header(kPixelGroup, kPixelGroup) + kLayered + kResolveRows;
+        case SamplePass::ResolveRows:
+            return header(kPixelGroup, kPixelGroup) + "#define RESOLVE_RUN " + std::to_string(kResolveRun) + "\n" +
+                   kLayered + kResolveRows;
         case SamplePass::ResolveColumns: return header(kPixelGroup, kPixelGroup) + kLayered + kResolveColumns;
     }
     return {};
@@ -395,7 +418,9 @@ std::string samplePassGlsl(SamplePass pass) {
 void samplePassGroups(SamplePass pass, const SamplePassPush& push, unsigned groups[3]) {
     groups[2] = 1;
     if (pass == SamplePass::Resolve || pass == SamplePass::ResolveColumns || pass == SamplePass::ResolveRows) {
-        groups[0] = unsigned(push.pixelsWide + kPixelGroup - 1) / kPixelGroup;
+        const unsigned across = pass == SamplePass::ResolveRows ? unsigned(push.pixelsWide + kResolveRun - 1) / kResolveRun
+                                                                : unsigned(push.pixelsWide);
+        groups[0] = (across + kPixelGroup - 1) / kPixelGroup;
         groups[1] = unsigned((pass == SamplePass::ResolveRows ? push.height : push.pixelsHigh) + kPixelGroup - 1) / kPixelGroup;
         return;
     }
