@@ -607,7 +607,12 @@ bool FrameRenderer::renderLayer(int layer, int& layers, bool& more) {
         passes.push_back({&stats.sharingMs, scatter(1)});
         passes.push_back({&stats.lightingMs, light(listRange)});
     }
-    passes.push_back({&stats.sharingMs, [&](VkCommandBuffer cmd) { samplePass(cmd, SamplePass::Spread); }});
+    passes.push_back({&stats.sharingMs, [&](VkCommandBuffer cmd) {
+                          // Spread writes the samples of surfaces; those with none stay 0.
+                          vkCmdFillBuffer(cmd, buf.shaded->buffer, 0, VK_WHOLE_SIZE, 0);
+                          vk::writesToShaders(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+                          samplePass(cmd, SamplePass::Spread);
+                      }});
     if (!atmospheres.empty())
         passes.push_back({&stats.atmosphereMs, [&](VkCommandBuffer cmd) {
                               for (size_t k = 0; k < atmospheres.size(); ++k) {

@@ -205,42 +205,67 @@ void main()
 // lies between their representatives (where a wholly covered cell has it: the
 // sample nearest its centre, the first of those); a cell the surface does not
 // cover gives the sample's own representative instead.
+// One invocation per cell (its representative, from the lists), over its samples of its surface
+// (the samples with no surface keep the zeros the buffer was filled with). "smooth": each sample
+// blends the four cells around it, weighted bilinearly by where it lies between their
+// representatives (where a wholly covered cell has it: the sample nearest its centre, the first of
+// those); a cell the surface does not cover gives the cell's own representative instead. The
+// neighbourhood's nine cells are looked up once for all the cell's samples.
 constexpr const char* kSpread = R"(
+vec4 pickOf3(vec4 a, vec4 b, vec4 c, int k) { return k == 0 ? a : k == 1 ? b : c; }
 void main()
 {
-    ivec2 at = ivec2(gl_GlobalInvocationID.xy);  // the sample, bucket coordinates
-    if (at.x >= push.width || at.y >= push.height) return;
-    int i = at.y * push.width + at.x;
-    int r = representative[i];
-    if (r == -1) {
-        shaded[i] = vec4(0.0);
-        return;
-    }
-    if (r < -1) {
-        shaded[i] = color[-2 - r];
-        return;
-    }
-    int object = objectOf(i);
+    int k = int(gl_GlobalInvocationID.x);
+    if (k >= push.listCount) return;
+    int r = int(lists[k]);
+    int object = objectOf(r);
     ivec4 cell = cells[object];
-    if (cell.z == 0) {
-        shaded[i] = color[r];
-        return;
+    ivec2 origin = ivec2(push.originX, push.originY);
+    ivec2 corner = cellOf(ivec2(r % push.width, r / push.width) + origin, cell.xy);  // bucket coordinates
+    ivec2 own = ivec2(floor(vec2(corner + origin) / vec2(cell.xy)));  // the cell, in cells of the frame
+    // The colours of the 3 x 3 cells around (row by row), for "smooth".
+    vec4 near[9];
+    for (int n = 0; n < 9; ++n) {
+        ivec2 d = ivec2(n % 3, n / 3) - 1;
+        int q = d == ivec2(0) || cell.z == 0 ? r : findRepresentative(corner + d * cell.xy, cell.xy, object);
+        near[n] = color[q >= 0 ? q : r];
     }
-    ivec2 g = at + ivec2(push.originX, push.originY);
     vec2 representativeAt = vec2(cell.xy / 2) + 0.5 - vec2(1 - (cell.xy & 1));
-    vec2 f = (vec2(g) + 0.5 - representativeAt) / vec2(cell.xy);
-    vec2 c0 = floor(f);
-    vec2 w = f - c0;
-    vec4 sum = vec4(0.0);
-    ivec2 own = ivec2(floor(vec2(g) / vec2(cell.xy)));
-    for (int k = 0; k < 4; ++k) {
-        ivec2 c = ivec2(c0) + ivec2(k & 1, k >> 1);
-        int q = c == own ? r
-                         : representativeNear(at, (c - own) * cell.xy, c * cell.xy - ivec2(push.originX, push.originY), cell.xy, object);
-        float weight = ((k & 1) != 0 ? w.x : 1.0 - w.x) * ((k >> 1) != 0 ? w.y : 1.0 - w.y);
-        sum += weight * color[q >= 0 ? q : r];
-    }
-    shaded[i] = sum;
+    for (int y = 0; y < cell.y; ++y)
+        for (int x = 0; x < cell.x; ++x) {
+            ivec2 at = corner + ivec2(x, y);
+            if (at.x < 0 || at.y < 0 || at.x >= push.width || at.y >= push.height) continue;
+            int i = at.y * push.width + at.x;
+            int ri = representative[i];
+            if (ri < -1 && objectOf(i) == object) {  // a refined cell's sample: its quarter's point
+                shaded[i] = color[-2 - ri];
+                continue;
+            }
+            if (ri != r) continue;  // another surface's sample
+            if (cell.z == 0) {
+                shaded[i] = near[4];
+                continue;
+            }
+            vec2 f = (vec2(at + origin) + 0.5 - representativeAt) / vec2(cell.xy);
+            vec2 c0 = floor(f);
+            vec2 w = f - c0;
+            ivec2 d0 = ivec2(c0) - own + 1;  // the first of the four cells in the 3 x 3, 0 or 1 each way
+            vec4 rows[4];
+            for (int v = 0; v < 2; ++v) {
+                int rowIndex = d0.y + v;
+                vec4 a = rowIndex == 0 ? near[0] : rowIndex == 1 ? near[3] : near[6];
+                vec4 b = rowIndex == 0 ? near[1] : rowIndex == 1 ? near[4] : near[7];
+                vec4 c = rowIndex == 0 ? near[2] : rowIndex == 1 ? near[5] : near[8];
+                rows[2 * v] = pickOf3(a, b, c, d0.x);
+                rows[2 * v + 1] = pickOf3(a, b, c, d0.x + 1);
+            }
+            vec4 sum = vec4(0.0);
+            for (int n = 0; n < 4; ++n) {
+                float weight = ((n & 1) != 0 ? w.x : 1.0 - w.x) * ((n >> 1) != 0 ? w.y : 1.0 - w.y);
+                sum += weight * rows[n];
+            }
+            shaded[i] = sum;
+        }
 }
 )";
 
@@ -424,7 +449,7 @@ void samplePassGroups(SamplePass pass, const SamplePassPush& push, unsigned grou
         groups[1] = unsigned((pass == SamplePass::ResolveRows ? push.height : push.pixelsHigh) + kPixelGroup - 1) / kPixelGroup;
         return;
     }
-    if (pass == SamplePass::Contrast || pass == SamplePass::Refine) {  // over the lists' entries
+    if (pass == SamplePass::Contrast || pass == SamplePass::Refine || pass == SamplePass::Spread) {  // per list entry
         groups[0] = unsigned(push.listCount + kSampleGroup - 1) / kSampleGroup;
         groups[1] = 1;
         return;

@@ -15,7 +15,7 @@
 //              and those not yet shaded are counted; a second scatter and
 //              lighting pass shade them (pixels where the shading changes
 //              fast, texture and pattern edges, get more shading points)
-//   spread     every sample takes its representative's colour (or, for
+//   spread     (per list entry) every sample takes its representative's colour (or, for
 //              ShadingInterpolation "smooth", the bilinear blend of the
 //              neighbouring cells' representatives), into kBindShaded
 //   composite  a layer's colours into the frame's layers: the opaque layer
@@ -75,7 +75,7 @@ struct SamplePassPush {
     // the G-buffer's depth, with no composite pass; 1: it reads the composited layers
     int layered;
     int depthOnly;  // 1: a depth-only frame (nothing shaded): the resolve writes the nearest depths, colour 0
-    int listCount;  // contrast, refine: the cells' representatives, the lists' first entries (round 0)
+    int listCount;  // contrast, refine, spread: the cells' representatives, the lists' first entries (round 0)
 };
 
 // A cell refines when its representative's colour and a neighbouring cell's
