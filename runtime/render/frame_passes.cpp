@@ -101,7 +101,8 @@ bool FrameRenderer::createBuffers() {
     buf.representative = buffer(bucketSamples * 4, storage, nullptr);
     buf.refine = buffer(bucketSamples * 4, storage, nullptr);
     buf.surface = buffer(bucketSamples * 4, storage, nullptr);
-    buf.counts = buffer(instances.size() * 6 * 4, storage, nullptr);  // two rounds
+    buf.counts = buffer((instances.size() * 6 + 1) * 4, storage, nullptr);  // two rounds, the points' cursor
+    buf.points = buffer(bucketSamples * 4, storage, nullptr);
     buf.cells = buffer(cells.size() * 4, storage, cells.data());
     buf.accum = buffer(bucketSamples * 16, storage, nullptr);
     buf.opaque = buffer(bucketSamples * 16, storage, nullptr);
@@ -117,7 +118,7 @@ bool FrameRenderer::createBuffers() {
     for (vk::Buffer* b : {buf.vertices, buf.indices, buf.gbuffer, buf.objects, buf.matrices, buf.tables, buf.lights,
                           buf.lightParams, buf.color, buf.lists, buf.peel, buf.shaded, buf.representative, buf.refine,
                           buf.surface, buf.counts, buf.cells, buf.accum, buf.opaque, buf.nearestZ, buf.weights, buf.rows,
-                          buf.rowExtras, buf.pixels, buf.pixelZ})
+                          buf.rowExtras, buf.pixels, buf.pixelZ, buf.points})
         if (!b) return fail(error);
     for (SurfaceInstance& inst : instances) {
         vk::Buffer* u = buffer(inst.uniforms.size(), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, inst.uniforms.data());
@@ -271,6 +272,7 @@ bool FrameRenderer::createDescriptorSets() {
     sampleBindings[kBindSurface] = buf.surface;
     sampleBindings[kBindRows] = buf.rows;
     sampleBindings[kBindRowExtras] = buf.rowExtras;
+    sampleBindings[kBindPoints] = buf.points;
     for (auto& [pass, pipeAndSet] : samplePipelines) {
         fo.sets.emplace_back();
         if (!vk::createStorageBufferSet(device, *pipeAndSet.first, sampleBindings, fo.sets.back(), error)) return fail(error);
@@ -510,7 +512,7 @@ bool FrameRenderer::renderBuckets() {
 // A layer's depth, then its G-buffer records, each sample's surface and its cell's representative
 // (counted per material, for the host to lay out the lists): one submission.
 bool FrameRenderer::drawLayer(int layer) {
-    std::memset(buf.counts->mapped, 0, instances.size() * 6 * 4);
+    std::memset(buf.counts->mapped, 0, (instances.size() * 6 + 1) * 4);
     auto depth = [&](VkCommandBuffer cmd) {
         if (layer == 0 && sp.layered) {
             // Reversed depth lies in [0, 1]: nothing is peeled yet.
@@ -567,16 +569,18 @@ bool FrameRenderer::renderLayer(int layer, int& layers, bool& more) {
         }
     };
     lists(0);
-    sp.listCount = total;
     if (layer > 0 && total == 0) {
         more = false;  // nothing more to peel
         return true;
     }
     ++layers;
     // A round of shading points: scattered into the lists, then each material's lighting dispatch.
-    auto scatter = [&](int round) {
-        return [this, round](VkCommandBuffer cmd) {
+    // Round 0's points are the first cellPoints of the points buffer, round 1's the rest.
+    auto scatter = [&](int round, int first, int count) {
+        return [this, round, first, count](VkCommandBuffer cmd) {
             sp.round = round;
+            sp.pointBase = first;
+            sp.listCount = count;
             samplePass(cmd, SamplePass::Scatter);
         };
     };
@@ -587,16 +591,18 @@ bool FrameRenderer::renderLayer(int layer, int& layers, bool& more) {
                 if (ranges[k].second) dispatchLighting(cmd, k, ranges[k].first, ranges[k].second);
         };
     };
-    auto refine = [&](VkCommandBuffer cmd) {
+    const int cellPoints = total;
+    auto refine = [&, cellPoints](VkCommandBuffer cmd) {
+        sp.listCount = cellPoints;
         samplePass(cmd, SamplePass::Contrast);
         computeToCompute(cmd);
         samplePass(cmd, SamplePass::Refine);
         vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
     };
     if (!finishPipelines()) return false;
-    if (!submitPasses({{&stats.sharingMs, scatter(0)}, {&stats.lightingMs, light(ranges0)}, {&stats.sharingMs, refine}}))
+    if (!submitPasses({{&stats.sharingMs, scatter(0, 0, cellPoints)}, {&stats.lightingMs, light(ranges0)},
+                       {&stats.sharingMs, refine}}))
         return fail(error);
-    const int cellPoints = total;
     lists(1);
     stats.refinedPoints += size_t(total - cellPoints);
     stats.shadingPoints += size_t(total);
@@ -604,13 +610,14 @@ bool FrameRenderer::renderLayer(int layer, int& layers, bool& more) {
     // ---- the refinement's points, every sample's colour, each object's atmosphere over it, then into the layers
     std::vector<TimedPass> passes;
     if (total > cellPoints) {
-        passes.push_back({&stats.sharingMs, scatter(1)});
+        passes.push_back({&stats.sharingMs, scatter(1, cellPoints, total - cellPoints)});
         passes.push_back({&stats.lightingMs, light(listRange)});
     }
     passes.push_back({&stats.sharingMs, [&](VkCommandBuffer cmd) {
                           // Spread writes the samples of surfaces; those with none stay 0.
                           vkCmdFillBuffer(cmd, buf.shaded->buffer, 0, VK_WHOLE_SIZE, 0);
                           vk::writesToShaders(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+                          sp.listCount = cellPoints;
                           samplePass(cmd, SamplePass::Spread);
                       }});
     if (!atmospheres.empty())

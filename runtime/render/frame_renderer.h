@@ -258,7 +258,7 @@ struct FrameBuffers {
     vk::Buffer *color = nullptr, *lists = nullptr, *peel = nullptr, *shaded = nullptr, *representative = nullptr,
                *refine = nullptr, *surface = nullptr, *counts = nullptr, *cells = nullptr, *accum = nullptr,
                *opaque = nullptr, *nearestZ = nullptr, *weights = nullptr, *rows = nullptr, *rowExtras = nullptr,
-               *pixels = nullptr, *pixelZ = nullptr;
+               *pixels = nullptr, *pixelZ = nullptr, *points = nullptr;
 };
 
 // Renders one frame: run() calls the phases in order, each of which may fail

@@ -13,7 +13,7 @@ constexpr int kPixelGroup = 8;
 constexpr int kResolveRun = 8;
 
 // The GLSL block below lists SamplePassPush's fields in order.
-static_assert(sizeof(SamplePassPush) == 22 * sizeof(int), "SamplePassPush and the passes' push block differ");
+static_assert(sizeof(SamplePassPush) == 23 * sizeof(int), "SamplePassPush and the passes' push block differ");
 
 // The bindings and push constants every pass declares (sample_passes.h).
 std::string header(int localX, int localY) {
@@ -40,13 +40,14 @@ std::string header(int localX, int localY) {
     buffer(kBindSurface, "int", "surface");
     buffer(kBindRows, "vec4", "rows");
     buffer(kBindRowExtras, "vec2", "rowExtras");
+    buffer(kBindPoints, "int", "points");
     s += R"(layout(push_constant) uniform Push
 {
     int width, height, originX, originY, frameWidth, frameHeight;
     int stride, zOffset, materials, layer;
     int samplesX, samplesY, reachX, reachY;
     int pixelX0, pixelY0, pixelsWide, pixelsHigh;
-    int round, layered, depthOnly, listCount;
+    int round, layered, depthOnly, listCount, pointBase;
 } push;
 // A sample's object (-1: no surface), from the compact buffer the G-buffer
 // pass writes; an object has one material (shader instance) in a frame.
@@ -124,21 +125,23 @@ void main()
     ivec2 g = at + ivec2(push.originX, push.originY);
     int r = findRepresentative(cellOf(g, size), size, object);
     representative[i] = r;
-    if (r == i) atomicAdd(counts[material], 1);
+    if (r == i) {
+        atomicAdd(counts[material], 1);
+        points[atomicAdd(counts[6 * push.materials], 1)] = i;
+    }
 }
 )";
 
 constexpr const char* kScatter = R"(
 void main()
 {
-    ivec2 at = ivec2(gl_GlobalInvocationID.xy);  // the sample, bucket coordinates
-    if (at.x >= push.width || at.y >= push.height) return;
-    int i = at.y * push.width + at.x;
-    if (push.round == 0 ? representative[i] != i : refine[i] != 2) return;
+    int k = int(gl_GlobalInvocationID.x);  // the round's point
+    if (k >= push.listCount) return;
+    int i = points[push.pointBase + k];
     int material = materialOf(i);
     int base = 3 * push.materials * push.round;
-    int k = atomicAdd(counts[base + push.materials + material], 1);
-    lists[counts[base + 2 * push.materials + material] + k] = uint(i);
+    int slot = atomicAdd(counts[base + push.materials + material], 1);
+    lists[counts[base + 2 * push.materials + material] + slot] = uint(i);
 }
 )";
 
@@ -194,6 +197,7 @@ void main()
             representative[i] = -2 - q;
             if (q == i && i != r) {
                 refine[i] = 2;
+                points[atomicAdd(counts[6 * push.materials], 1)] = i;
                 ++added;
             }
         }
@@ -449,7 +453,8 @@ void samplePassGroups(SamplePass pass, const SamplePassPush& push, unsigned grou
         groups[1] = unsigned((pass == SamplePass::ResolveRows ? push.height : push.pixelsHigh) + kPixelGroup - 1) / kPixelGroup;
         return;
     }
-    if (pass == SamplePass::Contrast || pass == SamplePass::Refine || pass == SamplePass::Spread) {  // per list entry
+    if (pass == SamplePass::Contrast || pass == SamplePass::Refine || pass == SamplePass::Spread ||
+        pass == SamplePass::Scatter) {  // per list entry or point
         groups[0] = unsigned(push.listCount + kSampleGroup - 1) / kSampleGroup;
         groups[1] = 1;
         return;

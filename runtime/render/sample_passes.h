@@ -6,7 +6,8 @@
 //              sample nearest the cell's centre covered by the same surface;
 //              representatives are counted per material
 //   scatter    the representatives into per-material pixel lists (the
-//              lighting pass shades only them)
+//              lighting pass shades only them), from the points elect and
+//              refine append (one invocation per point)
 //   contrast   each representative compares its colour with its neighbouring
 //              cells' (same surface): past kRefineContrast, its cell refines;
 //              one invocation per entry of the lists, not per sample
@@ -41,7 +42,9 @@ enum SampleBinding : int {
     // int per sample: the sample whose shading it takes, -1 where no surface; after the refine pass,
     // -2 - s in refined cells (s the quarter's representative)
     kBindRepresentative = 2,
-    kBindCounts = 3,     // ints, per round (of 3 * materials): per material its count, then its cursor, then its list offset
+    // ints, per round (of 3 * materials): per material its count, then its cursor, then its list
+    // offset; then, after both rounds, the cursor of kBindPoints
+    kBindCounts = 3,
     kBindLists = 4,      // uint: the samples each material's lighting pass shades
     kBindCells = 5,      // ivec4 per object: shading cell width, height (samples), smooth, its material
     kBindAccum = 6,      // vec4 per sample: the transparent layers composited so far
@@ -55,7 +58,10 @@ enum SampleBinding : int {
     kBindSurface = 14,   // int per sample: its object, -1 where no surface (the G-buffer pass's kGBufferBindSurface)
     kBindRows = 15,      // vec4 per sample row and output pixel column: the rows pass's sums
     kBindRowExtras = 16, // vec2 for each of them: the weights' sum, the nearest depth of the pixel's own samples
-    kSampleBindingCount = 17,
+    // int per shading point, as elect and refine find them: the cells' representatives, then the
+    // refinement's points (what the scatters put into the lists, without a pass over every sample)
+    kBindPoints = 17,
+    kSampleBindingCount = 18,
 };
 
 struct SamplePassPush {
@@ -75,7 +81,10 @@ struct SamplePassPush {
     // the G-buffer's depth, with no composite pass; 1: it reads the composited layers
     int layered;
     int depthOnly;  // 1: a depth-only frame (nothing shaded): the resolve writes the nearest depths, colour 0
-    int listCount;  // contrast, refine, spread: the cells' representatives, the lists' first entries (round 0)
+    // contrast, refine, spread: the cells' representatives, the lists' first entries (round 0);
+    // scatter: the points of its round
+    int listCount;
+    int pointBase;  // scatter: its round's first point in kBindPoints
 };
 
 // A cell refines when its representative's colour and a neighbouring cell's
