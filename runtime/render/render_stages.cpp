@@ -85,12 +85,15 @@ std::string sceneBuffers() {
 constexpr const char* kSceneSpaceHooks = R"(int rsl_objectId = 0;
 int rsl_spaceRow = 0;      // the running module's row in rsl_tables
 int rsl_shaderMatrix = 0;  // the running shader instance's shader->camera matrix
+#ifndef RSL_SHADER_MATRIX
+#define RSL_SHADER_MATRIX rsl_shaderMatrix
+#endif
 mat4 rsl_space(int space, bool toCurrent)
 {
     int k = toCurrent ? 0 : 1;
     if (space == rsl_str_current || space == rsl_str_camera) return mat4(1.0);
     if (space == rsl_str_object) return rsl_objects[2 * rsl_objectId + k];
-    if (space == rsl_str_shader) return rsl_matrices[rsl_shaderMatrix + k];
+    if (space == rsl_str_shader) return rsl_matrices[RSL_SHADER_MATRIX + k];
     if (space == rsl_str_world) return rsl_matrices[RSL_MATRIX_WORLD + k];
     if (space == rsl_str_screen) return rsl_matrices[RSL_MATRIX_SCREEN + k];
     if (space == rsl_str_raster) return rsl_matrices[RSL_MATRIX_RASTER + k];
@@ -654,6 +657,10 @@ std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& 
     s += pushConstantBlockGlsl(kLightingPushMembers);
     s += preludeAndModules(modules);
     s += "#line 1 \"<renderer>\"\n";
+    // A running light's shader matrix is read from its record only where a transform asks for it
+    // (rsl_shaderMatrix = -1 - light): most lights never do, and each read per light costs.
+    s += "#define RSL_SHADER_MATRIX (rsl_shaderMatrix >= 0 ? rsl_shaderMatrix : int(" +
+         lightField("(-1 - rsl_shaderMatrix)", kLightShaderMatrix) + "))\n";
     s += kSceneSpaceHooks;
     s += "int rsl_lightCount() { return rsl_push.lightCount; }\n";
     // Light records: LightRecordField (stage_abi.h).
@@ -673,7 +680,7 @@ std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& 
     s += "    int module = kind & " + std::to_string(kLightModuleBits) + ";\n    int pbase = int(" +
          lightField("light", kLightParamBase) + ");\n";
     s += "    int savedRow = rsl_spaceRow, savedMatrix = rsl_shaderMatrix;\n";
-    s += "    rsl_shaderMatrix = int(" + lightField("light", kLightShaderMatrix) + ");\n    bool lit = false;\n";
+    s += "    rsl_shaderMatrix = -1 - light;\n    bool lit = false;\n";
     s += "    L = Cl = Ol = vec3(0.0);\n";
     for (size_t k = 0; k < lights.size(); ++k) {
         const EmittedShader& l = *lights[k];
