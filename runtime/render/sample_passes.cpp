@@ -53,6 +53,9 @@ std::string header(int localX, int localY) {
 // pass writes; an object has one material (shader instance) in a frame.
 int objectOf(int s) { return surface[s]; }
 int materialOf(int s) { return surface[s] < 0 ? -1 : cells[surface[s]].w; }
+// A shading point found by elect or refine, for the scatters (kBindPoints; its cursor follows
+// both rounds' counts).
+void appendPoint(int i) { points[atomicAdd(counts[6 * push.materials], 1)] = i; }
 )";
     return s;
 }
@@ -127,7 +130,7 @@ void main()
     representative[i] = r;
     if (r == i) {
         atomicAdd(counts[material], 1);
-        points[atomicAdd(counts[6 * push.materials], 1)] = i;
+        appendPoint(i);
     }
 }
 )";
@@ -197,7 +200,7 @@ void main()
             representative[i] = -2 - q;
             if (q == i && i != r) {
                 refine[i] = 2;
-                points[atomicAdd(counts[6 * push.materials], 1)] = i;
+                appendPoint(i);
                 ++added;
             }
         }
@@ -205,10 +208,6 @@ void main()
 }
 )";
 
-// "smooth": the four cells around the sample, weighted bilinearly by where it
-// lies between their representatives (where a wholly covered cell has it: the
-// sample nearest its centre, the first of those); a cell the surface does not
-// cover gives the sample's own representative instead.
 // One invocation per cell (its representative, from the lists), over its samples of its surface
 // (the samples with no surface keep the zeros the buffer was filled with). "smooth": each sample
 // blends the four cells around it, weighted bilinearly by where it lies between their
@@ -257,9 +256,9 @@ void main()
             vec4 rows[4];
             for (int v = 0; v < 2; ++v) {
                 int rowIndex = d0.y + v;
-                vec4 a = rowIndex == 0 ? near[0] : rowIndex == 1 ? near[3] : near[6];
-                vec4 b = rowIndex == 0 ? near[1] : rowIndex == 1 ? near[4] : near[7];
-                vec4 c = rowIndex == 0 ? near[2] : rowIndex == 1 ? near[5] : near[8];
+                vec4 a = pickOf3(near[0], near[3], near[6], rowIndex);
+                vec4 b = pickOf3(near[1], near[4], near[7], rowIndex);
+                vec4 c = pickOf3(near[2], near[5], near[8], rowIndex);
                 rows[2 * v] = pickOf3(a, b, c, d0.x);
                 rows[2 * v + 1] = pickOf3(a, b, c, d0.x + 1);
             }
