@@ -6,6 +6,9 @@
 #include <fstream>
 #include <random>
 
+#define XXH_INLINE_ALL
+#include <xxhash.h>
+
 namespace shadetree::render {
 
 namespace fs = std::filesystem;
@@ -58,21 +61,33 @@ std::string DiskCache::hash(const std::string& text) {
     return buf;
 }
 
+namespace {
+
+// A SPIR-V entry is the module's words, then their hash (two words): an entry that is not what was
+// stored (a damaged file) is a miss, so what is read needs no validation again.
+uint64_t wordsHash(const uint32_t* words, size_t count) { return XXH3_64bits(words, count * 4); }
+
+}  // namespace
+
 std::optional<std::vector<uint32_t>> DiskCache::loadSpirv(const std::string& key) const {
     if (!enabled()) return std::nullopt;
     std::vector<char> bytes = readFile(fs::path(folder_) / "spirv" / (key + ".spv"));
-    // A SPIR-V module starts with its magic number; anything else is a miss.
-    if (bytes.size() < 20 || bytes.size() % 4) return std::nullopt;
-    std::vector<uint32_t> words(bytes.size() / 4);
-    std::memcpy(words.data(), bytes.data(), bytes.size());
-    if (words[0] != 0x07230203u) return std::nullopt;
+    if (bytes.size() < 28 || bytes.size() % 4) return std::nullopt;
+    std::vector<uint32_t> words(bytes.size() / 4 - 2);
+    std::memcpy(words.data(), bytes.data(), words.size() * 4);
+    uint64_t stored = 0;
+    std::memcpy(&stored, bytes.data() + words.size() * 4, sizeof stored);
+    if (words[0] != 0x07230203u || stored != wordsHash(words.data(), words.size())) return std::nullopt;
     return words;
 }
 
 void DiskCache::storeSpirv(const std::string& key, const std::vector<uint32_t>& words) const {
     if (!enabled() || words.empty()) return;
-    writeFileAtomically(fs::path(folder_) / "spirv" / (key + ".spv"), reinterpret_cast<const char*>(words.data()),
-                        words.size() * 4);
+    std::vector<char> bytes(words.size() * 4 + 8);
+    std::memcpy(bytes.data(), words.data(), words.size() * 4);
+    const uint64_t hash = wordsHash(words.data(), words.size());
+    std::memcpy(bytes.data() + words.size() * 4, &hash, sizeof hash);
+    writeFileAtomically(fs::path(folder_) / "spirv" / (key + ".spv"), bytes.data(), bytes.size());
 }
 
 std::vector<char> DiskCache::loadBlob(const std::string& name) const {

@@ -107,6 +107,8 @@ bool FrameRenderer::createBuffers() {
     buf.accum = buffer(bucketSamples * 16, storage, nullptr);
     buf.opaque = buffer(bucketSamples * 16, storage, nullptr);
     buf.nearestZ = buffer(bucketSamples * 4, storage, nullptr);
+    buf.opaqueDepth = buffer(anyTransparent ? bucketSamples * 4 : 16,
+                             VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, nullptr);
     std::vector<float> weights = filterTable.weights;  // the table, then its factors (sample_passes.h)
     weights.insert(weights.end(), filterTable.across.begin(), filterTable.across.end());
     weights.insert(weights.end(), filterTable.down.begin(), filterTable.down.end());
@@ -118,7 +120,7 @@ bool FrameRenderer::createBuffers() {
     for (vk::Buffer* b : {buf.vertices, buf.indices, buf.gbuffer, buf.objects, buf.matrices, buf.tables, buf.lights,
                           buf.lightParams, buf.color, buf.lists, buf.peel, buf.shaded, buf.representative, buf.refine,
                           buf.surface, buf.counts, buf.cells, buf.accum, buf.opaque, buf.nearestZ, buf.weights, buf.rows,
-                          buf.rowExtras, buf.pixels, buf.pixelZ, buf.points})
+                          buf.rowExtras, buf.pixels, buf.pixelZ, buf.points, buf.opaqueDepth})
         if (!b) return fail(error);
     for (SurfaceInstance& inst : instances) {
         vk::Buffer* u = buffer(inst.uniforms.size(), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, inst.uniforms.data());
@@ -341,19 +343,26 @@ void FrameRenderer::bindPipeline(VkCommandBuffer cmd, VkPipelineBindPoint point,
 
 // The draws of one bucket's layer: its depth (depthOnly) or its G-buffer records.
 void FrameRenderer::recordDraws(VkCommandBuffer cmd, bool depthOnly, int layer) {
+    // A peeled layer's depth pass starts from the opaque layer's depths (kept after it) and draws
+    // only the transparent surfaces; the opaque layer's starts cleared.
+    const bool cleared = depthOnly && layer == 0;
+    const bool counted = depthOnly && layer > 0 && state.peeledSamples.pool;
+    if (depthOnly && layer > 0) vk::copyBufferToDepth(cmd, *buf.opaqueDepth, fo.depth);
+    if (counted) vk::resetSampleCounter(cmd, state.peeledSamples);
     VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
-    begin.renderPass = depthOnly ? fo.depth.clearPass : fo.depth.loadPass;
-    begin.framebuffer = depthOnly ? fo.depth.clearFramebuffer : fo.depth.loadFramebuffer;
+    begin.renderPass = cleared ? fo.depth.clearPass : fo.depth.loadPass;
+    begin.framebuffer = cleared ? fo.depth.clearFramebuffer : fo.depth.loadFramebuffer;
     begin.renderArea = {{0, 0}, {uint32_t(plan.width), uint32_t(plan.height)}};
     VkClearValue clear{};
     clear.depthStencil = {0.0f, 0};
     begin.clearValueCount = 1;
     begin.pClearValues = &clear;
     vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+    if (counted) vk::beginSampleCount(cmd, state.peeledSamples);
     for (const Draw& d : draws) {
-        // Transparent layers draw the opaque surfaces' depth (so nothing behind them is
-        // peeled) and the transparent surfaces peeled against the layer before.
-        if (layer == 0 ? d.transparent : !d.transparent && !depthOnly) continue;
+        // Transparent layers draw the transparent surfaces peeled against the layer before, over
+        // the opaque surfaces' depths (so nothing behind them is peeled).
+        if (layer == 0 ? d.transparent : !d.transparent) continue;
         if (!d.bounds.overlaps(bucket->originX, bucket->originY, bucket->originX + plan.width, bucket->originY + plan.height))
             continue;
         const SurfaceInstance& inst = instances[d.instance];
@@ -384,6 +393,7 @@ void FrameRenderer::recordDraws(VkCommandBuffer cmd, bool depthOnly, int layer) 
         for (int first = 0; first < d.triangles; first += batch)
             vkCmdDraw(cmd, uint32_t(3 * std::min(batch, d.triangles - first)), 1, uint32_t(3 * first), 0);
     }
+    if (counted) vk::endSampleCount(cmd, state.peeledSamples);
     vkCmdEndRenderPass(cmd);
 }
 
@@ -506,12 +516,11 @@ bool FrameRenderer::renderBuckets() {
     return true;
 }
 
-// One layer of a bucket: its depth, G-buffer, shading points (the cells' representatives, then
-// the refinement's), their lighting, every sample's colour and atmosphere, composited into the
-// layers. `more`: false when the layer holds nothing (no more to peel).
 // A layer's depth, then its G-buffer records, each sample's surface and its cell's representative
-// (counted per material, for the host to lay out the lists): one submission.
-bool FrameRenderer::drawLayer(int layer) {
+// (counted per material, for the host to lay out the lists): one submission. A peeled layer's
+// depth is a submission of its own, whose count of samples drawn says whether there is more to
+// peel (`more`: false, and nothing else drawn, when there is not).
+bool FrameRenderer::drawLayer(int layer, bool& more) {
     std::memset(buf.counts->mapped, 0, (instances.size() * 6 + 1) * 4);
     auto depth = [&](VkCommandBuffer cmd) {
         if (layer == 0 && sp.layered) {
@@ -524,6 +533,7 @@ bool FrameRenderer::drawLayer(int layer) {
                                 VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
         }
         recordDraws(cmd, true, layer);
+        if (layer == 0 && sp.layered) vk::copyDepthToBuffer(cmd, fo.depth, *buf.opaqueDepth);
     };
     auto gbuffer = [&](VkCommandBuffer cmd) {
         // Every sample starts as "no surface" (object -1); the records of the others are written.
@@ -538,6 +548,12 @@ bool FrameRenderer::drawLayer(int layer) {
         vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
     };
     if (depthOnly) return submitPasses({{&stats.depthMs, depth}, {&stats.gbufferMs, gbuffer}}) || fail(error);
+    if (layer > 0 && state.peeledSamples.pool) {
+        if (!submitPasses({{&stats.depthMs, depth}})) return fail(error);
+        more = vk::countedSamples(device, state.peeledSamples) > 0;
+        if (!more) return true;
+        return submitPasses({{&stats.gbufferMs, gbuffer}, {&stats.sharingMs, elect}}) || fail(error);
+    }
     if (!submitPasses({{&stats.depthMs, depth}, {&stats.gbufferMs, gbuffer}, {&stats.sharingMs, elect}})) return fail(error);
     return true;
 }
@@ -547,7 +563,8 @@ bool FrameRenderer::drawLayer(int layer) {
 // resolve joins the last submission. `more`: false when the layer holds nothing (no more to peel).
 bool FrameRenderer::renderLayer(int layer, int& layers, bool& more) {
     sp.layer = layer;
-    if (!drawLayer(layer)) return false;
+    if (!drawLayer(layer, more)) return false;
+    if (!more) return true;  // nothing more to peel
     if (depthOnly) {  // one layer, nothing shaded: the nearest depths
         ++layers;
         std::vector<TimedPass> passes;

@@ -67,17 +67,20 @@ struct RendererState {
     DiskCache cache;  // from the environment
     std::string pipelineCacheName;
     VkPipelineCache pipelineCache = VK_NULL_HANDLE;  // null when the driver has none
+    std::vector<char> pipelineCacheRead;  // what the disk cache held: written back only if it changed
     std::map<std::vector<std::string>, std::unique_ptr<ShaderLibrary>> libraries;  // by search path
     std::unique_ptr<PipelineStore> pipelines;
     std::unique_ptr<BufferPool> buffers;
     MeshCache meshes;
     vk::GpuTimer gpuTimer;  // times each submission of the passes (no pool: the device has no timestamps)
+    vk::SampleCounter peeledSamples;  // a peeled layer's depth pass: does the layer hold anything? (no pool: draw it)
 
     RendererState(const vk::Device& d, RenderOptions o) : device(d), options(std::move(o)) {
         pipelineCacheName = "pipelines-" + std::to_string(device.properties.vendorID) + "-" +
                             std::to_string(device.properties.deviceID) + "-" +
                             std::to_string(device.properties.driverVersion) + ".bin";
-        std::vector<char> blob = cache.loadBlob(pipelineCacheName);
+        pipelineCacheRead = cache.loadBlob(pipelineCacheName);
+        const std::vector<char>& blob = pipelineCacheRead;
         VkPipelineCacheCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
         info.initialDataSize = blob.size();
         info.pInitialData = blob.empty() ? nullptr : blob.data();
@@ -90,18 +93,20 @@ struct RendererState {
         buffers = std::make_unique<BufferPool>(device);
         std::string ignored;  // without a query pool the passes are timed by the wall clock
         vk::createGpuTimer(device, kMaxPassesPerSubmission + 1, gpuTimer, ignored);
+        vk::createSampleCounter(device, peeledSamples, ignored);
     }
     ~RendererState() {
         pipelines.reset();
         buffers.reset();
         vk::destroyGpuTimer(device, gpuTimer);
+        vk::destroySampleCounter(device, peeledSamples);
         if (!pipelineCache) return;
         size_t size = 0;
         if (vkGetPipelineCacheData(device.device, pipelineCache, &size, nullptr) == VK_SUCCESS && size) {
             std::vector<char> blob(size);
             if (vkGetPipelineCacheData(device.device, pipelineCache, &size, blob.data()) == VK_SUCCESS) {
                 blob.resize(size);
-                cache.storeBlob(pipelineCacheName, blob);
+                if (blob != pipelineCacheRead) cache.storeBlob(pipelineCacheName, blob);
             }
         }
         vkDestroyPipelineCache(device.device, pipelineCache, nullptr);
@@ -118,7 +123,9 @@ struct RendererState {
 void putMatrix(std::vector<float>& out, const scene::Matrix& m);
 
 // GLSL of a stage to SPIR-V (optimised, through the disk cache); false with
-// `error` naming `what` when it does not compile.
+// `error` naming `what` when it does not compile. The words have passed spirv-val:
+// where they were compiled, or before they were cached (an entry is checked against
+// its own hash when it is read).
 bool compileStage(const std::string& glsl, sl::ShaderStage stage, const std::string& what, std::vector<uint32_t>& words,
                   std::string& error, const DiskCache& cache);
 
@@ -259,6 +266,7 @@ struct FrameBuffers {
                *refine = nullptr, *surface = nullptr, *counts = nullptr, *cells = nullptr, *accum = nullptr,
                *opaque = nullptr, *nearestZ = nullptr, *weights = nullptr, *rows = nullptr, *rowExtras = nullptr,
                *pixels = nullptr, *pixelZ = nullptr, *points = nullptr;
+    vk::Buffer* opaqueDepth = nullptr;  // the opaque layer's depth image, restored for each peeled layer
 };
 
 // Renders one frame: run() calls the phases in order, each of which may fail
@@ -312,7 +320,7 @@ private:
     std::vector<const vk::SampledImage*> sampledImages() const;
     bool renderBuckets();
     bool renderLayer(int layer, int& layers, bool& more);
-    bool drawLayer(int layer);
+    bool drawLayer(int layer, bool& more);
     bool resolveBucket(const Bucket& b);
     void resolvePasses(const Bucket& b, std::vector<TimedPass>& passes);
     void bindPipeline(VkCommandBuffer cmd, VkPipelineBindPoint point, const vk::ComputePipeline& pipe, size_t set);

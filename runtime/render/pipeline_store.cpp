@@ -70,7 +70,8 @@ const vk::ComputePipeline* PipelineStore::compute(const std::vector<uint32_t>& s
         e.pipeline = std::make_unique<vk::GraphicsPipeline>();
         vk::ComputePipeline* p = e.pipeline.get();
         requested_.push_back([this, p, &spirv, layout](std::string& error) {
-            return vk::createComputePipeline(device_, spirv, layout, *p, error, "main", cache_);
+            return vk::createComputePipeline(device_, spirv, layout, *p, error, "main", cache_,
+                                             vk::SpirvCheck::AlreadyValidated);
         });
         requestedKeys_.push_back(key);
     }
@@ -98,6 +99,7 @@ const vk::GraphicsPipeline* PipelineStore::graphics(const vk::GraphicsPipelineDe
         vk::GraphicsPipeline* p = e.pipeline.get();
         vk::GraphicsPipelineDesc d = desc;
         d.cache = cache_;
+        d.check = vk::SpirvCheck::AlreadyValidated;
         requested_.push_back([this, p, d](std::string& error) { return vk::createGraphicsPipeline(device_, d, *p, error); });
         requestedKeys_.push_back(key);
     }

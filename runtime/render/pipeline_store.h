@@ -31,7 +31,8 @@ public:
     void beginFrame();
     // The pipeline for this SPIR-V and layout (or description): kept from an
     // earlier frame, or made by the next makeRequested(). The SPIR-V the
-    // description points to must live until then.
+    // description points to must live until then, and must come from
+    // compileStage (frame_renderer.h), which has validated it.
     const vk::ComputePipeline* compute(const std::vector<uint32_t>& spirv, const vk::ComputeLayout& layout);
     const vk::GraphicsPipeline* graphics(const vk::GraphicsPipelineDesc& desc);
     // Makes the pipelines requested since the last call, on every core (lavapipe

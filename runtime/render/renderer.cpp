@@ -32,7 +32,7 @@ bool compileStage(const std::string& glsl, sl::ShaderStage stage, const std::str
         if (in) text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     }
     // SPIR-V by the hash of what produced it (the format tag changes when the compiler's output would).
-    const std::string key = DiskCache::hash(std::string("shadetree-spirv-2 optimized ") + sl::stageSuffix(stage) + "\n" + text);
+    const std::string key = DiskCache::hash(std::string("shadetree-spirv-3 optimized ") + sl::stageSuffix(stage) + "\n" + text);
     if (std::optional<std::vector<uint32_t>> cached = cache.loadSpirv(key)) {
         words = std::move(*cached);
         return true;

@@ -525,4 +525,34 @@ std::vector<double> gpuTimerMarksMs(const Device& device, const GpuTimer& timer,
     return ms;
 }
 
+bool createSampleCounter(const Device& device, SampleCounter& counter, std::string& error) {
+    counter = SampleCounter{};
+    VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+    info.queryType = VK_QUERY_TYPE_OCCLUSION;
+    info.queryCount = 1;
+    if (VkResult r = vkCreateQueryPool(device.device, &info, nullptr, &counter.pool); r != VK_SUCCESS) {
+        counter.pool = VK_NULL_HANDLE;
+        error = fail("vkCreateQueryPool", r);
+        return false;
+    }
+    return true;
+}
+
+void destroySampleCounter(const Device& device, SampleCounter& counter) {
+    if (counter.pool) vkDestroyQueryPool(device.device, counter.pool, nullptr);
+    counter = SampleCounter{};
+}
+
+void resetSampleCounter(VkCommandBuffer cmd, const SampleCounter& counter) { vkCmdResetQueryPool(cmd, counter.pool, 0, 1); }
+void beginSampleCount(VkCommandBuffer cmd, const SampleCounter& counter) { vkCmdBeginQuery(cmd, counter.pool, 0, 0); }
+void endSampleCount(VkCommandBuffer cmd, const SampleCounter& counter) { vkCmdEndQuery(cmd, counter.pool, 0); }
+
+uint64_t countedSamples(const Device& device, const SampleCounter& counter) {
+    uint64_t samples = 0;
+    if (vkGetQueryPoolResults(device.device, counter.pool, 0, 1, sizeof samples, &samples, sizeof samples,
+                              VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT) != VK_SUCCESS)
+        return ~uint64_t(0);
+    return samples;
+}
+
 }  // namespace shadetree::vk

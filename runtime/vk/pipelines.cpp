@@ -165,10 +165,10 @@ std::array<uint32_t, 3> computeLocalSize(std::span<const uint32_t> words, const 
 }
 
 bool createShaderModule(const Device& device, std::span<const uint32_t> words, VkShaderModule& module,
-                        std::string& error) {
+                        std::string& error, SpirvCheck check) {
     module = VK_NULL_HANDLE;
     std::vector<sl::GlslMessage> messages;
-    if (!sl::validateSpirv(words, &messages)) {
+    if (words.empty() || (check == SpirvCheck::Validate && !sl::validateSpirv(words, &messages))) {
         error = "invalid SPIR-V";
         for (const sl::GlslMessage& m : messages)
             if (m.severity == sl::GlslSeverity::Error) error += ": " + m.message;
@@ -254,10 +254,10 @@ VkResult createPipelineLayout(const Device& device, const ComputeLayout& layout,
 
 bool createComputePipeline(const Device& device, std::span<const uint32_t> words, const ComputeLayout& layout,
                            ComputePipeline& pipeline, std::string& error, const char* entryPoint,
-                           VkPipelineCache cache) {
+                           VkPipelineCache cache, SpirvCheck check) {
     pipeline = ComputePipeline{};
     VkShaderModule module = VK_NULL_HANDLE;
-    if (!createShaderModule(device, words, module, error)) return false;
+    if (!createShaderModule(device, words, module, error, check)) return false;
     const ComputeInterface iface = readInterface(words, entryPoint);
     if (!checkInterface(device, iface, layout, entryPoint, error)) {
         destroyShaderModule(device, module);
@@ -434,7 +434,7 @@ bool createGraphicsPipeline(const Device& device, const GraphicsPipelineDesc& de
             if (m) destroyShaderModule(device, m);
     };
     for (size_t k = 0; k < code.size(); ++k) {
-        if (!createShaderModule(device, code[k].words, modules[k], error)) {
+        if (!createShaderModule(device, code[k].words, modules[k], error, desc.check)) {
             destroyModules();
             return false;
         }

@@ -53,13 +53,17 @@ struct DescriptorSet {
     VkDescriptorSet imageSet = VK_NULL_HANDLE;    // set 2 (null when the pipeline has no sampled images)
 };
 
+// Whether a module's words go through spirv-val before the driver sees them (a driver may crash on
+// invalid SPIR-V), or the caller vouches that they passed it where they were made.
+enum class SpirvCheck { Validate, AlreadyValidated };
+
 bool createShaderModule(const Device& device, std::span<const uint32_t> words, VkShaderModule& module,
-                        std::string& error);
+                        std::string& error, SpirvCheck check = SpirvCheck::Validate);
 void destroyShaderModule(const Device& device, VkShaderModule& module);
 
 bool createComputePipeline(const Device& device, std::span<const uint32_t> words, const ComputeLayout& layout,
                            ComputePipeline& pipeline, std::string& error, const char* entryPoint = "main",
-                           VkPipelineCache cache = VK_NULL_HANDLE);
+                           VkPipelineCache cache = VK_NULL_HANDLE, SpirvCheck check = SpirvCheck::Validate);
 void destroyComputePipeline(const Device& device, ComputePipeline& pipeline);
 
 // The work group size a compute module declares (LocalSize), {1, 1, 1}
@@ -86,6 +90,7 @@ struct GraphicsPipelineDesc {
     VkCompareOp depthCompare = VK_COMPARE_OP_LESS;
     bool cullBackFaces = false;
     VkPipelineCache cache = VK_NULL_HANDLE;
+    SpirvCheck check = SpirvCheck::Validate;  // of every stage's words
 };
 
 bool createGraphicsPipeline(const Device& device, const GraphicsPipelineDesc& desc, GraphicsPipeline& pipeline,

@@ -160,7 +160,9 @@ bool createDepthTarget(const Device& device, uint32_t width, uint32_t height, De
         return false;
     };
     if (!createImage2D(device, VK_FORMAT_D32_SFLOAT, width, height, 1,
-                       VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, t.image, t.memory,
+                       VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+                           VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                       t.image, t.memory,
                        error)) {
         destroyDepthTarget(device, t);
         return false;
@@ -227,6 +229,58 @@ bool createDepthTarget(const Device& device, uint32_t width, uint32_t height, De
         }
     }
     return true;
+}
+
+namespace {
+
+// The depth image from `from` to `to`, with the barrier that orders a render pass's depth writes
+// and tests against a copy's.
+void depthLayout(VkCommandBuffer cmd, const DepthTarget& target, VkImageLayout from, VkImageLayout to) {
+    constexpr VkPipelineStageFlags tests =
+        VkPipelineStageFlags(VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT) | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
+    const bool toCopy = to != VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+    constexpr VkAccessFlags depthAccess =
+        VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+    constexpr VkAccessFlags copyAccess = VK_ACCESS_TRANSFER_READ_BIT | VK_ACCESS_TRANSFER_WRITE_BIT;
+    VkImageMemoryBarrier barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
+    barrier.srcAccessMask = toCopy ? VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT : VK_ACCESS_TRANSFER_WRITE_BIT;
+    barrier.dstAccessMask = toCopy ? copyAccess : depthAccess;
+    barrier.oldLayout = from;
+    barrier.newLayout = to;
+    barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    barrier.image = target.image;
+    barrier.subresourceRange = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
+    // Before a copy, an earlier copy's writes (the kept depths' buffer) are visible to it too.
+    VkMemoryBarrier copies{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+    copies.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+    copies.dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+    const VkPipelineStageFlags copy = VK_PIPELINE_STAGE_TRANSFER_BIT;
+    const VkPipelineStageFlags waits = toCopy ? tests | copy : copy;
+    vkCmdPipelineBarrier(cmd, waits, toCopy ? copy : tests, 0, toCopy ? 1 : 0, &copies, 0, nullptr, 1, &barrier);
+}
+
+VkBufferImageCopy depthRegion(const DepthTarget& target) {
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 0, 1};
+    region.imageExtent = {target.width, target.height, 1};
+    return region;
+}
+
+}  // namespace
+
+void copyDepthToBuffer(VkCommandBuffer cmd, const DepthTarget& target, const Buffer& buffer) {
+    depthLayout(cmd, target, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+    const VkBufferImageCopy region = depthRegion(target);
+    vkCmdCopyImageToBuffer(cmd, target.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer.buffer, 1, &region);
+    depthLayout(cmd, target, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL);
+}
+
+void copyBufferToDepth(VkCommandBuffer cmd, const Buffer& buffer, const DepthTarget& target) {
+    depthLayout(cmd, target, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+    const VkBufferImageCopy region = depthRegion(target);
+    vkCmdCopyBufferToImage(cmd, buffer.buffer, target.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+    depthLayout(cmd, target, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL);
 }
 
 void destroyDepthTarget(const Device& device, DepthTarget& t) {

@@ -48,6 +48,11 @@ struct DepthTarget {
 };
 
 bool createDepthTarget(const Device& device, uint32_t width, uint32_t height, DepthTarget& target, std::string& error);
+// Copies the target's depths (after a render pass that stored them) into `buffer` (4 bytes a texel,
+// rows top first), or from it back into the target before a render pass that loads them: the
+// nearest opaque depths kept across depth-peeling layers instead of drawn again.
+void copyDepthToBuffer(VkCommandBuffer cmd, const DepthTarget& target, const Buffer& buffer);
+void copyBufferToDepth(VkCommandBuffer cmd, const Buffer& buffer, const DepthTarget& target);
 void destroyDepthTarget(const Device& device, DepthTarget& target);
 
 // A 2-D sampled image with its mip chain, view and sampler (linear within

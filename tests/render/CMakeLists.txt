@@ -20,6 +20,11 @@ add_executable(buckets_test buckets_test.cpp)
 target_link_libraries(buckets_test PRIVATE shadetree_render GTest::gtest_main)
 gtest_discover_tests(buckets_test DISCOVERY_TIMEOUT 60)
 
+# The disk cache's SPIR-V entries: CPU only.
+add_executable(disk_cache_test disk_cache_test.cpp)
+target_link_libraries(disk_cache_test PRIVATE shadetree_render GTest::gtest_main)
+gtest_discover_tests(disk_cache_test DISCOVERY_TIMEOUT 60)
+
 # Buckets against one bucket, shading sharing (docs/renderer.md).
 add_test(NAME BucketsAndSharing
   COMMAND ${SHADETREE_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/buckets_sharing_test.py
