@@ -3,6 +3,7 @@
 #include <cctype>
 #include <limits>
 
+#include <glslang/build_info.h>
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
 #include <glslang/SPIRV/GlslangToSpv.h>
@@ -289,6 +290,12 @@ SpirvResult compileGlslToSpirv(std::string_view glsl, ShaderStage stage, const S
     result.words = std::move(words);
     result.ok = true;
     return result;
+}
+
+std::string spirvToolVersions() {
+    return "glslang " + std::to_string(GLSLANG_VERSION_MAJOR) + "." + std::to_string(GLSLANG_VERSION_MINOR) + "." +
+           std::to_string(GLSLANG_VERSION_PATCH) + GLSLANG_VERSION_FLAVOR + ", SPIRV-Tools " +
+           spvSoftwareVersionDetailsString();
 }
 
 }  // namespace shadetree::sl

@@ -59,6 +59,10 @@ bool validateSpirv(std::span<const uint32_t> words, std::vector<GlslMessage>* me
 // input is invalid or the optimiser fails.
 SpirvResult optimizeSpirv(std::span<const uint32_t> words);
 
+// The versions of glslang and SPIRV-Tools this build uses ("glslang 12.0.0, SPIRV-Tools v2022.4 ..."):
+// part of what a cached module was made by.
+std::string spirvToolVersions();
+
 // Parses glslang's info log ("ERROR: file:line: message" lines).
 std::vector<GlslMessage> parseGlslangLog(std::string_view log);
 

@@ -1,6 +1,7 @@
 #include "disk_cache.h"
 
 #include <cstdlib>
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -51,13 +52,10 @@ DiskCache::DiskCache() : folder_(defaultFolder()) {}
 DiskCache::DiskCache(std::string folder) : folder_(std::move(folder)) {}
 
 std::string DiskCache::hash(const std::string& text) {
-    uint64_t h = 1469598103934665603ull;
-    for (unsigned char c : text) {
-        h ^= c;
-        h *= 1099511628211ull;
-    }
-    char buf[17];
-    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+    const XXH128_hash_t h = XXH3_128bits(text.data(), text.size());
+    char buf[33];
+    std::snprintf(buf, sizeof buf, "%016llx%016llx", static_cast<unsigned long long>(h.high64),
+                  static_cast<unsigned long long>(h.low64));
     return buf;
 }
 
@@ -69,9 +67,12 @@ uint64_t wordsHash(const uint32_t* words, size_t count) { return XXH3_64bits(wor
 
 }  // namespace
 
-std::optional<std::vector<uint32_t>> DiskCache::loadSpirv(const std::string& key) const {
+std::optional<std::vector<uint32_t>> DiskCache::loadSpirv(const std::string& source) const {
     if (!enabled()) return std::nullopt;
-    std::vector<char> bytes = readFile(fs::path(folder_) / "spirv" / (key + ".spv"));
+    const fs::path base = fs::path(folder_) / "spirv" / hash(source);
+    const std::vector<char> made = readFile(fs::path(base).replace_extension(".src"));
+    if (made.size() != source.size() || !std::equal(made.begin(), made.end(), source.begin())) return std::nullopt;
+    std::vector<char> bytes = readFile(fs::path(base).replace_extension(".spv"));
     if (bytes.size() < 28 || bytes.size() % 4) return std::nullopt;
     std::vector<uint32_t> words(bytes.size() / 4 - 2);
     std::memcpy(words.data(), bytes.data(), words.size() * 4);
@@ -81,13 +82,16 @@ std::optional<std::vector<uint32_t>> DiskCache::loadSpirv(const std::string& key
     return words;
 }
 
-void DiskCache::storeSpirv(const std::string& key, const std::vector<uint32_t>& words) const {
+void DiskCache::storeSpirv(const std::string& source, const std::vector<uint32_t>& words) const {
     if (!enabled() || words.empty()) return;
+    const fs::path base = fs::path(folder_) / "spirv" / hash(source);
+    // The source first: an entry whose words are missing or torn is a miss either way.
+    writeFileAtomically(fs::path(base).replace_extension(".src"), source.data(), source.size());
     std::vector<char> bytes(words.size() * 4 + 8);
     std::memcpy(bytes.data(), words.data(), words.size() * 4);
     const uint64_t hash = wordsHash(words.data(), words.size());
     std::memcpy(bytes.data() + words.size() * 4, &hash, sizeof hash);
-    writeFileAtomically(fs::path(folder_) / "spirv" / (key + ".spv"), bytes.data(), bytes.size());
+    writeFileAtomically(fs::path(base).replace_extension(".spv"), bytes.data(), bytes.size());
 }
 
 std::vector<char> DiskCache::loadBlob(const std::string& name) const {

@@ -188,13 +188,14 @@ bool FrameRenderer::createPipelines() {
         stats.graphicsPipelines += depthTested[k] ? 3 : 2;
     }
     // The sample passes (sample_passes.h); of the resolve passes only those of the frame's filter,
-    // and in a depth-only frame only those.
+    // the composite only where there are layers, and in a depth-only frame only the resolve.
     vk::ComputeLayout sampleResources(kSampleBindingCount);
     sampleResources.pushConstantSize = sizeof(SamplePassPush);
     for (SamplePass pass : kSamplePasses) {
         const bool separablePass = pass == SamplePass::ResolveRows || pass == SamplePass::ResolveColumns;
         if ((pass == SamplePass::Resolve && filterTable.separable) || (separablePass && !filterTable.separable)) continue;
         if (depthOnly && pass != SamplePass::Resolve && !separablePass) continue;
+        if (pass == SamplePass::Composite && !anyTransparent) continue;  // one layer: nothing to composite
         samplePassSpirv.emplace_back();
         if (!compileStage(samplePassGlsl(pass), sl::ShaderStage::Compute, std::string(samplePassName(pass)) + " pass",
                           samplePassSpirv.back(), error, state.cache))

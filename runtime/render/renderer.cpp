@@ -31,9 +31,11 @@ bool compileStage(const std::string& glsl, sl::ShaderStage stage, const std::str
         std::ifstream in(std::filesystem::path(dir) / fileName);
         if (in) text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     }
-    // SPIR-V by the hash of what produced it (the format tag changes when the compiler's output would).
-    const std::string key = DiskCache::hash(std::string("shadetree-spirv-3 optimized ") + sl::stageSuffix(stage) + "\n" + text);
-    if (std::optional<std::vector<uint32_t>> cached = cache.loadSpirv(key)) {
+    // SPIR-V by what produced it: the tools, the options, the stage and the GLSL (the format tag
+    // changes when our own compile step would give other words).
+    const std::string source = "shadetree-spirv-3 optimized " + sl::spirvToolVersions() + "\n" +
+                               sl::stageSuffix(stage) + "\n" + text;
+    if (std::optional<std::vector<uint32_t>> cached = cache.loadSpirv(source)) {
         words = std::move(*cached);
         return true;
     }
@@ -42,7 +44,7 @@ bool compileStage(const std::string& glsl, sl::ShaderStage stage, const std::str
     sl::SpirvOptions options;
     options.optimize = true;
     sl::SpirvResult r = sl::compileGlslToSpirv(text, stage, options);
-    if (r.ok) cache.storeSpirv(key, r.words);
+    if (r.ok) cache.storeSpirv(source, r.words);
     if (!r.ok) {
         error = "internal error: the " + what + " does not compile:";
         for (const sl::GlslMessage& m : r.messages) error += "\n  " + m.file + ":" + std::to_string(m.line) + ": " + m.message;
