@@ -37,6 +37,7 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <type_traits>
 #include <unordered_map>
@@ -156,6 +157,16 @@ struct State {
     std::string lastError;  // place and message of the last error from Wave
     int repeats = 0;        // how often it came again in a row
     std::unordered_map<FileId, std::vector<size_t>> lineStarts;  // built when first needed
+    std::set<std::pair<FileId, std::string>> pragmasNoted;        // (file, pragma name) already noted
+
+    // A #pragma the compiler ignores: PRMan's lint switch, common in shader headers, silently;
+    // any other with a note, once per name in each file.
+    void ignorePragma(const SourceLoc& at, const std::string& name) {
+        static const std::set<std::string> kKnown = {"nolint"};
+        const std::string first = name.substr(0, name.find(' '));
+        if (kKnown.count(first) || !pragmasNoted.emplace(at.file, name).second) return;
+        diags.note(at, name.empty() ? "ignoring #pragma" : "ignoring #pragma " + name);
+    }
 
     FileId registerFile(const std::string& name, std::shared_ptr<const std::string> text,
                         SourceLoc includedFrom) {
@@ -418,7 +429,7 @@ public:
         case wave::T_PP_PRAGMA:
             // Wave crashes on a #pragma with nothing after it.
             if (pragmaIsEmpty()) {
-                s.diags.note(s.directiveLoc, "ignoring #pragma");
+                s.ignorePragma(s.directiveLoc, "");
                 return true;
             }
             break;
@@ -509,8 +520,7 @@ public:
     bool interpret_pragma(ContextT const&, ContainerT&, WaveToken const& option,
                           ContainerT const&, WaveToken const& pragma) {
         State& s = *state_;
-        s.diags.note(s.locate(pragma.get_position()), "ignoring #pragma wave " +
-                                                          toStd(option.get_value()));
+        s.ignorePragma(s.locate(pragma.get_position()), "wave " + toStd(option.get_value()));
         return true;
     }
 
@@ -1045,7 +1055,7 @@ private:
     }
 
     void endPragmaLine() {
-        s_.diags.note(*pragmaLine_, trim("ignoring #pragma " + pragmaName_));
+        s_.ignorePragma(*pragmaLine_, trim(pragmaName_));
         pragmaLine_.reset();
     }
 
@@ -1067,8 +1077,7 @@ private:
         while (nameEnd < body.size() &&
                (std::isalnum(static_cast<unsigned char>(body[nameEnd])) || body[nameEnd] == '_'))
             ++nameEnd;
-        s_.diags.note(s_.locate(pragmaOperator_[0].get_position()),
-                      trim("ignoring #pragma " + body.substr(0, nameEnd)));
+        s_.ignorePragma(s_.locate(pragmaOperator_[0].get_position()), trim(body.substr(0, nameEnd)));
         pragmaOperator_.clear();
         return true;
     }

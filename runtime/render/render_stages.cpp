@@ -738,6 +738,7 @@ std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& 
         std::string value = c == 3 ? "vec3(0.0)" : "0.0";
         if (const RecordField* f = layout.common.find(g)) value = readFloats("rsl_gbuffer", "base", f->offset, c, BaseType::Float);
         if (g == "ncomps") value = "3.0";
+        if (g == "Oi") value = "vec3(1.0)";  // as Aqsis starts a shading point: Ci black, Oi opaque
         s += "    g." + g + " = " + value + ";\n";
     }
     for (const std::string& g : m.globals)

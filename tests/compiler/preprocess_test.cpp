@@ -401,17 +401,32 @@ TEST(preprocess, PragmasAreIgnoredWithANote) {
     EXPECT_FALSE(run->diags.hasErrors());
 }
 
+// PRMan's `#pragma nolint`, common in shader headers, is known: no note. An unknown pragma is
+// noted once per name in each file, not at every line that repeats it.
+TEST(preprocess, KnownPragmasAreSilentAndUnknownOnesNotedOncePerFile) {
+    auto run = preprocessText("#pragma nolint\na\n#pragma nolint 2\n#pragma fast_math on\nb\n#pragma fast_math off\n"
+                              "#pragma nounroll\nc\n");
+    EXPECT_EQ(run->texts(), (Texts{"a", "b", "c"}));
+    ASSERT_EQ(run->diags.all().size(), 2u) << run->diags.renderAll();
+    EXPECT_EQ(run->diags.all()[0].message, "ignoring #pragma fast_math");
+    EXPECT_EQ(run->where(run->diags.all()[0].loc), "test.sl:4:1");
+    EXPECT_EQ(run->diags.all()[1].message, "ignoring #pragma nounroll");
+    EXPECT_EQ(run->where(run->diags.all()[1].loc), "test.sl:7:1");
+}
+
 TEST(preprocess, EmptyPragmasAndPragmaOperators) {
     auto run = preprocessText(
         "#pragma\n#pragma /* nothing */\n#line 40\n#pragma\n"
         "_Pragma(\"omp parallel\") x\n#define P _Pragma(\"inner\") y\nP\n");
     EXPECT_EQ(run->texts(), (Texts{"x", "y"}));
-    EXPECT_EQ(run->messages(), (Texts{"ignoring #pragma", "ignoring #pragma", "ignoring #pragma",
-                                      "ignoring #pragma omp", "ignoring #pragma inner"}));
-    EXPECT_EQ(run->where(run->diags.all()[2].loc), "test.sl:40:1");
-    EXPECT_EQ(run->where(run->diags.all()[3].loc), "test.sl:41:1");
-    EXPECT_EQ(run->where(run->diags.all()[4].loc), "test.sl:42:11");
-    EXPECT_EQ(run->expansions(run->diags.all()[4].loc), (Texts{"P@test.sl:43:1"}));
+    // The empty pragma is noted once before the #line and once after it (lines counted anew).
+    EXPECT_EQ(run->messages(), (Texts{"ignoring #pragma", "ignoring #pragma", "ignoring #pragma omp",
+                                      "ignoring #pragma inner"}));
+    EXPECT_EQ(run->where(run->diags.all()[0].loc), "test.sl:1:1");
+    EXPECT_EQ(run->where(run->diags.all()[1].loc), "test.sl:40:1");
+    EXPECT_EQ(run->where(run->diags.all()[2].loc), "test.sl:41:1");
+    EXPECT_EQ(run->where(run->diags.all()[3].loc), "test.sl:42:11");
+    EXPECT_EQ(run->expansions(run->diags.all()[3].loc), (Texts{"P@test.sl:43:1"}));
     EXPECT_FALSE(run->diags.hasErrors());
 
     auto bad = preprocessText("#if 1\n_Pragma y\n_Pragma(1) z\n#endif\n");

@@ -61,6 +61,20 @@ class Cli(unittest.TestCase):
         self.assertTrue(os.path.exists(os.path.join(self.dir, "out.exr")))
         self.assertEqual(self.leftovers(), [])
 
+    def test_a_surface_that_never_sets_oi_is_opaque(self):
+        # Aqsis starts a shading point with Ci black and Oi opaque; a shader that only sets Ci
+        # (a tenth of classic surface shaders) renders opaque, in its colour.
+        for name, body, alpha in (("flat", "Ci = Cs;", 1.0), ("half", "Ci = Cs * 0.5; Oi = 0.5;", 0.5)):
+            self.write(name + ".sl", "surface %s() { %s }\n" % (name, body))
+            scene = SCENE.replace('Surface "{surface}"', 'Color [0.8 0.4 0.2]\n  Surface "{surface}"')
+            self.write(name + ".rib", 'Option "searchpath" "string shader" [".:&"]\n' + scene.format(surface=name))
+            r = self.run_slrender(name + ".rib", "-o", name + ".exr")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            centre = self.pixels(name + ".exr")[12 * 32 + 16]
+            want = [0.8 * alpha, 0.4 * alpha, 0.2 * alpha, alpha]
+            for got, w in zip(centre, want):
+                self.assertAlmostEqual(got, w, delta=2e-3, msg="%s: %s" % (name, centre))
+
     def test_malformed_rib_is_a_located_error_and_writes_nothing(self):
         self.write("bad.rib", SCENE.format(surface="plastic").replace("Sphere 1 -1 1 360", 'Sphere 1 -1 "one" 360'))
         r = self.run_slrender("bad.rib")

@@ -136,8 +136,10 @@ int main(int argc, char** argv) {
     sl::BackEndOptions backEnd;
     backEnd.spirv = spirv;
     backEnd.optimize = optimize && !noOptimize;
+    const size_t shown = result.diagnostics->all().size();  // the front end's, said above
     sl::BackEndResult compiled = sl::compileBackEnd(result, backEnd);
-    std::cerr << result.diagnostics->renderAll();  // back-end warnings and internal errors
+    for (size_t i = shown; i < result.diagnostics->all().size(); ++i)  // back-end warnings and internal errors
+        std::cerr << result.diagnostics->render(result.diagnostics->all()[i]);
     if (!compiled.ok) return kExitErrors;
 
     // Every file is made in memory first, so a failure writes nothing half-done.
