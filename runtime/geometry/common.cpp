@@ -10,6 +10,7 @@ namespace shadetree::geometry {
 namespace detail {
 
 void fail(const std::string& message) { throw GeometryError{message}; }
+void degenerate(const std::string& message) { throw GeometryError{message, true}; }
 
 const char* kindName(scene::PrimitiveKind kind) {
     using K = scene::PrimitiveKind;
@@ -293,7 +294,7 @@ void MeshBuilder::addTriangle(uint32_t a, uint32_t b, uint32_t c, uint32_t face)
 Mesh MeshBuilder::finish() {
     Mesh& m = mesh_;
     m.flipped = frame_.flipped;
-    if (m.indices.empty()) fail("zero-area geometry (no triangle left)");
+    if (m.indices.empty()) degenerate("zero-area geometry (no triangle left)");
     // Vertices whose normal could not be derived take their triangles' normal.
     std::vector<glm::dvec3> acc;
     double area = 0.0;
@@ -309,7 +310,8 @@ Mesh MeshBuilder::finish() {
             }
         }
     }
-    if (!(area > 0.0) || !std::isfinite(area)) fail("zero-area geometry");
+    if (!std::isfinite(area)) fail("coordinates too large: the surface's area is not finite");
+    if (!(area > 0.0)) degenerate("zero-area geometry");
     for (size_t vi = 0; vi < m.P.size(); ++vi) {
         if (m.Ng[vi] != glm::vec3(0.0f)) continue;
         dvec3 n = acc.empty() ? dvec3(0.0) : acc[vi];
@@ -385,8 +387,11 @@ TessellationResult tessellate(const scene::Primitive& primitive, const Dicing& d
         result.ok = true;
     } catch (const detail::GeometryError& e) {
         result = TessellationResult{};
-        result.error = primitive.origin.file + ":" + std::to_string(primitive.origin.line) + ": " +
-                       detail::kindName(primitive.kind) + ": " + e.message;
+        const std::string what = primitive.origin.file + ":" + std::to_string(primitive.origin.line) + ": " +
+                                 detail::kindName(primitive.kind) + ": " + e.message;
+        result.ok = e.degenerate;  // no triangles, and the frame renders without it
+        if (e.degenerate) result.warnings.push_back(what + "; the primitive is left out");
+        else result.error = what;
     } catch (const std::exception& e) {
         result = TessellationResult{};
         result.error = primitive.origin.file + ":" + std::to_string(primitive.origin.line) + ": " +

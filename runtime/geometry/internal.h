@@ -19,11 +19,15 @@ using glm::dvec3;
 using glm::dvec4;
 
 // Thrown inside a tessellator for malformed input; tessellate() turns it into
-// ok=false with the primitive's origin and kind.
+// ok=false with the primitive's origin and kind. A degenerate primitive (well
+// formed, but with no area: `Sphere 0 0 0 0`, a collinear polygon) is not an
+// error: it becomes a warning and no triangles, as renderers treat it.
 struct GeometryError {
     std::string message;
+    bool degenerate = false;
 };
 [[noreturn]] void fail(const std::string& message);
+[[noreturn]] void degenerate(const std::string& message);
 
 const char* kindName(scene::PrimitiveKind kind);
 int componentsOf(scene::ValueType type);  // 1, 3, 4 (hpoint), 16 (matrix); 0 for strings

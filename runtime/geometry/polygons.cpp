@@ -245,7 +245,7 @@ TessellationResult tessellatePolygons(const scene::Primitive& prim, const Dicing
         for (int lc : outer) extent = std::max(extent, glm::length(P(lc) - centroid));
         double nl = glm::length(n);
         if (!(nl > 1e-12 * extent * extent) || !(extent > 0.0)) {
-            if (!indexed) fail("zero-area geometry");
+            if (!indexed) degenerate("zero-area geometry");
             ++skipped;
             continue;
         }
@@ -274,7 +274,7 @@ TessellationResult tessellatePolygons(const scene::Primitive& prim, const Dicing
         }
         double Lu = xmax - xmin, Lv = ymax - ymin;
         if (!(Lu > 0.0) || !(Lv > 0.0)) {
-            if (!indexed) fail("zero-area geometry");
+            if (!indexed) degenerate("zero-area geometry");
             ++skipped;
             continue;
         }

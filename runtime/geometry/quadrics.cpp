@@ -73,19 +73,19 @@ TessellationResult tessellateQuadric(const scene::Primitive& prim, const Dicing&
     for (double x : q)
         if (!std::isfinite(x)) fail("a parameter is NaN or infinite");
     const double tmax = rad(q.back());
-    if (tmax == 0.0) fail("zero-area geometry (thetamax is 0)");
+    if (tmax == 0.0) degenerate("zero-area geometry (thetamax is 0)");
 
     std::function<SurfacePoint(double, double)> eval;
     switch (prim.kind) {
         case K::Sphere: {
             double r = q[0];
-            if (r == 0.0) fail("zero-area geometry (radius 0)");
+            if (r == 0.0) degenerate("zero-area geometry (radius 0)");
             double ar = std::abs(r);
             double zmin = std::clamp(q[1], -ar, ar), zmax = std::clamp(q[2], -ar, ar);
             double phimin = std::asin(std::clamp(zmin / r, -1.0, 1.0));
             double phimax = std::asin(std::clamp(zmax / r, -1.0, 1.0));
             double dphi = phimax - phimin;
-            if (dphi == 0.0) fail("zero-area geometry (zmin == zmax)");
+            if (dphi == 0.0) degenerate("zero-area geometry (zmin == zmax)");
             eval = [=](double u, double v) {
                 double th = u * tmax, ph = (1.0 - v) * phimin + v * phimax;  // exact at both ends
                 double c = std::cos(th), s = std::sin(th), cp = std::max(std::cos(ph), 0.0), sp = std::sin(ph);
@@ -96,7 +96,7 @@ TessellationResult tessellateQuadric(const scene::Primitive& prim, const Dicing&
         }
         case K::Cylinder: {
             double r = q[0], zmin = q[1], dz = q[2] - q[1];
-            if (r == 0.0 || dz == 0.0) fail("zero-area geometry (radius 0 or zmin == zmax)");
+            if (r == 0.0 || dz == 0.0) degenerate("zero-area geometry (radius 0 or zmin == zmax)");
             eval = [=](double u, double v) {
                 double th = u * tmax, c = std::cos(th), s = std::sin(th);
                 return SurfacePoint{dvec3(r * c, r * s, zmin + v * dz), tmax * dvec3(-r * s, r * c, 0.0),
@@ -108,7 +108,7 @@ TessellationResult tessellateQuadric(const scene::Primitive& prim, const Dicing&
         case K::Disk: {
             bool cone = prim.kind == K::Cone;
             double h = q[0], r = q[1];
-            if (r == 0.0) fail("zero-area geometry (radius 0)");
+            if (r == 0.0) degenerate("zero-area geometry (radius 0)");
             eval = [=](double u, double v) {
                 double th = u * tmax, c = std::cos(th), s = std::sin(th), rr = r * (1.0 - v);
                 return SurfacePoint{dvec3(rr * c, rr * s, cone ? v * h : h), tmax * dvec3(-rr * s, rr * c, 0.0),
@@ -118,7 +118,7 @@ TessellationResult tessellateQuadric(const scene::Primitive& prim, const Dicing&
         }
         case K::Torus: {
             double R = q[0], r = q[1], phimin = rad(q[2]), dphi = rad(q[3] - q[2]);
-            if (r == 0.0 || dphi == 0.0) fail("zero-area geometry (minor radius 0 or phimin == phimax)");
+            if (r == 0.0 || dphi == 0.0) degenerate("zero-area geometry (minor radius 0 or phimin == phimax)");
             eval = [=](double u, double v) {
                 double th = u * tmax, ph = (1.0 - v) * phimin + v * (phimin + dphi);  // exact at both ends
                 double c = std::cos(th), s = std::sin(th), cp = std::cos(ph), sp = std::sin(ph);
@@ -130,7 +130,7 @@ TessellationResult tessellateQuadric(const scene::Primitive& prim, const Dicing&
         }
         case K::Paraboloid: {
             double rmax = q[0], zmin = q[1], zmax = q[2], dz = q[2] - q[1];
-            if (rmax == 0.0 || dz == 0.0 || zmax == 0.0) fail("zero-area geometry (rmax 0, zmax 0 or zmin == zmax)");
+            if (rmax == 0.0 || dz == 0.0 || zmax == 0.0) degenerate("zero-area geometry (rmax 0, zmax 0 or zmin == zmax)");
             if (zmin / zmax < 0.0) fail("zmin and zmax must lie on the same side of 0");
             eval = [=](double u, double v) {
                 double th = u * tmax, c = std::cos(th), s = std::sin(th);
@@ -148,7 +148,7 @@ TessellationResult tessellateQuadric(const scene::Primitive& prim, const Dicing&
         case K::Hyperboloid: {
             dvec3 p1(q[0], q[1], q[2]), p2(q[3], q[4], q[5]);
             dvec3 d = p2 - p1;
-            if (glm::length(d) == 0.0 && glm::length(dvec2(p1)) == 0.0) fail("zero-area geometry");
+            if (glm::length(d) == 0.0 && glm::length(dvec2(p1)) == 0.0) degenerate("zero-area geometry");
             eval = [=](double u, double v) {
                 double th = u * tmax, c = std::cos(th), s = std::sin(th);
                 dvec3 p = p1 + v * d;

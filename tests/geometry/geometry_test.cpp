@@ -1237,6 +1237,38 @@ TEST(Dicing, BehindOrAcrossTheCameraStaysFinite) {
 
 // ---------------------------------------------------------------- malformed input
 
+// A well-formed primitive with no area is left out with a warning that names it, as renderers
+// treat it (the frame renders without it); only malformed input is an error.
+TEST(Degenerate, IsAWarningAndNoTriangles) {
+    std::vector<std::pair<std::string, scene::Primitive>> cases;
+    auto add = [&](std::string name, scene::Primitive p) {
+        p.origin = {"bad.rib", 99};
+        cases.emplace_back(std::move(name), std::move(p));
+    };
+    add("sphere 0 0 0 0", quadric(K::Sphere, {0, 0, 0, 0}));
+    add("sphere thetamax 0", quadric(K::Sphere, {1, -1, 1, 0}));
+    add("disk radius 0", quadric(K::Disk, {0, 0, 360}));
+    add("cylinder zmin == zmax", quadric(K::Cylinder, {1, 0, 0, 360}));
+    add("torus minor radius 0", quadric(K::Torus, {1, 0, 0, 360, 360}));
+    add("sphere radius 0", quadric(K::Sphere, {0, -1, 1, 360}));
+    add("cylinder zmin == zmax at 0.5", quadric(K::Cylinder, {1, 0.5, 0.5, 360}));
+    add("torus thetamax 0", quadric(K::Torus, {1, 0.2, 0, 360, 0}));
+    add("polygon collinear", polygonPrim(K::Polygon, {0, 0, 0, 1, 0, 0, 2, 0, 0}, {1}, {3}));
+    add("pointspolygons all zero-area", polygonPrim(K::PointsPolygons, {0, 0, 0, 1, 0, 0, 2, 0, 0}, {1}, {3}, {0, 1, 2}));
+    add("bilinear patch zero-area", patch(false, std::vector<double>(12, 0.5)));
+    for (auto& [name, p] : cases) {
+        SCOPED_TRACE(name);
+        geometry::TessellationResult r;
+        ASSERT_NO_THROW(r = tessellate(p, dicingAt(kAt)));
+        EXPECT_TRUE(r.ok) << r.error;
+        EXPECT_EQ(r.mesh.triangleCount(), 0u);
+        ASSERT_EQ(r.warnings.size(), 1u);
+        EXPECT_EQ(r.warnings[0].rfind("bad.rib:99: ", 0), 0u) << r.warnings[0];
+        EXPECT_NE(r.warnings[0].find("zero-area geometry"), std::string::npos) << r.warnings[0];
+        EXPECT_NE(r.warnings[0].find("left out"), std::string::npos) << r.warnings[0];
+    }
+}
+
 TEST(Malformed, ErrorsNameTheOrigin) {
     using S = scene::StorageClass;
     using T = scene::ValueType;
@@ -1247,9 +1279,6 @@ TEST(Malformed, ErrorsNameTheOrigin) {
     };
     add("sphere with 3 parameters", quadric(K::Sphere, {1, -1, 1}));
     add("sphere NaN radius", quadric(K::Sphere, {NAN, -1, 1, 360}));
-    add("sphere radius 0", quadric(K::Sphere, {0, -1, 1, 360}));
-    add("cylinder zmin == zmax", quadric(K::Cylinder, {1, 0.5, 0.5, 360}));
-    add("torus thetamax 0", quadric(K::Torus, {1, 0.2, 0, 360, 0}));
     add("paraboloid across 0", quadric(K::Paraboloid, {1, -1, 1, 360}));
     add("hyperboloid inf", quadric(K::Hyperboloid, {0, 0, 0, INFINITY, 1, 1, 360}));
     {
@@ -1269,7 +1298,6 @@ TEST(Malformed, ErrorsNameTheOrigin) {
     }());
     add("polygon with 2 points", polygonPrim(K::Polygon, {0, 0, 0, 1, 0, 0}, {1}, {2}));
     add("polygon NaN", polygonPrim(K::Polygon, {0, 0, 0, NAN, 0, 0, 0, 1, 0}, {1}, {3}));
-    add("polygon collinear", polygonPrim(K::Polygon, {0, 0, 0, 1, 0, 0, 2, 0, 0}, {1}, {3}));
     add("polygon P not a multiple of 3", polygonPrim(K::Polygon, {0, 0, 0, 1, 0, 0, 0, 1}, {1}, {3}));
     add("polygon Pz", [] {
         auto p = polygonPrim(K::Polygon, {}, {1}, {3});
@@ -1279,10 +1307,8 @@ TEST(Malformed, ErrorsNameTheOrigin) {
     add("pointspolygons index out of range", polygonPrim(K::PointsPolygons, {0, 0, 0, 1, 0, 0, 0, 1, 0}, {1}, {3}, {0, 1, 3}));
     add("pointspolygons negative index", polygonPrim(K::PointsPolygons, {0, 0, 0, 1, 0, 0, 0, 1, 0}, {1}, {3}, {0, -1, 2}));
     add("pointspolygons count mismatch", polygonPrim(K::PointsPolygons, {0, 0, 0, 1, 0, 0, 0, 1, 0}, {1, 1}, {3, 3}, {0, 1, 2}));
-    add("pointspolygons all zero-area", polygonPrim(K::PointsPolygons, {0, 0, 0, 1, 0, 0, 2, 0, 0}, {1}, {3}, {0, 1, 2}));
     add("generalpolygon loops mismatch", polygonPrim(K::GeneralPolygon, {0, 0, 0, 1, 0, 0, 0, 1, 0}, {2}, {3}));
     add("bicubic patch with 15 points", patch(true, std::vector<double>(45, 0.5)));
-    add("bilinear patch zero-area", patch(false, std::vector<double>(12, 0.5)));
     {
         auto p = patch(true, wobblyGrid(5, 4));
         p.kind = K::PatchMesh;
