@@ -168,7 +168,9 @@ public:
         : unit_(unit), shader_(shader), sources_(sources), diags_(diags), options_(options) {
         out_.name = shader.name;
         out_.type = shader.shaderType;
-        out_.prefix = options.prefix.empty() ? glslIdentifier(shader.name) + "_" : options.prefix;
+        // GLSL reserves names that start with gl_: such a shader's names start with rsl_ first.
+        const std::string name = glslIdentifier(shader.name);
+        out_.prefix = !options.prefix.empty() ? options.prefix : (name.rfind("gl_", 0) == 0 ? "rsl_" : "") + name + "_";
         pfx_ = out_.prefix;
         for (const PredefinedString& s : predefinedStrings()) out_.strings.emplace_back(s.text);
     }
@@ -309,13 +311,19 @@ private:
 
 // ---------------------------------------------------------------- names
 
+// A parameter's member of NAME_Params and the uniform block. Prefixed, so that no RSL name is a
+// GLSL keyword, reserved word or built-in there (`in`, `sample`, `texture`, `gl_x`); the
+// compiler's own members start with rsl_.
+std::string paramMemberName(const std::string& rslName) { return "p_" + glslIdentifier(rslName); }
+
 std::string Emitter::symbolName(Symbol* s) {
     s = s->resolved();
     if (s->kind == SymbolKind::Global) return globalVar(s->name);
     auto it = names_.find(s);
     if (it != names_.end()) return it->second;
     const std::string name = glslIdentifier(s->name);
-    std::string base = s->kind == SymbolKind::ShaderParam ? pfx_ + "p_" + name : "v_" + name;
+    // A parameter's module-scope copy is NAME_ and its member name (ParamMember::glslName).
+    std::string base = s->kind == SymbolKind::ShaderParam ? pfx_ + paramMemberName(s->name) : "v_" + name;
     std::string n = s->kind == SymbolKind::ShaderParam ? base : uniqueName(base);
     names_[s] = n;
     return n;
@@ -1106,7 +1114,7 @@ std::string Emitter::emitBuiltinPlain(const CallExpr& e) {
                 }
             return "0.0";
         }
-        std::string v = pfx_ + "p_rsl_stringCall[" + std::to_string(k) + "]";
+        std::string v = pfx_ + "rsl_stringCall[" + std::to_string(k) + "]";
         return name == "match" ? "float(" + v + ")" : v;
     }
     if (name == "calculatenormal" && options_.mode == EmitMode::NoDerivatives) return globalVar("N");
@@ -1298,7 +1306,7 @@ void Emitter::buildParams(bool withDefaultsMask) {
         const Symbol& s = *p.symbol;
         ParamMember m;
         m.rslName = s.name;
-        m.glslName = glslIdentifier(s.name);
+        m.glslName = paramMemberName(s.name);
         m.glslType = glslType(s.type.base) + arraySuffix(s.type);
         m.type = s.type;
         m.isUniform = s.variability == Variability::Uniform;
@@ -1358,7 +1366,7 @@ void Emitter::emitShaderFunction() {
         if (auto* c = p.init->as<ConvertExpr>(); c && c->operand->isConstant) continue;
         if (bit < 32) {
             lineDirective(p.init->loc);
-            line("if ((" + pfx_ + "p_rsl_defaults & " + std::to_string(1u << bit) + "u) != 0u) " +
+            line("if ((" + pfx_ + "rsl_defaults & " + std::to_string(1u << bit) + "u) != 0u) " +
                  symbolName(p.symbol.get()) + " = " + val(*p.init) + ";");
             defaultBits_[p.symbol->name] = bit;
             ++bit;
@@ -1413,7 +1421,7 @@ void Emitter::emitShaderFunction() {
             suffix = t.substr(b);
             t = t.substr(0, b);
         }
-        code += t + " " + pfx_ + "p_" + m.glslName + suffix + ";\n";
+        code += t + " " + pfx_ + m.glslName + suffix + ";\n";
     }
     for (const DerivativeSite& s : out_.sites)
         if (s.stored) code += glslType(s.type.base) + " " + pfx_ + "site" + std::to_string(s.index) + ";\n";
@@ -1424,12 +1432,12 @@ void Emitter::emitShaderFunction() {
     code += "#line 1 \"<shade function>\"\n";
     code += "void " + pfx_ + "shade(inout " + pfx_ + "Globals g, inout " + pfx_ + "Params p)\n{\n";
     for (const std::string& g : globals) code += "    " + pfx_ + "g_" + g + " = g." + g + ";\n";
-    for (const ParamMember& m : out_.params) code += "    " + pfx_ + "p_" + m.glslName + " = p." + m.glslName + ";\n";
+    for (const ParamMember& m : out_.params) code += "    " + pfx_ + m.glslName + " = p." + m.glslName + ";\n";
     if (shader_.shaderType == ShaderType::Light) code += "    " + pfx_ + "lit = false;\n";
     code += "    " + pfx_ + "body();\n";
     for (const std::string& g : globals) code += "    g." + g + " = " + pfx_ + "g_" + g + ";\n";
     for (const ParamMember& m : out_.params)
-        if (m.isOutput) code += "    p." + m.glslName + " = " + pfx_ + "p_" + m.glslName + ";\n";
+        if (m.isOutput) code += "    p." + m.glslName + " = " + pfx_ + m.glslName + ";\n";
     if (shader_.shaderType == ShaderType::Light) {
         // A light without illuminate or solar is an ambient light: it always contributes.
         code += out_.hasIlluminate ? "    g.lit = " + pfx_ + "lit;\n" : "    g.lit = true;\n";

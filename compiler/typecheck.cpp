@@ -145,6 +145,8 @@ private:
 
     void recordRaytrace(SourceLoc loc, const std::string& what);
     void checkRecursion();
+    void propagateCaptures();
+    std::vector<FunctionDecl*> functionsInSourceOrder() const;
 
     TranslationUnit& unit_;
     Diagnostics& diags_;
@@ -222,6 +224,7 @@ void TypeChecker::run() {
     for (auto& f : unit_.functions) checkFunction(*f);
     for (auto& s : unit_.shaders) checkFunction(*s);
     checkRecursion();
+    propagateCaptures();
 }
 
 void TypeChecker::redefinedFunction(FunctionDecl& f, const FunctionDecl* previous) {
@@ -1181,14 +1184,41 @@ void TypeChecker::checkRecursion() {
         }
         state[f] = 2;
     };
+    for (FunctionDecl* f : functionsInSourceOrder())
+        if (state[f] == 0) visit(f);
+}
+
+std::vector<FunctionDecl*> TypeChecker::functionsInSourceOrder() const {
     std::vector<FunctionDecl*> all;
     for (auto& [f, facts] : facts_) all.push_back(const_cast<FunctionDecl*>(f));
     std::sort(all.begin(), all.end(), [](FunctionDecl* a, FunctionDecl* b) {
         if (a->loc.file != b->loc.file) return a->loc.file < b->loc.file;
         return a->loc.line != b->loc.line ? a->loc.line < b->loc.line : a->loc.column < b->loc.column;
     });
-    for (FunctionDecl* f : all)
-        if (state[f] == 0) visit(f);
+    return all;
+}
+
+// A nested function passes its callees' captures along: a variable a callee captures that is not
+// the caller's own (nor of the functions between it and the variable's owner) is captured by them
+// too, until nothing changes. In source order, so the generated signatures are the same every run.
+void TypeChecker::propagateCaptures() {
+    const std::vector<FunctionDecl*> all = functionsInSourceOrder();
+    for (bool changed = true; changed;) {
+        changed = false;
+        for (FunctionDecl* g : all)
+            for (FunctionDecl* f : g->callees)
+                for (size_t k = 0; k < f->captures.size(); ++k) {
+                    Symbol* c = f->captures[k];
+                    FunctionDecl* owner = g;
+                    while (owner && owner != c->owner) owner = owner->parent;
+                    if (!owner) continue;  // not a variable g can reach (checked elsewhere)
+                    for (FunctionDecl* h = g; h != c->owner; h = h->parent)
+                        if (std::find(h->captures.begin(), h->captures.end(), c) == h->captures.end()) {
+                            h->captures.push_back(c);
+                            changed = true;
+                        }
+                }
+    }
 }
 
 }  // namespace

@@ -110,10 +110,10 @@ BoundParams bindParams(const CompiledShader& shader, const sl::EmittedShader& mo
                                    "': " + v.error + "; it is 0");
             }
             const int n = componentsOf(pm.type.base) * (pm.type.isArray() ? pm.type.arrayLength : 1);
-            b.floats[pm.glslName] = std::vector<float>(n, 0.0f);
+            b.floats[pm.rslName] = std::vector<float>(n, 0.0f);
             continue;
         }
-        b.floats[pm.glslName] = glslFloats(v, pm.type.base, strings);
+        b.floats[pm.rslName] = glslFloats(v, pm.type.base, strings);
     }
     sl::StringCallValues calls = sl::resolveStringCalls(module, *shader.shader, given, strings);
     for (const sl::BindError& e : calls.errors) warnings.push_back(origin + e.message);
@@ -143,7 +143,7 @@ std::vector<std::byte> uniformBlockBytes(const sl::EmittedShader& module, const 
             putInt(pm.offset, int32_t(b.defaultsMask));
             continue;
         }
-        auto it = b.floats.find(pm.glslName);
+        auto it = b.floats.find(pm.rslName);
         if (it == b.floats.end()) continue;
         const std::vector<float>& f = it->second;
         const int c = componentsOf(pm.type.base);
@@ -237,7 +237,7 @@ void FrameRenderer::textureNames(const CompiledShader& shader, const sl::Emitted
         const sl::ParamMember* param = nullptr;
         for (const sl::ParamMember& pm : module.params)
             if (pm.rslName == text && pm.type.base == sl::BaseType::String) param = &pm;
-        auto it = param ? b.floats.find(param->glslName) : b.floats.end();
+        auto it = param ? b.floats.find(param->rslName) : b.floats.end();
         if (it == b.floats.end()) {
             result.warnings.push_back(at + "shader '" +
                                       shader.shader->name + "': the texture name '" + text +
@@ -348,7 +348,7 @@ void FrameRenderer::bindLights() {
             } else if (pm.glslName == "rsl_stringCall") {
                 for (size_t k = 0; k < b.stringCalls.size() && int(k) < f->components; ++k)
                     lightParams[base + f->offset + k] = float(b.stringCalls[k]);
-            } else if (auto it = b.floats.find(pm.glslName); it != b.floats.end()) {
+            } else if (auto it = b.floats.find(pm.rslName); it != b.floats.end()) {
                 for (size_t k = 0; k < it->second.size() && int(k) < f->components; ++k) lightParams[base + f->offset + k] = it->second[k];
             }
         }

@@ -94,7 +94,10 @@ void FrameRenderer::putVertexRecords(const geometry::Mesh& mesh, const SurfaceIn
                 putConstant({float(c.x), float(c.y), float(c.z)});
             }
         } else if (f.name.rfind("param:", 0) == 0) {
-            const std::string name = f.name.substr(6);
+            // "param:" and the parameter's GLSL member; the primitive variable has its RSL name.
+            std::string name = f.name.substr(6);
+            for (const sl::ParamMember& pm : p.lighting.params)
+                if (pm.glslName == name) name = pm.rslName;
             if (const geometry::MeshVariable* mv = variable(name)) {
                 putVariable(*mv);
             } else {

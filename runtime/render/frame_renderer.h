@@ -132,7 +132,7 @@ bool compileStage(const std::string& glsl, sl::ShaderStage stage, const std::str
 // One instance's parameters evaluated for the GPU: values by member, the
 // rsl_defaults bits, and the bind-time string calls.
 struct BoundParams {
-    std::map<std::string, std::vector<float>> floats;  // by Params member
+    std::map<std::string, std::vector<float>> floats;  // by parameter (its RSL name)
     uint32_t defaultsMask = 0;
     std::vector<int> stringCalls;
 };

@@ -410,6 +410,36 @@ surface nested(float Kd = 0.5)
     }
 }
 
+// A nested function that calls another passes along what the callee captures (through externs
+// or plain use), though it never names those variables itself.
+TEST_F(CodegenGlsl, CapturesPassThroughCallsOfNestedFunctions) {
+    const std::string rsl = R"(
+surface through(float Kd = 1)
+{
+    float x = u;
+    float outer(float y)
+    {
+        float inner(float z) { extern float x; return x * z; }
+        return inner(y);
+    }
+    float other(float w) { return outer(w) * 2; }
+    color c = 0;
+    float setC() { extern color c; extern float x; c = color(x, 2 * x, Kd); return x; }
+    float q = setC();
+    Ci = color(other(v), q, 0) + c;
+    Oi = 1;
+}
+)";
+    std::vector<Values> samples;
+    std::vector<std::array<float, 2>> uv = {{0.25f, 0.5f}, {1, 2}, {-3, 0.125f}};
+    for (auto x : uv) samples.push_back({{"u", {x[0]}}, {"v", {x[1]}}});
+    const auto out = run(rsl, samples, {});
+    for (size_t i = 0; i < out.size(); ++i) {
+        const double u = uv[i][0], v = uv[i][1];
+        expectNear(out[i].at("Ci"), V3{2 * u * v + u, u + 2 * u, 1.0}, "sample " + std::to_string(i));
+    }
+}
+
 // ------------------------------------------------------------ arrays
 
 TEST_F(CodegenGlsl, ArraysLocalParametersAndUnsizedFormals) {

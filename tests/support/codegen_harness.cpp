@@ -251,9 +251,14 @@ StageRun runShaderStage(const vk::Device& device, const std::string& rslSource, 
     std::vector<float> records(std::max<size_t>(count, 1) * layout.inputStride, 0.0f);
     for (size_t i = 0; i < count; ++i) {
         for (const auto& [key, values] : samples[i]) {
+            // A global by its name, a varying parameter by its RSL name (its input is "param:" and
+            // its GLSL member name).
+            std::string paramInput;
+            for (const sl::ParamMember& m : module.params)
+                if (m.rslName == key) paramInput = "param:" + m.glslName;
             const sl::RecordField* field = nullptr;
             for (const sl::RecordField& f : layout.inputs)
-                if (f.name == key || f.name == "param:" + key) field = &f;
+                if (f.name == key || (!paramInput.empty() && f.name == paramInput)) field = &f;
             if (!field) {
                 run.error = "sample " + std::to_string(i) + ": the stage has no input '" + key + "'";
                 return run;
