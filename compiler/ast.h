@@ -52,6 +52,10 @@ struct Symbol {
     FunctionDecl* owner = nullptr;       // function or shader it is declared in (null: global)
     std::vector<Expr*> uses;             // every IdentExpr that names it (filled by check())
     bool written = false;                // assigned anywhere (filled by check())
+    // Declared uniform but assigned under varying control flow, which PRMan, BMRT and aqsl
+    // accept: varying to the variability analysis (shader_rules.cpp), which warns. Its storage
+    // and its place in the uniform block do not change.
+    bool promotedToVarying = false;
 
     // Follows extern declarations to the symbol that holds the storage.
     Symbol* resolved() { return target ? target->resolved() : this; }

@@ -44,6 +44,7 @@ private:
     void callChain(Diagnostic& d, const Frame& frame);
 
     Diagnostic* report(Severity sev, SourceLoc loc, const std::string& message);
+    void promoteToVarying(Symbol& s, SourceLoc loc, Frame& frame);
 
     FunctionDecl& shader_;
     Diagnostics& diags_;
@@ -62,6 +63,7 @@ private:
     std::set<std::tuple<const FunctionDecl*, std::vector<bool>, int>> analysed_;
     std::map<std::pair<const FunctionDecl*, std::vector<bool>>, Variability> returns_;
     Variability returnVariability_ = Variability::Uniform;
+    bool promoted_ = false;  // a variable was made varying: what depends on it is analysed again
 };
 
 Diagnostic* ShaderAnalysis::report(Severity sev, SourceLoc loc, const std::string& message) {
@@ -80,8 +82,15 @@ void ShaderAnalysis::callChain(Diagnostic& d, const Frame& frame) {
 
 void ShaderAnalysis::run() {
     checkShaderRules();
-    Frame top{&shader_, {}, nullptr, nullptr};
-    analyse(shader_, top, 0);
+    // Each pass that makes a variable varying is followed by another: what was computed from it
+    // before the assignment that promoted it is varying too. Diagnostics are reported once.
+    do {
+        promoted_ = false;
+        analysed_.clear();
+        returns_.clear();
+        Frame top{&shader_, {}, nullptr, nullptr};
+        analyse(shader_, top, 0);
+    } while (promoted_);
 }
 
 // Globals per shader type, illuminance/illuminate/solar placement, ray tracing.
@@ -173,7 +182,24 @@ Variability ShaderAnalysis::varOf(const Symbol* s, const Frame& frame) const {
         }
         return Variability::Varying;
     }
-    return r->variability;
+    return r->promotedToVarying ? Variability::Varying : r->variability;
+}
+
+// A uniform variable assigned under varying control flow becomes varying, with a warning, except
+// an output parameter or output formal declared uniform: its callers and the renderer rely on it.
+void ShaderAnalysis::promoteToVarying(Symbol& s, SourceLoc loc, Frame& frame) {
+    const bool fixed = s.isOutput && (s.kind == SymbolKind::ShaderParam || s.kind == SymbolKind::FunctionFormal);
+    const std::string message = fixed ? "cannot assign to uniform variable " + quote(s.name) + " under varying control flow"
+                                      : "uniform variable " + quote(s.name) +
+                                            " is assigned under varying control flow: it is made varying";
+    if (Diagnostic* d = report(fixed ? Severity::Error : Severity::Warning, loc, message)) {
+        d->notes.push_back({varyingConditions_.back().loc, varyingConditions_.back().note});
+        if (!fixed) d->notes.push_back({s.loc, quote(s.name) + " is declared uniform here"});
+        callChain(*d, frame);
+    }
+    if (fixed || s.promotedToVarying) return;
+    s.promotedToVarying = true;
+    promoted_ = true;
 }
 
 void ShaderAnalysis::assignTo(Expr& target, Variability value, SourceLoc loc, Frame& frame) {
@@ -193,12 +219,7 @@ void ShaderAnalysis::assignTo(Expr& target, Variability value, SourceLoc loc, Fr
             callChain(*d, frame);
         }
     } else if (!varyingConditions_.empty()) {
-        if (Diagnostic* d = report(Severity::Error, loc,
-                                   "cannot assign to uniform variable " + quote(s->name) +
-                                       " under varying control flow")) {
-            d->notes.push_back({varyingConditions_.back().loc, varyingConditions_.back().note});
-            callChain(*d, frame);
-        }
+        promoteToVarying(*s, loc, frame);
     }
 }
 

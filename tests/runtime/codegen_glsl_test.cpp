@@ -440,6 +440,34 @@ surface through(float Kd = 1)
     }
 }
 
+// A uniform loop counter under a varying condition (Advanced RenderMan's fBm loops) and a uniform
+// assigned in a varying if are made varying: each point counts its own iterations.
+TEST_F(CodegenGlsl, UniformsAssignedUnderVaryingControlFlowAreMadeVarying) {
+    const std::string rsl = R"(
+surface promoted(uniform float octaves = 4)
+{
+    uniform float i;
+    float acc = 0;
+    for (i = 0; i < octaves && acc < u; i += 1)
+        acc += 0.25;
+    uniform float k = 0;
+    if (v > 0.5) k = 1;
+    Ci = color(acc, i, k);
+    Oi = 1;
+}
+)";
+    std::vector<Values> samples;
+    std::vector<std::array<float, 2>> uv = {{0.1f, 0.25f}, {0.6f, 0.75f}, {3, 1}, {0, 0.6f}};
+    for (auto x : uv) samples.push_back({{"u", {x[0]}}, {"v", {x[1]}}});
+    const auto out = run(rsl, samples, {});
+    for (size_t i = 0; i < out.size(); ++i) {
+        const double u = uv[i][0], v = uv[i][1];
+        double acc = 0, n = 0;
+        for (n = 0; n < 4 && acc < u; n += 1) acc += 0.25;
+        expectNear(out[i].at("Ci"), V3{acc, n, v > 0.5 ? 1.0 : 0.0}, "sample " + std::to_string(i));
+    }
+}
+
 // ------------------------------------------------------------ arrays
 
 TEST_F(CodegenGlsl, ArraysLocalParametersAndUnsizedFormals) {

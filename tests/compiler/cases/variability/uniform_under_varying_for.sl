@@ -1,5 +1,6 @@
-// A uniform counter of a for loop whose condition is varying is assigned under varying control flow.
-// expect: error 7:30: cannot assign to uniform variable 'i' under varying control flow
+// A uniform counter of a for loop whose condition is varying is assigned under varying control flow:
+// it is made varying, with a warning (the fBm loops of Advanced RenderMan's noise header count so).
+// expect: warning 8:30: uniform variable 'i' is assigned under varying control flow: it is made varying
 surface uniform_under_varying_for()
 {
     uniform float i;

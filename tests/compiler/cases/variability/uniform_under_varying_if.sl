@@ -1,5 +1,6 @@
-// A uniform variable may not be assigned under varying control flow.
-// expect: error 8:15: cannot assign to uniform variable 'count' under varying control flow
+// A uniform variable assigned under varying control flow is made varying, with a warning (PRMan,
+// BMRT and aqsl accept it).
+// expect: warning 9:15: uniform variable 'count' is assigned under varying control flow: it is made varying
 // expect-text: note: the condition is varying here
 surface uniform_under_varying_if()
 {

@@ -1,5 +1,5 @@
-// A uniform variable may not be assigned in a while loop whose condition is varying.
-// expect: error 9:11: cannot assign to uniform variable 'n' under varying control flow
+// A uniform variable assigned in a while loop whose condition is varying is made varying, with a warning.
+// expect: warning 9:11: uniform variable 'n' is assigned under varying control flow: it is made varying
 surface uniform_under_varying_while()
 {
     uniform float n = 0;
