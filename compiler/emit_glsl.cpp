@@ -236,7 +236,25 @@ private:
     std::string val(const Expr& e);   // the RSL value (bools as float)
     std::string cond(const Expr& e);  // a GLSL bool
     std::string raw(const Expr& e);   // bools stay bool
-    std::string lvalue(const Expr& e) { return raw(e); }
+    // Where a value is written: an assignment's target or an output argument.
+    std::string lvalue(const Expr& e, bool keepsOpacity = false) {
+        const Expr* base = &e;
+        while (auto* ix = base->as<IndexExpr>()) base = ix->base.get();
+        if (auto* id = base->as<IdentifierExpr>(); id && id->symbol && !keepsOpacity) {
+            const Symbol* s = id->symbol->resolved();
+            if (s->kind == SymbolKind::Global && s->name == "Oi") out_.computesOpacity = true;
+        }
+        return raw(e);
+    }
+    // `Os` or the literal 1 (also as color(1)): what leaves a point as opaque as its primitive.
+    static bool isOsOrOne(const Expr& e) {
+        const Expr* x = &e;
+        while (auto* c = x->as<ConvertExpr>()) x = c->operand.get();
+        if (auto* f = x->as<FloatLiteralExpr>()) return f->value == 1.0;
+        if (auto* id = x->as<IdentifierExpr>(); id && id->symbol)
+            return id->symbol->resolved()->kind == SymbolKind::Global && id->symbol->resolved()->name == "Os";
+        return false;
+    }
     std::string emitBinary(const BinaryExpr& e);
     std::string emitAssign(const AssignExpr& e);
     std::string emitCast(const CastExpr& e);
@@ -869,7 +887,7 @@ std::string Emitter::emitBinary(const BinaryExpr& e) {
 }
 
 std::string Emitter::emitAssign(const AssignExpr& e) {
-    std::string t = lvalue(*e.target);
+    std::string t = lvalue(*e.target, e.op == AssignOp::Assign && isOsOrOne(*e.value));
     std::string v = val(*e.value);
     switch (e.op) {
         case AssignOp::Assign: return "(" + t + " = " + v + ")";

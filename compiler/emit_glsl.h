@@ -97,6 +97,9 @@ struct EmittedShader {
     std::vector<std::string> spaces;    // coordinate-system names the code transforms with
     bool hasIlluminate = false;  // light: illuminate or solar (otherwise an ambient light)
     bool usesLights = false;     // illuminance, ambient(), diffuse(), ...
+    // Oi is written other than `Oi = Os` or `Oi = 1` (a glow, a fog card): the shader may make
+    // its own transparency, so the renderer peels it whatever the primitive's Opacity.
+    bool computesOpacity = false;
     // The module: Globals and Params structs, module-scope variables, user
     // functions and `void PREFIXshade(inout PREFIXGlobals g, inout PREFIXParams p)`.
     std::string code;

@@ -210,6 +210,25 @@ TEST(BackEnd, DiffuseAndSpecularOfOneStatementShareOnePassOverTheLights) {
     }
 }
 
+// Whether a surface shader may make its own transparency (the renderer peels its primitives then).
+TEST(BackEnd, ReflectionSaysWhetherAShaderComputesItsOpacity) {
+    const std::pair<const char*, bool> cases[] = {
+        {"surface s() { Ci = Cs; }", false},
+        {"surface s() { Oi = Os; Ci = Cs * Oi; }", false},
+        {"surface s() { Oi = 1; Ci = Cs; }", false},
+        {"surface s() { Oi = Os * 0.5; Ci = Cs * Oi; }", true},
+        {"surface s() { Oi = Os; Oi *= 0.5; }", true},
+        {"surface s() { Oi = Os; if (s > 0.5) Oi = 0; }", true},
+        {"void fade(output color o) { o *= 0.5; } surface s() { Oi = Os; fade(Oi); }", true},
+        {"void fade() { Oi = 0.25; } surface s() { fade(); }", true},
+    };
+    for (const auto& [source, computes] : cases) {
+        nlohmann::json j = reflection(source);
+        ASSERT_TRUE(j.contains("computesOpacity")) << source << "\n" << j.dump(1);
+        EXPECT_EQ(j["computesOpacity"].get<bool>(), computes) << source;
+    }
+}
+
 TEST(BackEnd, StringsAreIdsAndBindTimeCallsAreListed) {
     nlohmann::json j = reflection(
         "surface s(string mode = \"a\";) { if (mode == \"b\" || match(\"x*\", mode) != 0) Ci = 1;"

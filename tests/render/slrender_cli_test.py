@@ -63,8 +63,9 @@ class Cli(unittest.TestCase):
 
     def test_a_surface_that_never_sets_oi_is_opaque(self):
         # Aqsis starts a shading point with Ci black and Oi opaque; a shader that only sets Ci
-        # (a tenth of classic surface shaders) renders opaque, in its colour.
-        for name, body, alpha in (("flat", "Ci = Cs;", 1.0), ("half", "Ci = Cs * 0.5; Oi = 0.5;", 0.5)):
+        # (a tenth of classic surface shaders) renders opaque, in its colour. One that sets Oi 0.5
+        # shows the sphere's far side through its near side: 0.5 + 0.5 * 0.5 of coverage.
+        for name, body, alpha in (("flat", "Ci = Cs;", 1.0), ("half", "Ci = Cs * 0.5; Oi = 0.5;", 0.75)):
             self.write(name + ".sl", "surface %s() { %s }\n" % (name, body))
             scene = SCENE.replace('Surface "{surface}"', 'Color [0.8 0.4 0.2]\n  Surface "{surface}"')
             self.write(name + ".rib", 'Option "searchpath" "string shader" [".:&"]\n' + scene.format(surface=name))
@@ -74,6 +75,44 @@ class Cli(unittest.TestCase):
             want = [0.8 * alpha, 0.4 * alpha, 0.2 * alpha, alpha]
             for got, w in zip(centre, want):
                 self.assertAlmostEqual(got, w, delta=2e-3, msg="%s: %s" % (name, centre))
+
+    def test_a_shader_that_makes_its_own_transparency_shows_what_is_behind(self):
+        # A glow sets Oi from the view angle on a primitive whose Opacity is 1: it is peeled like a
+        # transparent one, so the blue card behind shows through its rim (Aqsis 1.8 gives
+        # 0.39 0.45 0.81 at pixel (44, 24) of this scene; drawn opaque it would be the rim's own
+        # dim orange over nothing).
+        self.write("glow.sl", "surface glow() { float d = pow(abs(normalize(N) . normalize(-I)), 2);"
+                              " Oi = Os * d; Ci = Cs * Oi; }\n")
+        self.write("glow.rib", '''Option "searchpath" "string shader" [".:&"]
+Format 64 48 1
+PixelSamples 2 2
+Quantize "rgba" 0 0 0 0
+Display "glow.exr" "exr" "rgba"
+Projection "perspective" "fov" 40
+Translate 0 0 5
+WorldBegin
+LightSource "ambientlight" 1 "intensity" [1]
+AttributeBegin
+Translate 0 0 2
+Color [0.2 0.4 1]
+Surface "matte"
+Polygon "P" [-4 -3 0  4 -3 0  4 3 0  -4 3 0]
+AttributeEnd
+Color [1 0.6 0.2]
+Surface "glow"
+Sphere 1 -1 1 360
+WorldEnd
+''')
+        r = self.run_slrender("glow.rib", "--stats")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("depth layers: 3", r.stdout)  # the opaque card, the glow's front and back
+        px = self.pixels("glow.exr")
+        centre, rim = px[24 * 64 + 32], px[24 * 64 + 44]
+        for got, want in zip(centre, [1.0, 0.6, 0.2, 1.0]):  # facing the eye: Oi 1
+            self.assertAlmostEqual(got, want, delta=0.01, msg=str(centre))
+        self.assertAlmostEqual(rim[3], 1.0, delta=1e-3, msg=str(rim))
+        self.assertGreater(rim[2], 0.7, msg="the card shows through the rim: %s" % rim)
+        self.assertGreater(rim[0], 0.3, msg="and the glow over it: %s" % rim)
 
     def test_malformed_rib_is_a_located_error_and_writes_nothing(self):
         self.write("bad.rib", SCENE.format(surface="plastic").replace("Sphere 1 -1 1 360", 'Sphere 1 -1 "one" 360'))
