@@ -739,8 +739,9 @@ void Emitter::emitIlluminance(const IlluminanceStmt& s) {
     if (s.firstMessageArg < s.args.size())
         diags_.warning(s.args[s.firstMessageArg]->loc,
                        "illuminance message passing (\"send:\"/\"receive:\") is not supported; the values are left unchanged");
-    // The lights see the surface normal when the shader has one (lights that read N).
-    std::string nVar = shader_.globals.read.count("N") ? globalVar("N") : "vec3(0.0)";
+    // What a light reads as N (and Aqsis's Ns): the loop's axis when it has one, as in Aqsis, else
+    // the surface normal when the shader has it.
+    std::string nVar = s.axis ? axisVar : shader_.globals.read.count("N") ? globalVar("N") : "vec3(0.0)";
     std::string pre;
     auto add = [&](const std::string& t) { pre += std::string((indent_ + 1) * 4, ' ') + t + "\n"; };
     add("vec3 rsl_Lfrom, rsl_Clight, rsl_Olight;");
@@ -1412,6 +1413,7 @@ void Emitter::emitShaderFunction() {
         if (std::find(globalsUsed_.begin(), globalsUsed_.end(), std::string(g.name)) != globalsUsed_.end())
             globals.emplace_back(g.name);
     out_.globals = globals;
+    out_.writesAlpha = shader_.globals.written.count("alpha") > 0;
 
     std::string code;
     code += "// ---- " + std::string(shaderTypeName(shader_.shaderType)) + " " + shader_.name + "\n";

@@ -100,6 +100,7 @@ struct EmittedShader {
     // Oi is written other than `Oi = Os` or `Oi = 1` (a glow, a fog card): the shader may make
     // its own transparency, so the renderer peels it whatever the primitive's Opacity.
     bool computesOpacity = false;
+    bool writesAlpha = false;  // an imager: it assigns alpha
     // The module: Globals and Params structs, module-scope variables, user
     // functions and `void PREFIXshade(inout PREFIXGlobals g, inout PREFIXParams p)`.
     std::string code;

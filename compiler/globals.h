@@ -17,6 +17,11 @@ struct GlobalInfo {
     unsigned readableIn;
     unsigned writableIn;
     bool lightLoopOnly;  // L, Cl, Ol in a surface shader: only inside illuminance
+    // Shader types where reading it is another renderer's extension, accepted with a warning
+    // that names the renderer and says what it holds here.
+    unsigned extensionIn = 0;
+    std::string_view extensionOf = {};  // whose: "of Aqsis"
+    std::string_view extensionValue = {};
 };
 
 inline constexpr unsigned shaderBit(ShaderType t) { return 1u << static_cast<unsigned>(t); }

@@ -129,7 +129,12 @@ void ShaderAnalysis::checkShaderRules() {
                 }
             } else {
                 shader_.globals.read.insert(g.symbol->name);
-                if (!(info.readableIn & bit)) {
+                if (!(info.readableIn & bit) && (info.extensionIn & bit)) {
+                    calledFrom(report(Severity::Warning, g.loc,
+                                      quote(g.symbol->name) + " in " + aType + " shader is an extension " +
+                                          std::string(info.extensionOf) + ": " + std::string(info.extensionValue)),
+                               f);
+                } else if (!(info.readableIn & bit)) {
                     calledFrom(report(Severity::Error, g.loc, quote(g.symbol->name) + " is not available in " +
                                                                   typeName + " shaders"),
                                f);

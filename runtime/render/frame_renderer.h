@@ -69,6 +69,7 @@ struct RendererState {
     VkPipelineCache pipelineCache = VK_NULL_HANDLE;  // null when the driver has none
     std::vector<char> pipelineCacheRead;  // what the disk cache held: written back only if it changed
     std::map<std::vector<std::string>, std::unique_ptr<ShaderLibrary>> libraries;  // by search path
+    std::set<const CompiledShader*> shadersWarned;  // whose compiler warnings were said
     std::unique_ptr<PipelineStore> pipelines;
     std::unique_ptr<BufferPool> buffers;
     MeshCache meshes;

@@ -691,7 +691,8 @@ std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& 
         for (const std::string& g : l.globals) {
             std::string value = "vec3(0.0)";
             if (g == "Ps" || g == "P") value = "Ps";
-            else if (g == "N" || g == "Ng") value = "Ns";
+            else if (g == "I") value = "Ps";  // Aqsis's extension: Ps - E, the eye at the camera's origin
+            else if (g == "N" || g == "Ng" || g == "Ns") value = "Ns";
             else if (components(findGlobal(g)->type) == 1) value = "0.0";
             s += "        g." + g + " = " + value + ";\n";
         }
@@ -825,11 +826,15 @@ std::string rendererImagerStage(const EmittedShader& m, int textureCount) {
          "    int i = xy.y * rsl_push.width + xy.x;\n"
          "    rsl_spaceRow = rsl_push.stringTableBase;\n    rsl_shaderMatrix = rsl_push.shaderMatrix;\n"
          "    vec4 c = rsl_pixels[i];\n";
-    // P is the pixel's centre in raster space; Ci is premultiplied, alpha its coverage.
-    s += setGlobals(m, {{"P", "vec3(vec2(xy + ivec2(rsl_push.originX, rsl_push.originY)) + 0.5, 0.0)"}, {"Ci", "c.rgb"}, {"Oi", "vec3(c.a)"}, {"alpha", "c.a"}});
+    // P (and Aqsis's s, t) is the pixel's centre in raster space; Ci is premultiplied, alpha its coverage.
+    s += "    vec2 raster = vec2(xy + ivec2(rsl_push.originX, rsl_push.originY)) + 0.5;\n";
+    s += setGlobals(m, {{"P", "vec3(raster, 0.0)"}, {"s", "raster.x"}, {"t", "raster.y"}, {"Ci", "c.rgb"},
+                        {"Oi", "vec3(c.a)"}, {"alpha", "c.a"}});
     s += "    " + m.prefix + "shade(g, p);\n";
+    // An imager's pixels are opaque unless it sets alpha itself, as in BMRT, 3Delight and Aqsis: what
+    // it paints over the background shows.
     s += std::string("    rsl_pixels[i] = vec4(") + (readsGlobal(m, "Ci") ? "g.Ci" : "c.rgb") + ", " +
-         (readsGlobal(m, "alpha") ? "g.alpha" : "c.a") + ");\n}\n";
+         (m.writesAlpha ? "g.alpha" : "1.0") + ");\n}\n";
     return s;
 }
 

@@ -122,6 +122,9 @@ const CompiledShader* FrameRenderer::findShader(const std::string& name, sl::Sha
         error = origin.prefix() + error;
         return nullptr;
     }
+    // The compiler's warnings, once per renderer (a shader is compiled once).
+    if (state.shadersWarned.insert(c).second)
+        result.warnings.insert(result.warnings.end(), c->warnings.begin(), c->warnings.end());
     if (c->shader->shaderType != type) {
         const std::string wanted = sl::shaderTypeName(type);
         error = origin.prefix() + "'" + name + "' is a " + sl::shaderTypeName(c->shader->shaderType) + " shader, not " +

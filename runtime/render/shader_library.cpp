@@ -47,7 +47,9 @@ const CompiledShader* ShaderLibrary::find(const std::string& name, std::string& 
         error = "'" + path + "' defines no shader";
         return nullptr;
     }
-    c->diagnostics = c->frontEnd.diagnostics->renderAll();
+    const sl::Diagnostics& d = *c->frontEnd.diagnostics;
+    for (const sl::Diagnostic& w : d.all())
+        if (w.severity == sl::Severity::Warning) c->warnings.push_back(d.formatLoc(w.loc) + ": " + w.message);
     const CompiledShader* raw = c.get();
     byName_[name] = std::move(c);
     return raw;

@@ -17,7 +17,7 @@ struct CompiledShader {
     std::string path;
     sl::FrontEndResult frontEnd;
     const sl::FunctionDecl* shader = nullptr;  // the file's shader (the first one named like the file, else the first)
-    std::string diagnostics;                   // rendered warnings
+    std::vector<std::string> warnings;         // the compiler's: "file:line:col: message", one each
 };
 
 class ShaderLibrary {

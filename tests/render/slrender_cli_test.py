@@ -114,6 +114,74 @@ WorldEnd
         self.assertGreater(rim[2], 0.7, msg="the card shows through the rim: %s" % rim)
         self.assertGreater(rim[0], 0.3, msg="and the glow over it: %s" % rim)
 
+    IMAGER_SCENE = '''Option "searchpath" "string shader" [".:&"]
+Format 64 48 1
+PixelSamples 2 2
+Quantize "rgba" 0 0 0 0
+Display "im.exr" "exr" "rgba"
+Imager "{imager}"
+Projection "perspective" "fov" 40
+Translate 0 0 5
+WorldBegin
+LightSource "ambientlight" 1 "intensity" [1]
+Surface "matte"
+Sphere 0.5 -0.5 0.5 360
+WorldEnd
+'''
+
+    def test_an_imager_paints_the_empty_background_and_its_pixels_are_opaque(self):
+        # As in BMRT, 3Delight and Aqsis, an imager's pixels are opaque unless it sets alpha: a
+        # ramp painted where alpha is 0 shows. s and t are Aqsis's extension in imagers: the
+        # pixel's raster position plus 0.5, like P.
+        self.write("ramp.sl", "imager ramp() { Ci += (1 - alpha) * color(s / 64, t / 48, xcomp(P) / 64); }\n")
+        self.write("ramp.rib", self.IMAGER_SCENE.format(imager="ramp"))
+        r = self.run_slrender("ramp.rib")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertRegex(r.stderr, r"warning: .*'s' in an imager shader is an extension of Aqsis")
+        px = self.pixels("im.exr")
+        for x, y in ((0, 0), (63, 0), (10, 40)):
+            got = px[y * 64 + x]
+            want = [(x + 0.5) / 64, (y + 0.5) / 48, (x + 0.5) / 64, 1.0]
+            for g, w in zip(got, want):
+                self.assertAlmostEqual(g, w, delta=1e-4, msg="pixel (%d, %d): %s" % (x, y, got))
+        # One that sets alpha keeps it.
+        self.write("half.sl", "imager half() { Ci += (1 - alpha) * color(0, 0, 1); alpha = 0.5; }\n")
+        self.write("half.rib", self.IMAGER_SCENE.format(imager="half"))
+        r = self.run_slrender("half.rib")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertAlmostEqual(self.pixels("im.exr")[0][3], 0.5, delta=1e-4)
+
+    def test_a_light_reads_i_and_ns_as_aqsis_gives_them(self):
+        # Extensions in light shaders: Ns, Aqsis's normal of the point being lit, and I, which aqsl
+        # accepts (Aqsis leaves it 0) and which is here the direction from the eye to that point.
+        # |I . Ns| is 1 at the middle of a sphere facing the eye and falls to 0 at its rim.
+        self.write("eyelight.sl", "light eyelight() { solar() { Cl = abs(normalize(I) . normalize(Ns)); } }\n")
+        self.write("sumcl.sl", "surface sumcl() { color c = 0; illuminance(P, normalize(N), PI) { c += Cl; }"
+                               " Ci = c; Oi = 1; }\n")
+        self.write("eye.rib", '''Option "searchpath" "string shader" [".:&"]
+Format 64 48 1
+PixelSamples 2 2
+Quantize "rgba" 0 0 0 0
+Display "eye.exr" "exr" "rgba"
+Projection "perspective" "fov" 40
+Translate 0 0 5
+WorldBegin
+LightSource "eyelight" 1
+Surface "sumcl"
+Sphere 1 -1 1 360
+WorldEnd
+''')
+        r = self.run_slrender("eye.rib")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertRegex(r.stderr, r"warning: .*'I' in a light shader is an extension that aqsl accepts")
+        self.assertRegex(r.stderr, r"warning: .*'Ns' in a light shader is an extension of Aqsis")
+        px = self.pixels("eye.exr")
+        # (The pixel's centre lies half a pixel off the sphere's middle: 0.997, not 1.)
+        self.assertAlmostEqual(px[24 * 64 + 32][0], 1.0, delta=0.01, msg=str(px[24 * 64 + 32]))
+        # 11 pixels right of the middle (the rim is 13.2 pixels out): the normal turns away.
+        self.assertLess(px[24 * 64 + 43][0], 0.75, msg=str(px[24 * 64 + 43]))
+        self.assertGreater(px[24 * 64 + 43][0], 0.05, msg=str(px[24 * 64 + 43]))
+
     def test_malformed_rib_is_a_located_error_and_writes_nothing(self):
         self.write("bad.rib", SCENE.format(surface="plastic").replace("Sphere 1 -1 1 360", 'Sphere 1 -1 "one" 360'))
         r = self.run_slrender("bad.rib")
