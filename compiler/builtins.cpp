@@ -567,6 +567,9 @@ std::vector<Entry> tableEntries() {
          {"color visibility(point p1, point p2)", "float visibility(point p1, point p2)"}},
         {"raylevel", Raytrace, kRaytrace, "", {"float raylevel()"}},
         {"isshadowray", Raytrace, kRaytrace, "", {"float isshadowray()"}},
+        // PRMan's: 1 and the value for a keyword it knows. Without rays only the camera's ray exists:
+        // its depths are 0; every other keyword is unknown (0, the value left as it is).
+        {"rayinfo", Raytrace, kRaytrace, "", {"float rayinfo(string keyword, output any value)"}},
     };
 }
 

@@ -1109,6 +1109,13 @@ std::string Emitter::emitBuiltinPlain(const CallExpr& e) {
     // Ray tracing: what the RISpec asks of a renderer without rays.
     if (fn.family == BuiltinFamily::Raytrace || name == "trace") {
         if (name == "visibility") return e.type.isFloat() ? "1.0" : "vec3(1.0)";
+        if (name == "rayinfo") {
+            const auto* keyword = e.args[0]->as<StringLiteralExpr>();
+            static const std::set<std::string> kDepths = {"depth", "speculardepth", "diffusedepth", "shadowdepth"};
+            if (keyword && kDepths.count(keyword->value) && e.args[1]->type.isFloat())
+                return "(" + lvalue(*e.args[1]) + " = 0.0, 1.0)";
+            return "0.0";
+        }
         return zeroOf(e.type);
     }
     if (fn.family == BuiltinFamily::Message) {

@@ -163,6 +163,16 @@ private:
 
 void TypeChecker::declare(Symbol* s) {
     if (Symbol* previous = scope_->findLocal(s->name)) {
+        // A shader body's variable named like one of its parameters: aqsl accepts it, and the
+        // variable hides the parameter from there on.
+        if (previous->kind == SymbolKind::ShaderParam && s->kind == SymbolKind::Local) {
+            diags_.warning(s->loc, "variable " + quote(s->name) + " has the name of a parameter of shader " +
+                                       quote(previous->owner ? previous->owner->name : std::string()) +
+                                       "; it hides the parameter from here on (as aqsl accepts it)")
+                .notes.push_back({previous->loc, "the parameter is declared here"});
+            scope_->add(s);
+            return;
+        }
         diags_.error(s->loc, "redefinition of " + quote(s->name))
             .notes.push_back({previous->loc, "previous definition is here"});
         return;

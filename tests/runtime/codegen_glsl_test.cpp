@@ -468,6 +468,27 @@ surface promoted(uniform float octaves = 4)
     }
 }
 
+// A body variable named like a parameter hides it (aqsl accepts the shader): the parameter's
+// value reaches the code before the variable, the variable's after.
+TEST_F(CodegenGlsl, ABodyVariableHidesTheParameterOfItsName) {
+    const std::string rsl = R"(
+surface hides(float Kd = 0.25)
+{
+    float before = Kd;
+    float Kd = 4;
+    Ci = color(before, Kd, u);
+    Oi = 1;
+}
+)";
+    for (double Kd : {0.25, 3.0}) {
+        StageRunOptions o;
+        o.uniforms["Kd"] = {float(Kd)};
+        const auto out = run(rsl, {{{"u", {0.5f}}}}, o);
+        ASSERT_EQ(out.size(), 1u);
+        expectNear(out[0].at("Ci"), V3{Kd, 4, 0.5}, "Kd=" + std::to_string(Kd));
+    }
+}
+
 // ------------------------------------------------------------ arrays
 
 TEST_F(CodegenGlsl, ArraysLocalParametersAndUnsizedFormals) {
@@ -907,9 +928,13 @@ TEST_F(CodegenGlsl, RayTracingAndMessagePassingFallbacks) {
         "Ci = color(raylevel() + isshadowray() + 0.375);",
         "float k = 0.625; float found = surface(\"Kd\", k); Ci = color(found, k, 0);",
         "color c = color(0.5); float found = attribute(\"user:tint\", c); Ci = c + color(found);",
+        // rayinfo: the camera ray's depth is 0 (known), its origin unknown (value left as it was).
+        "float d = 7; point o = 3; float k = rayinfo(\"depth\", d); float u = rayinfo(\"origin\", o);"
+        " Ci = color(d + 0.125, k, u + xcomp(o));",
     };
     const std::vector<V3> want = {{0.25, 0.25, 0.25}, {0.5, 0.25, 0.125}, {0.5, 0.5, 0.5}, {0.75, 0.75, 0.75},
-                                  {1, 1, 1},          {0.375, 0.375, 0.375}, {0, 0.625, 0}, {0.5, 0.5, 0.5}};
+                                  {1, 1, 1},          {0.375, 0.375, 0.375}, {0, 0.625, 0}, {0.5, 0.5, 0.5},
+                                  {0.125, 1, 3}};
     const auto out = run(caseShader("", "", cases), caseSamples(cases.size(), {{"P", {1, 2, 3}}, {"N", {0, 0, 1}}}));
     for (size_t k = 0; k < out.size(); ++k) expectNear(out[k].at("Ci"), want[k], cases[k]);
 }
