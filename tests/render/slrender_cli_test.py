@@ -182,6 +182,22 @@ WorldEnd
         self.assertLess(px[24 * 64 + 43][0], 0.75, msg=str(px[24 * 64 + 43]))
         self.assertGreater(px[24 * 64 + 43][0], 0.05, msg=str(px[24 * 64 + 43]))
 
+    def test_a_light_starts_with_cl_and_ol_black(self):
+        # A light's Cl and Ol start at 0 (the RISpec leaves them to the light; Aqsis 1.8 gives 0 for
+        # Ol, and for Cl a value that is not 0 and not documented, 0.23 in this scene): what a light
+        # adds to Cl, or copies from Ol, is all a surface sees.
+        self.write("sumcl.sl", "surface sumcl() { color c = 0; illuminance(P) { c += Cl; } Ci = c; Oi = 1; }\n")
+        for name, body, want in (("adds", "Cl = Cl + color(0.25);", 0.25), ("copies", "Cl = Ol;", 0.0)):
+            self.write(name + ".sl", "light %s() { illuminate(P) { %s } }\n" % (name, body))
+            self.write(name + ".rib", SCENE.replace('LightSource "distantlight" 1', 'LightSource "%s" 1' % name)
+                       .replace('Display "out.exr"', 'Option "searchpath" "string shader" [".:&"]\nDisplay "out.exr"')
+                       .format(surface="sumcl"))
+            r = self.run_slrender(name + ".rib")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            centre = self.pixels("out.exr")[12 * 32 + 16]
+            for got in centre[:3]:
+                self.assertAlmostEqual(got, want, delta=1e-3, msg="%s: %s" % (name, centre))
+
     def test_malformed_rib_is_a_located_error_and_writes_nothing(self):
         self.write("bad.rib", SCENE.format(surface="plastic").replace("Sphere 1 -1 1 360", 'Sphere 1 -1 "one" 360'))
         r = self.run_slrender("bad.rib")
