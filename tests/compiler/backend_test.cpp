@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "compiler/backend.h"
+#include "test_support.h"
 
 namespace shadetree::sl {
 namespace {
@@ -52,12 +53,7 @@ std::vector<Source> allSources() {
     return out;
 }
 
-std::string errorsOf(const Diagnostics& d) {
-    std::string s;
-    for (const Diagnostic& x : d.all())
-        if (x.severity == Severity::Error) s += d.render(x);
-    return s;
-}
+std::string errorsOf(const Diagnostics& d) { return test::renderedErrors(d); }
 
 class EveryShader : public testing::TestWithParam<Source> {};
 

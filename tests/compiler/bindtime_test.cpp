@@ -11,17 +11,13 @@
 #include <sstream>
 
 #include "compiler/backend.h"
+#include "test_support.h"
 #include "compiler/bindtime.h"
 
 namespace shadetree::sl {
 namespace {
 
-std::string errorsOf(const Diagnostics& d) {
-    std::string s;
-    for (const Diagnostic& x : d.all())
-        if (x.severity == Severity::Error) s += d.render(x);
-    return s;
-}
+std::string errorsOf(const Diagnostics& d) { return test::renderedErrors(d); }
 
 // One compiled shader: the front end's result (which owns the tree the
 // string calls point into) and the back end's.

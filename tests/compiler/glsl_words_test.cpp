@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "compiler/backend.h"
+#include "test_support.h"
 
 namespace shadetree::sl {
 namespace {
@@ -85,12 +86,7 @@ std::vector<std::string> rslUsableWords() {
     return out;
 }
 
-std::string errorsOf(const Diagnostics& d) {
-    std::string s;
-    for (const Diagnostic& x : d.all())
-        if (x.severity == Severity::Error) s += d.render(x);
-    return s;
-}
+std::string errorsOf(const Diagnostics& d) { return test::renderedErrors(d); }
 
 // Every word once as a parameter and as a local of one shader, and as a function of its own.
 std::string shaderOfEveryWord(const std::string& shaderName) {

@@ -17,4 +17,12 @@ inline std::vector<std::string> errorLines(const Diagnostics& diags) {
     return out;
 }
 
+// Every error rendered with its source line, for a failed expectation's message.
+inline std::string renderedErrors(const Diagnostics& diags) {
+    std::string s;
+    for (const Diagnostic& d : diags.all())
+        if (d.severity == Severity::Error) s += diags.render(d);
+    return s;
+}
+
 }  // namespace shadetree::sl::test
