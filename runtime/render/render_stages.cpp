@@ -691,7 +691,7 @@ std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& 
         for (const std::string& g : l.globals) {
             std::string value = "vec3(0.0)";
             if (g == "Ps" || g == "P") value = "Ps";
-            else if (g == "I") value = "Ps";  // Aqsis's extension: Ps - E, the eye at the camera's origin
+            else if (g == "I") value = "Ps";  // an extension (docs/frontend.md): Ps - E, the eye at the origin
             else if (g == "N" || g == "Ng" || g == "Ns") value = "Ns";
             else if (components(findGlobal(g)->type) == 1) value = "0.0";
             s += "        g." + g + " = " + value + ";\n";
