@@ -193,7 +193,8 @@ bool FrameRenderer::createPipelines() {
     sampleResources.pushConstantSize = sizeof(SamplePassPush);
     for (SamplePass pass : kSamplePasses) {
         const bool separablePass = pass == SamplePass::ResolveRows || pass == SamplePass::ResolveColumns;
-        if ((pass == SamplePass::Resolve && filterTable.separable) || (separablePass && !filterTable.separable)) continue;
+        if ((pass == SamplePass::Resolve && resolvesInRowsAndColumns()) || (separablePass && !resolvesInRowsAndColumns()))
+            continue;
         if (depthOnly && pass != SamplePass::Resolve && !separablePass) continue;
         if (pass == SamplePass::Composite && !anyTransparent) continue;  // one layer: nothing to composite
         samplePassSpirv.emplace_back();
@@ -659,7 +660,7 @@ bool FrameRenderer::renderLayer(int layer, int& layers, bool& more) {
 // The pixel filter over the bucket's samples, then the frame's imager over its pixels.
 void FrameRenderer::resolvePasses(const Bucket& b, std::vector<TimedPass>& passes) {
     passes.push_back({&stats.resolveMs, [&](VkCommandBuffer cmd) {
-                          if (filterTable.separable) {
+                          if (resolvesInRowsAndColumns()) {
                               samplePass(cmd, SamplePass::ResolveRows);
                               computeToCompute(cmd);
                               samplePass(cmd, SamplePass::ResolveColumns);

@@ -324,6 +324,10 @@ private:
     bool drawLayer(int layer, bool& more);
     bool resolveBucket(const Bucket& b);
     void resolvePasses(const Bucket& b, std::vector<TimedPass>& passes);
+    // A separable filter whose rows fit the rows pass: rows, then columns; else the one pass.
+    bool resolvesInRowsAndColumns() const {
+        return filterTable.separable && filterTable.columns() <= kResolveRowTaps;
+    }
     void bindPipeline(VkCommandBuffer cmd, VkPipelineBindPoint point, const vk::ComputePipeline& pipe, size_t set);
     void recordDraws(VkCommandBuffer cmd, bool depthOnly, int layer);
     void samplePass(VkCommandBuffer cmd, SamplePass pass);

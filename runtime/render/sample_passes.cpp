@@ -357,6 +357,8 @@ void main()
         weightSum[j] = 0.0;
         z[j] = 1.0 / 0.0;
     }
+    float across[RESOLVE_ROW_TAPS];  // the row's weights, read once
+    for (int k = 0; k < taps; ++k) across[k] = weights[tableSize() + k];
     for (int t = 0; t < (RESOLVE_RUN - 1) * push.samplesX + taps; ++t) {
         int gi = g0 + t;
         if (gi < 0 || gi >= push.frameWidth) continue;
@@ -367,7 +369,7 @@ void main()
         for (int j = 0; j < RESOLVE_RUN; ++j) {
             int tap = t - j * push.samplesX;  // of pixel first + j
             if (tap < 0 || tap >= taps) continue;
-            float w = weights[tableSize() + tap];
+            float w = across[tap];
             if (w != 0.0 && push.depthOnly == 0) {
                 sum[j] += w * c;
                 weightSum[j] += w;
@@ -437,7 +439,7 @@ std::string samplePassGlsl(SamplePass pass) {
         case SamplePass::Resolve: return header(kPixelGroup, kPixelGroup) + kLayered + kResolve;
         case SamplePass::ResolveRows:
             return header(kPixelGroup, kPixelGroup) + "#define RESOLVE_RUN " + std::to_string(kResolveRun) + "\n" +
-                   kLayered + kResolveRows;
+                   "#define RESOLVE_ROW_TAPS " + std::to_string(kResolveRowTaps) + "\n" + kLayered + kResolveRows;
         case SamplePass::ResolveColumns: return header(kPixelGroup, kPixelGroup) + kLayered + kResolveColumns;
     }
     return {};

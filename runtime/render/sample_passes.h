@@ -25,8 +25,9 @@
 //              the one layer's colours and depths where they are)
 //   resolve    the pixel filter over the samples (a table of weights made on
 //              the CPU in double precision), and the nearest depth per pixel;
-//              a separable filter in two passes, rows (each sample row into
-//              the bucket's pixel columns) then columns
+//              a separable filter of at most kResolveRowTaps taps a row in two
+//              passes, rows (each sample row into the bucket's pixel columns)
+//              then columns
 //
 // All of them share one set of bindings (SampleBinding) and one push-constant
 // block (SamplePassPush), defined here once for the C++ and the GLSL.
@@ -91,6 +92,11 @@ struct SamplePassPush {
 // differ by more than this (the largest channel of sqrt(c / (1 + c)): about
 // perceptual, and bounded for HDR values).
 constexpr float kRefineContrast = 0.006f;
+
+// The most taps a row of a separable filter may have for the rows pass, which keeps a row's
+// weights in registers (read once per invocation, not once per tap and pixel); a wider filter
+// resolves in the one pass. A gaussian 2 wide at 16 samples a pixel has 48.
+constexpr int kResolveRowTaps = 64;
 
 enum class SamplePass { Elect, Scatter, Contrast, Refine, Spread, Composite, Resolve, ResolveRows, ResolveColumns };
 constexpr SamplePass kSamplePasses[] = {SamplePass::Elect,     SamplePass::Scatter, SamplePass::Contrast,
