@@ -27,7 +27,10 @@ struct Source {
 std::vector<Source> allSources() {
     std::vector<Source> out;
     auto addDir = [&](const fs::path& dir, std::vector<std::string> includes, const std::string& tag) {
-        if (!fs::exists(dir)) return;
+        if (!fs::is_directory(dir)) {  // a missing folder (../shared not beside the tree) fails, never skipped
+            out.push_back({dir.string(), includes, tag + "_folder_is_missing"});
+            return;
+        }
         std::vector<fs::path> files;
         for (const auto& e : fs::recursive_directory_iterator(dir))
             if (e.path().extension() == ".sl") files.push_back(e.path());

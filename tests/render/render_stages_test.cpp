@@ -22,10 +22,14 @@ struct Compiled {
 
 std::vector<fs::path> shaderFiles() {
     std::vector<fs::path> out;
-    for (fs::path dir : {fs::path(SHADETREE_SOURCE_DIR) / "shaders", fs::path(SHADETREE_SHARED_DIR) / "refscenes/shaders"})
-        if (fs::exists(dir))
-            for (const auto& e : fs::directory_iterator(dir))
-                if (e.path().extension() == ".sl") out.push_back(e.path());
+    for (fs::path dir : {fs::path(SHADETREE_SOURCE_DIR) / "shaders", fs::path(SHADETREE_SHARED_DIR) / "refscenes/shaders"}) {
+        if (!fs::is_directory(dir)) {
+            out.push_back(dir);  // a missing folder fails the test (it cannot be read), never skipped
+            continue;
+        }
+        for (const auto& e : fs::directory_iterator(dir))
+            if (e.path().extension() == ".sl") out.push_back(e.path());
+    }
     std::sort(out.begin(), out.end());
     return out;
 }
