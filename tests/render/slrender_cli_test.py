@@ -198,6 +198,36 @@ WorldEnd
             for got in centre[:3]:
                 self.assertAlmostEqual(got, want, delta=1e-3, msg="%s: %s" % (name, centre))
 
+    def test_displacement_and_volume_outputs_start_as_what_they_are_given(self):
+        # P and N of a displacement start as the surface's, and Ci and Oi of a volume as the lit
+        # colour it is given (RISpec 3.2, Aqsis): shaders that write them back unchanged change
+        # nothing. The volume's image is the same to the bit; a displaced surface is diced by
+        # length, not by geometric error, so its silhouette's samples and interpolated normals
+        # differ a little: inside it the colour agrees to 1.5e-2 (0.94e-2 seen: the displaced path's
+        # normals, interpolated over coarser patches at 32x24), and its coverage to 3 % (1.9 % less
+        # seen: its coarser silhouette lies inside the sphere's).
+        self.write("keepdisp.sl", "displacement keepdisp() { P = P; N = N; }\n")
+        self.write("keepvol.sl", "volume keepvol() { Ci = Ci; Oi = Oi; }\n")
+        scene = SCENE.replace('Display "out.exr"', 'Option "searchpath" "string shader" [".:&"]\nDisplay "out.exr"')
+        images = {}
+        for name, extra in (("plain", ""), ("disp", 'Displacement "keepdisp"\n  Attribute "displacementbound" "sphere" [0.1]\n  '),
+                            ("vol", 'Atmosphere "keepvol"\n  ')):
+            self.write(name + ".rib", scene.replace('Surface "{surface}"', extra + 'Surface "{surface}"').format(surface="matte"))
+            r = self.run_slrender(name + ".rib", "-o", name + ".exr")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            images[name] = self.pixels(name + ".exr")
+        worst = max(abs(a - b) for pa, pb in zip(images["vol"], images["plain"]) for a, b in zip(pa, pb))
+        self.assertEqual(worst, 0.0, "volume")
+        # Inside: within 5 pixels of the middle (the sphere's radius is 8.2 pixels), away from where
+        # the two silhouettes' samples differ.
+        inside = [(images["disp"][k], images["plain"][k]) for k in range(32 * 24)
+                  if (k % 32 + 0.5 - 16) ** 2 + (k // 32 + 0.5 - 12) ** 2 < 25]
+        self.assertGreater(len(inside), 60)
+        worst = max(abs(a - b) for pa, pb in inside for a, b in zip(pa[:3], pb[:3]))
+        self.assertLessEqual(worst, 1.5e-2, "displacement, inside the silhouette")
+        coverage = [sum(p[3] for p in images[n]) for n in ("disp", "plain")]
+        self.assertAlmostEqual(coverage[0] / coverage[1], 1.0, delta=0.03)
+
     def test_malformed_rib_is_a_located_error_and_writes_nothing(self):
         self.write("bad.rib", SCENE.format(surface="plastic").replace("Sphere 1 -1 1 360", 'Sphere 1 -1 "one" 360'))
         r = self.run_slrender("bad.rib")
