@@ -540,10 +540,15 @@ std::vector<Entry> tableEntries() {
           "float s2, float t2, float s3, float t3, float s4, float t4, params)"}},
         // PRMan point clouds: params are channel names with (output) values; the
         // default lookup/bake radius comes from the micropolygon size.
-        {"texture3d", Texture, kDerivatives, "",
+        {"texture3d", Texture, kDerivatives | kBaking, "",
          {"float texture3d(string filename, point P, normal N, params)"}},
-        {"bake3d", Texture, kDerivatives, "",
+        {"bake3d", Texture, kDerivatives | kBaking, "",
          {"float bake3d(string filename, string displaychannels, point P, normal N, params)"}},
+        // Aqsis's: appends (s, t, value) to a text file for a later texture.
+        {"bake", Texture, kBaking, "",
+         {"void bake(string name, float s, float t, float value)", "void bake(string name, float s, float t, color value)",
+          "void bake(string name, float s, float t, point value)", "void bake(string name, float s, float t, vector value)",
+          "void bake(string name, float s, float t, normal value)"}},
 
         // ---- Message passing and information (RISpec 15.8) -------------------
         {"surface", Message, kNoFlags, "", {"float surface(string name, output any value)"}},

@@ -28,6 +28,7 @@ enum BuiltinFlag : uint32_t {
     kDeprecated = 1u << 5,      // RISpec 3.1 legacy (bump, ...)
     kSurfaceOnly = 1u << 6,     // only where lights are gathered: surface and volume shaders (diffuse, ...)
     kLightOnly = 1u << 7,       // only in light shaders (surface() message passing, ...)
+    kBaking = 1u << 8,          // reads or writes a bake file or point cloud: no baking pass here, a warning
 };
 
 // How arguments past the fixed ones are taken.

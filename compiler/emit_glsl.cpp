@@ -1144,10 +1144,7 @@ std::string Emitter::emitBuiltinPlain(const CallExpr& e) {
         return name == "match" ? "float(" + v + ")" : v;
     }
     if (name == "calculatenormal" && options_.mode == EmitMode::NoDerivatives) return globalVar("N");
-    if (name == "texture3d" || name == "bake3d") {
-        // Point clouds need a baking pass the renderer does not have.
-        return "0.0";
-    }
+    if (fn.has(kBaking)) return e.type.isVoid() ? "" : "0.0";  // no baking pass: the checker warned
     if (fn.has(kSurfaceOnly) && fn.family == BuiltinFamily::Lighting) out_.usesLights = true;
 
     // min and max of more than two values fold into the two-value function.

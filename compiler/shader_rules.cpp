@@ -281,6 +281,10 @@ Variability ShaderAnalysis::expr(Expr& e, Frame& frame) {
             for (ExprPtr& a : c.args) args.push_back(expr(*a, frame));
             if (c.builtin) {
                 const BuiltinFunction& fn = *c.builtin->function;
+                if (fn.has(kBaking))
+                    report(Severity::Warning, c.loc,
+                           quote(fn.name) + " needs a baking pass, which this renderer does not have: " +
+                               (c.type.isVoid() ? "it writes nothing" : "it writes or reads nothing and returns 0"));
                 Variability inputs = Variability::Uniform;
                 for (size_t i = 0; i < c.args.size(); ++i)
                     if (i >= c.builtin->params.size() || !c.builtin->params[i].isOutput) inputs = join(inputs, args[i]);

@@ -451,8 +451,8 @@ TEST(TextureGlslCompile, DerivativeFormsCompileInAFragmentStage) {
 }
 
 // Every overload of texture, environment, shadow and bump has a check
-// above and an item of its prelude name; textureinfo, texture3d and bake3d
-// are hooks or constants of the emitter, not prelude items.
+// above and an item of its prelude name; textureinfo, texture3d, bake3d and
+// bake are hooks or constants of the emitter, not prelude items.
 TEST(TextureGlslCoverage, EveryOverloadHasACheck) {
     const std::set<std::string> tested = {
         "rsl_texture_f_sffk", "rsl_texture_f_sffffffffk", "rsl_texture_f_sk", "rsl_texture_c_sffk",
@@ -460,7 +460,7 @@ TEST(TextureGlslCoverage, EveryOverloadHasACheck) {
         "rsl_environment_c_svk", "rsl_environment_c_svvvvk", "rsl_shadow_f_spk", "rsl_shadow_f_sppppk",
         "rsl_shadow_c_spk", "rsl_shadow_c_sppppk", "rsl_bump_p_snvvk", "rsl_bump_p_snvvffk",
         "rsl_bump_p_snvvffffffffk"};
-    const std::set<std::string> notPrelude = {"textureinfo", "texture3d", "bake3d"};
+    const std::set<std::string> notPrelude = {"textureinfo", "texture3d", "bake3d", "bake"};
     int overloads = 0;
     for (const sl::BuiltinFunction& fn : sl::builtinTable().functions()) {
         if (fn.family != BuiltinFamily::Texture || notPrelude.count(fn.name)) continue;
