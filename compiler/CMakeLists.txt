@@ -16,7 +16,6 @@ add_library(shadetree_compiler STATIC
   info.cpp
   reflect.cpp
   prelude.cpp
-  spirv.cpp
   glsl_abi.cpp
   light_fusion.cpp
   emit_glsl.cpp
@@ -31,12 +30,17 @@ target_link_libraries(shadetree_compiler PUBLIC Boost::wave nlohmann_json::nlohm
 # The GLSL prelude, embedded at build time (prelude.cpp).
 target_link_libraries(shadetree_compiler PRIVATE shadetree_prelude)
 
-# GLSL -> SPIR-V (spirv.cpp). glslang's exported targets use Threads::Threads
-# without finding it, so Threads comes first.
+# GLSL -> SPIR-V through glslang and SPIRV-Tools (spirv.h): a small library of
+# its own, which the Vulkan layer (runtime/vk) uses without the rest of the
+# compiler. glslang's exported targets use Threads::Threads without finding it,
+# so Threads comes first.
 find_package(Threads REQUIRED)
 find_package(glslang CONFIG REQUIRED)
 find_package(SPIRV-Tools CONFIG REQUIRED)
 find_package(SPIRV-Tools-opt CONFIG REQUIRED)
-target_link_libraries(shadetree_compiler PRIVATE
+add_library(shadetree_spirv STATIC spirv.cpp)
+target_include_directories(shadetree_spirv PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(shadetree_spirv PRIVATE
   glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
   SPIRV-Tools-opt SPIRV-Tools-static)
+target_link_libraries(shadetree_compiler PUBLIC shadetree_spirv)

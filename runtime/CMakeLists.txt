@@ -1,5 +1,6 @@
 # The renderer's library. vk/ is the Vulkan layer: device, resources,
-# pipelines, and a compute helper that the prelude's tests use.
+# pipelines, and a compute helper that the prelude's tests use. Of the compiler
+# it needs only the SPIR-V wrapper (compiler/spirv.h).
 find_package(Vulkan REQUIRED)
 add_library(shadetree_runtime STATIC
   vk/device.cpp
@@ -8,7 +9,7 @@ add_library(shadetree_runtime STATIC
   vk/compute.cpp
 )
 target_include_directories(shadetree_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(shadetree_runtime PUBLIC Vulkan::Vulkan shadetree_compiler)
+target_link_libraries(shadetree_runtime PUBLIC Vulkan::Vulkan shadetree_spirv)
 # Vulkan structs are written `VkFooInfo info{VK_STRUCTURE_TYPE_FOO_INFO};`,
 # the rest zeroed on purpose.
 target_compile_options(shadetree_runtime PRIVATE -Wno-missing-field-initializers)
