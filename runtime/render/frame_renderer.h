@@ -81,10 +81,9 @@ struct RendererState {
                             std::to_string(device.properties.deviceID) + "-" +
                             std::to_string(device.properties.driverVersion) + ".bin";
         pipelineCacheRead = cache.loadBlob(pipelineCacheName);
-        const std::vector<char>& blob = pipelineCacheRead;
         VkPipelineCacheCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
-        info.initialDataSize = blob.size();
-        info.pInitialData = blob.empty() ? nullptr : blob.data();
+        info.initialDataSize = pipelineCacheRead.size();
+        info.pInitialData = pipelineCacheRead.empty() ? nullptr : pipelineCacheRead.data();
         if (vkCreatePipelineCache(device.device, &info, nullptr, &pipelineCache) != VK_SUCCESS) {
             info.initialDataSize = 0;  // data the driver refuses: start empty
             info.pInitialData = nullptr;

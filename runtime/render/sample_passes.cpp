@@ -253,19 +253,19 @@ void main()
             vec2 c0 = floor(f);
             vec2 w = f - c0;
             ivec2 d0 = ivec2(c0) - own + 1;  // the first of the four cells in the 3 x 3, 0 or 1 each way
-            vec4 rows[4];
+            vec4 corners[4];  // the four cells around the sample, row by row
             for (int v = 0; v < 2; ++v) {
                 int rowIndex = d0.y + v;
                 vec4 a = pickOf3(near[0], near[3], near[6], rowIndex);
                 vec4 b = pickOf3(near[1], near[4], near[7], rowIndex);
                 vec4 c = pickOf3(near[2], near[5], near[8], rowIndex);
-                rows[2 * v] = pickOf3(a, b, c, d0.x);
-                rows[2 * v + 1] = pickOf3(a, b, c, d0.x + 1);
+                corners[2 * v] = pickOf3(a, b, c, d0.x);
+                corners[2 * v + 1] = pickOf3(a, b, c, d0.x + 1);
             }
             vec4 sum = vec4(0.0);
             for (int n = 0; n < 4; ++n) {
                 float weight = ((n & 1) != 0 ? w.x : 1.0 - w.x) * ((n >> 1) != 0 ? w.y : 1.0 - w.y);
-                sum += weight * rows[n];
+                sum += weight * corners[n];
             }
             shaded[i] = sum;
         }
