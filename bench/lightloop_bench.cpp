@@ -3,7 +3,8 @@
 // (Cl = intensity * lightcolor / distance^2, RISpec 3.2's standard shaders):
 //
 //   - hand-written: one GLSL compute shader over a buffer of G-buffer-like
-//     samples (P and N in camera space), all lights in one loop;
+//     samples (P and N in camera space), all lights in one loop, read from a
+//     uniform block (one read per light, not per lane, on lavapipe);
 //   - slrender: a generated RIB of a plastic plane filling the frame under
 //     the same lights at the same samples, `--stats`'s lighting pass time,
 //     at the ShadingRate that shades every sample (its shading sharing would
@@ -42,13 +43,15 @@ namespace vk = shadetree::vk;
 
 namespace {
 
+constexpr int kMaxLights = 512;  // 16 KiB of uniform block, which every Vulkan device allows
+
 const char* kPlasticUnderPointLights = R"(#version 450
 layout(local_size_x = 64) in;
 struct Sample { vec4 P; vec4 N; };          // camera space (the eye at the origin); w unused
 struct PointLight { vec4 from; vec4 cl; };  // from.xyz in camera space; cl = intensity * lightcolor
 layout(std430, set = 0, binding = 0) readonly buffer Samples { Sample samples[]; };
-layout(std430, set = 0, binding = 1) readonly buffer Lights { PointLight lights[]; };
-layout(std430, set = 0, binding = 2) writeonly buffer Colours { vec4 Ci[]; };
+layout(std140, set = 1, binding = 0) uniform Lights { PointLight lights[MAX_LIGHTS]; };
+layout(std430, set = 0, binding = 1) writeonly buffer Colours { vec4 Ci[]; };
 layout(push_constant) uniform Plastic {
     vec4 Cs, ambient, specularcolor;  // ambient: the sum of the ambient lights' Cl
     float Ka, Kd, Ks, roughness;
@@ -205,26 +208,33 @@ bool queueHasTimestamps(const vk::Device& device) {
 
 std::optional<Timing> runHandWritten(const vk::Device& device, const std::vector<Sample>& samples,
                                      const std::vector<PointLight>& lights, PlasticPush push, int runs, std::string& error) {
-    shadetree::sl::SpirvResult spirv = shadetree::sl::compileGlslToSpirv(kPlasticUnderPointLights,
-                                                                         shadetree::sl::ShaderStage::Compute);
+    if (lights.size() > size_t(kMaxLights)) {
+        error = "the hand-written shader takes at most " + std::to_string(kMaxLights) + " lights";
+        return std::nullopt;
+    }
+    std::string source = kPlasticUnderPointLights;
+    source.replace(source.find("MAX_LIGHTS"), 10, std::to_string(kMaxLights));
+    shadetree::sl::SpirvResult spirv = shadetree::sl::compileGlslToSpirv(source, shadetree::sl::ShaderStage::Compute);
     if (!spirv.ok) {
         error = "the hand-written shader does not compile: " + spirv.log;
         return std::nullopt;
     }
     HandWritten objects(device);
-    vk::ComputeLayout layout(3);
+    vk::ComputeLayout layout(2);  // samples, colours; the lights are the uniform block
+    layout.uniformBuffer = true;
     layout.pushConstantSize = sizeof(PlasticPush);
     if (!vk::createComputePipeline(device, spirv.words, layout, objects.pipeline, error)) return std::nullopt;
-    const size_t sizes[3] = {samples.size() * sizeof(Sample), std::max<size_t>(1, lights.size()) * sizeof(PointLight),
-                             samples.size() * sizeof(Vec4)};
+    const size_t sizes[3] = {samples.size() * sizeof(Sample), kMaxLights * sizeof(PointLight), samples.size() * sizeof(Vec4)};
+    const VkBufferUsageFlags usage[3] = {VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                                         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT};
     for (int b = 0; b < 3; ++b)
-        if (!vk::createBuffer(device, sizes[b], VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, objects.buffers[b], error))
-            return std::nullopt;
+        if (!vk::createBuffer(device, sizes[b], usage[b], objects.buffers[b], error)) return std::nullopt;
     if (!vk::uploadBuffer(objects.buffers[0], samples.data(), sizes[0], error) ||
         (!lights.empty() && !vk::uploadBuffer(objects.buffers[1], lights.data(), lights.size() * sizeof(PointLight), error)))
         return std::nullopt;
-    const vk::Buffer* bound[3] = {&objects.buffers[0], &objects.buffers[1], &objects.buffers[2]};
-    if (!vk::createStorageBufferSet(device, objects.pipeline, bound, objects.set, error)) return std::nullopt;
+    const vk::Buffer* bound[2] = {&objects.buffers[0], &objects.buffers[2]};
+    if (!vk::createStorageBufferSet(device, objects.pipeline, bound, objects.set, error, &objects.buffers[1]))
+        return std::nullopt;
     if (queueHasTimestamps(device)) {
         VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
         info.queryType = VK_QUERY_TYPE_TIMESTAMP;
@@ -243,8 +253,8 @@ std::optional<Timing> runHandWritten(const vk::Device& device, const std::vector
                 vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, objects.queries, 0);
             }
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, objects.pipeline.pipeline);
-            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, objects.pipeline.layout, 0, 1, &objects.set.set, 0,
-                                    nullptr);
+            const VkDescriptorSet sets[2] = {objects.set.set, objects.set.uniformSet};
+            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, objects.pipeline.layout, 0, 2, sets, 0, nullptr);
             vkCmdPushConstants(cmd, objects.pipeline.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
             vkCmdDispatch(cmd, uint32_t((samples.size() + 63) / 64), 1, 1);
             if (objects.queries) vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, objects.queries, 1);

@@ -141,8 +141,10 @@ std::string uniformBlock(const EmittedShader& m, const EmittedShader* nested) {
 }
 
 // A value of `comps` floats read from float array `buf` at base + offset.
-std::string readFloats(const std::string& buf, const std::string& base, int offset, int comps, BaseType t) {
-    auto at = [&](int k) { return buf + "[" + base + " + " + std::to_string(offset + k) + "]"; };
+std::string readFloats(const std::string& buf, const std::string& base, int offset, int comps, BaseType t, ReadBy by) {
+    const char* open = by == ReadBy::Call ? "(" : "[";
+    const char* close = by == ReadBy::Call ? ")" : "]";
+    auto at = [&](int k) { return buf + open + base + " + " + std::to_string(offset + k) + close; };
     if (comps == 1) return t == BaseType::String ? "int(" + at(0) + ")" : at(0);
     std::string s = comps == 3 ? "vec3(" : "mat4(";
     for (int k = 0; k < comps; ++k) s += (k ? ", " : "") + at(k);

@@ -23,8 +23,11 @@ std::vector<MessageHook> messageHooks(const std::vector<const EmittedShader*>& m
 // With `nested`, that module's uniform parameters follow as a struct member
 // `<its prefix>part`, at offset max(16, m.uniformBlockSize) (a displacement's, after the surface's).
 std::string uniformBlock(const EmittedShader& m, const EmittedShader* nested = nullptr);
-// A value of `comps` floats read from / written to float array `buf` at base + offset.
-std::string readFloats(const std::string& buf, const std::string& base, int offset, int comps, BaseType t);
+// A value of `comps` floats read from / written to float array `buf` at base + offset
+// (ReadBy::Call: `buf` is a function of the index, `buf(base + offset)`).
+enum class ReadBy { Index, Call };
+std::string readFloats(const std::string& buf, const std::string& base, int offset, int comps, BaseType t,
+                       ReadBy by = ReadBy::Index);
 std::string writeFloats(const std::string& buf, const std::string& base, int offset, int comps,
                         const std::string& value);
 

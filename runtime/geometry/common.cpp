@@ -363,6 +363,73 @@ dvec3 surfaceNormal(const std::function<SurfacePoint(double, double)>& eval, dou
 
 }  // namespace detail
 
+namespace {
+
+// Whether a cubic basis keeps its curve inside its control points' convex hull: every
+// blending function non-negative over the segment (they sum to 1 for every basis the
+// RIB names), checked at a few dozen parameters.
+bool keepsToHull(const scene::Basis& b) {
+    for (int k = 0; k <= 32; ++k) {
+        const double t = k / 32.0, powers[4] = {t * t * t, t * t, t, 1.0};
+        for (int i = 0; i < 4; ++i) {
+            double w = 0.0;
+            for (int j = 0; j < 4; ++j) w += powers[j] * b.matrix[size_t(4 * j + i)];
+            if (w < -1e-9) return false;
+        }
+    }
+    return true;
+}
+
+// The quadric's box (RISpec 3.2 5.2: each sweeps about z), radii taken by magnitude.
+ObjectBound quadricBound(const scene::Primitive& p) {
+    const std::vector<double>& q = p.quadric;
+    auto around = [](double r, double z0, double z1) {
+        r = std::abs(r);
+        return ObjectBound{{-r, -r, std::min(z0, z1)}, {r, r, std::max(z0, z1)}};
+    };
+    using K = scene::PrimitiveKind;
+    switch (p.kind) {
+        case K::Sphere: return around(q[0], std::max(std::min(q[1], q[2]), -std::abs(q[0])), std::min(std::max(q[1], q[2]), std::abs(q[0])));
+        case K::Cylinder: return around(q[0], q[1], q[2]);
+        case K::Cone: return around(q[1], 0.0, q[0]);
+        case K::Disk: return around(q[1], q[0], q[0]);
+        case K::Torus: return around(std::abs(q[0]) + std::abs(q[1]), -std::abs(q[1]), std::abs(q[1]));
+        case K::Paraboloid: return around(q[0], q[1], q[2]);
+        default:  // Hyperboloid: the segment from (x1, y1, z1) to (x2, y2, z2) about z
+            return around(std::max(std::hypot(q[0], q[1]), std::hypot(q[3], q[4])), q[2], q[5]);
+    }
+}
+
+}  // namespace
+
+std::optional<ObjectBound> objectBound(const scene::Primitive& primitive) {
+    using K = scene::PrimitiveKind;
+    const size_t quadricArgs = primitive.kind == K::Torus ? 5 : primitive.kind == K::Hyperboloid ? 7
+                               : primitive.kind == K::Cone || primitive.kind == K::Disk ? 3 : 4;
+    switch (primitive.kind) {
+        case K::Sphere: case K::Cylinder: case K::Cone: case K::Disk: case K::Torus: case K::Paraboloid: case K::Hyperboloid:
+            if (primitive.quadric.size() < quadricArgs) return std::nullopt;
+            return quadricBound(primitive);
+        case K::Patch: case K::PatchMesh:
+            if (primitive.bicubic && (!keepsToHull(primitive.uBasis) || !keepsToHull(primitive.vBasis))) return std::nullopt;
+            break;
+        default: break;
+    }
+    std::vector<glm::dvec4> points;
+    try {
+        points = detail::controlPoints(primitive, 0);
+    } catch (...) {
+        return std::nullopt;  // tessellate() reports what is wrong with it
+    }
+    ObjectBound b{glm::dvec3(1e300), glm::dvec3(-1e300)};
+    for (const glm::dvec4& p : points) {
+        if (!(p.w > 0.0)) return std::nullopt;  // a rational point at or past infinity
+        b.lo = glm::min(b.lo, glm::dvec3(p) / p.w);
+        b.hi = glm::max(b.hi, glm::dvec3(p) / p.w);
+    }
+    return points.empty() ? std::nullopt : std::optional<ObjectBound>(b);
+}
+
 TessellationResult tessellate(const scene::Primitive& primitive, const Dicing& dicing) {
     using K = scene::PrimitiveKind;
     TessellationResult result;

@@ -7,6 +7,7 @@
 
 #include <glm/glm.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -75,5 +76,14 @@ struct TessellationResult {
 
 // Tessellates one primitive (a malformed one is an error, never a crash).
 TessellationResult tessellate(const scene::Primitive& primitive, const Dicing& dicing);
+
+// An object-space box that holds the whole surface: the quadric's extent, or the box of its
+// control points where the surface lies within their convex hull (polygons, subdivision
+// meshes, patches whose bases weigh every point non-negatively). None where that cannot be
+// told cheaply (a basis that overshoots, such as catmull-rom, or a malformed primitive).
+struct ObjectBound {
+    glm::dvec3 lo, hi;
+};
+std::optional<ObjectBound> objectBound(const scene::Primitive& primitive);
 
 }  // namespace shadetree::geometry

@@ -113,12 +113,76 @@ void FrameRenderer::putVertexRecords(const geometry::Mesh& mesh, const SurfaceIn
     }
 }
 
+// How far (camera space) each primitive's displacement may move it: its "displacementbound"
+// scaled to camera space; 0 where it has none.
+void FrameRenderer::measureDisplacementBounds() {
+    displacementBound.assign(frame.primitives.size(), 0.0f);
+    for (size_t i = 0; i < frame.primitives.size(); ++i) {
+        const scene::Primitive& prim = frame.primitives[i];
+        const scene::Attributes* a = prim.attributes.get();
+        if (!a || a->displacementBound.sphere <= 0) continue;
+        const std::string& space = a->displacementBound.coordinateSystem;
+        scene::Matrix toCamera = prim.objectToWorld * worldToCamera;
+        if (space == "world") toCamera = worldToCamera;
+        else if (space == "camera" || space == "current") toCamera = scene::Matrix(1.0);
+        else if (space == "shader" && a->displacement) toCamera = a->displacement->shaderToWorld * worldToCamera;
+        else if (auto it = frame.coordinateSystems.find(space); it != frame.coordinateSystems.end()) toCamera = it->second * worldToCamera;
+        double scale = 0;
+        for (int r = 0; r < 3; ++r)  // the image of each axis (p * M: rows)
+            scale = std::max(scale, glm::length(glm::dvec3(toCamera[0][r], toCamera[1][r], toCamera[2][r])));
+        displacementBound[i] = float(a->displacementBound.sphere * scale);
+    }
+}
+
+// Whether primitive i cannot reach the image: its object-space box, grown by how far
+// displacement may move it, lies wholly before the near plane, past the far one, or
+// beside the image beyond the pixel filter's reach. A primitive whose box cannot be
+// told, or whose displacement has no bound, is kept. What is out of sight is not diced
+// (a sphere behind the eye would otherwise get the finest grid there is).
+bool FrameRenderer::outOfSight(size_t i) const {
+    const scene::Primitive& prim = frame.primitives[i];
+    const bool moves = programs[instances[primitiveInstance[i]].program].displacementMovesP;
+    if (moves && displacementBound[i] <= 0) return false;
+    const std::optional<geometry::ObjectBound> box = geometry::objectBound(prim);
+    if (!box) return false;
+    const scene::Matrix toCamera = prim.objectToWorld * worldToCamera;
+    const double reach = moves ? displacementBound[i] : 0.0;
+    const double margin = 0.5 * std::max(cam.filter.width, cam.filter.height) + 2.0;  // pixels
+    glm::dvec3 lo(1e300), hi(-1e300);  // camera-space box
+    glm::dvec2 rlo(1e300), rhi(-1e300);  // raster box of its corners in front of the eye
+    bool allInFront = true;
+    for (int c = 0; c < 8; ++c) {
+        const glm::dvec3 o(c & 1 ? box->hi.x : box->lo.x, c & 2 ? box->hi.y : box->lo.y, c & 4 ? box->hi.z : box->lo.z);
+        const glm::dvec3 p = glm::dvec3(glm::dvec4(o, 1.0) * toCamera);
+        lo = glm::min(lo, p - reach);
+        hi = glm::max(hi, p + reach);
+    }
+    if (hi.z < proj.nearClip || lo.z > proj.farClip) return true;
+    for (int c = 0; c < 8; ++c) {
+        const glm::dvec3 p(c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z);
+        if (p.z < proj.nearClip) {
+            allInFront = false;
+            break;
+        }
+        const glm::dvec4 r = glm::dvec4(p, 1.0) * proj.cameraToRaster;
+        rlo = glm::min(rlo, glm::dvec2(r) / r.w);
+        rhi = glm::max(rhi, glm::dvec2(r) / r.w);
+    }
+    return allInFront && (rhi.x < -margin || rhi.y < -margin || rlo.x > xres + margin || rlo.y > yres + margin);
+}
+
 // Every primitive tessellated into the vertex and index buffers, its chunks of triangles as draws.
 bool FrameRenderer::buildGeometry() {
+    measureDisplacementBounds();
     // Tessellation is independent per primitive: on every core, then assembled in order.
     std::vector<MeshCache::Mesh> meshes(frame.primitives.size());
+    const auto nothing = std::make_shared<const geometry::TessellationResult>(geometry::TessellationResult{true});
     state.meshes.beginFrame();
     forEachOnEveryCore(frame.primitives.size(), [&](size_t i) {
+        if (outOfSight(i)) {
+            meshes[i] = nothing;
+            return;
+        }
         const scene::Primitive& prim = frame.primitives[i];
         geometry::Dicing dicing;
         dicing.objectToCamera = prim.objectToWorld * worldToCamera;
@@ -130,24 +194,11 @@ bool FrameRenderer::buildGeometry() {
         meshes[i] = state.meshes.tessellate(prim, dicing);
     });
     stats.meshesKept = state.meshes.keptThisFrame();
-    stats.meshesMade = int(frame.primitives.size()) - stats.meshesKept;
-    displacementBound.assign(frame.primitives.size(), 0.0f);
+    stats.meshesCulled = int(std::count(meshes.begin(), meshes.end(), nothing));
+    stats.meshesMade = int(frame.primitives.size()) - stats.meshesKept - stats.meshesCulled;
     for (size_t i = 0; i < frame.primitives.size(); ++i) {
         const scene::Primitive& prim = frame.primitives[i];
         const scene::Matrix objectToCamera = prim.objectToWorld * worldToCamera;
-        if (const scene::Attributes* a = prim.attributes.get(); a && a->displacementBound.sphere > 0) {
-            // Attribute "displacementbound": a length in its coordinate system, scaled to camera space.
-            const std::string& space = a->displacementBound.coordinateSystem;
-            scene::Matrix toCamera = objectToCamera;
-            if (space == "world") toCamera = worldToCamera;
-            else if (space == "camera" || space == "current") toCamera = scene::Matrix(1.0);
-            else if (space == "shader" && a->displacement) toCamera = a->displacement->shaderToWorld * worldToCamera;
-            else if (auto it = frame.coordinateSystems.find(space); it != frame.coordinateSystems.end()) toCamera = it->second * worldToCamera;
-            double scale = 0;
-            for (int r = 0; r < 3; ++r)  // the image of each axis (p * M: rows)
-                scale = std::max(scale, glm::length(glm::dvec3(toCamera[0][r], toCamera[1][r], toCamera[2][r])));
-            displacementBound[i] = float(a->displacementBound.sphere * scale);
-        }
         putMatrix(objects, objectToCamera);
         putMatrix(objects, glm::inverse(objectToCamera));
         const SurfaceProgram& program = programs[instances[primitiveInstance[i]].program];

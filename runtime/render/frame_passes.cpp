@@ -46,6 +46,7 @@ void computeToCompute(VkCommandBuffer cmd) {
 vk::ComputeLayout gbufferResources(int textureCount) {
     vk::ComputeLayout l(kGBufferBindingCount);
     l.uniformBuffer = true;
+    l.uniformViewCount = kSceneViewCount;
     l.pushConstantSize = sizeof(GBufferPush);
     l.sampledImageCount = uint32_t(textureCount);  // set 2 only when the frame binds textures
     return l;
@@ -54,6 +55,7 @@ vk::ComputeLayout gbufferResources(int textureCount) {
 vk::ComputeLayout lightingResources(int textureCount) {
     vk::ComputeLayout l(kLightingBindingCount);
     l.uniformBuffer = true;
+    l.uniformViewCount = kLightingViewCount;
     l.pushConstantSize = sizeof(LightingPush);
     l.sampledImageCount = uint32_t(textureCount);
     return l;
@@ -62,6 +64,7 @@ vk::ComputeLayout lightingResources(int textureCount) {
 vk::ComputeLayout screenResources(int textureCount) {
     vk::ComputeLayout l(kScreenBindingCount);
     l.uniformBuffer = true;
+    l.uniformViewCount = kSceneViewCount;
     l.pushConstantSize = uint32_t(std::max(sizeof(VolumePush), sizeof(ImagerPush)));
     l.sampledImageCount = uint32_t(textureCount);
     return l;
@@ -71,6 +74,12 @@ vk::ComputeLayout screenResources(int textureCount) {
 
 // The frame's buffers: the scene's (with their data), and a bucket's per-sample ones.
 bool FrameRenderer::createBuffers() {
+    if (device.properties.limits.maxUniformBufferRange < uint32_t(kUniformViewBytes))
+        return fail("this device allows uniform buffers of " + std::to_string(device.properties.limits.maxUniformBufferRange) +
+                    " bytes; the renderer needs " + std::to_string(kUniformViewBytes));
+    const ViewedBuffers built = buffersInViews();  // the stages were written for `viewed`
+    if (built != viewed)
+        return fail("internal error: a scene buffer outgrew its uniform view after the stages were written");
     auto buffer = [&](size_t bytes, VkBufferUsageFlags usage, const void* data) -> vk::Buffer* {
         const BufferPool::Key key{std::max<size_t>(bytes, 16), usage};
         fo.buffers.emplace_back(key, vk::Buffer{});
@@ -84,16 +93,21 @@ bool FrameRenderer::createBuffers() {
         return &b;
     };
     const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+    // The buffers with uniform views (stage_abi.h) are at least as large as the views' blocks.
+    const VkBufferUsageFlags viewed = storage | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT;
+    auto viewedBuffer = [&](const auto& values) {
+        return buffer(std::max<size_t>(values.size() * 4, kUniformViewBytes), viewed, values.data());
+    };
     const size_t gbufferBytesPerSample = size_t(gbLayout.stride()) * 4;
     buf.vertices = buffer(vertices.size() * 4, storage, vertices.data());
     buf.indices = buffer(indices.size() * 4, storage, indices.data());
     buf.gbuffer = buffer(bucketSamples * gbufferBytesPerSample, storage, nullptr);
-    buf.objects = buffer(objects.size() * 4, storage, objects.data());
-    buf.matrices = buffer(matrices.size() * 4, storage, matrices.data());
+    buf.objects = viewedBuffer(objects);
+    buf.matrices = viewedBuffer(matrices);
     if (tables.empty()) tables.push_back(-1);
-    buf.tables = buffer(tables.size() * 4, storage, tables.data());
-    buf.lights = buffer(lightRecords.size() * 4, storage, lightRecords.data());
-    buf.lightParams = buffer(lightParams.size() * 4, storage, lightParams.data());
+    buf.tables = viewedBuffer(tables);
+    buf.lights = viewedBuffer(lightRecords);
+    buf.lightParams = viewedBuffer(lightParams);
     buf.color = buffer(bucketSamples * 16, storage, nullptr);
     buf.lists = buffer(bucketSamples * 4, storage, nullptr);
     buf.peel = buffer(bucketSamples * 4, storage, nullptr);  // the depth of the last peeled layer
@@ -241,6 +255,7 @@ std::vector<const vk::SampledImage*> FrameRenderer::sampledImages() const {
 // and one for all the sample passes.
 bool FrameRenderer::createDescriptorSets() {
     const std::vector<const vk::SampledImage*> imagePtrs = sampledImages();
+    const vk::Buffer* sceneViews[kSceneViewCount] = {buf.objects, buf.matrices, buf.tables};  // UniformView order
     const vk::Buffer* gbufferBindings[kGBufferBindingCount] = {};  // a binding left unfilled is reported missing
     gbufferBindings[kGBufferBindVertices] = buf.vertices;
     gbufferBindings[kGBufferBindIndices] = buf.indices;
@@ -254,7 +269,8 @@ bool FrameRenderer::createDescriptorSets() {
     for (size_t k = 0; k < instances.size(); ++k) {
         const SurfaceProgram& p = programs[instances[k].program];
         fo.sets.emplace_back();
-        if (!vk::createStorageBufferSet(device, *p.gbufferPipeline, gbufferBindings, fo.sets.back(), error, &instances[k].ubo, imagePtrs))
+        if (!vk::createStorageBufferSet(device, *p.gbufferPipeline, gbufferBindings, fo.sets.back(), error, &instances[k].ubo,
+                                        imagePtrs, sceneViews))
             return fail(error);
         gbufferSet[k] = fo.sets.size() - 1;
     }
@@ -289,6 +305,8 @@ bool FrameRenderer::createDescriptorSets() {
 // per instance), once their pipelines are made.
 bool FrameRenderer::createShadingSets() {
     const std::vector<const vk::SampledImage*> imagePtrs = sampledImages();
+    const vk::Buffer* sceneViews[kSceneViewCount] = {buf.objects, buf.matrices, buf.tables};  // UniformView order
+    const vk::Buffer* lightingViews[kLightingViewCount] = {buf.objects, buf.matrices, buf.tables, buf.lights, buf.lightParams};
     const vk::Buffer* lightingBindings[kLightingBindingCount] = {};
     lightingBindings[kLightingBindGBuffer] = buf.gbuffer;
     lightingBindings[kLightingBindLists] = buf.lists;
@@ -302,7 +320,8 @@ bool FrameRenderer::createShadingSets() {
     for (size_t k = 0; k < instances.size(); ++k) {
         const SurfaceProgram& p = programs[instances[k].program];
         fo.sets.emplace_back();
-        if (!vk::createStorageBufferSet(device, *p.lightingPipeline, lightingBindings, fo.sets.back(), error, &instances[k].ubo, imagePtrs))
+        if (!vk::createStorageBufferSet(device, *p.lightingPipeline, lightingBindings, fo.sets.back(), error, &instances[k].ubo,
+                                        imagePtrs, lightingViews))
             return fail(error);
         lightingSet[k] = fo.sets.size() - 1;
     }
@@ -325,7 +344,7 @@ bool FrameRenderer::createShadingSets() {
         imagerBindings[kImagerBindTables] = buf.tables;
         fo.sets.emplace_back();
         if (!vk::createStorageBufferSet(device, *screenPrograms[si->program].pipeline, volume ? atmosphereBindings : imagerBindings,
-                                        fo.sets.back(), error, si->ubo, imagePtrs))
+                                        fo.sets.back(), error, si->ubo, imagePtrs, sceneViews))
             return fail(error);
         si->set = fo.sets.size() - 1;
     }
@@ -339,7 +358,7 @@ void FrameRenderer::bindPipeline(VkCommandBuffer cmd, VkPipelineBindPoint point,
     vkCmdBindPipeline(cmd, point, pipe.pipeline);
     const vk::DescriptorSet& ds = fo.sets[set];
     const VkDescriptorSet sets[3] = {ds.set, ds.uniformSet, ds.imageSet};
-    const uint32_t count = pipe.sampledImageCount ? 3 : pipe.uniformBuffer ? 2 : 1;
+    const uint32_t count = pipe.sampledImageCount ? 3 : ds.uniformSet ? 2 : 1;
     vkCmdBindDescriptorSets(cmd, point, pipe.layout, 0, count, sets, 0, nullptr);
 }
 

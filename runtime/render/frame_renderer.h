@@ -289,6 +289,7 @@ private:
     const CompiledShader* findShader(const std::string& name, sl::ShaderType type, const scene::Origin& origin);
     int screenProgram(const scene::ShaderInstance& si, sl::ShaderType type);
     void layOutGBuffer();
+    ViewedBuffers buffersInViews() const;
     bool compileStages();
     // bind (frame_binding.cpp)
     void bindInstances();
@@ -307,6 +308,8 @@ private:
     BoundModule bindModule(const CompiledShader& shader, const sl::EmittedShader& module, const scene::ShaderInstance& instance,
                            const char* kind);
     // geometry (frame_geometry.cpp)
+    void measureDisplacementBounds();
+    bool outOfSight(size_t primitive) const;
     bool buildGeometry();
     void putVertexRecords(const geometry::Mesh& mesh, const SurfaceInstance& inst, const scene::Attributes* attr, float* rec);
     bool planFrameBuckets();
@@ -378,6 +381,7 @@ private:
     std::vector<float> lightRecords, lightParams;
     std::vector<std::string> lightCategories;
     int textureCount = 0, objectLightBase = 0, objectAtmosphereBase = 0;
+    ViewedBuffers viewed;  // what the stages read through the uniform views (buffersInViews, once bound)
 
     // Geometry and buckets.
     std::vector<float> vertices, objects;

@@ -45,19 +45,20 @@ int paramFloats(const ParamMember& p) {
     return components(p.type.base) * (p.type.isArray() ? std::max(p.type.arrayLength, 1) : 1);
 }
 
-// Loads member `m` of a Params struct from a float array.
+// Loads member `m` of a Params struct from a float array (or a function of the index, `by`).
 std::string loadParam(const std::string& target, const ParamMember& m, const std::string& buf,
-                      const std::string& base, int offset) {
+                      const std::string& base, int offset, ReadBy by = ReadBy::Index) {
     std::string s;
     const int c = components(m.type.base);
     const BaseType t = m.type.base == BaseType::String ? BaseType::String : m.type.base;
-    if (m.glslType == "uint") return "    " + target + " = floatBitsToUint(" + buf + "[" + base + " + " + std::to_string(offset) + "]);\n";
+    if (m.glslType == "uint")
+        return "    " + target + " = floatBitsToUint(" + readFloats(buf, base, offset, 1, BaseType::Float, by) + ");\n";
     if (m.type.isArray()) {
         for (int k = 0; k < m.type.arrayLength; ++k)
-            s += "    " + target + "[" + std::to_string(k) + "] = " + readFloats(buf, base, offset + k * c, c, t) + ";\n";
+            s += "    " + target + "[" + std::to_string(k) + "] = " + readFloats(buf, base, offset + k * c, c, t, by) + ";\n";
         return s;
     }
-    return "    " + target + " = " + readFloats(buf, base, offset, c, t) + ";\n";
+    return "    " + target + " = " + readFloats(buf, base, offset, c, t, by) + ";\n";
 }
 
 // A storage buffer of set 0: `[access] buffer <block> { <type> <name>[]; };` at `binding`.
@@ -66,8 +67,26 @@ std::string storageBuffer(int binding, const char* access, const char* block, co
            (*access ? " " : "") + "buffer " + block + " { " + type + " " + name + "[]; };\n";
 }
 
-// The scene's buffers (SceneBinding) and the fixed rows of the matrices buffer (MatrixRow).
-std::string sceneBuffers() {
+// A uniform view (UniformView): the first kUniformViewBytes of a storage buffer, as `count` `type`s.
+std::string uniformView(int binding, const char* block, const char* type, const char* name, int count) {
+    return "layout(std140, set = " + std::to_string(kUniformSet) + ", binding = " + std::to_string(binding) +
+           ") uniform " + block + " { " + type + " " + name + "[" + std::to_string(count) + "]; };\n";
+}
+
+// An accessor `<type> <fn>(int i)` of a storage buffer: through its view when the buffer fits
+// there (`viewed`), else the buffer itself. A view of vec4s or ivec4s holds four scalars an
+// element (std140 pads scalar arrays to 16 bytes). One or the other, never a test per read:
+// llvmpipe runs both sides of a condition it cannot prove uniform.
+std::string viewedRead(bool viewed, const char* type, const char* fn, const char* view, const char* buffer,
+                       int elementBytes) {
+    const bool scalar = elementBytes == 4;
+    return std::string(type) + " " + fn + "(int i) { return " +
+           (viewed ? view + std::string(scalar ? "[i >> 2][i & 3]" : "[i]") : buffer + std::string("[i]")) + "; }\n";
+}
+
+// The scene's buffers (SceneBinding) with their views, read through rsl_object(), rsl_matrix()
+// and rsl_table(), and the fixed rows of the matrices buffer (MatrixRow).
+std::string sceneBuffers(const ViewedBuffers& viewed) {
     std::string s;
     const std::pair<const char*, int> rows[] = {{"WORLD", kMatrixWorld}, {"SCREEN", kMatrixScreen}, {"RASTER", kMatrixRaster},
                                                 {"NDC", kMatrixNdc}, {"FRAME_CONSTANTS", kFrameConstants}};
@@ -76,6 +95,23 @@ std::string sceneBuffers() {
     s += storageBuffer(kSceneBindObjects, "readonly", "RslObjects", "mat4", "rsl_objects");
     s += storageBuffer(kSceneBindMatrices, "readonly", "RslMatrices", "mat4", "rsl_matrices");
     s += storageBuffer(kSceneBindTables, "readonly", "RslTables", "int", "rsl_tables");
+    s += uniformView(kViewObjects, "RslObjectView", "mat4", "rsl_objectView", kUniformViewBytes / 64);
+    s += uniformView(kViewMatrices, "RslMatrixView", "mat4", "rsl_matrixView", kUniformViewBytes / 64);
+    s += uniformView(kViewTables, "RslTableView", "ivec4", "rsl_tableView", kUniformViewBytes / 16);
+    s += viewedRead(viewed.objects, "mat4", "rsl_object", "rsl_objectView", "rsl_objects", 64);
+    s += viewedRead(viewed.matrices, "mat4", "rsl_matrix", "rsl_matrixView", "rsl_matrices", 64);
+    s += viewedRead(viewed.tables, "int", "rsl_table", "rsl_tableView", "rsl_tables", 4);
+    return s;
+}
+
+// The lights' buffers (the lighting pass), read through rsl_light() and rsl_lightParam().
+std::string lightBuffers(const ViewedBuffers& viewed) {
+    std::string s = storageBuffer(kLightingBindLights, "readonly", "RslLights", "vec4", "rsl_lights");
+    s += storageBuffer(kLightingBindLightParams, "readonly", "RslLightParams", "float", "rsl_lightParams");
+    s += uniformView(kViewLights, "RslLightView", "vec4", "rsl_lightView", kUniformViewBytes / 16);
+    s += uniformView(kViewLightParams, "RslLightParamView", "vec4", "rsl_lightParamView", kUniformViewBytes / 16);
+    s += viewedRead(viewed.lights, "vec4", "rsl_light", "rsl_lightView", "rsl_lights", 16);
+    s += viewedRead(viewed.lightParams, "float", "rsl_lightParam", "rsl_lightParamView", "rsl_lightParams", 4);
     return s;
 }
 
@@ -83,7 +119,7 @@ std::string sceneBuffers() {
 // ids, "object" from the object's matrices, "shader" from the running
 // shader's instance, named ones through the running module's table row.
 constexpr const char* kSceneSpaceHooks = R"(int rsl_objectId = 0;
-int rsl_spaceRow = 0;      // the running module's row in rsl_tables
+int rsl_spaceRow = 0;      // the running module's row in the tables
 int rsl_shaderMatrix = 0;  // the running shader instance's shader->camera matrix
 #ifndef RSL_SHADER_MATRIX
 #define RSL_SHADER_MATRIX rsl_shaderMatrix
@@ -92,19 +128,19 @@ mat4 rsl_space(int space, bool toCurrent)
 {
     int k = toCurrent ? 0 : 1;
     if (space == rsl_str_current || space == rsl_str_camera) return mat4(1.0);
-    if (space == rsl_str_object) return rsl_objects[2 * rsl_objectId + k];
-    if (space == rsl_str_shader) return rsl_matrices[RSL_SHADER_MATRIX + k];
-    if (space == rsl_str_world) return rsl_matrices[RSL_MATRIX_WORLD + k];
-    if (space == rsl_str_screen) return rsl_matrices[RSL_MATRIX_SCREEN + k];
-    if (space == rsl_str_raster) return rsl_matrices[RSL_MATRIX_RASTER + k];
-    if (space == rsl_str_NDC) return rsl_matrices[RSL_MATRIX_NDC + k];
-    int m = rsl_tables[rsl_spaceRow + space];
-    return m < 0 ? mat4(1.0) : rsl_matrices[m + k];
+    if (space == rsl_str_object) return rsl_object(2 * rsl_objectId + k);
+    if (space == rsl_str_shader) return rsl_matrix(RSL_SHADER_MATRIX + k);
+    if (space == rsl_str_world) return rsl_matrix(RSL_MATRIX_WORLD + k);
+    if (space == rsl_str_screen) return rsl_matrix(RSL_MATRIX_SCREEN + k);
+    if (space == rsl_str_raster) return rsl_matrix(RSL_MATRIX_RASTER + k);
+    if (space == rsl_str_NDC) return rsl_matrix(RSL_MATRIX_NDC + k);
+    int m = rsl_table(rsl_spaceRow + space);
+    return m < 0 ? mat4(1.0) : rsl_matrix(m + k);
 }
 mat4 rsl_toCurrent(int space) { return rsl_space(space, true); }
 mat4 rsl_fromCurrent(int space) { return rsl_space(space, false); }
-// The frame's constants (rsl_matrices[kFrameConstants]): column 0 is (near, far).
-vec2 rsl_clipping() { return rsl_matrices[RSL_MATRIX_FRAME_CONSTANTS][0].xy; }
+// The frame's constants (matrix row kFrameConstants): column 0 is (near, far).
+vec2 rsl_clipping() { return rsl_matrix(RSL_MATRIX_FRAME_CONSTANTS)[0].xy; }
 )";
 
 // Textures (docs/renderer.md): the running module's texture row maps a string
@@ -116,8 +152,8 @@ vec2 rsl_clipping() { return rsl_matrices[RSL_MATRIX_FRAME_CONSTANTS][0].xy; }
 std::string textureHooks(int textureCount) {
     std::string s = R"(int rsl_textureSlot(int name)
 {
-    int row = rsl_tables[rsl_spaceRow - 1];
-    return row < 0 || name < 0 ? -1 : rsl_tables[row + name];
+    int row = rsl_table(rsl_spaceRow - 1);
+    return row < 0 || name < 0 ? -1 : rsl_table(row + name);
 }
 vec4 rsl_textureChannels(vec4 c, int channel, float fill)
 {
@@ -176,15 +212,15 @@ vec4 rsl_environmentSample(int name, int channel, vec3 R, vec3 dRdx, vec3 dRdy, 
     dy += vec2(0.0, o.tblur);
     return rsl_textureChannels(rsl_textureGrad(slot, st, dx, dy), channel, o.fill);
 }
-// Shadow maps (docs/renderer.md). rsl_tables[RSL_SHADOW_ROW_ENTRY] is where the shadow row
+// Shadow maps (docs/renderer.md). rsl_table(RSL_SHADOW_ROW_ENTRY) is where the shadow row
 // starts: per texture slot, the index of its current -> shadow-screen matrix
 // (screen x, y in [-1, 1] over the map, y up), followed by current -> shadow
 // camera; -1 where the slot holds no usable shadow map.
-int rsl_shadowMatrix(int slot) { return slot < 0 ? -1 : rsl_tables[rsl_tables[RSL_SHADOW_ROW_ENTRY] + slot]; }
+int rsl_shadowMatrix(int slot) { return slot < 0 ? -1 : rsl_table(rsl_table(RSL_SHADOW_ROW_ENTRY) + slot); }
 // (s, t) in the map ((0, 0): the top-left corner, the first row uploaded) and w (> 0 in front).
 vec3 rsl_shadowST(int m, vec3 P)
 {
-    vec4 h = vec4(P, 1.0) * rsl_matrices[m];
+    vec4 h = vec4(P, 1.0) * rsl_matrix(m);
     return vec3(0.5 + 0.5 * h.x / h.w, 0.5 - 0.5 * h.y / h.w, h.w);
 }
 // Percentage-closer filtering: the fraction of the map's depths over the
@@ -206,7 +242,7 @@ float rsl_shadowSample(int name, vec3 P, vec3 dPdx, vec3 dPdy, rsl_textureOption
     int m = rsl_shadowMatrix(slot);
     if (m < 0) return 0.0;
     vec3 c = rsl_shadowST(m, P);
-    float z = (vec4(P, 1.0) * rsl_matrices[m + 1]).z;
+    float z = (vec4(P, 1.0) * rsl_matrix(m + 1)).z;
     if (!(c.z > 0.0 && z > 0.0) || any(lessThan(c.xy, vec2(0.0))) || any(greaterThan(c.xy, vec2(1.0)))) return 0.0;
     ivec2 size = rsl_textureSize(slot);
     vec2 res = vec2(size);
@@ -495,15 +531,15 @@ void main()
 // The fragment stage gets the undisplaced record and displaces again, with
 // derivatives, for the normals.
 std::string rendererTessEvaluationStage(const EmittedShader& displacement, const EmittedShader& surface,
-                                        const MaterialLayout& material, int textureCount) {
+                                        const MaterialLayout& material, const StageResources& resources) {
     const std::string n = std::to_string(attributeVectors(material.vertex.stride));
     std::string s = header(false);
     s += "layout(triangles, equal_spacing, ccw) in;\n";
-    s += sceneBuffers();
+    s += sceneBuffers(resources.viewed);
     s += gbufferPushBlock();
     s += "layout(location = 0) in vec4 rsl_in[][" + n + "];\n";
     s += "layout(location = 0) out vec4 rsl_attrOut[" + n + "];\n";
-    s += modulesWithoutLights({&displacement}, textureCount);
+    s += modulesWithoutLights({&displacement}, resources.textureCount);
     s += uniformBlock(surface, &displacement);
     s += "void main()\n{\n    vec3 b = gl_TessCoord;\n    vec4 rsl_attr[" + n + "];\n";
     s += "    for (int i = 0; i < " + n + "; ++i)\n    {\n"
@@ -522,20 +558,21 @@ std::string rendererDepthStage(int vertexStride) {
 }
 
 std::string rendererGBufferStage(const EmittedShader& m, const MaterialLayout& material, const GBufferLayout& layout,
-                                 int textureCount, const EmittedShader* displacement, bool displacementMovesP) {
+                                 const StageResources& resources, const EmittedShader* displacement,
+                                 bool displacementMovesP) {
     const std::string& P = m.prefix;
     std::string s = header(true);
     s += "layout(early_fragment_tests) in;\n";
     s += vertexBuffers();
     s += storageBuffer(kGBufferBindGBuffer, "", "RslGBuffer", "float", "rsl_gbuffer");
     s += storageBuffer(kGBufferBindSurface, "writeonly", "RslSurface", "int", "rsl_surface");
-    s += sceneBuffers();
+    s += sceneBuffers(resources.viewed);
     s += gbufferPushBlock();
     s += peelBuffer();
     s += "layout(location = 0) in vec4 rsl_attr[" + std::to_string(attributeVectors(material.vertex.stride)) + "];\n";
     s += modulesWithoutLights(displacement ? std::vector<const EmittedShader*>{displacement, &m}
                                            : std::vector<const EmittedShader*>{&m},
-                              textureCount);
+                              resources.textureCount);
     s += uniformBlock(m, displacement);
     s += "void main()\n{\n";
     s += kOneSidedTest;
@@ -618,7 +655,7 @@ namespace {
 // Field `f` of the record of light `light` (a GLSL int expression) in the lights buffer.
 static_assert(kLightRecordFloats % 4 == 0, "light records are whole vec4s");
 std::string lightField(const std::string& light, LightRecordField f) {
-    return "rsl_lights[" + std::to_string(kLightRecordFloats / 4) + " * " + light + " + " + std::to_string(f / 4) + "]." +
+    return "rsl_light(" + std::to_string(kLightRecordFloats / 4) + " * " + light + " + " + std::to_string(f / 4) + ")." +
            "xyzw"[f % 4];
 }
 
@@ -642,7 +679,7 @@ std::string lightFlagHook(const char* hook, LightKindBit bit) {
 }  // namespace
 
 std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& material, const GBufferLayout& layout,
-                                  const std::vector<const EmittedShader*>& lights, int textureCount) {
+                                  const std::vector<const EmittedShader*>& lights, const StageResources& resources) {
     const std::string& P = m.prefix;
     std::vector<const EmittedShader*> modules = lights;
     modules.push_back(&m);
@@ -651,9 +688,8 @@ std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& 
     s += storageBuffer(kLightingBindGBuffer, "readonly", "RslGBuffer", "float", "rsl_gbuffer");
     s += storageBuffer(kLightingBindLists, "readonly", "RslLists", "uint", "rsl_lists");
     s += storageBuffer(kLightingBindColor, "", "RslColor", "vec4", "rsl_color");
-    s += sceneBuffers();
-    s += storageBuffer(kLightingBindLights, "readonly", "RslLights", "vec4", "rsl_lights");
-    s += storageBuffer(kLightingBindLightParams, "readonly", "RslLightParams", "float", "rsl_lightParams");
+    s += sceneBuffers(resources.viewed);
+    s += lightBuffers(resources.viewed);
     s += pushConstantBlockGlsl(kLightingPushMembers);
     s += preludeAndModules(modules);
     s += "#line 1 \"<renderer>\"\n";
@@ -665,7 +701,7 @@ std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& 
     s += "int rsl_lightCount() { return rsl_push.lightCount; }\n";
     // Light records: LightRecordField (stage_abi.h).
     s += "bool rsl_lightInCategory(int light, int category)\n{\n"
-         "    return rsl_tables[rsl_push.stringTableBase + rsl_push.stringCount * (1 + light) + category] != 0;\n}\n";
+         "    return rsl_table(rsl_push.stringTableBase + rsl_push.stringCount * (1 + light) + category) != 0;\n}\n";
     s += "int rsl_lightKind(int light) { return int(" + lightField("light", kLightKind) + "); }\n";
     s += lightFlagHook("rsl_lightNonDiffuse", kLightNonDiffuseBit);
     s += lightFlagHook("rsl_lightNonSpecular", kLightNonSpecularBit);
@@ -674,9 +710,10 @@ std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& 
     // Runs light `light`'s shader at Ps.
     s += "bool rsl_runLight(int light, int kind, vec3 Ps, vec3 Ns, out vec3 L, out vec3 Cl, out vec3 Ol)\n{\n";
     s += "    L = Cl = Ol = vec3(0.0);\n";
-    // Illuminate: a light switched off for this object does not reach it.
-    s += "    if (rsl_push.objectLightBase >= 0 &&\n"
-         "        rsl_tables[rsl_push.objectLightBase + rsl_objectId * rsl_push.lightCount + light] == 0) return false;\n";
+    // Illuminate: a light switched off for this object does not reach it (no test where none is).
+    if (resources.lightsSwitchedOff)
+        s += "    if (rsl_push.objectLightBase >= 0 &&\n"
+             "        rsl_table(rsl_push.objectLightBase + rsl_objectId * rsl_push.lightCount + light) == 0) return false;\n";
     s += "    int module = kind & " + std::to_string(kLightModuleBits) + ";\n    int pbase = int(" +
          lightField("light", kLightParamBase) + ");\n";
     s += "    int savedRow = rsl_spaceRow, savedMatrix = rsl_shaderMatrix;\n";
@@ -699,7 +736,7 @@ std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& 
         s += "        g.lit = false;\n";
         RecordLayout packed = packedParamLayout(l);
         for (const ParamMember& pm : l.params)
-            s += "    " + loadParam("    p." + pm.glslName, pm, "rsl_lightParams", "pbase", packed.find(pm.glslName)->offset);
+            s += "    " + loadParam("    p." + pm.glslName, pm, "rsl_lightParam", "pbase", packed.find(pm.glslName)->offset, ReadBy::Call);
         s += "        " + LP + "shade(g, p);\n        " + LP + "last = p;\n";
         s += "        L = g.L;\n        Cl = g.Cl;\n        Ol = g.Ol;\n        lit = g.lit;\n    }\n";
     }
@@ -712,7 +749,7 @@ std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& 
          "        if ((kind & " + std::to_string(kLightAmbientBit) + ") == 0) continue;\n        vec3 L, Cl, Ol;\n"
          "        if (rsl_runLight(i, kind, Ps, Ns, L, Cl, Ol)) sum += Cl;\n    }\n    return sum;\n}\n";
     if (std::any_of(modules.begin(), modules.end(), [](const EmittedShader* x) { return hasPrelude(*x, BuiltinFamily::Texture); }))
-        s += textureHooks(textureCount);
+        s += textureHooks(resources.textureCount);
     // lightsource("name", v): the current light's output parameter of that name and type.
     for (const MessageHook& h : hooks) {
         if (h.function != "lightsource") continue;
@@ -769,8 +806,8 @@ namespace {
 
 // The declarations every screen pass shares: the scene buffers and spaces,
 // the module's hooks with no lights, its uniform block.
-std::string screenPassCommon(const EmittedShader& m, int textureCount) {
-    return sceneBuffers() + modulesWithoutLights({&m}, textureCount) + uniformBlock(m);
+std::string screenPassCommon(const EmittedShader& m, const StageResources& resources) {
+    return sceneBuffers(resources.viewed) + modulesWithoutLights({&m}, resources.textureCount) + uniformBlock(m);
 }
 
 std::string setGlobals(const EmittedShader& m, const std::vector<std::pair<std::string, std::string>>& values) {
@@ -790,14 +827,14 @@ bool readsGlobal(const EmittedShader& m, const char* g) { return std::find(m.glo
 
 }  // namespace
 
-std::string rendererVolumeStage(const EmittedShader& m, const GBufferLayout& layout, int textureCount) {
+std::string rendererVolumeStage(const EmittedShader& m, const GBufferLayout& layout, const StageResources& resources) {
     std::string s = header(false);
     s += "layout(local_size_x = 64) in;\n";
     s += storageBuffer(kAtmosphereBindGBuffer, "readonly", "RslGBuffer", "float", "rsl_gbuffer");
     s += storageBuffer(kAtmosphereBindColor, "", "RslColor", "vec4", "rsl_color");
     s += storageBuffer(kAtmosphereBindSurface, "readonly", "RslSurface", "int", "rsl_surface");
     s += pushConstantBlockGlsl(kVolumePushMembers);
-    s += screenPassCommon(m, textureCount);
+    s += screenPassCommon(m, resources);
     const RecordField* P = layout.common.find("P");
     const std::string at = P ? readFloats("rsl_gbuffer", "base", P->offset, 3, BaseType::Float) : "vec3(0.0)";
     s += "void main()\n{\n    int i = int(gl_GlobalInvocationID.x);\n    if (i >= rsl_push.count) return;\n";
@@ -805,7 +842,7 @@ std::string rendererVolumeStage(const EmittedShader& m, const GBufferLayout& lay
     // Samples with no surface keep their colour: the atmosphere lies between the eye and a surface.
     s += "    rsl_objectId = rsl_surface[i];\n";
     s += "    if (rsl_objectId < 0) return;\n";
-    s += "    if (rsl_tables[rsl_push.objectTableBase + rsl_objectId] != rsl_push.instance) return;\n";
+    s += "    if (rsl_table(rsl_push.objectTableBase + rsl_objectId) != rsl_push.instance) return;\n";
     s += "    rsl_spaceRow = rsl_push.stringTableBase;\n    rsl_shaderMatrix = rsl_push.shaderMatrix;\n";
     s += "    vec4 c = rsl_color[i];\n    vec3 surfaceP = " + at + ";\n";
     s += setGlobals(m, {{"P", "surfaceP"}, {"I", "surfaceP"}, {"Ci", "c.rgb"}, {"Oi", "vec3(c.a)"}});
@@ -815,12 +852,12 @@ std::string rendererVolumeStage(const EmittedShader& m, const GBufferLayout& lay
     return s;
 }
 
-std::string rendererImagerStage(const EmittedShader& m, int textureCount) {
+std::string rendererImagerStage(const EmittedShader& m, const StageResources& resources) {
     std::string s = header(false);
     s += "layout(local_size_x = 8, local_size_y = 8) in;\n";
     s += storageBuffer(kImagerBindPixels, "", "RslPixels", "vec4", "rsl_pixels");
     s += pushConstantBlockGlsl(kImagerPushMembers);
-    s += screenPassCommon(m, textureCount);
+    s += screenPassCommon(m, resources);
     s += "void main()\n{\n    ivec2 xy = ivec2(gl_GlobalInvocationID.xy);\n"
          "    if (xy.x >= rsl_push.width || xy.y >= rsl_push.height) return;\n"
          "    int i = xy.y * rsl_push.width + xy.x;\n"

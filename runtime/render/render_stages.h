@@ -8,7 +8,7 @@
 //   G-buffer record per pixel sample: material, object, the globals some
 //                   surface of the scene reads, then a per-material part
 //                   (stored derivative sites and varying parameters)
-// The tables buffer (ints): rsl_tables[kShadowRowEntry] is where the shadow row starts,
+// The tables buffer (ints): rsl_table(kShadowRowEntry) is where the shadow row starts,
 // one int per bound texture slot: the index in the matrices buffer of that
 // shadow map's current -> shadow-screen matrix (screen x, y in [-1, 1] over
 // the map, y up), followed by current -> shadow camera; -1 for a slot that
@@ -61,39 +61,54 @@ GBufferLayout gbufferLayout(const std::vector<std::string>& globals, int maxExtr
 // buffer: every member of its Params struct in order, strings as their id.
 RecordLayout packedParamLayout(const sl::EmittedShader& module);
 
+// Which of the scene's buffers fit in their uniform views (stage_abi.h: UniformView): the
+// stages read those only there, and the others only from their storage buffers.
+struct ViewedBuffers {
+    bool objects = true, matrices = true, tables = true, lights = true, lightParams = true;
+    bool operator==(const ViewedBuffers&) const = default;
+};
+
+// What a frame binds for its stages: `textureCount` bound textures, `uniform sampler2D
+// rsl_textures[N]` at kTextureSet when above 0 (a stage with the texture prelude declares
+// them), which scene buffers are read through views, and whether Illuminate rows exist.
+struct StageResources {
+    int textureCount = 0;
+    ViewedBuffers viewed;
+    bool lightsSwitchedOff = true;  // some object has a light switched off (Illuminate): the lights test it
+};
+
 // The vertex stage of the depth pre-pass and the G-buffer pass for meshes
 // of `vertexStride` floats per vertex record: pulls the record, projects P,
 // passes the record on as varyings. And the pre-pass's fragment stage.
 std::string rendererVertexStage(int vertexStride);
 std::string rendererDepthStage(int vertexStride);
-// A surface's G-buffer fragment stage. `textureCount`: the frame's bound
-// textures, `uniform sampler2D rsl_textures[N]` at kTextureSet when above 0 (a stage with the texture prelude declares them); a module's
-// texture row (string id -> slot, -1 for none) starts at the table entry
+// A surface's G-buffer fragment stage. A module's texture row (string id -> slot, -1 for none) starts at the table entry
 // just before its space row says.
 // `displacement` (prefix "D_", with derivatives) runs first; its uniform
 // parameters follow the surface's in the block (displacementUniformOffset).
 std::string rendererGBufferStage(const sl::EmittedShader& gbuffer, const MaterialLayout& material,
-                                 const GBufferLayout& layout, int textureCount = 0,
+                                 const GBufferLayout& layout, const StageResources& resources = {},
                                  const sl::EmittedShader* displacement = nullptr, bool displacementMovesP = false);
 // Where a displacement's uniform parameters start in the instance's block.
 inline uint32_t displacementUniformOffset(const sl::EmittedShader& surface) { return std::max<uint32_t>(16, surface.uniformBlockSize); }
 // The tessellation stages of displaced surfaces (displacement without derivatives).
 std::string rendererTessControlStage(int vertexStride);
 std::string rendererTessEvaluationStage(const sl::EmittedShader& displacement, const sl::EmittedShader& surface,
-                                        const MaterialLayout& material, int textureCount = 0);
+                                        const MaterialLayout& material, const StageResources& resources = {});
 // A surface's lighting pass with the scene's light shaders linked in;
 // lights[k] must have been emitted with prefix "L<k>_".
 std::string rendererLightingStage(const sl::EmittedShader& lighting, const MaterialLayout& material,
                                   const GBufferLayout& layout, const std::vector<const sl::EmittedShader*>& lights,
-                                  int textureCount = 0);
+                                  const StageResources& resources = {});
 
 // The screen passes (docs/renderer.md).
 // Atmosphere: a volume shader over the G-buffer samples whose object's entry
-// (rsl_tables[objectTableBase + object]) names this instance; P and I from
+// (rsl_table(objectTableBase + object)) names this instance; P and I from
 // the sample, Ci and Oi the lit colour (AtmosphereBinding).
-std::string rendererVolumeStage(const sl::EmittedShader& volume, const GBufferLayout& layout, int textureCount = 0);
+std::string rendererVolumeStage(const sl::EmittedShader& volume, const GBufferLayout& layout,
+                                const StageResources& resources = {});
 // Imager: over the filtered pixels (kImagerBindPixels, premultiplied RGBA, a
 // bucket's), P the pixel centre in raster space.
-std::string rendererImagerStage(const sl::EmittedShader& imager, int textureCount = 0);
+std::string rendererImagerStage(const sl::EmittedShader& imager, const StageResources& resources = {});
 
 }  // namespace shadetree::render

@@ -319,28 +319,39 @@ void FrameRenderer::layOutGBuffer() {
     stats.lights = int(frame.lights.size());
 }
 
-// Every stage's GLSL to SPIR-V (after binding: the stages declare the frame's textures).
+// Which of the scene's buffers, as bound, fit in their uniform views (an object's matrices
+// are 32 floats, its Illuminate rows are in the tables).
+ViewedBuffers FrameRenderer::buffersInViews() const {
+    auto fits = [](size_t floats) { return floats * 4 <= size_t(kUniformViewBytes); };
+    return {fits(frame.primitives.size() * 32), fits(matrices.size()), fits(std::max<size_t>(tables.size(), 1)),
+            fits(lightRecords.size()), fits(lightParams.size())};
+}
+
+// Every stage's GLSL to SPIR-V (after binding: the stages declare the frame's textures and
+// read the buffers that fit in their views there).
 bool FrameRenderer::compileStages() {
     const DiskCache& cache = state.cache;
     const auto compileStart = Clock::now();
+    viewed = buffersInViews();
+    const StageResources resources{textureCount, viewed, objectLightBase >= 0};
     for (SurfaceProgram& p : programs) {
         const int stride = p.layout.vertex.stride;
         if (!compileStage(rendererVertexStage(stride), sl::ShaderStage::Vertex,
                           "vertex stage of '" + p.shader->shader->name + "'", p.vertexSpirv, error, cache) ||
             !compileStage(rendererDepthStage(stride), sl::ShaderStage::Fragment,
                           "depth stage of '" + p.shader->shader->name + "'", p.depthSpirv, error, cache) ||
-            !compileStage(rendererGBufferStage(p.gbuffer, p.layout, gbLayout, textureCount,
+            !compileStage(rendererGBufferStage(p.gbuffer, p.layout, gbLayout, resources,
                                                    p.displacement ? &p.displacementGBuffer : nullptr, p.displacementMovesP),
                           sl::ShaderStage::Fragment, "G-buffer stage of '" + p.shader->shader->name + "'", p.gbufferSpirv,
                           error, cache) ||
-            !compileStage(rendererLightingStage(p.lighting, p.layout, gbLayout, lightModules, textureCount),
+            !compileStage(rendererLightingStage(p.lighting, p.layout, gbLayout, lightModules, resources),
                           sl::ShaderStage::Compute,
                           "lighting stage of '" + p.shader->shader->name + "'", p.lightingSpirv, error, cache))
             return fail(error);
         if (p.displacementMovesP &&
             (!compileStage(rendererTessControlStage(stride), sl::ShaderStage::TessControl,
                            "tessellation control stage of '" + p.displacement->shader->name + "'", p.tessControlSpirv, error, cache) ||
-             !compileStage(rendererTessEvaluationStage(p.displacementTessellation, p.lighting, p.layout, textureCount),
+             !compileStage(rendererTessEvaluationStage(p.displacementTessellation, p.lighting, p.layout, resources),
                            sl::ShaderStage::TessEvaluation, "tessellation evaluation stage of '" + p.displacement->shader->name + "'",
                            p.tessEvaluationSpirv, error, cache)))
             return fail(error);
@@ -348,8 +359,8 @@ bool FrameRenderer::compileStages() {
 
     for (ScreenProgram& sp : screenPrograms) {
         const bool volume = sp.shader->shader->shaderType == sl::ShaderType::Volume;
-        const std::string glsl = volume ? rendererVolumeStage(sp.module, gbLayout, textureCount)
-                                        : rendererImagerStage(sp.module, textureCount);
+        const std::string glsl = volume ? rendererVolumeStage(sp.module, gbLayout, resources)
+                                        : rendererImagerStage(sp.module, resources);
         if (!compileStage(glsl, sl::ShaderStage::Compute,
                           std::string(volume ? "atmosphere" : "imager") + " stage of '" + sp.shader->shader->name + "'",
                           sp.spirv, error, cache))

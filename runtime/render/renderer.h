@@ -36,7 +36,7 @@ struct RenderStats {
     int graphicsPipelines = 0, computePipelines = 0;
     int pipelinesMade = 0;  // distinct pipelines made for this frame
     int pipelinesKept = 0;  // and those kept from earlier frames
-    int meshesMade = 0, meshesKept = 0;
+    int meshesMade = 0, meshesKept = 0, meshesCulled = 0;  // culled: out of sight, not diced
     int buffersMade = 0, buffersKept = 0;  // GPU buffers made for this frame, and kept from the previous one  // primitives tessellated for this frame, and taken from earlier frames
     int samplesX = 0, samplesY = 0;          // the sample grid
     size_t triangles = 0;

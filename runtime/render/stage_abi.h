@@ -25,6 +25,24 @@ inline constexpr int kUniformBinding = sl::kUniformBlockBinding;
 inline constexpr int kTextureSet = 2;
 inline constexpr int kTextureBinding = 0;
 
+// Uniform views of the scene's buffers (set 1, after the instance's uniform block at
+// binding 0): their first kUniformViewBytes bytes, read through them wherever an index
+// falls inside. Storage-buffer reads on lavapipe are gathered lane by lane and return 0
+// in helper invocations (so screen-space derivatives of a value transformed by a space
+// matrix came out wrong); a uniform block is read once per draw when the index is
+// uniform, and in every invocation. Beyond the view, reads go to the storage buffer.
+enum UniformView : int {
+    kViewObjects = 1,      // kSceneBindObjects
+    kViewMatrices = 2,     // kSceneBindMatrices
+    kViewTables = 3,       // kSceneBindTables
+    kViewLights = 4,       // kLightingBindLights (the lighting pass only)
+    kViewLightParams = 5,  // kLightingBindLightParams (the lighting pass only)
+};
+inline constexpr int kSceneViewCount = 3;     // the views of every pass: objects, matrices, tables
+inline constexpr int kLightingViewCount = 5;  // and the lights' two
+inline constexpr int kUniformViewBytes = 65536;  // a device must allow uniform blocks this large
+static_assert(kViewTables == kSceneViewCount && kViewLightParams == kLightingViewCount, "views are bound in this order");
+
 // The scene's buffers, at the same bindings in every pass that reads them.
 enum SceneBinding : int {
     kSceneBindObjects = 3,   // mat4 pairs per object: object -> camera, camera -> object

@@ -1,5 +1,6 @@
 #include "pipelines.h"
 
+#include <algorithm>
 #include <map>
 #include <vector>
 
@@ -111,10 +112,12 @@ bool checkInterface(const Device& device, const ComputeInterface& iface, const C
     for (const auto& [id, r] : iface.resources) {
         if (!r.isVariable || !(r.hasSet || r.hasBinding)) continue;
         const std::string where = "set " + std::to_string(r.set) + ", binding " + std::to_string(r.binding);
-        if (r.storageClass == kStorageClassUniform && layout.uniformBuffer) {
-            if (r.set != 1 || r.binding != 0) {
+        if (r.storageClass == kStorageClassUniform && (layout.uniformBuffer || layout.uniformViewCount > 0)) {
+            const uint32_t first = layout.uniformBuffer ? 0 : 1;
+            if (r.set != 1 || r.binding < first || r.binding > layout.uniformViewCount) {
                 error = "the shader declares a uniform block at " + where +
-                        ", but the pipeline's uniform buffer is at set 1, binding 0";
+                        ", but the pipeline's uniform buffers are at set 1, bindings " + std::to_string(first) + ".." +
+                        std::to_string(layout.uniformViewCount);
                 return false;
             }
             continue;
@@ -190,45 +193,48 @@ void destroyShaderModule(const Device& device, VkShaderModule& module) {
     module = VK_NULL_HANDLE;
 }
 
+namespace {
+
+// Whether a pipeline of this layout has set 1 (its uniform buffer and views; an
+// empty one when only set 2 has bindings, since a layout with set 2 has set 1 too).
+bool hasUniformSet(const ComputeLayout& layout) { return layout.uniformBuffer || layout.uniformViewCount > 0; }
+
+// Set 1's bindings: the uniform buffer at 0, the views at 1..uniformViewCount.
+std::vector<VkDescriptorSetLayoutBinding> uniformSetBindings(const ComputeLayout& layout, VkShaderStageFlags stages) {
+    std::vector<VkDescriptorSetLayoutBinding> bindings;
+    for (uint32_t b = layout.uniformBuffer ? 0 : 1; b <= layout.uniformViewCount; ++b)
+        bindings.push_back({b, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr});
+    return bindings;
+}
+
+}  // namespace
+
 // The descriptor set layouts and pipeline layout of a ComputeLayout, for the
 // given stages: set 0 holds the storage buffers, set 1 (when there is one)
-// the uniform buffer. Shared by compute and graphics pipelines.
+// the uniform buffer and views, set 2 the sampled images. Shared by compute
+// and graphics pipelines.
 VkResult createPipelineLayout(const Device& device, const ComputeLayout& layout, VkShaderStageFlags stages,
                               ComputePipeline& pipeline, std::string& error) {
-    const uint32_t storageBufferCount = layout.storageBufferCount;
-    pipeline.storageBufferCount = storageBufferCount;
+    pipeline.storageBufferCount = layout.storageBufferCount;
     pipeline.uniformBuffer = layout.uniformBuffer;
+    pipeline.uniformViewCount = layout.uniformViewCount;
     pipeline.pushConstantSize = layout.pushConstantSize;
-    std::vector<VkDescriptorSetLayoutBinding> bindings(storageBufferCount + (layout.uniformBuffer ? 1 : 0));
-    for (uint32_t i = 0; i < bindings.size(); ++i) {
-        const bool uniform = i == storageBufferCount;
-        bindings[i].binding = uniform ? 0 : i;
-        bindings[i].descriptorType = uniform ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-        bindings[i].descriptorCount = 1;
-        bindings[i].stageFlags = stages;
-    }
-    VkResult r = VK_SUCCESS;
     pipeline.sampledImageCount = layout.sampledImageCount;
+    std::vector<VkDescriptorSetLayoutBinding> storage;
+    for (uint32_t b = 0; b < layout.storageBufferCount; ++b)
+        storage.push_back({b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr});
+    const std::vector<VkDescriptorSetLayoutBinding> uniform = uniformSetBindings(layout, stages);
+    const VkDescriptorSetLayoutBinding image{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, layout.sampledImageCount,
+                                             stages, nullptr};
     const bool images = layout.sampledImageCount > 0;
-    const uint32_t setCount = images ? 3u : layout.uniformBuffer ? 2u : 1u;
-    VkDescriptorSetLayoutBinding imageBinding{};
-    imageBinding.binding = 0;
-    imageBinding.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    imageBinding.descriptorCount = layout.sampledImageCount;
-    imageBinding.stageFlags = stages;
+    const uint32_t setCount = images ? 3u : hasUniformSet(layout) ? 2u : 1u;
+    const std::span<const VkDescriptorSetLayoutBinding> setBindings[3] = {storage, uniform, {&image, 1}};
     VkDescriptorSetLayout* setLayouts[3] = {&pipeline.setLayout, &pipeline.uniformSetLayout, &pipeline.imageSetLayout};
+    VkResult r = VK_SUCCESS;
     for (uint32_t s = 0; s < setCount && r == VK_SUCCESS; ++s) {
         VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-        if (s == 0) {
-            setInfo.bindingCount = storageBufferCount;
-            setInfo.pBindings = bindings.data();
-        } else if (s == 1) {
-            setInfo.bindingCount = layout.uniformBuffer ? 1 : 0;  // empty when only set 2 has bindings
-            setInfo.pBindings = layout.uniformBuffer ? bindings.data() + storageBufferCount : nullptr;
-        } else {
-            setInfo.bindingCount = 1;
-            setInfo.pBindings = &imageBinding;
-        }
+        setInfo.bindingCount = uint32_t(setBindings[s].size());
+        setInfo.pBindings = setBindings[s].empty() ? nullptr : setBindings[s].data();
         r = vkCreateDescriptorSetLayout(device.device, &setInfo, nullptr, setLayouts[s]);
         if (r != VK_SUCCESS) {
             *setLayouts[s] = VK_NULL_HANDLE;
@@ -294,62 +300,101 @@ void destroyComputePipeline(const Device& device, ComputePipeline& pipeline) {
     pipeline = ComputePipeline{};
 }
 
-bool createStorageBufferSet(const Device& device, const ComputePipeline& pipeline,
-                            std::span<const Buffer* const> buffers, DescriptorSet& set, std::string& error,
-                            const Buffer* uniformBuffer, std::span<const SampledImage* const> images) {
-    set = DescriptorSet{};
-    if (images.size() != pipeline.sampledImageCount) {
-        error = "the pipeline takes " + std::to_string(pipeline.sampledImageCount) + " sampled images, not " +
-                std::to_string(images.size());
+namespace {
+
+// What createStorageBufferSet needs of its inputs: one of each kind the pipeline takes, within the device's limits.
+bool checkSetInputs(const Device& device, const ComputePipeline& pipeline, std::span<const Buffer* const> buffers,
+                    const Buffer* uniformBuffer, std::span<const SampledImage* const> images,
+                    std::span<const Buffer* const> views, std::string& error) {
+    auto count = [&](size_t given, uint32_t takes, const char* what) {
+        if (given == takes) return true;
+        error = "the pipeline takes " + std::to_string(takes) + " " + what + ", not " + std::to_string(given);
         return false;
-    }
+    };
+    if (!count(images.size(), pipeline.sampledImageCount, "sampled images") ||
+        !count(buffers.size(), pipeline.storageBufferCount, "storage buffers") ||
+        !count(views.size(), pipeline.uniformViewCount, "uniform views"))
+        return false;
     for (const SampledImage* im : images)
         if (!im || !im->view || !im->sampler) {
             error = "a sampled image is missing";
             return false;
         }
-    if (buffers.size() != pipeline.storageBufferCount) {
-        error = "the pipeline takes " + std::to_string(pipeline.storageBufferCount) + " storage buffers, not " +
-                std::to_string(buffers.size());
-        return false;
-    }
     if ((uniformBuffer != nullptr) != pipeline.uniformBuffer) {
         error = pipeline.uniformBuffer ? "the pipeline takes a uniform buffer, and none was given"
                                        : "a uniform buffer was given to a pipeline without one";
         return false;
     }
-    for (const Buffer* b : buffers) {
+    auto fits = [&](const Buffer* b, const char* what, VkDeviceSize limit) {
         if (!b || !b->buffer) {
-            error = "a storage buffer is missing";
+            error = std::string("a ") + what + " is missing";
             return false;
         }
-        if (b->size > device.properties.limits.maxStorageBufferRange) {
-            error = "a storage buffer of " + std::to_string(b->size) + " bytes exceeds this device's limit of " +
-                    std::to_string(device.properties.limits.maxStorageBufferRange);
-            return false;
-        }
-    }
-    if (uniformBuffer) {
-        if (!uniformBuffer->buffer) {
-            error = "the uniform buffer is missing";
-            return false;
-        }
-        if (uniformBuffer->size > device.properties.limits.maxUniformBufferRange) {
-            error = "a uniform buffer of " + std::to_string(uniformBuffer->size) +
-                    " bytes exceeds this device's limit of " +
-                    std::to_string(device.properties.limits.maxUniformBufferRange);
-            return false;
-        }
-    }
-    if (buffers.empty() && !uniformBuffer && images.empty()) return true;  // nothing to bind; vkCmdBindDescriptorSets is skipped too
+        if (b->size <= limit) return true;
+        error = std::string("a ") + what + " of " + std::to_string(b->size) + " bytes exceeds this device's limit of " +
+                std::to_string(limit);
+        return false;
+    };
+    const VkPhysicalDeviceLimits& limits = device.properties.limits;
+    for (const Buffer* b : buffers)
+        if (!fits(b, "storage buffer", limits.maxStorageBufferRange)) return false;
+    for (const Buffer* b : views)
+        if (!fits(b, "uniform view", VK_WHOLE_SIZE)) return false;  // bound up to maxUniformBufferRange
+    return !uniformBuffer || fits(uniformBuffer, "uniform buffer", limits.maxUniformBufferRange);
+}
 
-    // One pool for both sets; set 0 is allocated (empty) when only set 1 has bindings,
-    // since a pipeline layout with set 1 has set 0 too.
+// One descriptor write per buffer binding of `set`; `infos` holds what they point to.
+std::vector<VkWriteDescriptorSet> bufferWrites(const Device& device, const DescriptorSet& set,
+                                               std::span<const Buffer* const> buffers, const Buffer* uniformBuffer,
+                                               std::span<const Buffer* const> views,
+                                               std::vector<VkDescriptorBufferInfo>& infos) {
+    struct Binding {
+        VkDescriptorSet set;
+        uint32_t binding;
+        VkDescriptorType type;
+        const Buffer* buffer;
+        VkDeviceSize range;
+    };
+    std::vector<Binding> bindings;
+    for (size_t i = 0; i < buffers.size(); ++i)
+        bindings.push_back({set.set, uint32_t(i), VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, buffers[i], VK_WHOLE_SIZE});
+    if (uniformBuffer) bindings.push_back({set.uniformSet, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, uniformBuffer, VK_WHOLE_SIZE});
+    const VkDeviceSize viewRange = device.properties.limits.maxUniformBufferRange;
+    for (size_t i = 0; i < views.size(); ++i)
+        bindings.push_back({set.uniformSet, uint32_t(1 + i), VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, views[i],
+                            std::min(views[i]->size, viewRange)});
+    infos.resize(bindings.size());
+    std::vector<VkWriteDescriptorSet> writes(bindings.size());
+    for (size_t i = 0; i < bindings.size(); ++i) {
+        infos[i] = {bindings[i].buffer->buffer, 0, bindings[i].range};
+        writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        writes[i].dstSet = bindings[i].set;
+        writes[i].dstBinding = bindings[i].binding;
+        writes[i].descriptorCount = 1;
+        writes[i].descriptorType = bindings[i].type;
+        writes[i].pBufferInfo = &infos[i];
+    }
+    return writes;
+}
+
+}  // namespace
+
+bool createStorageBufferSet(const Device& device, const ComputePipeline& pipeline,
+                            std::span<const Buffer* const> buffers, DescriptorSet& set, std::string& error,
+                            const Buffer* uniformBuffer, std::span<const SampledImage* const> images,
+                            std::span<const Buffer* const> views) {
+    set = DescriptorSet{};
+    if (!checkSetInputs(device, pipeline, buffers, uniformBuffer, images, views, error)) return false;
+    const bool uniformSet = uniformBuffer || !views.empty();
+    if (buffers.empty() && !uniformSet && images.empty()) return true;  // nothing to bind; vkCmdBindDescriptorSets is skipped too
+
+    // One pool for the sets; set 0 (and set 1) is allocated empty when only a later set has
+    // bindings, since a pipeline layout with set N has the sets before it too.
     std::vector<VkDescriptorPoolSize> poolSizes;
     if (!buffers.empty()) poolSizes.push_back({VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, pipeline.storageBufferCount});
-    if (uniformBuffer) poolSizes.push_back({VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1});
+    if (uniformSet) poolSizes.push_back({VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, uint32_t(views.size()) + (uniformBuffer ? 1 : 0)});
     if (!images.empty()) poolSizes.push_back({VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, uint32_t(images.size())});
-    const uint32_t setCount = !images.empty() ? 3 : uniformBuffer ? 2 : 1;
+    const uint32_t setCount = !images.empty() ? 3 : uniformSet ? 2 : 1;
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     poolInfo.maxSets = setCount;
     poolInfo.poolSizeCount = static_cast<uint32_t>(poolSizes.size());
@@ -374,19 +419,8 @@ bool createStorageBufferSet(const Device& device, const ComputePipeline& pipelin
     set.uniformSet = sets[1];
     set.imageSet = sets[2];
 
-    const size_t writeCount = buffers.size() + (uniformBuffer ? 1 : 0);
-    std::vector<VkDescriptorBufferInfo> infos(writeCount);
-    std::vector<VkWriteDescriptorSet> writes(writeCount);
-    for (size_t i = 0; i < writeCount; ++i) {
-        const bool uniform = i == buffers.size();
-        infos[i] = {uniform ? uniformBuffer->buffer : buffers[i]->buffer, 0, VK_WHOLE_SIZE};
-        writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-        writes[i].dstSet = uniform ? set.uniformSet : set.set;
-        writes[i].dstBinding = uniform ? 0 : static_cast<uint32_t>(i);
-        writes[i].descriptorCount = 1;
-        writes[i].descriptorType = uniform ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-        writes[i].pBufferInfo = &infos[i];
-    }
+    std::vector<VkDescriptorBufferInfo> infos;
+    std::vector<VkWriteDescriptorSet> writes = bufferWrites(device, set, buffers, uniformBuffer, views, infos);
     std::vector<VkDescriptorImageInfo> imageInfos;
     for (const SampledImage* im : images)
         imageInfos.push_back({im->sampler, im->view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});

@@ -24,6 +24,10 @@ struct ComputeLayout {
     ComputeLayout(uint32_t storageBuffers = 0) : storageBufferCount(storageBuffers) {}  // NOLINT: implicit on purpose
     uint32_t storageBufferCount = 0;
     bool uniformBuffer = false;
+    // Further uniform buffers at set 1, bindings 1..uniformViewCount: read-only views of
+    // storage buffers, for reads that must hold in every invocation (helper invocations
+    // included) and that a driver can make once per draw when the index is uniform.
+    uint32_t uniformViewCount = 0;
     uint32_t pushConstantSize = 0;  // a multiple of 4; 0: no push constants
     // Combined image samplers at set 2, binding 0, an array of this many
     // (`uniform sampler2D x[N]`); 0: no set 2. Set 1 exists (empty when
@@ -40,6 +44,7 @@ struct ComputePipeline {
     VkPipeline pipeline = VK_NULL_HANDLE;
     uint32_t storageBufferCount = 0;
     bool uniformBuffer = false;
+    uint32_t uniformViewCount = 0;
     uint32_t pushConstantSize = 0;
     uint32_t sampledImageCount = 0;
     std::array<uint32_t, 3> localSize{1, 1, 1};  // from the module's LocalSize execution mode
@@ -49,7 +54,7 @@ struct ComputePipeline {
 struct DescriptorSet {
     VkDescriptorPool pool = VK_NULL_HANDLE;
     VkDescriptorSet set = VK_NULL_HANDLE;         // set 0 (null when the pipeline has no storage buffers)
-    VkDescriptorSet uniformSet = VK_NULL_HANDLE;  // set 1 (null when the pipeline has no uniform buffer)
+    VkDescriptorSet uniformSet = VK_NULL_HANDLE;  // set 1 (null when the pipeline has no uniform buffer or view)
     VkDescriptorSet imageSet = VK_NULL_HANDLE;    // set 2 (null when the pipeline has no sampled images)
 };
 
@@ -98,10 +103,12 @@ bool createGraphicsPipeline(const Device& device, const GraphicsPipelineDesc& de
 
 // Binds `buffers[i]` (whole) at binding i; needs exactly storageBufferCount buffers,
 // and `uniformBuffer` (whole, at set 1, binding 0) exactly when the pipeline has one,
-// and exactly sampledImageCount `images` (set 2, binding 0, element i).
+// and exactly sampledImageCount `images` (set 2, binding 0, element i), and exactly
+// uniformViewCount `views` (set 1, binding 1 + i: their first maxUniformBufferRange bytes).
 bool createStorageBufferSet(const Device& device, const ComputePipeline& pipeline,
                             std::span<const Buffer* const> buffers, DescriptorSet& set, std::string& error,
-                            const Buffer* uniformBuffer = nullptr, std::span<const SampledImage* const> images = {});
+                            const Buffer* uniformBuffer = nullptr, std::span<const SampledImage* const> images = {},
+                            std::span<const Buffer* const> views = {});
 void destroyDescriptorSet(const Device& device, DescriptorSet& set);
 
 }  // namespace shadetree::vk

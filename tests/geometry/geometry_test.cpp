@@ -1367,3 +1367,41 @@ TEST(Malformed, ErrorsNameTheOrigin) {
     EXPECT_FALSE(r.ok);
     EXPECT_NE(r.error.find("test.rib:12: Sphere: "), std::string::npos) << r.error;
 }
+
+// objectBound holds every point of the surface: each kind's mesh (diced near the eye, so
+// finely) lies within its box, which is what lets the renderer skip dicing what it cannot
+// see. A basis that overshoots its control points (catmull-rom) gets no box.
+TEST(ObjectBound, HoldsEveryTessellatedPoint) {
+    const dvec3 at(0, 0, 3);
+    std::vector<std::pair<std::string, scene::Primitive>> prims{
+        {"sphere", quadric(K::Sphere, {1, -0.5, 0.8, 300})},
+        {"negative sphere", quadric(K::Sphere, {-1.2, -2, 2, 360})},
+        {"cylinder", quadric(K::Cylinder, {0.7, -0.4, 0.9, 360})},
+        {"cone", quadric(K::Cone, {1.1, 0.6, 360})},
+        {"disk", quadric(K::Disk, {0.3, 0.9, 360})},
+        {"torus", quadric(K::Torus, {0.8, 0.25, 0, 360, 360})},
+        {"paraboloid", quadric(K::Paraboloid, {0.6, 0.1, 1.2, 360})},
+        {"hyperboloid", quadric(K::Hyperboloid, {0.3, 0.4, -0.5, -0.6, 0.2, 0.7, 360})},
+        {"bezier patch", patch(true, wobblyGrid(4, 4), kBezier)},
+        {"b-spline patch", patch(true, wobblyGrid(4, 4), kBSpline)},
+        {"bilinear patch", patch(false, {0, 0, 0, 1, 0, 0.5, 0, 1, -0.3, 1, 1, 0})},
+        {"subdivision cube", cube()},
+    };
+    for (const auto& [name, prim] : prims) {
+        SCOPED_TRACE(name);
+        const auto box = geometry::objectBound(prim);
+        ASSERT_TRUE(box.has_value());
+        const auto r = tessellate(prim, dicingAt(at));
+        ASSERT_TRUE(r.ok) << r.error;
+        ASSERT_GT(r.mesh.vertexCount(), 0u);
+        for (size_t i = 0; i < r.mesh.vertexCount(); ++i) {
+            const dvec3 p = dvec3(r.mesh.P[i]) - at;
+            for (int c = 0; c < 3; ++c) {
+                EXPECT_GE(p[c], box->lo[c] - 1e-5) << "vertex " << i;
+                EXPECT_LE(p[c], box->hi[c] + 1e-5) << "vertex " << i;
+            }
+        }
+    }
+    EXPECT_FALSE(geometry::objectBound(patch(true, wobblyGrid(4, 4), kCatmullRom)).has_value());
+    EXPECT_FALSE(geometry::objectBound(patch(true, wobblyGrid(4, 4), kHermite)).has_value());
+}

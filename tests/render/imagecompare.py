@@ -37,3 +37,17 @@ def metrics(test_path, ref_path):
     mse = float(np.mean((t - r) ** 2))
     psnr = math.inf if mse == 0 else 10 * math.log10(1 / mse)
     return float(mean_flip), psnr
+
+
+def grain(path, cx, cy, radius):
+    """Mean pixel-scale noise in a disc: each sRGB luminance's distance from the
+    median of its 3x3 neighbourhood. A median follows edges and gradients (a
+    highlight's rim, a reflected horizon), so what remains is noise of a pixel
+    or two: speckles."""
+    lum = srgb(load_rgba(path)[:, :, :3]).mean(axis=2)
+    h, w = lum.shape
+    around = np.stack([lum[1 + dy:h - 1 + dy, 1 + dx:w - 1 + dx] for dy in (-1, 0, 1) for dx in (-1, 0, 1)])
+    residual = np.abs(lum[1:-1, 1:-1] - np.median(around, axis=0))
+    ys, xs = np.mgrid[1:h - 1, 1:w - 1]
+    inside = (xs - cx) ** 2 + (ys - cy) ** 2 <= radius * radius
+    return float(np.mean(residual[inside]))

@@ -48,16 +48,13 @@ THRESHOLDS = {
     # language features: 0.0256 / 43.62 (Aqsis Q1 0.0347 / 43.12)
     "userfuncs": (0.032, 41.5),
     # texture() on paintedplastic and a lat-long environment() on shinymetal,
-    # from the RIB's own MakeTexture/MakeLatLongEnvironment: 0.0154 / 39.79
+    # from the RIB's own MakeTexture/MakeLatLongEnvironment: 0.0077 / 45.59
     # (Aqsis Q1 0.0058 / 44.10). Checker orientation, wrap and the
-    # environment's markers match the reference by eye; nearly all of the
-    # excess is a speckle on shinymetal: the reflection's footprint
-    # dFdx(vtransform("world", R)) is noisy in the G-buffer stage on lavapipe
-    # (dFdx(R) itself is smooth; the space matrix comes from a storage
-    # buffer, which helper invocations seem not to read), so some pixels
-    # pick too coarse a mip level of the HDR map. With that footprint zeroed
-    # the scene measures 0.0080 / 45.70. Tighten when that is fixed.
-    "standard_surfaces": (0.019, 37.8),
+    # environment's markers match the reference by eye. (Until the space
+    # matrices were read through uniform views, helper invocations read them
+    # as 0 on lavapipe and shinymetal was speckled: 0.0154 / 39.79;
+    # test_shinymetal_is_smooth checks that.)
+    "standard_surfaces": (0.0098, 44.5),
     # shadow() with samples 16, blur 0.004, bias 0.06 on a 512 map the RIB's
     # first frame renders and MakeShadow makes: 0.0073 / 47.06 (Aqsis Q1
     # 0.0062 / 48.12). Penumbrae match the reference by eye; most of the
@@ -167,6 +164,19 @@ class RefScenes(unittest.TestCase):
 
     def test_standard_surfaces(self):
         self.check("standard_surfaces")
+
+    def test_shinymetal_is_smooth(self):
+        # shinymetal's sphere (centred at raster (52, 148), radius 28) as
+        # smooth as Aqsis shows it: its pixel-scale noise (imagecompare.grain)
+        # within 1.5 times the reference's. Measured 0.0017 against Aqsis's
+        # 0.0016; with the reflection's footprint wrong at some pixels (space
+        # matrices read as 0 in helper invocations, so those pixels picked too
+        # coarse a mip level) it was 0.0077.
+        out = self.render_scene("standard_surfaces")
+        ref = os.path.join(ARGS.shared, "refscenes", "ref", "standard_surfaces.exr")
+        ours, aqsis = (imagecompare.grain(p, 52, 148, 22) for p in (out, ref))
+        print(f"\n  shinymetal grain: {ours:.4f} (Aqsis {aqsis:.4f})")
+        self.assertLessEqual(ours, 1.5 * aqsis)
 
     def test_spot_shadow(self):
         # Both frames in the temporary copy, the depth frame first: it writes

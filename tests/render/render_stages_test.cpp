@@ -80,10 +80,12 @@ TEST(RenderStages, EverySurfaceWithEveryLightCompiles) {
         EXPECT_TRUE(g.ok) << u->shader->name << " G-buffer stage:\n" << errorsOf(g.messages);
         SpirvResult l = compileGlslToSpirv(rendererLightingStage(lit, material, layout, lightPtrs), ShaderStage::Compute);
         EXPECT_TRUE(l.ok) << u->shader->name << " lighting stage:\n" << errorsOf(l.messages);
-        // With bound textures: the slot switches (textureGrad, texelFetch, textureSize) and shadow()'s filter.
-        SpirvResult gt = compileGlslToSpirv(rendererGBufferStage(gbuf, material, layout, 3), ShaderStage::Fragment);
+        // With bound textures: the slot switches (textureGrad, texelFetch, textureSize) and shadow()'s filter;
+        // and with scene buffers too large for their uniform views, read from storage.
+        const StageResources large{3, ViewedBuffers{false, false, false, false, false}};
+        SpirvResult gt = compileGlslToSpirv(rendererGBufferStage(gbuf, material, layout, large), ShaderStage::Fragment);
         EXPECT_TRUE(gt.ok) << u->shader->name << " G-buffer stage with textures:\n" << errorsOf(gt.messages);
-        SpirvResult lt = compileGlslToSpirv(rendererLightingStage(lit, material, layout, lightPtrs, 3), ShaderStage::Compute);
+        SpirvResult lt = compileGlslToSpirv(rendererLightingStage(lit, material, layout, lightPtrs, large), ShaderStage::Compute);
         EXPECT_TRUE(lt.ok) << u->shader->name << " lighting stage with textures:\n" << errorsOf(lt.messages);
         // The G-buffer holds the globals the lighting pass reads, and no light-loop values.
         for (const std::string& gl : gbufferGlobals(lit)) EXPECT_NE(layout.common.find(gl), nullptr) << gl;

@@ -228,6 +228,45 @@ WorldEnd
         coverage = [sum(p[3] for p in images[n]) for n in ("disp", "plain")]
         self.assertAlmostEqual(coverage[0] / coverage[1], 1.0, delta=0.03)
 
+    def test_scene_buffers_beyond_their_uniform_views_give_the_same_image(self):
+        # The stages read the objects' matrices through a 64 KiB uniform view (stage_abi.h) while
+        # they fit, 512 objects; past that, from the storage buffer. A sphere shaded by its
+        # object-space P under a point light, alone and then beside 600 spheres out of sight
+        # (behind the camera): the same pixels.
+        self.write("objspace.sl", 'surface objspace() { point Po = transform("object", P);\n'
+                   '  Ci = (color(0.5 + 0.5 * xcomp(Po), 0.5 + 0.5 * ycomp(Po), 0.5) + diffuse(normalize(N))) * 0.5; }\n')
+        hidden = "".join("  AttributeBegin\n  Translate %d %d -20\n  Sphere 0.1 -0.1 0.1 360\n  AttributeEnd\n"
+                         % (k % 30, k // 30) for k in range(600))
+        scene = SCENE.replace('LightSource "distantlight" 1', 'LightSource "pointlight" 1 "from" [2 2 -3] "intensity" [12]')
+        scene = 'Option "searchpath" "string shader" [".:&"]\n' + scene.format(surface="objspace")
+        self.write("one.rib", scene.replace("out.exr", "one.exr"))
+        self.write("many.rib", scene.replace("out.exr", "many.exr").replace("WorldEnd", hidden + "WorldEnd"))
+        for name in ("one", "many"):
+            r = self.run_slrender(name + ".rib")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertNotIn("validation", r.stderr)
+        one, many = self.pixels("one.exr"), self.pixels("many.exr")
+        self.assertGreater(max(p[0] for p in one), 0.3)  # the sphere is there and lit
+        self.assert_close(many, one, 1e-6, "600 more objects")
+
+    def test_what_cannot_reach_the_image_is_not_diced(self):
+        # A sphere behind the eye, one far to the side and one 15 pixels beyond the right edge
+        # are not diced. One across the right edge (the image ends at x = 1.94 at its
+        # distance) is diced and shows in the last columns.
+        extra = {"behind": "Translate 0 0 -6", "far side": "Translate 40 0 0", "right": "Translate 4 0 0",
+                 "across the edge": "Translate 2.0 0 0"}
+        blocks = "".join("  AttributeBegin\n  %s\n  Sphere 0.2 -0.2 0.2 360\n  AttributeEnd\n" % t for t in extra.values())
+        scene = SCENE.replace('Display "out.exr"', 'PixelFilter "gaussian" 2 2\nDisplay "out.exr"').format(surface="matte")
+        self.write("alone.rib", scene.replace("out.exr", "alone.exr").replace("  Sphere 1 -1 1 360\n", ""))
+        self.write("beside.rib", scene.replace("out.exr", "beside.exr").replace("  Sphere 1 -1 1 360\n", blocks))
+        r = self.run_slrender("beside.rib", "--stats")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("meshes: 1 tessellated, 0 kept from earlier frames, 3 out of sight", r.stdout)
+        self.assertEqual(self.run_slrender("alone.rib").returncode, 0)
+        alone, beside = self.pixels("alone.exr"), self.pixels("beside.exr")
+        self.assertEqual(max(p[3] for p in alone), 0.0)
+        self.assertGreater(max(p[3] for p in beside), 0.5)  # the sphere across the edge
+
     def test_malformed_rib_is_a_located_error_and_writes_nothing(self):
         self.write("bad.rib", SCENE.format(surface="plastic").replace("Sphere 1 -1 1 360", 'Sphere 1 -1 "one" 360'))
         r = self.run_slrender("bad.rib")
@@ -1000,11 +1039,11 @@ FrameEnd
         self.assertEqual(r.returncode, 0, r.stderr)
         meshes = [l.strip() for l in r.stdout.splitlines() if l.strip().startswith("meshes:")]
         buffers = [l.strip() for l in r.stdout.splitlines() if l.strip().startswith("buffers:")]
-        self.assertEqual(meshes[0], "meshes: 2 tessellated, 0 kept from earlier frames")
+        self.assertEqual(meshes[0], "meshes: 2 tessellated, 0 kept from earlier frames, 0 out of sight")
         # Another light, the same primitives and camera: the meshes are kept.
-        self.assertEqual(meshes[1], "meshes: 0 tessellated, 2 kept from earlier frames")
+        self.assertEqual(meshes[1], "meshes: 0 tessellated, 2 kept from earlier frames, 0 out of sight")
         # The camera moved: diced again.
-        self.assertEqual(meshes[2], "meshes: 2 tessellated, 0 kept from earlier frames")
+        self.assertEqual(meshes[2], "meshes: 2 tessellated, 0 kept from earlier frames, 0 out of sight")
         self.assertTrue(buffers[0].endswith(" made, 0 kept from the frame before"), buffers)
         kept = int(buffers[1].split(",")[1].split()[0])
         self.assertGreater(kept, 10, buffers)  # the per-sample buffers, of the same sizes

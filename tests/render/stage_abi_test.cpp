@@ -133,18 +133,21 @@ Reflection reflect(const std::vector<uint32_t>& words) {
     return r;
 }
 
-// One pass of the contract: its set-0 bindings and its push-constant block.
+// One pass of the contract: its set-0 bindings, its uniform views and its push-constant block.
 struct Pass {
     const char* name;
     std::span<const int> bindings;
     int bindingCount;  // the size of the renderer's binding array and pipeline layout
+    int viewCount;     // uniform views at set 1, bindings 1..viewCount (UniformView)
     std::span<const PushMember> push;
     size_t pushSize;  // sizeof the C++ struct
 };
-const Pass kGBufferPass{"G-buffer", kGBufferBindings, kGBufferBindingCount, kGBufferPushMembers, sizeof(GBufferPush)};
-const Pass kLightingPass{"lighting", kLightingBindings, kLightingBindingCount, kLightingPushMembers, sizeof(LightingPush)};
-const Pass kAtmospherePass{"atmosphere", kAtmosphereBindings, kScreenBindingCount, kVolumePushMembers, sizeof(VolumePush)};
-const Pass kImagerPass{"imager", kImagerBindings, kScreenBindingCount, kImagerPushMembers, sizeof(ImagerPush)};
+const Pass kGBufferPass{"G-buffer", kGBufferBindings, kGBufferBindingCount, kSceneViewCount, kGBufferPushMembers, sizeof(GBufferPush)};
+const Pass kLightingPass{"lighting", kLightingBindings, kLightingBindingCount, kLightingViewCount, kLightingPushMembers,
+                         sizeof(LightingPush)};
+const Pass kAtmospherePass{"atmosphere", kAtmosphereBindings, kScreenBindingCount, kSceneViewCount, kVolumePushMembers,
+                           sizeof(VolumePush)};
+const Pass kImagerPass{"imager", kImagerBindings, kScreenBindingCount, kSceneViewCount, kImagerPushMembers, sizeof(ImagerPush)};
 const Pass* const kPasses[] = {&kGBufferPass, &kLightingPass, &kAtmospherePass, &kImagerPass};
 
 // The renderer fills an array of bindingCount buffers by the enum: each
@@ -178,7 +181,7 @@ std::set<int> checkStage(const Pass& pass, const char* stageName, const std::str
             declared.insert(int(d.binding));
         } else if (d.storageClass == kStorageUniform) {
             EXPECT_EQ(d.set, uint32_t(kUniformSet));
-            EXPECT_EQ(d.binding, uint32_t(kUniformBinding));
+            EXPECT_LE(d.binding, uint32_t(pass.viewCount)) << "the instance's block (binding 0) or a view the pass binds";
         } else if (d.storageClass == kStorageUniformConstant) {
             EXPECT_EQ(d.set, uint32_t(kTextureSet));
             EXPECT_EQ(d.binding, uint32_t(kTextureBinding));
@@ -245,9 +248,9 @@ TEST_F(StageAbi, GBufferPassStagesAgreeWithTheContract) {
     add(checkStage(kGBufferPass, "depth", rendererDepthStage(stride), ShaderStage::Fragment));
     add(checkStage(kGBufferPass, "tessellation control", rendererTessControlStage(stride), ShaderStage::TessControl));
     add(checkStage(kGBufferPass, "tessellation evaluation",
-                   rendererTessEvaluationStage(tessellated, lighting, material, kTextures), ShaderStage::TessEvaluation));
+                   rendererTessEvaluationStage(tessellated, lighting, material, {kTextures}), ShaderStage::TessEvaluation));
     add(checkStage(kGBufferPass, "G-buffer fragment",
-                   rendererGBufferStage(surface, material, layout, kTextures, &displacement, true), ShaderStage::Fragment));
+                   rendererGBufferStage(surface, material, layout, {kTextures}, &displacement, true), ShaderStage::Fragment));
     add(checkStage(kGBufferPass, "G-buffer fragment without textures", rendererGBufferStage(surface, material, layout),
                    ShaderStage::Fragment));
     expectAllBindings(kGBufferPass, declared);
@@ -261,7 +264,7 @@ TEST_F(StageAbi, LightingPassAgreesWithTheContract) {
     const MaterialLayout material = materialLayout(surface, lighting);
     const GBufferLayout layout = gbufferLayout(gbufferGlobals(lighting), material.extras.stride);
     expectAllBindings(kLightingPass, checkStage(kLightingPass, "lighting",
-                                                rendererLightingStage(lighting, material, layout, {&point, &spot}, kTextures),
+                                                rendererLightingStage(lighting, material, layout, {&point, &spot}, {kTextures}),
                                                 ShaderStage::Compute));
 }
 
@@ -269,9 +272,9 @@ TEST_F(StageAbi, ScreenPassesAgreeWithTheContract) {
     const EmittedShader fog = emit("fog.sl", EmitMode::NoDerivatives);
     const EmittedShader background = emit("background.sl", EmitMode::NoDerivatives);
     const GBufferLayout layout = gbufferLayout({"P", "N"}, 0);
-    expectAllBindings(kAtmospherePass, checkStage(kAtmospherePass, "atmosphere", rendererVolumeStage(fog, layout, kTextures),
+    expectAllBindings(kAtmospherePass, checkStage(kAtmospherePass, "atmosphere", rendererVolumeStage(fog, layout, {kTextures}),
                                                   ShaderStage::Compute));
-    expectAllBindings(kImagerPass, checkStage(kImagerPass, "imager", rendererImagerStage(background, kTextures),
+    expectAllBindings(kImagerPass, checkStage(kImagerPass, "imager", rendererImagerStage(background, {kTextures}),
                                               ShaderStage::Compute));
 }
 

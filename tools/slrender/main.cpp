@@ -28,7 +28,8 @@ void printStats(const shadetree::render::RenderStats& s, int frame) {
     for (const std::string& f : s.gbufferFields) std::printf(" %s", f.c_str());
     std::printf("\n  pipelines: %d graphics, %d compute (%d made, %d kept from earlier frames)\n", s.graphicsPipelines,
                 s.computePipelines, s.pipelinesMade, s.pipelinesKept);
-    std::printf("  meshes: %d tessellated, %d kept from earlier frames\n", s.meshesMade, s.meshesKept);
+    std::printf("  meshes: %d tessellated, %d kept from earlier frames, %d out of sight\n", s.meshesMade, s.meshesKept,
+                s.meshesCulled);
     std::printf("  buffers: %d made, %d kept from the frame before\n", s.buffersMade, s.buffersKept);
     std::printf("  depth layers: %d\n", s.layers);
     std::printf("  buckets: %d of %dx%d samples\n", s.buckets, s.bucketWidth, s.bucketHeight);
