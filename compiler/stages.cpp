@@ -23,6 +23,18 @@ float rsl_lightNonDiffuse(int light);
 float rsl_lightNonSpecular(int light);
 int rsl_currentLight = -1;
 vec4 rsl_uvGrad = vec4(0.0);  // (du/dx, du/dy, dv/dx, dv/dy) in stages with derivatives
+// Screen derivatives over a shading point's step: rsl_footprint samples; texture lookups
+// scale theirs by rsl_textureFootprint more (docs/abi.md).
+float rsl_footprint = 1.0;
+float rsl_textureFootprint = 1.0;
+#ifdef RSL_HAS_DERIVATIVES
+float rsl_dx(float x) { return rsl_footprint * dFdx(x); }
+vec2 rsl_dx(vec2 x) { return rsl_footprint * dFdx(x); }
+vec3 rsl_dx(vec3 x) { return rsl_footprint * dFdx(x); }
+float rsl_dy(float x) { return rsl_footprint * dFdy(x); }
+vec2 rsl_dy(vec2 x) { return rsl_footprint * dFdy(x); }
+vec3 rsl_dy(vec3 x) { return rsl_footprint * dFdy(x); }
+#endif
 )";
 
 // The default harness's definitions: identity spaces, one distant white
@@ -295,7 +307,7 @@ std::string recordMain(const EmittedShader& m, const AssembledStage& st, const s
         // Derivatives are taken against u and v (docs/abi.md).
         bool hasU = std::find(m.globals.begin(), m.globals.end(), "u") != m.globals.end();
         bool hasV = std::find(m.globals.begin(), m.globals.end(), "v") != m.globals.end();
-        if (hasU && hasV) s += "    rsl_uvGrad = vec4(dFdx(g.u), dFdy(g.u), dFdx(g.v), dFdy(g.v));\n";
+        if (hasU && hasV) s += "    rsl_uvGrad = vec4(rsl_dx(g.u), rsl_dy(g.u), rsl_dx(g.v), rsl_dy(g.v));\n";
     }
     s += "    " + P + "shade(g, p);\n";
     for (const RecordField& f : st.outputs) {

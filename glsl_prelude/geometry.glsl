@@ -182,7 +182,7 @@ float rslgeometry_areaFromScreen(vec3 Px, vec3 Py, vec4 uvGrad, float du, float 
 float rsl_area_f_p(vec3 P, float du, float dv)
 {
 #ifdef RSL_HAS_DERIVATIVES
-    return rslgeometry_areaFromScreen(dFdx(P), dFdy(P), rsl_uvGrad, du, dv);
+    return rslgeometry_areaFromScreen(rsl_dx(P), rsl_dy(P), rsl_uvGrad, du, dv);
 #else
     return 0.0;
 #endif
@@ -202,7 +202,7 @@ vec3 rslgeometry_normalFromScreen(vec3 Px, vec3 Py, vec4 uvGrad)
 vec3 rsl_calculatenormal_n_p(vec3 P)
 {
 #ifdef RSL_HAS_DERIVATIVES
-    return rslgeometry_normalFromScreen(dFdx(P), dFdy(P), rsl_uvGrad);
+    return rslgeometry_normalFromScreen(rsl_dx(P), rsl_dy(P), rsl_uvGrad);
 #else
     return vec3(0.0);
 #endif

@@ -285,7 +285,7 @@ vec3 rslmath_derivFromScreen3(vec3 nx, vec3 ny, float dx, float dy, vec4 uvGrad)
 float rsl_Du_f_f(float p)
 {
 #ifdef RSL_HAS_DERIVATIVES
-    return rslmath_duFromScreen(dFdx(p), dFdy(p), rsl_uvGrad);
+    return rslmath_duFromScreen(rsl_dx(p), rsl_dy(p), rsl_uvGrad);
 #else
     return 0.0;
 #endif
@@ -296,7 +296,7 @@ float rsl_Du_f_f(float p)
 vec3 rslmath_du3(vec3 p)
 {
 #ifdef RSL_HAS_DERIVATIVES
-    return rslmath_duFromScreen3(dFdx(p), dFdy(p), rsl_uvGrad);
+    return rslmath_duFromScreen3(rsl_dx(p), rsl_dy(p), rsl_uvGrad);
 #else
     return vec3(0.0);
 #endif
@@ -320,7 +320,7 @@ vec3 rsl_Du_n_n(vec3 p) { return rslmath_du3(p); }
 float rsl_Dv_f_f(float p)
 {
 #ifdef RSL_HAS_DERIVATIVES
-    return rslmath_dvFromScreen(dFdx(p), dFdy(p), rsl_uvGrad);
+    return rslmath_dvFromScreen(rsl_dx(p), rsl_dy(p), rsl_uvGrad);
 #else
     return 0.0;
 #endif
@@ -331,7 +331,7 @@ float rsl_Dv_f_f(float p)
 vec3 rslmath_dv3(vec3 p)
 {
 #ifdef RSL_HAS_DERIVATIVES
-    return rslmath_dvFromScreen3(dFdx(p), dFdy(p), rsl_uvGrad);
+    return rslmath_dvFromScreen3(rsl_dx(p), rsl_dy(p), rsl_uvGrad);
 #else
     return vec3(0.0);
 #endif
@@ -355,7 +355,7 @@ vec3 rsl_Dv_n_n(vec3 p) { return rslmath_dv3(p); }
 float rsl_Deriv_f_ff(float num, float den)
 {
 #ifdef RSL_HAS_DERIVATIVES
-    return rslmath_derivFromScreen(dFdx(num), dFdy(num), dFdx(den), dFdy(den), rsl_uvGrad);
+    return rslmath_derivFromScreen(rsl_dx(num), rsl_dy(num), rsl_dx(den), rsl_dy(den), rsl_uvGrad);
 #else
     return 0.0;
 #endif
@@ -366,7 +366,7 @@ float rsl_Deriv_f_ff(float num, float den)
 vec3 rslmath_deriv3(vec3 num, float den)
 {
 #ifdef RSL_HAS_DERIVATIVES
-    return rslmath_derivFromScreen3(dFdx(num), dFdy(num), dFdx(den), dFdy(den), rsl_uvGrad);
+    return rslmath_derivFromScreen3(rsl_dx(num), rsl_dy(num), rsl_dx(den), rsl_dy(den), rsl_uvGrad);
 #else
     return vec3(0.0);
 #endif
@@ -458,7 +458,7 @@ float rslmath_filterstepRange(float edge, float lo, float hi, int filterName)
 float rsl_filterstep_f_ffk(float edge, float s1, rsl_filterstepOptions o)
 {
 #ifdef RSL_HAS_DERIVATIVES
-    float w = o.width * (abs(dFdx(s1)) + abs(dFdy(s1)));
+    float w = o.width * (abs(rsl_dx(s1)) + abs(rsl_dy(s1)));
 #else
     float w = 0.0;
 #endif

@@ -34,7 +34,7 @@ vec4 rsltexture_lookup(int name, int channel, float s, float t, rsl_textureOptio
 {
     vec2 st = vec2(s, t);
 #ifdef RSL_HAS_DERIVATIVES
-    vec2 dx = dFdx(st), dy = dFdy(st);
+    vec2 dx = rsl_dx(st) * rsl_textureFootprint, dy = rsl_dy(st) * rsl_textureFootprint;
 #else
     vec2 dx = vec2(0.0), dy = vec2(0.0);
 #endif
@@ -115,7 +115,7 @@ vec4 rsltexture_environment(int name, int channel, vec3 R, vec3 dRdx, vec3 dRdy,
 vec4 rsltexture_environment1(int name, int channel, vec3 R, rsl_textureOptions o)
 {
 #ifdef RSL_HAS_DERIVATIVES
-    return rsltexture_environment(name, channel, R, dFdx(R), dFdy(R), o);
+    return rsltexture_environment(name, channel, R, rsl_dx(R) * rsl_textureFootprint, rsl_dy(R) * rsl_textureFootprint, o);
 #else
     return rsltexture_environment(name, channel, R, vec3(0.0), vec3(0.0), o);
 #endif
@@ -158,7 +158,7 @@ float rsl_shadow_f_spk(int name, int channel, vec3 P, rsl_textureOptions o)
 {
 #ifdef RSL_HAS_DERIVATIVES
     vec3 w = vec3(0.5 * (o.swidth + o.twidth));  // "width" scales the footprint, as environment's
-    return rsl_shadowSample(name, P, dFdx(P) * w, dFdy(P) * w, o);
+    return rsl_shadowSample(name, P, rsl_dx(P) * (w * rsl_textureFootprint), rsl_dy(P) * (w * rsl_textureFootprint), o);
 #else
     return rsl_shadowSample(name, P, vec3(0.0), vec3(0.0), o);
 #endif

@@ -476,7 +476,11 @@ std::string recordGeometry(const MaterialLayout& material, bool derivatives) {
     std::string s = "    vec3 rsl_P = " + v3("P") + ", rsl_N = " + v3("N") + ", rsl_Ng = " + v3("Ng") + ";\n";
     if (derivatives) {
         s += "    float rsl_u = " + attr(material.vertex.find("u")->offset) + ", rsl_v = " + attr(material.vertex.find("v")->offset) + ";\n";
-        s += "    rsl_uvGrad = vec4(dFdx(rsl_u), dFdy(rsl_u), dFdx(rsl_v), dFdy(rsl_v));\n";
+        // Derivatives span a shading point's step, sqrt(ShadingRate) pixels, and at least a
+        // sample; texture lookups half of it (docs/renderer.md says why).
+        s += "    rsl_footprint = max(1.0, 1.0 / rsl_push.tessellationScale);\n"
+             "    rsl_textureFootprint = max(1.0, 0.5 / rsl_push.tessellationScale) / rsl_footprint;\n";
+        s += "    rsl_uvGrad = vec4(rsl_dx(rsl_u), rsl_dy(rsl_u), rsl_dx(rsl_v), rsl_dy(rsl_v));\n";
         s += "    float rsl_du = abs(rsl_uvGrad.x) + abs(rsl_uvGrad.y), rsl_dv = abs(rsl_uvGrad.z) + abs(rsl_uvGrad.w);\n";
     }
     return s;

@@ -79,9 +79,10 @@ THRESHOLDS = {
 }
 # patterns: the aachecker half (left) is exact per the README; the noisy
 # half depends on cellnoise, which the RISpec leaves open, so it is compared
-# by its mean colour only. Left half PSNR measured 44.27 dB (Aqsis Q1 over
-# the whole image 40.08).
-PATTERNS_LEFT_PSNR = 42.0
+# by its mean colour only. Left half PSNR measured 42.43 dB (Aqsis's own Q1
+# left half 39.60; ours was 44.93 while filterstep's width spanned one sample,
+# not the shading rate's step, and the far checks aliased more than Aqsis's).
+PATTERNS_LEFT_PSNR = 41.5
 PATTERNS_RIGHT_MEAN = 0.05  # largest difference of the mean sRGB colour per channel
 
 

@@ -267,6 +267,78 @@ WorldEnd
         self.assertEqual(max(p[3] for p in alone), 0.0)
         self.assertGreater(max(p[3] for p in beside), 0.5)  # the sphere across the edge
 
+    FBM_BUMP = """displacement fbmbump(float Km = 0.04; float freq = 6; float octaves = 10)
+{
+    point Pshad = transform("shader", P) * freq;
+    float fw = sqrt(area(Pshad));
+    float sum = 0, amp = 1, i;
+    point pp = Pshad;
+    for (i = 0; i < octaves && fw < 0.5; i += 1) {
+        sum += amp * (2 * noise(pp) - 1);
+        amp *= 0.5;
+        pp *= 2;
+        fw *= 2;
+    }
+    P += Km * sum * normalize(N);
+    N = calculatenormal(P);
+}
+"""
+
+    def footprint_scene(self, name, samples, displacement, surface):
+        return """Option "searchpath" "string shader" [".:&"]
+Display "%s.exr" "exr" "rgba"
+Quantize "rgba" 0 0 0 0
+Format 160 120 1
+PixelSamples %d %d
+ShadingRate 1
+Projection "perspective" "fov" [30]
+Translate 0 0 5
+WorldBegin
+  LightSource "distantlight" 1 "from" [-1 1 -1] "to" [0 0 0]
+  LightSource "ambientlight" 2 "intensity" [0.05]
+  Attribute "displacementbound" "float sphere" [0.1]
+  %s
+  Surface "%s"
+  Sphere 1 -1 1 360
+WorldEnd
+""" % (name, samples, samples, displacement, surface)
+
+    def test_filter_widths_follow_the_shading_rate_not_the_pixel_samples(self):
+        # du, dv, area and filter widths (RISpec's |Du(s) du| + |Dv(s) dv|) span a shading point's step (sqrt(ShadingRate) pixels), as
+        # on a REYES grid, whatever PixelSamples is: at ShadingRate 1 they are the same at 2x2
+        # and 8x8 samples. (They followed the samples: 4 times smaller at 8x8.)
+        self.write("widths.sl", "surface widths() { float fw = abs(Du(s) * du) + abs(Dv(s) * dv);\n"
+                   "  Ci = color(du * 40, fw * 40, sqrt(area(P)) * 20); Oi = 1; }\n")
+        means = []
+        for samples in (2, 8):
+            name = "widths%d" % samples
+            self.write(name + ".rib", self.footprint_scene(name, samples, "", "widths"))
+            r = self.run_slrender(name + ".rib")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            inside = [p for p in self.pixels(name + ".exr") if p[3] > 0.999]
+            means.append([sum(p[c] for p in inside) / len(inside) for c in range(3)])
+        for c, what in enumerate(("du", "filter width of s", "area(P)")):
+            self.assertGreater(means[0][c], 0.02, what)
+            self.assertAlmostEqual(means[1][c] / means[0][c], 1.0, delta=0.05, msg=what)
+
+    def test_bump_detail_does_not_sharpen_with_more_pixel_samples(self):
+        # Dents from fBm whose octaves stop at the filter width (Advanced RenderMan's way): at 8x8
+        # samples they look as at 2x2, as in Aqsis (its own 2x2 and 8x8 images of this scene
+        # differ by FLIP 0.008). Ours differ by 0.020; with the footprint one sample wide, 8x8
+        # added finer, harsher octaves and they differed by 0.044. (Against Aqsis's 8x8 image,
+        # with plastic: 0.033, was 0.051; our noise() is not Aqsis's, so the two never match
+        # closely.)
+        self.write("fbmbump.sl", self.FBM_BUMP)
+        for samples in (2, 8):
+            name = "bump%d" % samples
+            self.write(name + ".rib", self.footprint_scene(name, samples, 'Displacement "fbmbump"', "matte"))
+            r = self.run_slrender(name + ".rib")
+            self.assertEqual(r.returncode, 0, r.stderr)
+        sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+        import imagecompare
+        flip_mean, _ = imagecompare.metrics(os.path.join(self.dir, "bump8.exr"), os.path.join(self.dir, "bump2.exr"))
+        self.assertLess(flip_mean, 0.022)
+
     def test_malformed_rib_is_a_located_error_and_writes_nothing(self):
         self.write("bad.rib", SCENE.format(surface="plastic").replace("Sphere 1 -1 1 360", 'Sphere 1 -1 "one" 360'))
         r = self.run_slrender("bad.rib")

@@ -29,6 +29,7 @@
 #include "compiler/glsl_abi.h"
 #include "compiler/prelude.h"
 #include "compiler/spirv.h"
+#include "compiler/stages.h"
 #include "prelude_kernel.h"
 #include "tests/support/geometry_reference.h"
 #include "vk_test_support.h"
@@ -888,10 +889,9 @@ TEST_F(GeometryGlsl, AreaAndCalculatenormal) {
 }
 
 // With RSL_HAS_DERIVATIVES (fragment stages) the public area and
-// calculatenormal use dFdx/dFdy and rsl_uvGrad: that path must compile.
+// calculatenormal use the hooks' rsl_dx/rsl_dy and rsl_uvGrad: that path must compile.
 TEST(GeometryGlslCompile, DerivativeFormsCompileInAFragmentStage) {
-    std::string glsl = "#version 450\n#define RSL_HAS_DERIVATIVES 1\n" + sl::glslAbiPrologue() +
-                       "vec4 rsl_uvGrad = vec4(1.0, 0.0, 0.0, 1.0);\n"
+    std::string glsl = "#version 450\n#define RSL_HAS_DERIVATIVES 1\n" + sl::glslAbiPrologue() + sl::stageHookPrototypes() +
                        "layout(location = 0) in vec3 P;\nlayout(location = 0) out vec4 color;\n" +
                        sl::preludeFunctions(BuiltinFamily::Geometry, {"rsl_area_f_p", "rsl_calculatenormal_n_p"}) +
                        "void main() { color = vec4(rsl_calculatenormal_n_p(P), rsl_area_f_p(P, 0.1, 0.2)); }\n";

@@ -321,16 +321,17 @@ TEST_F(MathGlsl, MinMaxClampMix) { runGroup(device, kMinMaxNames); }
 // Derivatives. A compute kernel has no dFdx, so (1) the public functions,
 // without RSL_HAS_DERIVATIVES, must be 0; (2) the chain-rule helpers are
 // tested with given gradients; (3) the public functions with
-// RSL_HAS_DERIVATIVES are compiled against a stand-in dFdx/dFdy (a macro:
-// the value times a per-invocation factor), which checks that they pass
-// the right screen derivatives and rsl_uvGrad to the helpers.
+// RSL_HAS_DERIVATIVES are compiled against a stand-in for the hooks' screen
+// derivatives rsl_dx/rsl_dy (a macro: the value times a per-invocation
+// factor), which checks that they pass the right screen derivatives and
+// rsl_uvGrad to the helpers.
 
 const char* kMockDerivatives =
     "#define RSL_HAS_DERIVATIVES\n"
     "vec4 rsl_uvGrad;\n"
     "vec2 rsltest_k;\n"
-    "#define dFdx(e) ((e) * rsltest_k.x)\n"
-    "#define dFdy(e) ((e) * rsltest_k.y)\n";
+    "#define rsl_dx(e) ((e) * rsltest_k.x)\n"
+    "#define rsl_dy(e) ((e) * rsltest_k.y)\n";
 
 const std::vector<const char*> kDerivNames = {"Du", "Dv", "Deriv"};
 

@@ -31,6 +31,7 @@
 #include "compiler/glsl_abi.h"
 #include "compiler/prelude.h"
 #include "compiler/spirv.h"
+#include "compiler/stages.h"
 #include "prelude_kernel.h"
 #include "vk_test_support.h"
 
@@ -440,7 +441,7 @@ TEST_F(TextureGlsl, BumpSlopeOfAnAnalyticHeightField) {
 TEST(TextureGlslCompile, DerivativeFormsCompileInAFragmentStage) {
     std::vector<std::string> items;
     for (const sl::PreludeItem& item : sl::preludeItems(BuiltinFamily::Texture)) items.push_back(item.name);
-    std::string glsl = "#version 450\n#define RSL_HAS_DERIVATIVES 1\n" + sl::glslAbiPrologue() +
+    std::string glsl = "#version 450\n#define RSL_HAS_DERIVATIVES 1\n" + sl::glslAbiPrologue() + sl::stageHookPrototypes() +
                        "layout(location = 0) in vec3 P;\nlayout(location = 0) out vec4 color;\n" +
                        sl::preludeFunctions(BuiltinFamily::Texture, items) + kHooks +
                        "void main() { rsl_textureOptions o = " + options("1.0", "1.0") + ";\n"
