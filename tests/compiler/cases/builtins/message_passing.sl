@@ -1,4 +1,12 @@
 // Message passing and information: the surface asks displacement, atmosphere, lights and the renderer.
+// check-glsl: if ((rsl_displacement({{[0-9]+}}, v_amount) == 1.0))
+// check-glsl: if ((rsl_atmosphere({{[0-9]+}}, v_fogdensity) == 0.0))
+// check-glsl: rsl_attribute({{[0-9]+}}, v_name);
+// check-glsl: rsl_rendererinfo({{[0-9]+}}, v_name);
+// check-glsl: int v_me = {{[0-9]+}};
+// check-glsl: int v_disp = rsl_shadername({{[0-9]+}});
+// check-glsl: for (int rsl_light0 = 0; rsl_light0 < rsl_lightCount(); ++rsl_light0)
+// check-glsl: if (((rsl_lightsource({{[0-9]+}}, v_nondiffuse) == 0.0) || (v_nondiffuse == 0.0)))
 surface message_passing()
 {
     float amount = 0, fogdensity = 0, res[2], nondiffuse = 0;

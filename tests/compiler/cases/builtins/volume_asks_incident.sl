@@ -1,4 +1,7 @@
 // Interior and exterior volume shaders ask the volumes on either side with incident() and opposite().
+// check-glsl: rsl_incident([[ABSORPTION:[0-9]+]], v_absorb);
+// check-glsl: rsl_opposite([[ABSORPTION]], v_other);
+// check-glsl: (volume_asks_incident_g_Ci *= ((vec3(1.0) - v_absorb) - v_other));
 volume volume_asks_incident()
 {
     color absorb = 0, other = 0;

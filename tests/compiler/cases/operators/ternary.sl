@@ -1,4 +1,21 @@
 // c ? a : b; the branches meet at the wider type (a float promotes, point-likes mix).
+// check-dot: [label="color d"
+// check-dot: [label="? :"
+// check-dot-next: [label=">"
+// check-dot-next: [label="s"
+// check-dot-next: [label="0.5"
+// check-dot-next: [label="color (...)"
+// check-dot: [label="? :"
+// check-dot-next: [label=">"
+// check-dot-next: [label="t"
+// check-dot-next: [label="0.5"
+// check-dot-next: [label="Cs"
+// check-dot-next: [label="color (...)"
+// check-glsl: float v_f = ((ternary_g_s > 0.5) ? 1.0 : 0.0);
+// check-glsl: vec3 v_c = ((ternary_g_t > 0.5) ? ternary_g_Cs : vec3(0.5));
+// check-glsl: vec3 v_v = ((ternary_g_u > 0.5) ? ternary_g_N : vec3(0.0, 1.0, 0.0));
+// check-glsl: vec3 v_p = ((ternary_g_s > 0.0) ? ternary_g_P : v_v);
+// check-glsl: vec3 v_d = ((ternary_g_Cs * ((ternary_g_s > 0.5) ? vec3(0.0, 0.0, 1.0) : ternary_g_Cs)) + (ternary_g_Os * ((ternary_g_t > 0.5) ? ternary_g_Cs : vec3(1.0, 0.0, 0.0))));
 surface ternary(float Kd = 0.5)
 {
     float f = s > 0.5 ? 1 : 0;

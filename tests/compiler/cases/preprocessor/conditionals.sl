@@ -1,4 +1,5 @@
 // #if, #ifdef, #ifndef, #elif, #else and defined() choose the text that is compiled.
+// check-glsl: (conditionals_g_Ci = rsl_noise_c_p((conditionals_g_P * vec3(4.0))));
 #define QUALITY 2
 #define USE_NOISE
 

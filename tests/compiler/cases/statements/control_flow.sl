@@ -1,4 +1,29 @@
 // if/else, while, for, blocks, the empty statement and return in a shader.
+// check-glsl: if ((control_flow_g_s > 0.5))
+// check-glsl: (v_acc = 1.0);
+// check-glsl: else
+// check-glsl: if ((control_flow_g_t > 0.5))
+// check-glsl: (v_acc = 2.0);
+// check-glsl: else
+// check-glsl: (v_acc = 3.0);
+// check-glsl: while ((v_i < control_flow_p_n))
+// check-glsl-next: {
+// check-glsl: (v_acc += v_i);
+// check-glsl: (v_i += 1.0);
+// check-glsl: for (; (v_i < control_flow_p_n); (v_i += 1.0))
+// check-glsl-next: {
+// check-glsl-next: }
+// check-glsl: for (; true; )
+// check-glsl: if ((v_acc > 10.0))
+// check-glsl-next: {
+// check-glsl-next: break;
+// check-glsl: float v_local = v_acc;
+// check-glsl: (control_flow_g_Ci = vec3(v_local));
+// check-glsl: if ((v_acc < 0.0))
+// check-glsl-next: {
+// check-glsl: return;
+// check-glsl-next: }
+// check-glsl: (control_flow_g_Oi = vec3(1.0));
 surface control_flow(float n = 4)
 {
     float i = 0, acc = 0;

@@ -1,4 +1,23 @@
 // point, vector and normal casts name a coordinate system: the standard ones or a user one.
+// check-glsl: const int rsl_str_current = [[CURRENT:[0-9]+]];
+// check-glsl-next: const int rsl_str_camera = [[CAMERA:[0-9]+]];
+// check-glsl-next: const int rsl_str_object = [[OBJECT:[0-9]+]];
+// check-glsl-next: const int rsl_str_shader = [[SHADER:[0-9]+]];
+// check-glsl-next: const int rsl_str_world = [[WORLD:[0-9]+]];
+// check-glsl-next: const int rsl_str_screen = [[SCREEN:[0-9]+]];
+// check-glsl-next: const int rsl_str_raster = [[RASTER:[0-9]+]];
+// check-glsl-next: const int rsl_str_NDC = [[NDC:[0-9]+]];
+// check-glsl: vec3 v_a = rsl_transform_p_ssp([[CURRENT]], rsl_str_current, vec3(0.0, 0.0, 0.0));
+// check-glsl: vec3 v_b = rsl_transform_p_ssp([[OBJECT]], rsl_str_current, vec3(1.0, 0.0, 0.0));
+// check-glsl: vec3 v_c = rsl_transform_p_ssp([[SHADER]], rsl_str_current, vec3(0.0, 1.0, 0.0));
+// check-glsl: vec3 v_d = rsl_transform_p_ssp([[WORLD]], rsl_str_current, vec3(0.0, 0.0, 1.0));
+// check-glsl: vec3 v_e = rsl_transform_p_ssp([[CAMERA]], rsl_str_current, vec3(1.0, 1.0, 0.0));
+// check-glsl: vec3 v_f = rsl_transform_p_ssp([[SCREEN]], rsl_str_current, vec3(0.0, 1.0, 1.0));
+// check-glsl: vec3 v_g = rsl_transform_p_ssp([[RASTER]], rsl_str_current, vec3(1.0, 0.0, 1.0));
+// check-glsl: vec3 v_h = rsl_transform_p_ssp([[NDC]], rsl_str_current, vec3(0.5, 0.5, 0.0));
+// check-glsl: vec3 v_k = rsl_transform_p_ssp({{[0-9]+}}, rsl_str_current, vec3(1.0, 1.0, 1.0));
+// check-glsl: vec3 v_v = rsl_vtransform_v_ssv([[WORLD]], rsl_str_current, vec3(0.0, 1.0, 0.0));
+// check-glsl: vec3 v_n = rsl_ntransform_n_ssn([[OBJECT]], rsl_str_current, vec3(0.0, 0.0, 1.0));
 surface coordinate_spaces()
 {
     point a = point "current" (0, 0, 0);

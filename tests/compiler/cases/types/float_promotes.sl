@@ -1,4 +1,23 @@
 // One float promotes to any triple (and to a matrix, as f times the identity).
+// check-dot: [label="color c"
+// check-dot-next: [label="float -> color"
+// check-dot: [label="point p"
+// check-dot-next: [label="float -> point"
+// check-dot: [label="vector v"
+// check-dot-next: [label="float -> vector"
+// check-dot: [label="normal n"
+// check-dot-next: [label="float -> normal"
+// check-dot: [label="matrix m"
+// check-dot-next: [label="float -> matrix"
+// check-glsl: vec3 v_c = vec3(0.5);
+// check-glsl: vec3 v_p = vec3(1.0);
+// check-glsl: vec3 v_v = vec3(2.0);
+// check-glsl: vec3 v_n = vec3(3.0);
+// check-glsl: mat4 v_m = mat4(1.0);
+// check-glsl: (v_c = ((v_c * vec3(2.0)) + vec3(1.0)));
+// check-glsl: (v_p = (float_promotes_g_P + vec3(1.0)));
+// check-glsl: (v_v = (v_v / vec3(2.0)));
+// check-glsl: float_promotes_f_tint(vec3(0.25))
 color tint(color c)
 {
     return c;
