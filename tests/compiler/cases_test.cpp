@@ -11,39 +11,47 @@
 // name of an include is relative to the case's folder. These are the front
 // end's diagnostics (sl2glsl --check); the back end's are not compared.
 //
-// What a case produces is checked in the manner of LLVM's FileCheck, over
-// the GLSL of every stage (sl2glsl's NAME.STAGE.glsl files, in the order it
-// writes them: NAME.frag.glsl, the G-buffer stage, first for a surface) or
-// over the shade tree (sl2glsl --dot):
+// What a case produces is checked by LLVM's FileCheck (Debian's
+// llvm-14-tools), run on the case file with the prefix check-glsl over the
+// GLSL of every stage (sl2glsl's NAME.STAGE.glsl files, one after another in
+// the order it writes them: NAME.frag.glsl, the G-buffer stage, first for a
+// surface), and with the prefix check-dot over the shade tree (sl2glsl --dot):
 //
 //   // check-glsl: float v_f = rsl_noise_f_p(     found after the previous check's match
-//   // check-glsl-next: return v_f;               found on the line after the previous match
-//   // check-glsl-dag: ...                        a run of -dag checks matches in any order
-//   // check-glsl-not: rsl_noise_c_p(             not found between its neighbours' matches
-//   // check-dot: [label="normal -> point"        the same kinds, over the --dot graph
+//   // check-glsl-NEXT: return v_f;               found on the line after the previous match
+//   // check-glsl-DAG: ...                        a run of -DAG checks matches in any order
+//   // check-glsl-NOT: rsl_noise_c_p(             not found between its neighbours' matches
+//   // check-dot: [label="normal -> point"        the same, over the --dot graph
 //
-// A pattern is literal text, except that {{regex}} is an ECMAScript regex
-// (`{{$}}`: the end of a line), [[NAME:regex]] is one whose match NAME names,
-// and [[NAME]] is the text NAME matched earlier in the same output (the
-// regexes use (?:...), not groups). A run of spaces matches any run of
-// spaces and tabs. Each stage holds the prelude functions its module calls,
-// so a pattern names the shader's own code (`v_f = rsl_noise_f_p(`), not a
-// bare prelude function. Statements are separated by #line directives, so
-// -next suits declarations and braces more than statements. Derivative-site
-// numbers and the _N suffixes of overloaded functions follow the order in
-// which the emitter meets the calls, which differs between host compilers:
-// match them with {{[0-9]+}} or [[NAME:...]]. A case with checks must
-// compile, and the back end must report no error.
+// The patterns are FileCheck's (https://llvm.org/docs/CommandGuide/FileCheck.html):
+// literal text, except that {{regex}} is a POSIX extended regex (`{{$}}`: the
+// end of a line; no \w or \d), [[NAME:regex]] one whose match NAME names, and
+// [[NAME]] the text NAME matched earlier in the same output; a literal `[[` or
+// `{{` is written {{\[\[}} or {{\{\{}}. A run of spaces and tabs matches any
+// such run. The suffixes are upper case: this test fails on a line that looks
+// like a check but which FileCheck would skip (`check-glsl-next:`).
+// Each stage holds the prelude functions its module calls, so a pattern names
+// the shader's own code (`v_f = rsl_noise_f_p(`), not a bare prelude function.
+// Statements are separated by #line directives, so -NEXT suits declarations
+// and braces more than statements. Derivative-site numbers and the _N
+// suffixes of overloaded functions follow the order in which the emitter meets
+// the calls, which differs between host compilers: match them with
+// {{[0-9]+}} or [[NAME:...]]. A case with checks must compile, and the back
+// end must report no error. FileCheck's path comes from CMake
+// (SHADETREE_FILECHECK).
 //
 // Every case must state what it proves: a case with no `expect:` line fails
 // unless it has a check.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <array>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <map>
-#include <optional>
 #include <regex>
 #include <sstream>
 
@@ -70,19 +78,12 @@ std::vector<std::string> caseFiles() {
     return files;
 }
 
-enum class CheckKind { Plain, Next, Dag, Not };
-
-struct Check {
-    CheckKind kind = CheckKind::Plain;
-    std::string pattern;
-    int line = 0;  // of the case file, for the failure message
-};
-
 struct Expectations {
     std::vector<std::string> diagnostics;  // "error path:line:col: message"
     std::vector<std::string> texts;
     std::vector<std::string> args;
-    std::vector<Check> glslChecks, dotChecks;
+    int glslChecks = 0, dotChecks = 0;  // FileCheck's lines with each prefix
+    std::vector<std::string> misspelled;  // "line N: ..." of check lines FileCheck would not read
 };
 
 Expectations readExpectations(const fs::path& file) {
@@ -92,7 +93,10 @@ Expectations readExpectations(const fs::path& file) {
     std::regex expect(R"(//\s*expect:\s*(error|warning|note)\s+(?:([^\s:]+):)?(\d+):(\d+):\s*(.*\S)\s*$)");
     std::regex text(R"(//\s*expect-text:\s*(.*\S)\s*$)");
     std::regex args(R"(//\s*args:\s*(.*\S)\s*$)");
-    std::regex check(R"(//\s*check-(glsl|dot)(-next|-dag|-not)?:\s*(.*\S)\s*$)");
+    // A directive FileCheck reads, and what looks like one (it skips a
+    // suffix it does not know, or a lower-case one, without a word).
+    std::regex check(R"(check-(glsl|dot)(-NEXT|-SAME|-DAG|-NOT|-EMPTY|-LABEL|-COUNT-[0-9]+)?:)");
+    std::regex nearCheck(R"(check-(glsl|dot)[-\w]*:)", std::regex::icase);
     std::smatch m;
     for (int number = 1; std::getline(in, line); ++number) {
         if (std::regex_search(line, m, expect)) {
@@ -106,10 +110,9 @@ Expectations readExpectations(const fs::path& file) {
             std::istringstream words(m[1].str());
             for (std::string w; words >> w;) e.args.push_back(w);
         } else if (std::regex_search(line, m, check)) {
-            static const std::map<std::string, CheckKind> kinds = {
-                {"", CheckKind::Plain}, {"-next", CheckKind::Next}, {"-dag", CheckKind::Dag}, {"-not", CheckKind::Not}};
-            CheckKind kind = kinds.at(m[2].str());
-            (m[1] == "glsl" ? e.glslChecks : e.dotChecks).push_back({kind, m[3].str(), number});
+            ++(m[1] == "glsl" ? e.glslChecks : e.dotChecks);
+        } else if (std::regex_search(line, m, nearCheck)) {
+            e.misspelled.push_back("line " + std::to_string(number) + ": " + line);
         }
     }
     return e;
@@ -141,151 +144,37 @@ sl::FrontEndOptions frontEndOptions(const fs::path& file, const std::vector<std:
 
 // ---------------------------------------------------------------- checks
 
-std::string literalRegex(const std::string& text) {
-    static const std::string special = R"(\^$.|?*+()[]{})";
-    std::string re;
-    for (char c : text) {
-        if (special.find(c) != std::string::npos) re += '\\';
-        re += c;
-    }
-    return re;
+// `text` as one word of a POSIX shell command line.
+std::string shellQuoted(const std::string& text) {
+    std::string q = "'";
+    for (char c : text) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
 }
 
-// [[NAME:regex]] as a group that defines NAME (its name appended to
-// `groups`), or [[NAME]] as the text NAME matched.
-std::string variableRegex(const std::string& inside, const std::map<std::string, std::string>& vars,
-                          std::vector<std::string>* groups) {
-    size_t colon = inside.find(':');
-    if (colon != std::string::npos) {
-        groups->push_back(inside.substr(0, colon));
-        return "(" + inside.substr(colon + 1) + ")";
+// Runs LLVM's FileCheck with the case's `prefix` lines over `output`, which
+// it reads from a temporary file named after the case: "" when they pass,
+// else what FileCheck says.
+std::string fileCheck(const fs::path& caseFile, const std::string& prefix, const std::string& output) {
+    std::string name = fs::relative(caseFile, kCases).replace_extension().string();
+    std::replace(name.begin(), name.end(), '/', '_');
+    const fs::path input = fs::temp_directory_path() /
+                           ("shadetree_cases_" + std::to_string(::getpid()) + "_" + name + "." + prefix);
+    if (!(std::ofstream(input, std::ios::binary) << output)) return "cannot write " + input.string();
+    const std::string command = shellQuoted(SHADETREE_FILECHECK) + " --check-prefix=" + prefix + " " +
+                                shellQuoted(caseFile.string()) + " --input-file " + shellQuoted(input.string()) +
+                                " 2>&1";
+    std::string said;
+    int status = -1;
+    if (FILE* p = popen(command.c_str(), "r")) {
+        std::array<char, 4096> buffer;
+        for (size_t n; (n = fread(buffer.data(), 1, buffer.size(), p)) > 0;) said.append(buffer.data(), n);
+        status = pclose(p);
     }
-    auto it = vars.find(inside);
-    if (it == vars.end()) throw std::invalid_argument("[[" + inside + "]] is used before it is defined");
-    return literalRegex(it->second);
-}
-
-// A check's pattern as an ECMAScript regex.
-std::string patternRegex(const std::string& pattern, const std::map<std::string, std::string>& vars,
-                         std::vector<std::string>* groups) {
-    std::string re;
-    size_t i = 0;
-    // The text from i + 2 to `close`; i moves past `close`.
-    auto enclosed = [&](const char* close) {
-        size_t end = pattern.find(close, i + 2);
-        if (end == std::string::npos) throw std::invalid_argument("'" + pattern.substr(i, 2) + "' is not closed");
-        std::string inside = pattern.substr(i + 2, end - i - 2);
-        i = end + 2;
-        return inside;
-    };
-    while (i < pattern.size()) {
-        if (pattern.compare(i, 2, "{{") == 0) {
-            re += "(?:" + enclosed("}}") + ")";
-        } else if (pattern.compare(i, 2, "[[") == 0) {
-            re += variableRegex(enclosed("]]"), vars, groups);
-        } else if (pattern[i] == ' ' || pattern[i] == '\t') {
-            i = std::min(pattern.find_first_not_of(" \t", i), pattern.size());
-            re += "[ \\t]+";
-        } else {
-            re += literalRegex(pattern.substr(i++, 1));
-        }
-    }
-    return re;
-}
-
-// FileCheck over one output: each check's match starts where the previous
-// one's ended; the [[NAME:...]] a match defines serve the checks after it.
-class CheckRunner {
-public:
-    CheckRunner(const std::string& output, std::string label) : output_(output), label_(std::move(label)) {}
-
-    // Why the first failing check failed, or "" when all pass.
-    std::string run(const std::vector<Check>& checks) {
-        size_t from = 0;
-        std::vector<const Check*> nots;  // the next match bounds where they must not match
-        for (size_t i = 0; i < checks.size(); ++i) {
-            if (checks[i].kind == CheckKind::Not) {
-                nots.push_back(&checks[i]);
-                continue;
-            }
-            // One check, or a run of -dag checks that all search from `from`.
-            size_t last = i;
-            while (checks[i].kind == CheckKind::Dag && last + 1 < checks.size() &&
-                   checks[last + 1].kind == CheckKind::Dag)
-                ++last;
-            size_t firstBegin = output_.size(), lastEnd = from;
-            for (size_t k = i; k <= last; ++k) {
-                std::pair<size_t, size_t> match;
-                if (std::string why = matchAfter(checks[k], from, &match); !why.empty()) return why;
-                firstBegin = std::min(firstBegin, match.first);
-                lastEnd = std::max(lastEnd, match.second);
-            }
-            if (std::string why = checkNots(nots, from, firstBegin); !why.empty()) return why;
-            nots.clear();
-            from = lastEnd;
-            i = last;
-        }
-        return checkNots(nots, from, output_.size());
-    }
-
-private:
-    // Where `check` first matches in [from, to): begin and end offsets.
-    std::optional<std::pair<size_t, size_t>> find(const Check& check, size_t from, size_t to) {
-        std::vector<std::string> groups;
-        std::regex re(patternRegex(check.pattern, vars_, &groups), std::regex::ECMAScript | std::regex::multiline);
-        std::smatch m;
-        if (!std::regex_search(output_.begin() + from, output_.begin() + to, m, re)) return std::nullopt;
-        for (size_t g = 0; g < groups.size(); ++g) vars_[groups[g]] = m[g + 1].str();
-        return std::pair{from + m.position(0), from + m.position(0) + m.length(0)};
-    }
-
-    // Matches `check` after `from` (on the next line, for -next): why it cannot, or "".
-    std::string matchAfter(const Check& check, size_t from, std::pair<size_t, size_t>* match) {
-        std::optional<std::pair<size_t, size_t>> m = find(check, from, output_.size());
-        if (!m) return failure(check, "no match after output line " + lineOf(from), from);
-        const auto newlines = std::count(output_.begin() + from, output_.begin() + m->first, '\n');
-        if (check.kind == CheckKind::Next && newlines != 1)
-            return failure(check, "not on the line after output line " + lineOf(from), from);
-        *match = *m;
-        return "";
-    }
-
-    std::string checkNots(const std::vector<const Check*>& nots, size_t from, size_t to) {
-        for (const Check* c : nots)
-            if (auto m = find(*c, from, to)) return failure(*c, "matched at output line " + lineOf(m->first), m->first);
-        return "";
-    }
-
-    std::string lineOf(size_t offset) const {
-        return std::to_string(std::count(output_.begin(), output_.begin() + offset, '\n') + 1);
-    }
-
-    // The message, with the output from the line of `at` on: enough to see where the search was.
-    std::string failure(const Check& c, const std::string& what, size_t at) const {
-        size_t begin = at == 0 ? 0 : output_.rfind('\n', at - 1) + 1;  // npos + 1 is 0
-        size_t end = begin;
-        for (int lines = 0; lines < 30 && end < output_.size(); ++lines) {
-            size_t newline = output_.find('\n', end);
-            end = newline == std::string::npos ? output_.size() : newline + 1;
-        }
-        static const char* suffixes[] = {"", "-next", "-dag", "-not"};  // by CheckKind
-        return label_ + suffixes[static_cast<int>(c.kind)] + " at case line " + std::to_string(c.line) + ": " +
-               c.pattern + "\n" + what + ":\n" + output_.substr(begin, end - begin);
-    }
-
-    const std::string& output_;
-    std::string label_;
-    std::map<std::string, std::string> vars_;
-};
-
-void expectChecksPass(const std::string& output, const std::vector<Check>& checks, const std::string& label) {
-    if (checks.empty()) return;
-    try {
-        std::string why = CheckRunner(output, label).run(checks);
-        EXPECT_TRUE(why.empty()) << why;
-    } catch (const std::exception& e) {  // a malformed pattern: std::regex_error or our own
-        ADD_FAILURE() << label << ": bad pattern: " << e.what();
-    }
+    std::error_code ignored;
+    fs::remove(input, ignored);
+    if (status == 0) return "";
+    return command + "\nexited with status " +
+           std::to_string(status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ":\n" + said;
 }
 
 // What sl2glsl writes: every stage's GLSL, in the order it writes the files.
@@ -339,7 +228,11 @@ TEST_P(CaseTest, DiagnosticsAreExactlyTheExpectedOnes) {
 TEST_P(CaseTest, OutputPassesItsChecks) {
     fs::path file = kCases / GetParam();
     Expectations expected = readExpectations(file);
-    if (expected.glslChecks.empty() && expected.dotChecks.empty()) {
+    for (const std::string& m : expected.misspelled)
+        ADD_FAILURE() << "FileCheck does not read this as a check (the prefixes are check-glsl and check-dot, "
+                         "the suffixes -NEXT, -DAG, -NOT, ...): "
+                      << m;
+    if (expected.glslChecks == 0 && expected.dotChecks == 0) {
         // Compiling without a diagnostic proves little: such a case must say what it produces.
         EXPECT_FALSE(expected.diagnostics.empty())
             << "the case has no expect: line and no check line: add check-glsl: or check-dot: lines "
@@ -353,13 +246,17 @@ TEST_P(CaseTest, OutputPassesItsChecks) {
         << "a case with checks must compile\n" << result.readError
         << (result.diagnostics ? result.diagnostics->renderAll() : "");
 
-    expectChecksPass(shadeTrees(*result.unit), expected.dotChecks, "check-dot");
-    if (expected.glslChecks.empty()) return;
+    if (expected.dotChecks > 0) {
+        std::string why = fileCheck(file, "check-dot", shadeTrees(*result.unit));
+        EXPECT_TRUE(why.empty()) << why;
+    }
+    if (expected.glslChecks == 0) return;
     const int frontEndErrors = result.diagnostics->errorCount();
     sl::BackEndResult compiled = sl::compileBackEnd(result, {});
     ASSERT_TRUE(compiled.ok && result.diagnostics->errorCount() == frontEndErrors)
         << "the back end reported errors:\n" << result.diagnostics->renderAll();
-    expectChecksPass(stagesGlsl(compiled), expected.glslChecks, "check-glsl");
+    std::string why = fileCheck(file, "check-glsl", stagesGlsl(compiled));
+    EXPECT_TRUE(why.empty()) << why;
 }
 
 std::string testName(const testing::TestParamInfo<std::string>& info) {

@@ -1,8 +1,8 @@
 // concat, printf, format and match on strings.
 // check-dot: [label="concat"
-// check-dot-next: [label="base"
-// check-dot-next: [label="\"_\""
-// check-dot-next: [label="format"
+// check-dot-NEXT: [label="base"
+// check-dot-NEXT: [label="\"_\""
+// check-dot-NEXT: [label="format"
 // check-dot: [label="printf"
 // check-dot: [label="match"
 // check-glsl: int rsl_stringCall[3];

@@ -1,7 +1,7 @@
 // A parameter's default may use earlier parameters and built-ins.
 // check-glsl: const int rsl_str_shader = [[SHADER:[0-9]+]];
 // check-glsl: void default_uses_earlier_params_body()
-// check-glsl-not: default_uses_earlier_params_p_Ka =
+// check-glsl-NOT: default_uses_earlier_params_p_Ka =
 // check-glsl: if ((default_uses_earlier_params_rsl_defaults & 1u) != 0u) default_uses_earlier_params_p_Kd = (default_uses_earlier_params_p_Ka * 0.5);
 // check-glsl: if ((default_uses_earlier_params_rsl_defaults & 2u) != 0u) default_uses_earlier_params_p_angle = rsl_radians_f_f(30.0);
 // check-glsl: if ((default_uses_earlier_params_rsl_defaults & 4u) != 0u) default_uses_earlier_params_p_spread = (rsl_cos_f_f(default_uses_earlier_params_p_angle) + default_uses_earlier_params_p_Kd);

@@ -4,8 +4,8 @@
 // check-glsl: (output_parameters_p_coverage = 1.0);
 // check-glsl: void output_parameters_shade(
 // check-glsl: p.p_Cdiffuse = output_parameters_p_Cdiffuse;
-// check-glsl-next: p.p_coverage = output_parameters_p_coverage;
-// check-glsl-next: p.p_depthout = output_parameters_p_depthout;
+// check-glsl-NEXT: p.p_coverage = output_parameters_p_coverage;
+// check-glsl-NEXT: p.p_depthout = output_parameters_p_depthout;
 surface output_parameters(output varying color Cdiffuse = 0;
                           output float coverage = 0;
                           output varying float depthout = 0)

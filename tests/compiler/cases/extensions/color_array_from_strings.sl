@@ -1,9 +1,9 @@
 // Arrays of colors next to arrays of strings initialized with string lists (palettes).
 // check-glsl: struct color_array_from_strings_Params
-// check-glsl-next: {
-// check-glsl-next: int p_names[3];
-// check-glsl-next: vec3 p_palette[3];
-// check-glsl-next: int p_pick;
+// check-glsl-NEXT: {
+// check-glsl-NEXT: int p_names[3];
+// check-glsl-NEXT: vec3 p_palette[3];
+// check-glsl-NEXT: int p_pick;
 // check-glsl: if ((color_array_from_strings_p_names[int(v_i)] == color_array_from_strings_p_pick))
 // check-glsl: (v_c = color_array_from_strings_p_palette[int(v_i)]);
 surface color_array_from_strings(string names[3] = {"red", "green", "blue"};

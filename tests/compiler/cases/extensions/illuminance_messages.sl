@@ -1,10 +1,10 @@
 // PRMan's illuminance takes "send:light:" and "receive:light:" name, value pairs after the position.
 // check-glsl: vec3 rsl_illumP0 = illuminance_messages_g_P;
-// check-glsl-not: rsl_illumAxis0
+// check-glsl-NOT: rsl_illumAxis0
 // check-glsl: for (int rsl_light0 = 0;
 // check-glsl: (v_c += illuminance_messages_g_Cl);
 // check-glsl: vec3 rsl_illumAxis1 = illuminance_messages_g_N;
-// check-glsl-next: float rsl_illumAngle1 = (3.14159274 / 2.0);
+// check-glsl-NEXT: float rsl_illumAngle1 = (3.14159274 / 2.0);
 // check-glsl: if (!rsl_lightInCategory(rsl_light1, {{[0-9]+}})) continue;
 // check-glsl: (v_c += (illuminance_messages_g_Cl * vec3((1.0 - v_shadowed))));
 surface illuminance_messages(float Kd = 1)

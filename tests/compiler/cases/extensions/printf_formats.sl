@@ -1,11 +1,11 @@
 // printf takes %f for floats, %p for point-likes, %c for colors and %s for strings.
 // check-dot: [label="printf"
-// check-dot-next: [label="\"%s: s=%f P=%p N=%p Cs=%c\\n\""
-// check-dot-next: [label="label"
-// check-dot-next: [label="s"
-// check-dot-next: [label="P"
-// check-dot-next: [label="N"
-// check-dot-next: [label="Cs"
+// check-dot-NEXT: [label="\"%s: s=%f P=%p N=%p Cs=%c\\n\""
+// check-dot-NEXT: [label="label"
+// check-dot-NEXT: [label="s"
+// check-dot-NEXT: [label="P"
+// check-dot-NEXT: [label="N"
+// check-dot-NEXT: [label="Cs"
 // check-glsl: int rsl_stringCall[1];
 surface printf_formats(string label = "probe")
 {

@@ -1,12 +1,12 @@
 // normal and vector typecasts of functions that return points.
 // check-dot: [label="normal n"
-// check-dot-next: [label="normal"
-// check-dot-next: [label="point -> normal"
-// check-dot-next: [label="transform"
+// check-dot-NEXT: [label="normal"
+// check-dot-NEXT: [label="point -> normal"
+// check-dot-NEXT: [label="transform"
 // check-dot: [label="vector v"
-// check-dot-next: [label="vector"
-// check-dot-next: [label="point -> vector"
-// check-dot-next: [label="transform"
+// check-dot-NEXT: [label="vector"
+// check-dot-NEXT: [label="point -> vector"
+// check-dot-NEXT: [label="transform"
 // check-glsl: const int rsl_str_object = [[OBJECT:[0-9]+]];
 // check-glsl: const int rsl_str_world = [[WORLD:[0-9]+]];
 // check-glsl: vec3 v_n = rsl_transform_p_sp([[OBJECT]], typecast_point_results_g_P);

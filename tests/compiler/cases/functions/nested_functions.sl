@@ -1,12 +1,12 @@
 // Functions may be nested in shaders and in functions; they see the variables around them.
 // check-glsl: float nested_functions_f_shade(in float v_k, inout float v_base, inout float nested_functions_p_Kd){{$}}
-// check-glsl-next: {
+// check-glsl-NEXT: {
 // check-glsl: return ((v_k * v_base) * nested_functions_p_Kd);
 // check-glsl: float nested_functions_f_inner(in float v_y, inout float v_scale){{$}}
-// check-glsl-next: {
+// check-glsl-NEXT: {
 // check-glsl: return (v_y * v_scale);
 // check-glsl: float nested_functions_f_outer(in float v_x){{$}}
-// check-glsl-next: {
+// check-glsl-NEXT: {
 // check-glsl: float v_scale = 2.0;
 // check-glsl: return (nested_functions_f_inner(v_x, v_scale) + 1.0);
 // check-glsl: float v_base = nested_functions_g_s;

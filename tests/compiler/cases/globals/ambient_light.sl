@@ -1,5 +1,5 @@
 // A light with neither illuminate nor solar is an ambient light: it sets Cl directly.
-// check-glsl-not: ambient_light_lit = true;
+// check-glsl-NOT: ambient_light_lit = true;
 // check-glsl: (ambient_light_g_Cl = (vec3(ambient_light_p_intensity) * ambient_light_p_lightcolor));
 // check-glsl: (ambient_light_g_Ol = vec3(0.0));
 // check-glsl: g.lit = true;

@@ -1,16 +1,16 @@
 // An imager shader reads P Ci Oi alpha ncomps time dtime and writes Ci Oi alpha.
 // check-glsl: struct imager_globals_Globals
-// check-glsl-next: {
-// check-glsl-next: vec3 P;
-// check-glsl-next: vec3 Ci;
-// check-glsl-next: vec3 Oi;
-// check-glsl-next: float alpha;
-// check-glsl-next: float ncomps;
-// check-glsl-next: float time;
-// check-glsl-next: float dtime;
-// check-glsl-next: };
+// check-glsl-NEXT: {
+// check-glsl-NEXT: vec3 P;
+// check-glsl-NEXT: vec3 Ci;
+// check-glsl-NEXT: vec3 Oi;
+// check-glsl-NEXT: float alpha;
+// check-glsl-NEXT: float ncomps;
+// check-glsl-NEXT: float time;
+// check-glsl-NEXT: float dtime;
+// check-glsl-NEXT: };
 // check-glsl: imager_globals_shade(g, p);
-// check-glsl-next: rsl_out[rsl_outBase + 0] = g.Ci[0];
+// check-glsl-NEXT: rsl_out[rsl_outBase + 0] = g.Ci[0];
 // check-glsl: rsl_out[rsl_outBase + 3] = g.Oi[0];
 // check-glsl: rsl_out[rsl_outBase + 6] = g.alpha;
 imager imager_globals(color background = 0)

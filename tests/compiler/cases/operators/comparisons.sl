@@ -1,16 +1,16 @@
 // < <= > >= on floats; == and != on floats, triples (a float promotes), matrices and strings.
 // check-glsl: float v_a = float((comparisons_g_s < comparisons_g_t));
-// check-glsl-next: float v_b = float((comparisons_g_s <= comparisons_g_t));
-// check-glsl-next: float v_c = float((comparisons_g_s > comparisons_g_t));
-// check-glsl-next: float v_d = float((comparisons_g_s >= comparisons_g_t));
+// check-glsl-NEXT: float v_b = float((comparisons_g_s <= comparisons_g_t));
+// check-glsl-NEXT: float v_c = float((comparisons_g_s > comparisons_g_t));
+// check-glsl-NEXT: float v_d = float((comparisons_g_s >= comparisons_g_t));
 // check-glsl: float v_e = float((comparisons_g_s == comparisons_g_t));
-// check-glsl-next: float v_f = float((comparisons_g_s != comparisons_g_t));
+// check-glsl-NEXT: float v_f = float((comparisons_g_s != comparisons_g_t));
 // check-glsl: float v_g = float((comparisons_g_Cs == vec3(1.0, 0.0, 0.0)));
-// check-glsl-next: float v_h = float((comparisons_g_N != vec3(0.0)));
-// check-glsl-next: float v_k = float((comparisons_g_P == comparisons_g_N));
+// check-glsl-NEXT: float v_h = float((comparisons_g_N != vec3(0.0)));
+// check-glsl-NEXT: float v_k = float((comparisons_g_P == comparisons_g_N));
 // check-glsl: float v_l = float((v_m == mat4(1.0)));
-// check-glsl-next: float v_n = float((comparisons_p_mode == {{[0-9]+}}));
-// check-glsl-next: float v_o = float((comparisons_p_mode != {{[0-9]+}}));
+// check-glsl-NEXT: float v_n = float((comparisons_p_mode == {{[0-9]+}}));
+// check-glsl-NEXT: float v_o = float((comparisons_p_mode != {{[0-9]+}}));
 surface comparisons(string mode = "fast")
 {
     matrix m = 1;

@@ -1,16 +1,16 @@
 // c ? a : b; the branches meet at the wider type (a float promotes, point-likes mix).
 // check-dot: [label="color d"
 // check-dot: [label="? :"
-// check-dot-next: [label=">"
-// check-dot-next: [label="s"
-// check-dot-next: [label="0.5"
-// check-dot-next: [label="color (...)"
+// check-dot-NEXT: [label=">"
+// check-dot-NEXT: [label="s"
+// check-dot-NEXT: [label="0.5"
+// check-dot-NEXT: [label="color (...)"
 // check-dot: [label="? :"
-// check-dot-next: [label=">"
-// check-dot-next: [label="t"
-// check-dot-next: [label="0.5"
-// check-dot-next: [label="Cs"
-// check-dot-next: [label="color (...)"
+// check-dot-NEXT: [label=">"
+// check-dot-NEXT: [label="t"
+// check-dot-NEXT: [label="0.5"
+// check-dot-NEXT: [label="Cs"
+// check-dot-NEXT: [label="color (...)"
 // check-glsl: float v_f = ((ternary_g_s > 0.5) ? 1.0 : 0.0);
 // check-glsl: vec3 v_c = ((ternary_g_t > 0.5) ? ternary_g_Cs : vec3(0.5));
 // check-glsl: vec3 v_v = ((ternary_g_u > 0.5) ? ternary_g_N : vec3(0.0, 1.0, 0.0));

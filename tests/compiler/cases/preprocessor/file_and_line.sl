@@ -12,6 +12,6 @@ surface file_and_line()
 
 // The checks are at the end, so that the lines above keep their numbers.
 // check-dot: [label="string file"
-// check-dot-next: [label="\"{{.*}}preprocessor/file_and_line.sl\""
+// check-dot-NEXT: [label="\"{{.*}}preprocessor/file_and_line.sl\""
 // check-glsl: float v_line = 8.0;
 // check-glsl: if (((v_line == 8.0) && (float(file_and_line_rsl_stringCall[0]) == 1.0)))

@@ -7,22 +7,22 @@
 // check-glsl: else
 // check-glsl: (v_acc = 3.0);
 // check-glsl: while ((v_i < control_flow_p_n))
-// check-glsl-next: {
+// check-glsl-NEXT: {
 // check-glsl: (v_acc += v_i);
 // check-glsl: (v_i += 1.0);
 // check-glsl: for (; (v_i < control_flow_p_n); (v_i += 1.0))
-// check-glsl-next: {
-// check-glsl-next: }
+// check-glsl-NEXT: {
+// check-glsl-NEXT: }
 // check-glsl: for (; true; )
 // check-glsl: if ((v_acc > 10.0))
-// check-glsl-next: {
-// check-glsl-next: break;
+// check-glsl-NEXT: {
+// check-glsl-NEXT: break;
 // check-glsl: float v_local = v_acc;
 // check-glsl: (control_flow_g_Ci = vec3(v_local));
 // check-glsl: if ((v_acc < 0.0))
-// check-glsl-next: {
+// check-glsl-NEXT: {
 // check-glsl: return;
-// check-glsl-next: }
+// check-glsl-NEXT: }
 // check-glsl: (control_flow_g_Oi = vec3(1.0));
 surface control_flow(float n = 4)
 {

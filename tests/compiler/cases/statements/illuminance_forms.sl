@@ -1,16 +1,16 @@
 // illuminance ([category,] P [, axis, angle]) stmt; a category may exclude with "-name".
 // check-glsl: vec3 rsl_illumP0 = illuminance_forms_g_P;
-// check-glsl-not: rsl_illumAxis0
-// check-glsl-next: for (int rsl_light0 = 0; rsl_light0 < rsl_lightCount(); ++rsl_light0)
-// check-glsl-not: rsl_lightInCategory(rsl_light0
+// check-glsl-NOT: rsl_illumAxis0
+// check-glsl-NEXT: for (int rsl_light0 = 0; rsl_light0 < rsl_lightCount(); ++rsl_light0)
+// check-glsl-NOT: rsl_lightInCategory(rsl_light0
 // check-glsl: (v_c += illuminance_forms_g_Cl);
 // check-glsl: vec3 rsl_illumAxis1 = v_Nf;
-// check-glsl-next: float rsl_illumAngle1 = (3.14159274 / 2.0);
+// check-glsl-NEXT: float rsl_illumAngle1 = (3.14159274 / 2.0);
 // check-glsl: if (!rsllighting_inCone(illuminance_forms_g_L, rsl_illumAxis1, rsl_illumAngle1)) continue;
 // check-glsl: (v_c += (illuminance_forms_g_Cl * vec3(dot(rsl_normalize_v_v(illuminance_forms_g_L), v_Nf))));
 // check-glsl: if (!rsl_lightInCategory(rsl_light2, {{[0-9]+}})) continue;
 // check-glsl: vec3 rsl_illumAxis3 = v_Nf;
-// check-glsl-next: float rsl_illumAngle3 = rsl_radians_f_f(60.0);
+// check-glsl-NEXT: float rsl_illumAngle3 = rsl_radians_f_f(60.0);
 // check-glsl: if (!rsl_lightInCategory(rsl_light3, illuminance_forms_p_category)) continue;
 // check-glsl: if (!rsllighting_inCone(illuminance_forms_g_L, rsl_illumAxis3, rsl_illumAngle3)) continue;
 // check-glsl: if (!rsl_lightInCategory(rsl_light4, {{[0-9]+}})) continue;

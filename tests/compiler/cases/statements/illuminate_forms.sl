@@ -1,9 +1,9 @@
 // illuminate (P [, axis, angle]) and solar ([axis, angle]) in light shaders.
 // check-glsl: illuminate_forms_g_L = illuminate_forms_g_Ps - illuminate_forms_p_from;
-// check-glsl-next: if (true)
+// check-glsl-NEXT: if (true)
 // check-glsl: (illuminate_forms_g_Cl = vec3((illuminate_forms_p_intensity / dot(illuminate_forms_g_L, illuminate_forms_g_L))));
 // check-glsl: illuminate_forms_g_L = illuminate_forms_g_Ps - illuminate_forms_p_from;
-// check-glsl-next: if (rsllighting_inCone(illuminate_forms_g_L, illuminate_forms_p_dir, rsl_radians_f_f(30.0)))
+// check-glsl-NEXT: if (rsllighting_inCone(illuminate_forms_g_L, illuminate_forms_p_dir, rsl_radians_f_f(30.0)))
 // check-glsl: (illuminate_forms_g_Cl += vec3(illuminate_forms_p_intensity));
 // check-glsl: illuminate_forms_g_L = -illuminate_forms_g_N;
 // check-glsl: (illuminate_forms_g_Cl += vec3(0.100000001));

@@ -1,8 +1,8 @@
 // Fixed-size arrays of every type, with {...} initializers; a length may come from a #define.
 // check-glsl: struct arrays_Params
-// check-glsl-next: {
-// check-glsl-next: float p_weights[4];
-// check-glsl-next: int p_maps[2];
+// check-glsl-NEXT: {
+// check-glsl-NEXT: float p_weights[4];
+// check-glsl-NEXT: int p_maps[2];
 // check-glsl: float v_a[4] = float[4](1.0, 2.0, 3.0, 4.0);
 // check-glsl: vec3 v_cs[2] = vec3[2](vec3(1.0, 0.0, 0.0), vec3(0.0, 1.0, 0.0));
 // check-glsl: vec3 v_ps[4] = vec3[4](vec3(0.0), vec3(0.0), vec3(0.0), vec3(0.0));

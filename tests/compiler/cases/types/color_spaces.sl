@@ -1,10 +1,10 @@
 // color (r,g,b) and color "space" (a,b,c) for every colour space RSL names.
 // check-glsl: const int rsl_str_rgb = [[RGB:[0-9]+]];
-// check-glsl-next: const int rsl_str_hsv = [[HSV:[0-9]+]];
-// check-glsl-next: const int rsl_str_hsl = [[HSL:[0-9]+]];
-// check-glsl-next: const int rsl_str_XYZ = [[XYZ:[0-9]+]];
-// check-glsl-next: const int rsl_str_xyY = [[XYY:[0-9]+]];
-// check-glsl-next: const int rsl_str_YIQ = [[YIQ:[0-9]+]];
+// check-glsl-NEXT: const int rsl_str_hsv = [[HSV:[0-9]+]];
+// check-glsl-NEXT: const int rsl_str_hsl = [[HSL:[0-9]+]];
+// check-glsl-NEXT: const int rsl_str_XYZ = [[XYZ:[0-9]+]];
+// check-glsl-NEXT: const int rsl_str_xyY = [[XYY:[0-9]+]];
+// check-glsl-NEXT: const int rsl_str_YIQ = [[YIQ:[0-9]+]];
 // check-glsl: vec3 v_a = vec3(1.0, 0.5, 0.25);
 // check-glsl: vec3 v_b = rslcolor_toRgb([[RGB]], vec3(1.0, 0.0, 0.0));
 // check-glsl: vec3 v_c = rslcolor_toRgb([[HSV]], vec3(color_spaces_p_h, 1.0, 1.0));

@@ -1,12 +1,12 @@
 // point, vector and normal casts name a coordinate system: the standard ones or a user one.
 // check-glsl: const int rsl_str_current = [[CURRENT:[0-9]+]];
-// check-glsl-next: const int rsl_str_camera = [[CAMERA:[0-9]+]];
-// check-glsl-next: const int rsl_str_object = [[OBJECT:[0-9]+]];
-// check-glsl-next: const int rsl_str_shader = [[SHADER:[0-9]+]];
-// check-glsl-next: const int rsl_str_world = [[WORLD:[0-9]+]];
-// check-glsl-next: const int rsl_str_screen = [[SCREEN:[0-9]+]];
-// check-glsl-next: const int rsl_str_raster = [[RASTER:[0-9]+]];
-// check-glsl-next: const int rsl_str_NDC = [[NDC:[0-9]+]];
+// check-glsl-NEXT: const int rsl_str_camera = [[CAMERA:[0-9]+]];
+// check-glsl-NEXT: const int rsl_str_object = [[OBJECT:[0-9]+]];
+// check-glsl-NEXT: const int rsl_str_shader = [[SHADER:[0-9]+]];
+// check-glsl-NEXT: const int rsl_str_world = [[WORLD:[0-9]+]];
+// check-glsl-NEXT: const int rsl_str_screen = [[SCREEN:[0-9]+]];
+// check-glsl-NEXT: const int rsl_str_raster = [[RASTER:[0-9]+]];
+// check-glsl-NEXT: const int rsl_str_NDC = [[NDC:[0-9]+]];
 // check-glsl: vec3 v_a = rsl_transform_p_ssp([[CURRENT]], rsl_str_current, vec3(0.0, 0.0, 0.0));
 // check-glsl: vec3 v_b = rsl_transform_p_ssp([[OBJECT]], rsl_str_current, vec3(1.0, 0.0, 0.0));
 // check-glsl: vec3 v_c = rsl_transform_p_ssp([[SHADER]], rsl_str_current, vec3(0.0, 1.0, 0.0));

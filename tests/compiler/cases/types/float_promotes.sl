@@ -1,14 +1,14 @@
 // One float promotes to any triple (and to a matrix, as f times the identity).
 // check-dot: [label="color c"
-// check-dot-next: [label="float -> color"
+// check-dot-NEXT: [label="float -> color"
 // check-dot: [label="point p"
-// check-dot-next: [label="float -> point"
+// check-dot-NEXT: [label="float -> point"
 // check-dot: [label="vector v"
-// check-dot-next: [label="float -> vector"
+// check-dot-NEXT: [label="float -> vector"
 // check-dot: [label="normal n"
-// check-dot-next: [label="float -> normal"
+// check-dot-NEXT: [label="float -> normal"
 // check-dot: [label="matrix m"
-// check-dot-next: [label="float -> matrix"
+// check-dot-NEXT: [label="float -> matrix"
 // check-glsl: vec3 v_c = vec3(0.5);
 // check-glsl: vec3 v_p = vec3(1.0);
 // check-glsl: vec3 v_v = vec3(2.0);

@@ -1,18 +1,18 @@
 // point, vector and normal convert to each other (also for function arguments).
 // check-dot: [label="point p"
-// check-dot-next: [label="normal -> point"
-// check-dot-next: [label="N"
+// check-dot-NEXT: [label="normal -> point"
+// check-dot-NEXT: [label="N"
 // check-dot: [label="vector v"
-// check-dot-next: [label="point -> vector"
-// check-dot-next: [label="P"
+// check-dot-NEXT: [label="point -> vector"
+// check-dot-NEXT: [label="P"
 // check-dot: [label="normal n"
-// check-dot-next: [label="vector -> normal"
+// check-dot-NEXT: [label="vector -> normal"
 // check-dot: [label="size"
-// check-dot-next: [label="point -> vector"
-// check-dot-next: [label="P"
+// check-dot-NEXT: [label="point -> vector"
+// check-dot-NEXT: [label="P"
 // check-dot: [label="size"
-// check-dot-next: [label="normal -> vector"
-// check-dot-next: [label="N"
+// check-dot-NEXT: [label="normal -> vector"
+// check-dot-NEXT: [label="N"
 // check-glsl: float pointlike_convert_f_size(in vec3 v_v_1)
 // check-glsl: pointlike_convert_f_size(pointlike_convert_g_P) + pointlike_convert_f_size(pointlike_convert_g_N)) + pointlike_convert_f_size(v_v)
 float size(vector v)

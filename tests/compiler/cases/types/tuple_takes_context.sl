@@ -1,17 +1,17 @@
 // A bare (a, b, c) takes the triple type its context wants: variable, formal, assignment, cast.
 // check-dot: [label="color c"
-// check-dot-next: [label="color (...)"
+// check-dot-NEXT: [label="color (...)"
 // check-dot: [label="normal n"
-// check-dot-next: [label="normal (...)"
+// check-dot-NEXT: [label="normal (...)"
 // check-dot: [label="="
-// check-dot-next: [label="color (...)"
+// check-dot-NEXT: [label="color (...)"
 // check-dot: [label="Oi"
 // check-dot: [label="red"
-// check-dot-next: [label="color (...)"
+// check-dot-NEXT: [label="color (...)"
 // check-dot: [label="color",
-// check-dot-next: [label="color (...)"
+// check-dot-NEXT: [label="color (...)"
 // check-dot: [label="distance"
-// check-dot-next: [label="point (...)"
+// check-dot-NEXT: [label="point (...)"
 // check-glsl: (tuple_takes_context_g_Oi = vec3(1.0, 1.0, 1.0));
 // check-glsl: tuple_takes_context_f_red(vec3(1.0, 0.0, 0.0))
 float red(color c)

@@ -1,14 +1,14 @@
 // Uniform variables may be assigned under uniform conditions and in uniform loops.
 // check-glsl: for (; (v_i < uniform_loop_is_fine_p_octaves); (v_i += 1.0))
-// check-glsl-next: {
+// check-glsl-NEXT: {
 // check-glsl: if ((v_i > 2.0))
-// check-glsl-next: {
+// check-glsl-NEXT: {
 // check-glsl: (v_f *= 0.5);
-// check-glsl-next: }
+// check-glsl-NEXT: }
 // check-glsl: (v_sum += v_f);
 // check-glsl: (v_n += (v_f * rsl_noise_f_p((uniform_loop_is_fine_g_P * vec3(v_f)))));
 // check-glsl: while ((v_sum > 10.0))
-// check-glsl-next: {
+// check-glsl-NEXT: {
 // check-glsl: (v_sum -= 1.0);
 surface uniform_loop_is_fine(float octaves = 4)
 {
