@@ -41,6 +41,7 @@ void reportInternalErrors(Diagnostics& diags, const SourceManager& sources, cons
 BackEndResult compileBackEnd(FrontEndResult& fe, const BackEndOptions& options) {
     BackEndResult result;
     Diagnostics& diags = *fe.diagnostics;
+    const int frontEndErrors = diags.errorCount();
     for (const auto& shader : fe.unit->shaders) {
         ShaderOutput out;
         out.shader = shader.get();
@@ -50,6 +51,7 @@ BackEndResult compileBackEnd(FrontEndResult& fe, const BackEndOptions& options) 
             diags.error(shader->loc, std::string("internal compiler error: ") + e.what())
                 .notes.push_back({SourceLoc{}, "this is a bug in sl2glsl, not in the shader"});
             result.ok = false;
+            result.internalError = true;
             continue;
         }
         for (AssembledStage& st : out.assembled.stages) {
@@ -64,6 +66,7 @@ BackEndResult compileBackEnd(FrontEndResult& fe, const BackEndOptions& options) 
                 SpirvResult r = compileGlslToSpirv(so.glsl, so.stage, so2);
                 if (!r.ok) {
                     result.ok = false;
+                    result.internalError = true;
                     reportInternalErrors(diags, *fe.sources, shader->name, so.fileName, r.messages, r.log);
                 } else {
                     so.spirv = std::move(r.words);
@@ -73,6 +76,9 @@ BackEndResult compileBackEnd(FrontEndResult& fe, const BackEndOptions& options) 
         }
         result.shaders.push_back(std::move(out));
     }
+    // An error the emitter reported (or one of its warnings under -Werror)
+    // fails the compile as an internal one does.
+    if (diags.errorCount() > frontEndErrors) result.ok = false;
     return result;
 }
 

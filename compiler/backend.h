@@ -36,12 +36,14 @@ struct ShaderOutput {
 };
 
 struct BackEndResult {
-    bool ok = true;  // false: an internal error was reported
+    bool ok = true;              // false: the back end reported an error (the emitter's or an internal one)
+    bool internalError = false;  // one of them is an internal error: a bug in the compiler, not in the shader
     std::vector<ShaderOutput> shaders;
 };
 
 // Runs the back end over every shader of `frontEnd` (which must have no
-// errors), reporting into frontEnd.diagnostics.
+// errors), reporting into frontEnd.diagnostics; any error it reports there
+// makes the result not ok.
 BackEndResult compileBackEnd(FrontEndResult& frontEnd, const BackEndOptions& options);
 
 // Reports glslang's or SPIRV-Tools' messages about a generated stage as

@@ -288,5 +288,18 @@ TEST(BackEnd, InternalErrorsInGeneratedCodeSayWhere) {
     EXPECT_NE(text.find("a bug in sl2glsl"), std::string::npos) << text;
 }
 
+// An error the emitter reports (here: more values than spline() takes)
+// fails the back end, as an internal one does.
+TEST(BackEnd, EmitterErrorsFailTheCompile) {
+    std::string values;
+    for (int i = 0; i <= 64; ++i) values += ", " + std::to_string(i);
+    FrontEndResult fe = compileSource("big.sl", "surface big() { Ci = spline(s" + values + "); }", {});
+    ASSERT_EQ(fe.status, FrontEndStatus::Ok) << errorsOf(*fe.diagnostics);
+    BackEndResult r = compileBackEnd(fe, {});
+    EXPECT_FALSE(r.ok);
+    EXPECT_FALSE(r.internalError);  // the shader's error, not the compiler's
+    EXPECT_EQ(fe.diagnostics->errorCount(), 1) << fe.diagnostics->renderAll();
+}
+
 }  // namespace
 }  // namespace shadetree::sl

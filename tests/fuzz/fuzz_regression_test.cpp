@@ -60,3 +60,12 @@ TEST(FuzzRegressions, RibInputs) {
         shadetree::fuzz::ribInput(bytes.data(), bytes.size());
     }
 }
+
+// An error in the shader that only the back end finds (here: more values
+// than spline() takes) fails the compile, but is no bug of the compiler's.
+TEST(FuzzRegressions, AnErrorOnlyTheBackEndFindsIsNotABrokenProperty) {
+    std::string source = "surface big() { Ci = spline(s";
+    for (int i = 0; i <= 64; ++i) source += ", " + std::to_string(i);
+    source += "); }\n";
+    shadetree::fuzz::compilerInput(reinterpret_cast<const uint8_t*>(source.data()), source.size());
+}

@@ -28,7 +28,9 @@ void compilerInput(const uint8_t* data, size_t size) {
     if (r.status != sl::FrontEndStatus::Ok || !r.unit) return;
     sl::BackEndOptions options;
     options.spirv = true;
-    if (!sl::compileBackEnd(r, options).ok) {
+    // An error the emitter finds in the shader (more values than spline()
+    // takes) is the shader's; an internal one is the compiler's bug.
+    if (sl::compileBackEnd(r, options).internalError) {
         std::string messages;
         for (const sl::Diagnostic& d : r.diagnostics->all()) messages += "\n  " + d.message;
         broken("the back end has an internal error on a shader the front end accepted:" + messages);

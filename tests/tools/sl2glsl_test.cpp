@@ -174,6 +174,34 @@ TEST_F(Sl2glslTest, OutputFolderGetsTheReflection) {
     EXPECT_FALSE(fs::exists(out / "bad.frag.glsl"));
 }
 
+// An error that only the back end finds (the emitter's, or one of its
+// warnings under -Werror) fails the compile as a front-end one does: status
+// 1, and no file is written.
+TEST_F(Sl2glslTest, BackEndErrorsAreStatusOneAndWriteNothing) {
+    std::string values;
+    for (int i = 0; i <= 64; ++i) values += ", " + std::to_string(i);  // 65 values, one past the limit
+    std::string file = write("big.sl", "surface big()\n{\n    Ci = spline(s" + values + ");\n}\n");
+    fs::path out = dir_ / "out";
+    Result r = sl2glsl("--reflect --dot -o '" + out.string() + "' '" + file + "'");
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find(file + ":3:10: error: 'spline' takes at most 64 values here"), std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("1 error generated."), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(out)) << "files were written";
+
+    // Reading a 65-element array, spline() warns that it uses the first 64.
+    std::string array = write("array.sl", "surface array()\n{\n    float w[65];\n    Ci = spline(s, w);\n}\n");
+    Result warned = sl2glsl("-o '" + out.string() + "' '" + array + "'");
+    EXPECT_EQ(warned.status, 0) << warned.output;
+    EXPECT_NE(warned.output.find("warning: only the first 64 values"), std::string::npos) << warned.output;
+    EXPECT_TRUE(fs::exists(out / "array.frag.glsl"));
+    fs::remove_all(out);
+    Result werror = sl2glsl("-Werror -o '" + out.string() + "' '" + array + "'");
+    EXPECT_EQ(werror.status, 1) << werror.output;
+    EXPECT_NE(werror.output.find("error: only the first 64 values"), std::string::npos) << werror.output;
+    EXPECT_FALSE(fs::exists(out)) << "files were written";
+}
+
 // Without flags: one GLSL file per stage in the current folder; --spirv adds
 // the validated modules, --dot the shade tree.
 TEST_F(Sl2glslTest, WritesEveryStageAndOnRequestSpirvAndDot) {

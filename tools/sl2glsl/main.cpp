@@ -140,7 +140,11 @@ int main(int argc, char** argv) {
     sl::BackEndResult compiled = sl::compileBackEnd(result, backEnd);
     for (size_t i = shown; i < result.diagnostics->all().size(); ++i)  // back-end warnings and internal errors
         std::cerr << result.diagnostics->render(result.diagnostics->all()[i]);
-    if (!compiled.ok) return kExitErrors;
+    if (!compiled.ok) {
+        int n = result.diagnostics->errorCount();
+        std::cerr << n << (n == 1 ? " error" : " errors") << " generated.\n";
+        return kExitErrors;
+    }
 
     // Every file is made in memory first, so a failure writes nothing half-done.
     std::vector<std::pair<std::filesystem::path, std::string>> files;
