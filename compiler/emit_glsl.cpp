@@ -233,6 +233,12 @@ private:
     void hoistFusedLighting(const Stmt& s);
 
     // ---- expressions
+    // Emitting numbers what it meets (derivative sites, string ids, string
+    // calls, function instances and their names) in the order it meets it,
+    // which must be the source's. The order in which the operands of one
+    // expression are evaluated is unspecified in C++, so two emitting calls
+    // are never operands of one `+` or arguments of one call: each goes into
+    // a local of its own first, left to right.
     std::string val(const Expr& e);   // the RSL value (bools as float)
     std::string cond(const Expr& e);  // a GLSL bool
     std::string raw(const Expr& e);   // bools stay bool
@@ -649,8 +655,9 @@ void Emitter::emitStmt(const Stmt& s) {
             line("{");
             ++indent_;
             if (st.init) emitStmt(*st.init);
-            std::string header = "for (; " + (st.cond ? cond(*st.cond) : std::string("true")) + "; " +
-                                 (st.step ? raw(*st.step) : std::string()) + ")";
+            const std::string test = st.cond ? cond(*st.cond) : std::string("true");
+            const std::string step = st.step ? raw(*st.step) : std::string();
+            std::string header = "for (; " + test + "; " + step + ")";
             emitLoop(s, header, st.body.get(), "");
             --indent_;
             line("}");
@@ -713,8 +720,9 @@ void Emitter::hoistFusedLighting(const Stmt& s) {
         const CallExpr& spec = *f->specular;
         const std::string d = uniqueName("rsl_diffuse"), sp = uniqueName("rsl_specular");
         line("vec3 " + d + ", " + sp + ";");
-        line("rsllighting_diffuseSpecular(" + val(*spec.args[0]) + ", " + val(*spec.args[1]) + ", " +
-             val(*spec.args[2]) + ", " + globalVar("P") + ", " + d + ", " + sp + ");");
+        const std::string n = val(*spec.args[0]), v = val(*spec.args[1]), roughness = val(*spec.args[2]);
+        line("rsllighting_diffuseSpecular(" + n + ", " + v + ", " + roughness + ", " + globalVar("P") + ", " + d +
+             ", " + sp + ");");
         fusedLighting_[f->diffuse] = d;
         fusedLighting_[f->specular] = sp;
     }
@@ -728,6 +736,7 @@ void Emitter::emitIlluminance(const IlluminanceStmt& s) {
     int k = illuminanceCounter_++;
     std::string li = "rsl_light" + std::to_string(k);
     std::string pos = "rsl_illumP" + std::to_string(k);
+    const std::string category = s.category ? val(*s.category) : "";  // the first argument
     line("vec3 " + pos + " = " + val(*s.position) + ";");
     std::string axisVar, angleVar;
     if (s.axis) {
@@ -746,7 +755,7 @@ void Emitter::emitIlluminance(const IlluminanceStmt& s) {
     auto add = [&](const std::string& t) { pre += std::string((indent_ + 1) * 4, ' ') + t + "\n"; };
     add("vec3 rsl_Lfrom, rsl_Clight, rsl_Olight;");
     add("if (!rsl_evalLight(" + li + ", " + pos + ", " + nVar + ", rsl_Lfrom, rsl_Clight, rsl_Olight)) continue;");
-    if (s.category) add("if (!rsl_lightInCategory(" + li + ", " + val(*s.category) + ")) continue;");
+    if (s.category) add("if (!rsl_lightInCategory(" + li + ", " + category + ")) continue;");
     add(globalVar("L") + " = -rsl_Lfrom;");
     add(globalVar("Cl") + " = rsl_Clight;");
     add(globalVar("Ol") + " = rsl_Olight;");
@@ -765,7 +774,8 @@ void Emitter::emitIlluminate(const Stmt& s, const Expr* from, const Expr* axis, 
     ++indent_;
     std::string L = globalVar("L");
     if (from) {
-        line(L + " = " + globalVar("Ps") + " - " + val(*from) + ";");
+        const std::string ps = globalVar("Ps"), position = val(*from);
+        line(L + " = " + ps + " - " + position + ";");
     } else if (axis) {
         line(L + " = " + val(*axis) + ";");
     } else {
@@ -773,7 +783,10 @@ void Emitter::emitIlluminate(const Stmt& s, const Expr* from, const Expr* axis, 
         line(L + " = -" + globalVar("N") + ";");
     }
     std::string test = "true";
-    if (axis && angle && from) test = "rsllighting_inCone(" + L + ", " + val(*axis) + ", " + val(*angle) + ")";
+    if (axis && angle && from) {
+        const std::string a = val(*axis), cone = val(*angle);
+        test = "rsllighting_inCone(" + L + ", " + a + ", " + cone + ")";
+    }
     line("if (" + test + ")");
     line("{");
     ++indent_;
@@ -814,7 +827,8 @@ std::string Emitter::raw(const Expr& e) {
         case ExprKind::Index: {
             auto& ix = *e.as<IndexExpr>();
             if (ix.base->type.isString()) return raw(*ix.base);  // channel selector outside a texture call
-            return raw(*ix.base) + "[int(" + val(*ix.index) + ")]";
+            const std::string base = raw(*ix.base), index = val(*ix.index);
+            return base + "[int(" + index + ")]";
         }
         case ExprKind::Call: return emitCall(*e.as<CallExpr>());
         case ExprKind::Unary: {
@@ -826,7 +840,8 @@ std::string Emitter::raw(const Expr& e) {
         case ExprKind::Assign: return emitAssign(*e.as<AssignExpr>());
         case ExprKind::Ternary: {
             auto& t = *e.as<TernaryExpr>();
-            return "(" + cond(*t.cond) + " ? " + val(*t.thenExpr) + " : " + val(*t.elseExpr) + ")";
+            const std::string c = cond(*t.cond), a = val(*t.thenExpr), b = val(*t.elseExpr);
+            return "(" + c + " ? " + a + " : " + b + ")";
         }
         case ExprKind::Tuple: {
             auto& t = *e.as<TupleExpr>();
@@ -860,30 +875,32 @@ std::string Emitter::raw(const Expr& e) {
 }
 
 std::string Emitter::emitBinary(const BinaryExpr& e) {
-    const Type a = e.lhs->type, b = e.rhs->type;
-    auto both = [&](const char* op) { return "(" + val(*e.lhs) + " " + op + " " + val(*e.rhs) + ")"; };
+    // Left operand first (see "expressions" in the class).
+    const bool logical = e.op == BinaryOp::And || e.op == BinaryOp::Or;
+    const std::string l = logical ? cond(*e.lhs) : val(*e.lhs);
+    const std::string r = logical ? cond(*e.rhs) : val(*e.rhs);
+    auto both = [&](const char* op) { return "(" + l + " " + op + " " + r + ")"; };
     switch (e.op) {
         case BinaryOp::Add: return both("+");
         case BinaryOp::Sub: return both("-");
         case BinaryOp::Mul: return both("*");
         case BinaryOp::Div:
-            if (b.isMatrix()) {
+            if (e.rhs->type.isMatrix()) {
                 usePrelude(BuiltinFamily::Matrix, "rslmatrix_inverse");
-                return "(" + val(*e.lhs) + " * rslmatrix_inverse(" + val(*e.rhs) + "))";
+                return "(" + l + " * rslmatrix_inverse(" + r + "))";
             }
             return both("/");
-        case BinaryOp::Dot: return "dot(" + val(*e.lhs) + ", " + val(*e.rhs) + ")";
-        case BinaryOp::Cross: return "cross(" + val(*e.lhs) + ", " + val(*e.rhs) + ")";
+        case BinaryOp::Dot: return "dot(" + l + ", " + r + ")";
+        case BinaryOp::Cross: return "cross(" + l + ", " + r + ")";
         case BinaryOp::Eq: return both("==");
         case BinaryOp::Ne: return both("!=");
         case BinaryOp::Lt: return both("<");
         case BinaryOp::Le: return both("<=");
         case BinaryOp::Gt: return both(">");
         case BinaryOp::Ge: return both(">=");
-        case BinaryOp::And: return "(" + cond(*e.lhs) + " && " + cond(*e.rhs) + ")";
-        case BinaryOp::Or: return "(" + cond(*e.lhs) + " || " + cond(*e.rhs) + ")";
+        case BinaryOp::And: return both("&&");
+        case BinaryOp::Or: return both("||");
     }
-    (void)a;
     return "0.0";
 }
 
@@ -908,10 +925,9 @@ std::string Emitter::emitAssign(const AssignExpr& e) {
 // color "space" (...), point "space" (...), matrix "space" m: into the current
 // (shading) space, or into rgb.
 std::string Emitter::emitCast(const CastExpr& e) {
-    std::string v = val(*e.operand);
-    if (e.space.empty()) return v;
-    int id = stringId(e.space);
-    std::string sid = std::to_string(id);
+    if (e.space.empty()) return val(*e.operand);
+    const std::string sid = std::to_string(stringId(e.space));  // the space comes first in the source
+    const std::string v = val(*e.operand);
     if (e.target != BaseType::Color) note(out_.spaces, e.space);
     switch (e.target) {
         case BaseType::Color:
@@ -1151,7 +1167,8 @@ std::string Emitter::emitBuiltinPlain(const CallExpr& e) {
     std::string pname = preludeName(o);
     if ((name == "min" || name == "max") && e.args.size() > 2) {
         usePrelude(fn.family, pname);
-        std::string acc = pname + "(" + val(*e.args[0]) + ", " + val(*e.args[1]) + ")";
+        const std::string first = val(*e.args[0]), second = val(*e.args[1]);
+        std::string acc = pname + "(" + first + ", " + second + ")";
         for (size_t i = 2; i < e.args.size(); ++i) acc = pname + "(" + acc + ", " + val(*e.args[i]) + ")";
         return acc;
     }
@@ -1389,8 +1406,9 @@ void Emitter::emitShaderFunction() {
         if (auto* c = p.init->as<ConvertExpr>(); c && c->operand->isConstant) continue;
         if (bit < 32) {
             lineDirective(p.init->loc);
-            line("if ((" + pfx_ + "rsl_defaults & " + std::to_string(1u << bit) + "u) != 0u) " +
-                 symbolName(p.symbol.get()) + " = " + val(*p.init) + ";");
+            const std::string param = symbolName(p.symbol.get()), value = val(*p.init);
+            line("if ((" + pfx_ + "rsl_defaults & " + std::to_string(1u << bit) + "u) != 0u) " + param + " = " +
+                 value + ";");
             defaultBits_[p.symbol->name] = bit;
             ++bit;
         }

@@ -164,6 +164,23 @@ TEST(BackEnd, DerivativeSitesAreStoredOnlyWhereTheyRunOnce) {
     EXPECT_EQ(j["textures"], nlohmann::json::array({"\"x.tex\""}));
 }
 
+// The reflection's lists follow the source (docs/abi.md), not the order in
+// which the host compiler happens to evaluate the emitter's operands.
+TEST(BackEnd, ReflectionListsAreInSourceOrder) {
+    nlohmann::json j = reflection(
+        "surface s(string mode = \"\";) { Ci = texture(\"a.tex\") + texture(\"b.tex\") * Du(s);"
+        " Oi = match(\"x\", mode) + match(\"y\", mode); }");
+    EXPECT_EQ(j["textures"], nlohmann::json::array({"\"a.tex\"", "\"b.tex\""}));
+    std::vector<std::string> strings = j["strings"];
+    ASSERT_GE(strings.size(), 2u);
+    EXPECT_EQ(std::vector<std::string>(strings.end() - 2, strings.end()), (std::vector<std::string>{"a.tex", "b.tex"}));
+    std::vector<std::string> sites, calls;
+    for (const auto& site : j["derivativeSites"]) sites.push_back(site["call"]);
+    for (const auto& call : j["stringCalls"]) calls.push_back(call["call"]);
+    EXPECT_EQ(sites, (std::vector<std::string>{"texture(\"a.tex\")", "texture(\"b.tex\")", "Du(s)"}));
+    EXPECT_EQ(calls, (std::vector<std::string>{"match(\"x\", mode)", "match(\"y\", mode)"}));
+}
+
 // The lighting stage's GLSL of a one-shader source.
 std::string lightingGlsl(const std::string& source) {
     FrontEndResult fe = compile(source);

@@ -19,6 +19,7 @@
 //
 //   // check-glsl: float v_f = rsl_noise_f_p(     found after the previous check's match
 //   // check-glsl-NEXT: return v_f;               found on the line after the previous match
+//   // check-glsl-SAME: , 0.5)                    found on the previous match's line, after it
 //   // check-glsl-DAG: ...                        a run of -DAG checks matches in any order
 //   // check-glsl-NOT: rsl_noise_c_p(             not found between its neighbours' matches
 //   // check-dot: [label="normal -> point"        the same, over the --dot graph
@@ -26,18 +27,20 @@
 // The patterns are FileCheck's (https://llvm.org/docs/CommandGuide/FileCheck.html):
 // literal text, except that {{regex}} is a POSIX extended regex (`{{$}}`: the
 // end of a line; no \w or \d), [[NAME:regex]] one whose match NAME names, and
-// [[NAME]] the text NAME matched earlier in the same output; a literal `[[` or
+// [[NAME]] the text NAME matched earlier in the same output ([[#NAME:]] and
+// [[#NAME+1]]: a number and an expression of it); a literal `[[` or
 // `{{` is written {{\[\[}} or {{\{\{}}. A run of spaces and tabs matches any
 // such run. The suffixes are upper case: this test fails on a line that looks
 // like a check but which FileCheck would skip (`check-glsl-next:`).
 // Each stage holds the prelude functions its module calls, so a pattern names
 // the shader's own code (`v_f = rsl_noise_f_p(`), not a bare prelude function.
 // Statements are separated by #line directives, so -NEXT suits declarations
-// and braces more than statements. Derivative-site numbers and the _N
-// suffixes of overloaded functions follow the order in which the emitter meets
-// the calls, which differs between host compilers: match them with
-// {{[0-9]+}} or [[NAME:...]]. A case with checks must compile, and the back
-// end must report no error. FileCheck's path comes from CMake
+// and braces more than statements. Derivative-site numbers, string ids and the
+// _N suffixes of overloaded functions follow the source, whichever compiler
+// built the emitter (operators/source_order.sl), so a check may name them;
+// string ids count from the predefined strings, so they are better matched
+// by a variable. A case with checks must compile, and the
+// back end must report no error. FileCheck's path comes from CMake
 // (SHADETREE_FILECHECK).
 //
 // Every case must state what it proves: a case with no `expect:` line fails

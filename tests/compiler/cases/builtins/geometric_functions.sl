@@ -3,14 +3,14 @@
 // check-glsl: rsl_setxcomp_x_opf(v_p, 1.0);
 // check-glsl: rsl_setycomp_x_opf(v_p, 2.0);
 // check-glsl: rsl_setzcomp_x_opf(v_p, 3.0);
-// check-glsl: float v_b = ((((rsl_length_f_v(v_v) + rsl_distance_f_pp(geometric_functions_g_P, v_p)) + rsl_ptlined_f_ppp(vec3(0.0), vec3(1.0), geometric_functions_g_P)) + rsl_depth_f_p(geometric_functions_g_P)) + (geometric_functions_site{{[0-9]+}} = rsl_area_f_p(geometric_functions_g_P,
+// check-glsl: float v_b = ((((rsl_length_f_v(v_v) + rsl_distance_f_pp(geometric_functions_g_P, v_p)) + rsl_ptlined_f_ppp(vec3(0.0), vec3(1.0), geometric_functions_g_P)) + rsl_depth_f_p(geometric_functions_g_P)) + (geometric_functions_site0 = rsl_area_f_p(geometric_functions_g_P,
 // check-glsl: vec3 v_r = rsl_rotate_p_pfpp(geometric_functions_g_P, rsl_radians_f_f(45.0), vec3(0.0), vec3(0.0, 0.0, 1.0));
 // check-glsl: vec3 v_f1 = rsl_faceforward_n_nv(v_n, geometric_functions_g_I, geometric_functions_g_Ng);
 // check-glsl: vec3 v_f2 = rsl_faceforward_n_nvv(v_n, geometric_functions_g_I, geometric_functions_g_Ng);
 // check-glsl: vec3 v_rf = (rsl_reflect_v_vn(v_v, v_n) + rsl_refract_v_vnf(v_v, v_n, (1.0 / geometric_functions_p_eta)));
 // check-glsl: rsl_fresnel_x_vnfofof(v_v, v_n, (1.0 / geometric_functions_p_eta), v_kr, v_kt);
 // check-glsl: rsl_fresnel_x_vnfofofovov(v_v, v_n, (1.0 / geometric_functions_p_eta), v_kr, v_kt, v_R, v_T);
-// check-glsl: vec3 v_cn = (geometric_functions_site{{[0-9]+}} = rsl_calculatenormal_n_p(geometric_functions_g_P));
+// check-glsl: vec3 v_cn = (geometric_functions_site1 = rsl_calculatenormal_n_p(geometric_functions_g_P));
 surface geometric_functions(float eta = 1.3)
 {
     point p = P;

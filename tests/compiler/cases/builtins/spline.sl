@@ -7,8 +7,8 @@
 // check-glsl: float v_f = rsl_spline_f_fffffr(spline_g_s, float[RSL_MAX_ARRAY](0.0, 0.200000003, 0.699999988, 1.0, 0.0,{{.*}}), 4);
 // check-glsl: vec3 v_c = rsl_spline_c_fccccr(spline_g_t, vec3[RSL_MAX_ARRAY](vec3(0.0), vec3(1.0, 0.0, 0.0), vec3(0.0, 1.0, 0.0), vec3(1.0), vec3(1.0), vec3(0.0),{{.*}}), 5);
 // check-glsl: vec3 v_p = rsl_spline_p_sfppppr([[BEZIER]], spline_g_s, vec3[RSL_MAX_ARRAY](spline_g_P, (spline_g_P + vec3(1.0)), (spline_g_P + vec3(2.0)), (spline_g_P + vec3(3.0)), vec3(0.0),{{.*}}), 4);
-// check-glsl: float v_g = (rsl_spline_f_sffa([[CATMULL_ROM]], spline_g_s, rsl_pad_f6_{{[0-9]+}}(v_w), 6) + rsl_spline_f_ffa(spline_g_t, rsl_pad_f6_{{[0-9]+}}(v_w), 6));
-// check-glsl: vec3 v_d = (rsl_spline_c_sfca([[BSPLINE]], spline_g_s, rsl_pad_v4_{{[0-9]+}}(v_cs), 4) + rsl_spline_c_sfca([[LINEAR]], spline_g_t, rsl_pad_v4_{{[0-9]+}}(v_cs), 4));
+// check-glsl: float v_g = (rsl_spline_f_sffa([[CATMULL_ROM]], spline_g_s, rsl_pad_f6_0(v_w), 6) + rsl_spline_f_ffa(spline_g_t, rsl_pad_f6_0(v_w), 6));
+// check-glsl: vec3 v_d = (rsl_spline_c_sfca([[BSPLINE]], spline_g_s, rsl_pad_v4_1(v_cs), 4) + rsl_spline_c_sfca([[LINEAR]], spline_g_t, rsl_pad_v4_1(v_cs), 4));
 // check-glsl: float v_h = rsl_spline_f_sfffffr([[HERMITE]], spline_g_s, float[RSL_MAX_ARRAY](0.0, 1.0, 1.0, 0.0, 0.0,{{.*}}), 4);
 surface spline()
 {

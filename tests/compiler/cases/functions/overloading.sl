@@ -1,8 +1,8 @@
 // User functions may be overloaded on their formals' types.
-// check-glsl-DAG: float [[FLOAT:overloading_f_brightness[_0-9]*]](in float v_x);
-// check-glsl-DAG: float [[COLOR:overloading_f_brightness[_0-9]*]](in vec3 v_c);
-// check-glsl-DAG: float [[POINT:overloading_f_brightness[_0-9]*]](in vec3 v_p, in float v_scale);
-// check-glsl: (overloading_g_Ci = vec3((([[FLOAT]](overloading_g_s) + [[COLOR]](overloading_g_Cs)) + [[POINT]](overloading_g_P, 2.0))));
+// check-glsl: float overloading_f_brightness(in float v_x);
+// check-glsl-NEXT: float overloading_f_brightness_1(in vec3 v_c);
+// check-glsl-NEXT: float overloading_f_brightness_2(in vec3 v_p, in float v_scale);
+// check-glsl: (overloading_g_Ci = vec3(((overloading_f_brightness(overloading_g_s) + overloading_f_brightness_1(overloading_g_Cs)) + overloading_f_brightness_2(overloading_g_P, 2.0))));
 float brightness(float x)
 {
     return x;
