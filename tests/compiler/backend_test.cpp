@@ -164,6 +164,23 @@ TEST(BackEnd, DerivativeSitesAreStoredOnlyWhereTheyRunOnce) {
     EXPECT_EQ(j["textures"], nlohmann::json::array({"\"x.tex\""}));
 }
 
+// The reflection's lists follow the source (docs/abi.md), not the order in
+// which the host compiler happens to evaluate the emitter's operands.
+TEST(BackEnd, ReflectionListsAreInSourceOrder) {
+    nlohmann::json j = reflection(
+        "surface s(string mode = \"\";) { Ci = texture(\"a.tex\") + texture(\"b.tex\") * Du(s);"
+        " Oi = match(\"x\", mode) + match(\"y\", mode); }");
+    EXPECT_EQ(j["textures"], nlohmann::json::array({"\"a.tex\"", "\"b.tex\""}));
+    std::vector<std::string> strings = j["strings"];
+    ASSERT_GE(strings.size(), 2u);
+    EXPECT_EQ(std::vector<std::string>(strings.end() - 2, strings.end()), (std::vector<std::string>{"a.tex", "b.tex"}));
+    std::vector<std::string> sites, calls;
+    for (const auto& site : j["derivativeSites"]) sites.push_back(site["call"]);
+    for (const auto& call : j["stringCalls"]) calls.push_back(call["call"]);
+    EXPECT_EQ(sites, (std::vector<std::string>{"texture(\"a.tex\")", "texture(\"b.tex\")", "Du(s)"}));
+    EXPECT_EQ(calls, (std::vector<std::string>{"match(\"x\", mode)", "match(\"y\", mode)"}));
+}
+
 // The lighting stage's GLSL of a one-shader source.
 std::string lightingGlsl(const std::string& source) {
     FrontEndResult fe = compile(source);
@@ -286,6 +303,19 @@ TEST(BackEnd, InternalErrorsInGeneratedCodeSayWhere) {
     std::string text = fe.diagnostics->renderAll();
     EXPECT_NE(text.find("<prelude> line 12"), std::string::npos) << text;
     EXPECT_NE(text.find("a bug in sl2glsl"), std::string::npos) << text;
+}
+
+// An error the emitter reports (here: more values than spline() takes)
+// fails the back end, as an internal one does.
+TEST(BackEnd, EmitterErrorsFailTheCompile) {
+    std::string values;
+    for (int i = 0; i <= 64; ++i) values += ", " + std::to_string(i);
+    FrontEndResult fe = compileSource("big.sl", "surface big() { Ci = spline(s" + values + "); }", {});
+    ASSERT_EQ(fe.status, FrontEndStatus::Ok) << errorsOf(*fe.diagnostics);
+    BackEndResult r = compileBackEnd(fe, {});
+    EXPECT_FALSE(r.ok);
+    EXPECT_FALSE(r.internalError);  // the shader's error, not the compiler's
+    EXPECT_EQ(fe.diagnostics->errorCount(), 1) << fe.diagnostics->renderAll();
 }
 
 }  // namespace
