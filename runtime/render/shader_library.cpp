@@ -1,5 +1,6 @@
 #include "shader_library.h"
 
+#include <algorithm>
 #include <filesystem>
 
 namespace shadetree::render {
@@ -8,6 +9,33 @@ namespace fs = std::filesystem;
 
 ShaderLibrary::ShaderLibrary(std::vector<std::string> searchPath, std::vector<std::string> includeDirs)
     : searchPath_(std::move(searchPath)), includeDirs_(std::move(includeDirs)) {}
+
+namespace {
+
+// What the back end finds that the checker cannot (a spline past its 64 values, ...):
+// the shader is emitted once in each mode; an error fails the shader as the checker's
+// do, and the warnings join the checker's (each once).
+bool checkEmission(CompiledShader& c, const std::string& name, std::string& error) {
+    sl::Diagnostics found(*c.frontEnd.sources);
+    for (sl::EmitMode mode : {sl::EmitMode::Derivatives, sl::EmitMode::NoDerivatives}) {
+        sl::EmitOptions o;
+        o.mode = mode;
+        sl::emitShader(*c.frontEnd.unit, *c.shader, *c.frontEnd.sources, found, o);
+        if (found.errorCount() > 0) break;  // the other mode would say the same
+    }
+    if (found.errorCount() > 0) {
+        error = "shader '" + name + "' has errors:\n" + found.renderAll();
+        return false;
+    }
+    for (const sl::Diagnostic& w : found.all()) {
+        const std::string line = found.formatLoc(w.loc) + ": " + w.message;
+        if (w.severity == sl::Severity::Warning && std::find(c.warnings.begin(), c.warnings.end(), line) == c.warnings.end())
+            c.warnings.push_back(line);
+    }
+    return true;
+}
+
+}  // namespace
 
 const CompiledShader* ShaderLibrary::find(const std::string& name, std::string& error) {
     if (auto it = byName_.find(name); it != byName_.end()) return it->second.get();
@@ -50,6 +78,7 @@ const CompiledShader* ShaderLibrary::find(const std::string& name, std::string& 
     const sl::Diagnostics& d = *c->frontEnd.diagnostics;
     for (const sl::Diagnostic& w : d.all())
         if (w.severity == sl::Severity::Warning) c->warnings.push_back(d.formatLoc(w.loc) + ": " + w.message);
+    if (!checkEmission(*c, name, error)) return nullptr;
     const CompiledShader* raw = c.get();
     byName_[name] = std::move(c);
     return raw;
@@ -59,7 +88,7 @@ sl::EmittedShader emitModule(const CompiledShader& shader, sl::EmitMode mode, co
     sl::EmitOptions o;
     o.mode = mode;
     o.prefix = prefix;
-    // Warnings were reported when the shader was checked; the emitter's go to a scratch list.
+    // Its diagnostics were reported when the library found it (checkEmission).
     sl::Diagnostics scratch(*shader.frontEnd.sources);
     return sl::emitShader(*shader.frontEnd.unit, *shader.shader, *shader.frontEnd.sources, scratch, o);
 }

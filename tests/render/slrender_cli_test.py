@@ -369,6 +369,18 @@ WorldEnd
         self.assertEqual(r.returncode, 1)
         self.assertIn("broken.sl:3:10: error: use of undeclared identifier 'undefinedthing'", r.stderr)
 
+    def test_an_error_only_the_back_end_finds_fails_the_shader(self):
+        # A spline of 65 values passes the checker; the back end holds at most 64. That is an
+        # error, named with its place, and no image (the renderer used the first 64 values).
+        values = ", ".join("%g" % (k % 7 / 7) for k in range(65))
+        self.write("shaders/long.sl", "surface long() {\n    Ci = spline(s, %s);\n}\n" % values)
+        self.write("long.rib", 'Option "searchpath" "string shader" ["shaders:&"]\n' + SCENE.format(surface="long"))
+        r = self.run_slrender("long.rib")
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertIn("long.sl:2:10: error: 'spline' takes at most 64 values here", r.stderr)
+        self.assertEqual(r.stderr.count("error: 'spline'"), 1)
+        self.assertFalse(os.path.exists(os.path.join(self.dir, "out.exr")))
+
     def test_missing_scene_file(self):
         r = self.run_slrender("nowhere.rib")
         self.assertEqual(r.returncode, 1)
