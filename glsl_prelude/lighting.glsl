@@ -21,7 +21,9 @@ bool rsllighting_inCone(vec3 L, vec3 axis, float angle)
 vec3 rsl_ambient_c(vec3 P) { return rsl_ambientLight(P, vec3(0.0)); }
 
 // Sum of Cl * (L.N) over the lights within 90 degrees of N, skipping lights
-// whose __nondiffuse is 1.
+// whose __nondiffuse is 1. The light loops have no `continue`: one taken by
+// some invocations makes the loop counter divergent, and then llvmpipe reads
+// each light's record lane by lane instead of once.
 //@ rsl_diffuse_c_n
 vec3 rsl_diffuse_c_n(vec3 N, vec3 P)
 {
@@ -29,9 +31,10 @@ vec3 rsl_diffuse_c_n(vec3 N, vec3 P)
     vec3 C = vec3(0.0);
     for (int i = 0; i < rsl_lightCount(); ++i) {
         vec3 L, Cl, Ol;
-        if (!rsl_evalLight(i, P, Nn, L, Cl, Ol) || rsl_lightNonDiffuse(i) != 0.0) continue;
-        float d = dot(normalize(-L), Nn);
-        if (d > 0.0) C += Cl * d;
+        if (rsl_evalLight(i, P, Nn, L, Cl, Ol) && rsl_lightNonDiffuse(i) == 0.0) {
+            float d = dot(normalize(-L), Nn);
+            if (d > 0.0) C += Cl * d;
+        }
     }
     return C;
 }
@@ -55,10 +58,11 @@ vec3 rsl_specular_c_nvf(vec3 N, vec3 V, float roughness, vec3 P)
     vec3 C = vec3(0.0);
     for (int i = 0; i < rsl_lightCount(); ++i) {
         vec3 L, Cl, Ol;
-        if (!rsl_evalLight(i, P, Nn, L, Cl, Ol) || rsl_lightNonSpecular(i) != 0.0) continue;
-        vec3 Ln = normalize(-L);
-        if (!(dot(Ln, Nn) >= 0.0)) continue;  // behind, or L = 0 (a light at P: NaN, no direction)
-        C += Cl * rsl_specularbrdf_c_vnvf(Ln, Nn, V, roughness);
+        if (rsl_evalLight(i, P, Nn, L, Cl, Ol) && rsl_lightNonSpecular(i) == 0.0) {
+            vec3 Ln = normalize(-L);
+            // dot >= 0 fails behind the surface and for L = 0 (a light at P: NaN, no direction).
+            if (dot(Ln, Nn) >= 0.0) C += Cl * rsl_specularbrdf_c_vnvf(Ln, Nn, V, roughness);
+        }
     }
     return C;
 }
@@ -75,12 +79,13 @@ void rsllighting_diffuseSpecular(vec3 N, vec3 V, float roughness, vec3 P, out ve
     S = vec3(0.0);
     for (int i = 0; i < rsl_lightCount(); ++i) {
         vec3 L, Cl, Ol;
-        if (!rsl_evalLight(i, P, Nn, L, Cl, Ol)) continue;
-        vec3 Ln = normalize(-L);
-        float d = dot(Ln, Nn);
-        if (rsl_lightNonDiffuse(i) == 0.0 && d > 0.0) D += Cl * d;
-        // d >= 0 fails behind the surface and for L = 0 (NaN), as in specular().
-        if (rsl_lightNonSpecular(i) == 0.0 && d >= 0.0) S += Cl * rsl_specularbrdf_c_vnvf(Ln, Nn, V, roughness);
+        if (rsl_evalLight(i, P, Nn, L, Cl, Ol)) {
+            vec3 Ln = normalize(-L);
+            float d = dot(Ln, Nn);
+            if (rsl_lightNonDiffuse(i) == 0.0 && d > 0.0) D += Cl * d;
+            // d >= 0 fails behind the surface and for L = 0 (NaN), as in specular().
+            if (rsl_lightNonSpecular(i) == 0.0 && d >= 0.0) S += Cl * rsl_specularbrdf_c_vnvf(Ln, Nn, V, roughness);
+        }
     }
 }
 
@@ -93,10 +98,11 @@ vec3 rsl_phong_c_nvf(vec3 N, vec3 V, float size, vec3 P)
     vec3 C = vec3(0.0);
     for (int i = 0; i < rsl_lightCount(); ++i) {
         vec3 L, Cl, Ol;
-        if (!rsl_evalLight(i, P, Nn, L, Cl, Ol) || rsl_lightNonSpecular(i) != 0.0) continue;
-        vec3 Ln = normalize(-L);
-        if (!(dot(Ln, Nn) >= 0.0)) continue;  // behind, or L = 0 (a light at P: NaN, no direction)
-        C += Cl * pow(max(0.0, dot(R, Ln)), size);
+        if (rsl_evalLight(i, P, Nn, L, Cl, Ol) && rsl_lightNonSpecular(i) == 0.0) {
+            vec3 Ln = normalize(-L);
+            // dot >= 0 fails behind the surface and for L = 0 (a light at P: NaN, no direction).
+            if (dot(Ln, Nn) >= 0.0) C += Cl * pow(max(0.0, dot(R, Ln)), size);
+        }
     }
     return C;
 }
