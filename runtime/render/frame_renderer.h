@@ -273,7 +273,8 @@ struct FrameBuffers {
 // (with result.error set) and stop the frame.
 class FrameRenderer {
 public:
-    FrameRenderer(RendererState& state, const scene::Frame& frame, const std::string& baseDir);
+    FrameRenderer(RendererState& state, const scene::Frame& frame, const std::string& baseDir,
+                  const std::string& outputVariable);
     FrameResult run();
     ~FrameRenderer();  // waits for the pipelines still being made for it
 
@@ -288,6 +289,8 @@ private:
     bool findScreenPrograms();
     const CompiledShader* findShader(const std::string& name, sl::ShaderType type, const scene::Origin& origin);
     int screenProgram(const scene::ShaderInstance& si, sl::ShaderType type);
+    std::string storedOutputGlobal() const;
+    bool outputVariableKnown() const;
     void layOutGBuffer();
     ViewedBuffers buffersInViews() const;
     bool compileStages();
@@ -343,6 +346,7 @@ private:
     const scene::Frame& frame;
     const scene::Camera& cam;
     const std::string& baseDir;
+    const std::string outputVariable;  // Renderer::render's: empty for the colour
     FrameResult result;
     RenderStats& stats;
     std::string error;

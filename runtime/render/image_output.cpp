@@ -56,12 +56,12 @@ io::CameraMatrices recordedCamera(const scene::Camera& camera, int width, int he
     return m;
 }
 
-// The channels of the display's mode that this renderer writes ("R", "G", "B",
-// "A", "Z"), in the mode's order; none for a mode such as "N" or "foo".
+// The channels of the display's mode ("R", "G", "B", "A", "Z"), in the mode's order; an
+// output variable's are R, G and B.
 std::vector<std::string> displayChannels(const scene::Display& display) {
+    if (!outputVariableOf(display).empty()) return {"R", "G", "B"};
     std::vector<std::string> channels;
-    for (char c : lower(display.mode.empty() ? "rgba" : display.mode))
-        if (c == 'r' || c == 'g' || c == 'b' || c == 'a' || c == 'z') channels.push_back(std::string(1, char(std::toupper(c))));
+    for (char c : lower(display.mode.empty() ? "rgba" : display.mode)) channels.push_back(std::string(1, char(std::toupper(c))));
     return channels;
 }
 
@@ -119,6 +119,8 @@ io::ImageToWrite displayImage(const Image& image, const scene::Display& display,
                 v = image.z[p];
             } else if (ch == "A") {
                 v = image.rgba[p * 4 + 3];
+            } else if (!outputVariableOf(display).empty()) {
+                v = image.rgba[p * 4 + (ch == "R" ? 0 : ch == "G" ? 1 : 2)];  // a value, not a colour: no Exposure
             } else {
                 v = image.rgba[p * 4 + (ch == "R" ? 0 : ch == "G" ? 1 : 2)];
                 // Exposure: gain, then gamma (RiExposure). A filter's negative lobes may make a value
@@ -169,15 +171,17 @@ bool writeWith(Driver driver, const std::string& path, const io::ImageToWrite& i
 
 }  // namespace
 
+std::string outputVariableOf(const scene::Display& display) {
+    const std::string mode = lower(display.mode);
+    if (mode.empty() || mode.find_first_not_of("rgbaz") == std::string::npos) return "";
+    const size_t last = display.mode.find_last_of(' ');
+    return last == std::string::npos ? display.mode : display.mode.substr(last + 1);
+}
+
 bool checkDisplay(const scene::Display& display, const std::string& pathOverride, std::string& error) {
     // The RIB's place when the RIB names the file; none for the command line's -o.
     const std::string at = pathOverride.empty() ? display.origin.prefix() : std::string();
     const std::string path = pathOverride.empty() ? display.name : pathOverride;
-    if (displayChannels(display).empty()) {
-        error = at + "Display \"" + display.name + "\": the mode \"" + display.mode +
-                "\" has no channel this renderer writes (rgb, rgba, z)";
-        return false;
-    }
     if (driverFor(display, path, !pathOverride.empty()) == Driver::Framebuffer) return true;  // no file
     const fs::path folder = fs::path(path).parent_path();
     std::error_code ec;

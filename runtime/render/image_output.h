@@ -14,6 +14,11 @@
 
 namespace shadetree::render {
 
+// The arbitrary output variable a display's mode names ("N", "color mask", "varying
+// float s": its last word), or empty for a mode of channels (rgb, rgba, z, ...). Such a
+// display is written as R, G, B of that value (renderer.h: OutputVariable).
+std::string outputVariableOf(const scene::Display& display);
+
 // False, with a located message, for a display with no channel to write or
 // whose file would go into a folder that is not there. `path` as for writeDisplay.
 bool checkDisplay(const scene::Display& display, const std::string& path, std::string& error);

@@ -333,7 +333,10 @@ std::vector<std::string> gbufferGlobals(const EmittedShader& lighting) {
     return out;
 }
 
-MaterialLayout materialLayout(const EmittedShader& gbuffer, const EmittedShader& lighting, const EmittedShader* displacement) {
+bool storableGlobal(const std::string& g) { return !g.empty() && findGlobal(g) && !derivedOrLightLoop(g); }
+
+MaterialLayout materialLayout(const EmittedShader& gbuffer, const EmittedShader& lighting, const EmittedShader* displacement,
+                              const std::string& alsoGlobal) {
     MaterialLayout m;
     m.vertex.add("P", 3);
     m.vertex.add("Ng", 3);  // for Sides 1 (which side faces the eye)
@@ -349,6 +352,7 @@ MaterialLayout materialLayout(const EmittedShader& gbuffer, const EmittedShader&
     for (const std::string& g : gbufferGlobals(lighting)) vertexGlobal(g);
     if (displacement)
         for (const std::string& g : displacement->globals) vertexGlobal(g);
+    if (storableGlobal(alsoGlobal)) vertexGlobal(alsoGlobal);
     // A displaced surface's normal: the displacement's N, else the surface's.
     if (displacement) m.vertex.add("N", 3);
     // Derivatives are taken against u and v.
@@ -675,6 +679,23 @@ std::string evalLight() {
 }
 
 // A flag of a light's kind as the hooks' 0 or 1.
+// An output variable's value at a shading point, as a vec3, after the shader ran: a global it
+// reads (as it left it), Ci or Oi, another global from the record, or an output parameter;
+// 0 where the surface has none of these.
+std::string outputValue(const EmittedShader& m, const GBufferLayout& layout, const std::string& name) {
+    auto asColor = [](const std::string& v, int c) { return c == 3 ? v : "vec3(" + v + ")"; };
+    if (name == "Ci" || name == "Oi") return name;
+    if (std::find(m.globals.begin(), m.globals.end(), name) != m.globals.end())
+        return asColor("g." + name, components(findGlobal(name)->type));
+    if (const RecordField* f = layout.common.find(name))
+        return asColor(readFloats("rsl_gbuffer", "base", f->offset, f->components, BaseType::Float), f->components);
+    for (const ParamMember& pm : m.params)
+        if (pm.rslName == name && pm.isOutput && !pm.type.isArray() && pm.type.base != BaseType::String &&
+            components(pm.type.base) <= 3)
+            return asColor("p." + pm.glslName, components(pm.type.base));
+    return "vec3(0.0)";
+}
+
 std::string lightFlagHook(const char* hook, LightKindBit bit) {
     return std::string("float ") + hook + "(int light) { return (rsl_lightKind(light) & " + std::to_string(bit) +
            ") != 0 ? 1.0 : 0.0; }\n";
@@ -802,6 +823,8 @@ std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& 
     const bool hasOi = std::find(m.globals.begin(), m.globals.end(), "Oi") != m.globals.end();
     s += std::string("    vec3 Ci = ") + (hasCi ? "g.Ci" : "vec3(0.0)") + ";\n";
     s += std::string("    vec3 Oi = ") + (hasOi ? "g.Oi" : "vec3(1.0)") + ";\n";
+    if (!resources.outputVariable.empty() && resources.outputVariable != "Ci")
+        s += "    Ci = " + outputValue(m, layout, resources.outputVariable) + " * Oi;  // the output variable's\n";
     s += "    rsl_color[pixel] = vec4(Ci, (Oi.x + Oi.y + Oi.z) / 3.0);\n}\n";
     return s;
 }

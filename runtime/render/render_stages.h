@@ -53,8 +53,12 @@ struct MaterialLayout {
 // G-buffer must hold for it; I and E are derived from P).
 std::vector<std::string> gbufferGlobals(const sl::EmittedShader& lighting);
 // `displacement`: the G-buffer stage's displacement module, when the surface has one.
+// `alsoGlobal`: a global the record holds though no module reads it (an output variable).
 MaterialLayout materialLayout(const sl::EmittedShader& gbuffer, const sl::EmittedShader& lighting,
-                              const sl::EmittedShader* displacement = nullptr);
+                              const sl::EmittedShader* displacement = nullptr, const std::string& alsoGlobal = "");
+// Whether the G-buffer can hold global `g` for every surface (P, N, s, Cs, du, ...; not
+// the outputs, the light loop's or those derived from P).
+bool storableGlobal(const std::string& g);
 GBufferLayout gbufferLayout(const std::vector<std::string>& globals, int maxExtraFloats);
 
 // The packed float layout of a module's parameters in the light-parameter
@@ -75,6 +79,9 @@ struct StageResources {
     int textureCount = 0;
     ViewedBuffers viewed;
     bool lightsSwitchedOff = true;  // some object has a light switched off (Illuminate): the lights test it
+    // An arbitrary output variable (renderer.h): the lighting pass writes it, times Oi, where
+    // it writes the colour. Empty: the colour.
+    std::string outputVariable;
 };
 
 // The vertex stage of the depth pre-pass and the G-buffer pass for meshes

@@ -59,12 +59,13 @@ Renderer::Renderer(const vk::Device& device, RenderOptions options)
     : state_(std::make_unique<RendererState>(device, std::move(options))) {}
 Renderer::~Renderer() = default;
 
-FrameResult Renderer::render(const scene::Frame& frame, const std::string& baseDir) {
-    return FrameRenderer(*state_, frame, baseDir).run();
+FrameResult Renderer::render(const scene::Frame& frame, const std::string& baseDir, const std::string& outputVariable) {
+    return FrameRenderer(*state_, frame, baseDir, outputVariable).run();
 }
 
-FrameRenderer::FrameRenderer(RendererState& s, const scene::Frame& f, const std::string& dir)
-    : state(s), device(s.device), frame(f), cam(f.camera), baseDir(dir), stats(result.stats), fo(s.device, *s.buffers) {}
+FrameRenderer::FrameRenderer(RendererState& s, const scene::Frame& f, const std::string& dir, const std::string& aov)
+    : state(s), device(s.device), frame(f), cam(f.camera), baseDir(dir), outputVariable(aov), stats(result.stats),
+      fo(s.device, *s.buffers) {}
 
 FrameRenderer::~FrameRenderer() {
     std::string ignored;  // a frame that failed before it needed them
@@ -290,6 +291,23 @@ bool FrameRenderer::findScreenPrograms() {
     return true;
 }
 
+// Whether the output variable is a global or an output parameter of some surface of the frame
+// (else its image is 0: a misspelt name, most likely).
+bool FrameRenderer::outputVariableKnown() const {
+    const std::string& v = outputVariable;
+    if (v.empty() || v == "Ci" || v == "Oi" || storableGlobal(v)) return true;
+    for (const SurfaceProgram& p : programs)
+        for (const sl::ParamMember& pm : p.lighting.params)
+            if (pm.rslName == v && pm.isOutput) return true;
+    return false;
+}
+
+// The frame's output variable when it is a global the G-buffer can hold (render_stages.h:
+// storableGlobal), else empty (none, Ci and Oi come from shading, a parameter from the lighting pass).
+std::string FrameRenderer::storedOutputGlobal() const {
+    return storableGlobal(outputVariable) ? outputVariable : std::string();
+}
+
 // Each program's modules and vertex/per-material layouts, and the frame's G-buffer: the globals some surface reads.
 void FrameRenderer::layOutGBuffer() {
     std::vector<std::string> gbufferGlobals;
@@ -301,16 +319,22 @@ void FrameRenderer::layOutGBuffer() {
             p.displacementGBuffer = emitModule(*p.displacement, sl::EmitMode::Derivatives, "D_");
             p.displacementTessellation = emitModule(*p.displacement, sl::EmitMode::NoDerivatives, "D_");
         }
-        p.layout = materialLayout(p.gbuffer, p.lighting, p.displacement ? &p.displacementGBuffer : nullptr);
+        p.layout = materialLayout(p.gbuffer, p.lighting, p.displacement ? &p.displacementGBuffer : nullptr,
+                                  storedOutputGlobal());
         maxExtras = std::max(maxExtras, p.layout.extras.stride);
         for (const std::string& g : render::gbufferGlobals(p.lighting))
             if (std::find(gbufferGlobals.begin(), gbufferGlobals.end(), g) == gbufferGlobals.end()) gbufferGlobals.push_back(g);
     }
+    // An output variable that is a global some surface does not read is stored for it.
+    if (const std::string g = storedOutputGlobal();
+        !g.empty() && std::find(gbufferGlobals.begin(), gbufferGlobals.end(), g) == gbufferGlobals.end())
+        gbufferGlobals.push_back(g);
     // The lights see the surface normal when any light reads N.
     for (const LightProgram& lp : lightPrograms)
         if (std::find(lp.module.globals.begin(), lp.module.globals.end(), "N") != lp.module.globals.end() &&
             std::find(gbufferGlobals.begin(), gbufferGlobals.end(), "N") == gbufferGlobals.end())
             gbufferGlobals.push_back("N");
+    result.outputVariableKnown = outputVariableKnown();
     gbLayout = gbufferLayout(gbufferGlobals, maxExtras);
     stats.gbufferFloatsPerSample = gbLayout.stride();
     for (const sl::RecordField& f : gbLayout.common.fields) stats.gbufferFields.push_back(f.name);
@@ -333,7 +357,7 @@ bool FrameRenderer::compileStages() {
     const DiskCache& cache = state.cache;
     const auto compileStart = Clock::now();
     viewed = buffersInViews();
-    const StageResources resources{textureCount, viewed, objectLightBase >= 0};
+    const StageResources resources{textureCount, viewed, objectLightBase >= 0, outputVariable};
     for (SurfaceProgram& p : programs) {
         const int stride = p.layout.vertex.stride;
         if (!compileStage(rendererVertexStage(stride), sl::ShaderStage::Vertex,

@@ -65,6 +65,7 @@ struct FrameResult {
     std::string error;                  // "file:line: message" where the scene gives a place
     std::vector<std::string> warnings;
     Image image;                        // before exposure and quantization
+    bool outputVariableKnown = true;    // render()'s output variable is a global or some surface's output
     RenderStats stats;
 };
 
@@ -81,8 +82,13 @@ public:
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
 
-    // `baseDir`: the RIB's folder, where relative names also resolve.
-    FrameResult render(const scene::Frame& frame, const std::string& baseDir);
+    // `baseDir`: the RIB's folder, where relative names also resolve. With an
+    // `outputVariable` (an arbitrary output variable, Display "+n.exr" "exr" "N"): a global
+    // of the surfaces (N, P, s, Cs, Oi, ...) or a surface's output parameter, the frame's
+    // image holds that value where it would hold the colour: each shading point's value
+    // times its opacity, shared, composited and filtered as the colour is. A surface
+    // without it gives 0 there.
+    FrameResult render(const scene::Frame& frame, const std::string& baseDir, const std::string& outputVariable = "");
 
 private:
     std::unique_ptr<RendererState> state_;

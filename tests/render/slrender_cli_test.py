@@ -339,6 +339,31 @@ WorldEnd
         flip_mean, _ = imagecompare.metrics(os.path.join(self.dir, "bump8.exr"), os.path.join(self.dir, "bump2.exr"))
         self.assertLess(flip_mean, 0.022)
 
+    def test_output_variables_write_their_values_through_the_pixel_filter(self):
+        # Display "+name" with a mode naming a value: an output parameter of the surface, a
+        # global it reads (s) and one it does not (N), each an image of its own beside the colour.
+        self.write("aovs.sl", "surface aovs(output varying color mask = 0)\n"
+                   "{\n    mask = color(s, t, 0.25);\n    Ci = Cs * 0.5;\n}\n")
+        displays = ('Display "beauty.exr" "exr" "rgba"\nDisplay "+mask.exr" "exr" "color mask"\n'
+                    'Display "+n.exr" "exr" "normal N"\nDisplay "+s.exr" "exr" "float s"\n'
+                    'Display "+typo.exr" "exr" "float mask2"\n')
+        scene = SCENE.replace('Display "out.exr" "exr" "rgba"\n', displays).format(surface="aovs")
+        self.write("aov.rib", 'Option "searchpath" "string shader" [".:&"]\n' + scene)
+        r = self.run_slrender("aov.rib")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("aov.rib:9: the output variable 'mask2' is no global and no output parameter", r.stderr)
+        centre = 12 * 32 + 16
+        beauty, mask, n, st, typo = (self.pixels(f)[centre] for f in ("beauty.exr", "mask.exr", "n.exr", "s.exr", "typo.exr"))
+        self.assertAlmostEqual(beauty[0], 0.5, delta=1e-5)
+        self.assertAlmostEqual(mask[2], 0.25, delta=1e-5)  # a constant, filtered where the sphere covers all
+        self.assertAlmostEqual(mask[0], st[0], delta=1e-5)  # mask's red is s
+        self.assertGreater(mask[0], 0.5)
+        self.assertLess(mask[0], 1.0)
+        self.assertLess(abs(n[0]) + abs(n[1]), 0.15)  # N at the centre faces the eye (camera space: -z)
+        self.assertLess(n[2], -0.98)
+        self.assertEqual(typo, [0.0, 0.0, 0.0])
+        self.assertEqual(len(self.pixels("n.exr")[0]), 3)  # R, G, B
+
     def test_malformed_rib_is_a_located_error_and_writes_nothing(self):
         self.write("bad.rib", SCENE.format(surface="plastic").replace("Sphere 1 -1 1 360", 'Sphere 1 -1 "one" 360'))
         r = self.run_slrender("bad.rib")

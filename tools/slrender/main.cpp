@@ -253,11 +253,36 @@ int main(int argc, char** argv) {
             break;
         }
         if (stats) printStats(r.stats, frame.number);
-        for (const Output& o : outputsOf(i))
-            if (!shadetree::render::writeDisplay(r.image, o.display, frame.camera, o.path, error)) {
+        // A display of an output variable takes the frame rendered again with that value
+        // for the colour (once per variable).
+        std::map<std::string, shadetree::render::FrameResult> variables;
+        for (const Output& o : outputsOf(i)) {
+            const std::string variable = shadetree::render::outputVariableOf(o.display);
+            const shadetree::render::FrameResult* image = &r;
+            if (!variable.empty()) {
+                auto it = variables.find(variable);
+                if (it == variables.end()) {
+                    it = variables.emplace(variable, renderer->render(frame, rib.scene.baseDir, variable)).first;
+                    for (const std::string& w : it->second.warnings)
+                        if (said.insert(w).second) std::cerr << "warning: " << w << "\n";
+                    if (!it->second.outputVariableKnown)
+                        std::cerr << "warning: " << o.display.origin.prefix() << "the output variable '" << variable
+                                  << "' is no global and no output parameter of a surface shader of the frame: "
+                                     "its image is 0\n";
+                    if (stats && it->second.ok) printStats(it->second.stats, frame.number);
+                }
+                image = &it->second;
+                if (!image->ok) {
+                    std::cerr << "slrender: error: " << image->error << "\n";
+                    status = kExitErrors;
+                    continue;
+                }
+            }
+            if (!shadetree::render::writeDisplay(image->image, o.display, frame.camera, o.path, error)) {
                 std::cerr << "slrender: error: " << error << "\n";
                 status = kExitErrors;
             }
+        }
     }
     // Whether a request needed OpenImageIO (making a texture, reading a format other than TIFF).
     if (stats) std::printf("OpenImageIO: %s\n", shadetree::io::oiioModuleLoaded() ? "loaded" : "not loaded");
