@@ -667,6 +667,29 @@ FrameEnd
         lines = [l.strip() for l in r.stdout.splitlines() if "shadow maps:" in l]
         self.assertEqual(lines, ["shadow maps: none", "shadow maps: sm.shad (light 'shadowpoint')"], r.stdout)
 
+    def test_the_four_point_shadow_form_filters_over_its_region(self):
+        # shadow(name, P1, P2, P3, P4) filters the map over the quadrilateral (RISpec 15.7): a small
+        # region around Ps shadows and lights as the one-point form does; a wider one averages the
+        # shadow with the light around it, so the shadowed point is lit in part.
+        def render(half):
+            light = self.SHADOW_LIGHT.replace(
+                'shadow(shadowname, Ps, "samples", 16',
+                'shadow(shadowname, Ps + vector(-%g, -%g, 0), Ps + vector(%g, -%g, 0), Ps + vector(-%g, %g, 0),'
+                ' Ps + vector(%g, %g, 0), "samples", 64' % ((half,) * 8))
+            self.shadow_scene("four.rib")
+            self.write("shaders/shadowpoint.sl", light)
+            r = self.run_slrender("four.rib")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertNotIn("warning", r.stderr)
+            return self.shadow_and_lit(os.path.join(self.dir, "beauty.exr"))
+        shadowed, lit = render(0.01)
+        self.assertLess(shadowed, 0.5 * lit)
+        # Wider regions take in more of the lit plane around the sphere's shadow (its radius is
+        # about 0.3 there): measured 0.23 at a half-width of 0.3, 0.59 at 0.6, 0.77 at 1.
+        half_shadowed, _ = render(0.6)
+        self.assertGreater(half_shadowed, shadowed + 0.2 * (lit - shadowed))
+        self.assertLess(half_shadowed, lit - 0.1 * (lit - shadowed))
+
     def test_a_broken_shadow_map_is_a_located_warning_and_renders_lit(self):
         self.shadow_scene("broken.rib", depth=False)
         with open(os.path.join(self.dir, "sm.shad"), "wb") as f:
