@@ -671,14 +671,57 @@ std::string lightField(const std::string& light, LightRecordField f) {
 // and the illuminance loops of a shading point each run the lights again:
 // keeping their results in private arrays was slower on lavapipe, for point
 // lights and shadowed spot lights alike (the arrays live in memory there).
+// `name`(light, kind, Ps, Ns, L, Cl, Ol): runs light `light`'s shader at Ps, dispatching on its
+// module among the modules with (`lit`) or without an illuminate or solar: the light loops and
+// ambient() each get only their own, since llvmpipe runs every branch of a dispatch it cannot
+// prove uniform under a mask, whether a light takes it or not.
+std::string runLight(const char* name, const std::vector<const EmittedShader*>& lights, bool lit,
+                     const StageResources& resources) {
+    std::string s = std::string("bool ") + name + "(int light, int kind, vec3 Ps, vec3 Ns, out vec3 L, out vec3 Cl, out vec3 Ol)\n{\n";
+    s += "    L = Cl = Ol = vec3(0.0);\n";
+    // Illuminate: a light switched off for this object does not reach it (no test where none is).
+    if (resources.lightsSwitchedOff)
+        s += "    if (rsl_push.objectLightBase >= 0 &&\n"
+             "        rsl_table(rsl_push.objectLightBase + rsl_objectId * rsl_push.lightCount + light) == 0) return false;\n";
+    s += "    int module = kind & " + std::to_string(kLightModuleBits) + ";\n    int pbase = int(" +
+         lightField("light", kLightParamBase) + ");\n";
+    s += "    int savedRow = rsl_spaceRow, savedMatrix = rsl_shaderMatrix;\n";
+    s += "    rsl_shaderMatrix = -1 - light;\n    bool lit = false;\n";
+    bool first = true;
+    for (size_t k = 0; k < lights.size(); ++k) {
+        const EmittedShader& l = *lights[k];
+        if (l.hasIlluminate != lit) continue;
+        const std::string& LP = l.prefix;
+        s += "    " + std::string(first ? "" : "else ") + "if (module == " + std::to_string(k) + ")\n    {\n";
+        first = false;
+        s += "        rsl_spaceRow = rsl_push.lightModuleBase[" + std::to_string(k) + "];\n";
+        s += "        " + LP + "Globals g;\n        " + LP + "Params p;\n";
+        for (const std::string& g : l.globals) {
+            std::string value = "vec3(0.0)";
+            if (g == "Ps" || g == "P") value = "Ps";
+            else if (g == "I") value = "Ps";  // an extension (docs/frontend.md): Ps - E, the eye at the origin
+            else if (g == "N" || g == "Ng" || g == "Ns") value = "Ns";
+            else if (components(findGlobal(g)->type) == 1) value = "0.0";
+            s += "        g." + g + " = " + value + ";\n";
+        }
+        s += "        g.lit = false;\n";
+        RecordLayout packed = packedParamLayout(l);
+        for (const ParamMember& pm : l.params)
+            s += "    " + loadParam("    p." + pm.glslName, pm, "rsl_lightParam", "pbase", packed.find(pm.glslName)->offset, ReadBy::Call);
+        s += "        " + LP + "shade(g, p);\n        " + LP + "last = p;\n";
+        s += "        L = g.L;\n        Cl = g.Cl;\n        Ol = g.Ol;\n        lit = g.lit;\n    }\n";
+    }
+    s += "    rsl_spaceRow = savedRow;\n    rsl_shaderMatrix = savedMatrix;\n    return lit;\n}\n";
+    return s;
+}
+
 std::string evalLight() {
     return "bool rsl_evalLight(int light, vec3 Ps, vec3 Ns, out vec3 L, out vec3 Cl, out vec3 Ol)\n{\n"
            "    int kind = rsl_lightKind(light);\n"
            "    if ((kind & " + std::to_string(kLightAmbientBit) + ") != 0) { L = Cl = Ol = vec3(0.0); return false; }\n"
-           "    return rsl_runLight(light, kind, Ps, Ns, L, Cl, Ol);\n}\n";
+           "    return rsl_runLitLight(light, kind, Ps, Ns, L, Cl, Ol);\n}\n";
 }
 
-// A flag of a light's kind as the hooks' 0 or 1.
 // An output variable's value at a shading point, as a vec3, after the shader ran: a global it
 // reads (as it left it), Ci or Oi, another global from the record, or an output parameter;
 // 0 where the surface has none of these.
@@ -696,6 +739,7 @@ std::string outputValue(const EmittedShader& m, const GBufferLayout& layout, con
     return "vec3(0.0)";
 }
 
+// A flag of a light's kind as the hooks' 0 or 1.
 std::string lightFlagHook(const char* hook, LightKindBit bit) {
     return std::string("float ") + hook + "(int light) { return (rsl_lightKind(light) & " + std::to_string(bit) +
            ") != 0 ? 1.0 : 0.0; }\n";
@@ -732,47 +776,15 @@ std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& 
     s += lightFlagHook("rsl_lightNonSpecular", kLightNonSpecularBit);
     // Each light module's last evaluated parameters, for lightsource().
     for (const EmittedShader* l : lights) s += l->prefix + "Params " + l->prefix + "last;\n";
-    // Runs light `light`'s shader at Ps.
-    s += "bool rsl_runLight(int light, int kind, vec3 Ps, vec3 Ns, out vec3 L, out vec3 Cl, out vec3 Ol)\n{\n";
-    s += "    L = Cl = Ol = vec3(0.0);\n";
-    // Illuminate: a light switched off for this object does not reach it (no test where none is).
-    if (resources.lightsSwitchedOff)
-        s += "    if (rsl_push.objectLightBase >= 0 &&\n"
-             "        rsl_table(rsl_push.objectLightBase + rsl_objectId * rsl_push.lightCount + light) == 0) return false;\n";
-    s += "    int module = kind & " + std::to_string(kLightModuleBits) + ";\n    int pbase = int(" +
-         lightField("light", kLightParamBase) + ");\n";
-    s += "    int savedRow = rsl_spaceRow, savedMatrix = rsl_shaderMatrix;\n";
-    s += "    rsl_shaderMatrix = -1 - light;\n    bool lit = false;\n";
-    s += "    L = Cl = Ol = vec3(0.0);\n";
-    for (size_t k = 0; k < lights.size(); ++k) {
-        const EmittedShader& l = *lights[k];
-        const std::string& LP = l.prefix;
-        s += "    " + std::string(k ? "else " : "") + "if (module == " + std::to_string(k) + ")\n    {\n";
-        s += "        rsl_spaceRow = rsl_push.lightModuleBase[" + std::to_string(k) + "];\n";
-        s += "        " + LP + "Globals g;\n        " + LP + "Params p;\n";
-        for (const std::string& g : l.globals) {
-            std::string value = "vec3(0.0)";
-            if (g == "Ps" || g == "P") value = "Ps";
-            else if (g == "I") value = "Ps";  // an extension (docs/frontend.md): Ps - E, the eye at the origin
-            else if (g == "N" || g == "Ng" || g == "Ns") value = "Ns";
-            else if (components(findGlobal(g)->type) == 1) value = "0.0";
-            s += "        g." + g + " = " + value + ";\n";
-        }
-        s += "        g.lit = false;\n";
-        RecordLayout packed = packedParamLayout(l);
-        for (const ParamMember& pm : l.params)
-            s += "    " + loadParam("    p." + pm.glslName, pm, "rsl_lightParam", "pbase", packed.find(pm.glslName)->offset, ReadBy::Call);
-        s += "        " + LP + "shade(g, p);\n        " + LP + "last = p;\n";
-        s += "        L = g.L;\n        Cl = g.Cl;\n        Ol = g.Ol;\n        lit = g.lit;\n    }\n";
-    }
-    s += "    rsl_spaceRow = savedRow;\n    rsl_shaderMatrix = savedMatrix;\n    return lit;\n}\n";
+    s += runLight("rsl_runLitLight", lights, true, resources);
+    s += runLight("rsl_runAmbientLight", lights, false, resources);
     std::vector<MessageHook> hooks = messageHooks(modules);
     s += evalLight();
     s += "vec3 rsl_ambientLight(vec3 Ps, vec3 Ns)\n{\n    vec3 sum = vec3(0.0);\n"
          "    for (int i = 0; i < rsl_push.lightCount; ++i)\n    {\n"
          "        int kind = rsl_lightKind(i);\n"
          "        if ((kind & " + std::to_string(kLightAmbientBit) + ") == 0) continue;\n        vec3 L, Cl, Ol;\n"
-         "        if (rsl_runLight(i, kind, Ps, Ns, L, Cl, Ol)) sum += Cl;\n    }\n    return sum;\n}\n";
+         "        if (rsl_runAmbientLight(i, kind, Ps, Ns, L, Cl, Ol)) sum += Cl;\n    }\n    return sum;\n}\n";
     if (std::any_of(modules.begin(), modules.end(), [](const EmittedShader* x) { return hasPrelude(*x, BuiltinFamily::Texture); }))
         s += textureHooks(resources.textureCount);
     // lightsource("name", v): the current light's output parameter of that name and type.
