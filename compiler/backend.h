@@ -11,8 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "compiler.h"
-#include "stages.h"
+#include "compiler/compiler.h"
+#include "compiler/stages.h"
 
 namespace shadetree::sl {
 

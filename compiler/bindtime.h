@@ -47,10 +47,10 @@
 #include <unordered_map>
 #include <vector>
 
-#include "ast.h"
-#include "diagnostics.h"
-#include "emit_glsl.h"
-#include "source.h"
+#include "compiler/basic/diagnostics.h"
+#include "compiler/basic/source.h"
+#include "compiler/emit_glsl.h"
+#include "compiler/frontend/ast.h"
 
 namespace shadetree::sl {
 

@@ -6,10 +6,10 @@
 #include <memory>
 #include <string>
 
-#include "ast.h"
-#include "diagnostics.h"
-#include "preprocess.h"
-#include "source.h"
+#include "compiler/basic/diagnostics.h"
+#include "compiler/basic/source.h"
+#include "compiler/frontend/ast.h"
+#include "compiler/frontend/preprocess.h"
 
 namespace shadetree::sl {
 

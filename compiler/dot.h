@@ -19,7 +19,7 @@
 #include <string>
 #include <string_view>
 
-#include "ast.h"
+#include "compiler/frontend/ast.h"
 
 namespace shadetree::sl {
 

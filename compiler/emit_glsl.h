@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "ast.h"
-#include "diagnostics.h"
-#include "prelude.h"
+#include "compiler/backend/prelude.h"
+#include "compiler/basic/diagnostics.h"
+#include "compiler/frontend/ast.h"
 
 namespace shadetree::sl {
 

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "ast.h"
+#include "compiler/frontend/ast.h"
 
 namespace shadetree::sl {
 

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "ast.h"
-#include "diagnostics.h"
-#include "emit_glsl.h"
-#include "spirv.h"
+#include "compiler/basic/diagnostics.h"
+#include "compiler/emit_glsl.h"
+#include "compiler/frontend/ast.h"
+#include "compiler/spirv.h"
 
 namespace shadetree::sl {
 

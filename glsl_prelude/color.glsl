@@ -4,7 +4,7 @@
 //
 // Items as in noise.glsl: each starts with its comment block holding
 // `//@ NAME` and `//@ requires NAME...`; public functions are named by
-// preludeName() (compiler/prelude.cpp), helpers start with `rslcolor_`.
+// preludeName() (compiler/backend/prelude.cpp), helpers start with `rslcolor_`.
 // Colour spaces are string ids (rsl_str_rgb, ... from the ABI prologue).
 //
 // The spaces, as Aqsis defines them (libs/math/color.cpp, after Foley, van

@@ -2,7 +2,7 @@
 //
 // Items as in noise.glsl: each starts with its comment block holding
 // `//@ NAME` and `//@ requires NAME...`; public functions are named by
-// preludeName() (compiler/prelude.cpp), helpers start with `rslgeometry_`.
+// preludeName() (compiler/backend/prelude.cpp), helpers start with `rslgeometry_`.
 // point, vector and normal are vec3; matrices are mat4 holding RSL's matrix,
 // which multiplies row vectors: a point goes through `vec4(p, 1.0) * M`.
 //

@@ -64,8 +64,8 @@ vec3 rsl_specular_c_nvf(vec3 N, vec3 V, float roughness, vec3 P)
 }
 
 // diffuse(N) and specular(N, V, roughness) of one statement in one pass over
-// the lights, each light run once for both (compiler/light_fusion.h). The
-// sums are those of rsl_diffuse_c_n and rsl_specular_c_nvf, term for term.
+// the lights, each light run once for both (compiler/backend/light_fusion.h).
+// The sums are those of rsl_diffuse_c_n and rsl_specular_c_nvf, term for term.
 //@ requires rsl_specularbrdf_c_vnvf
 //@ rsllighting_diffuseSpecular
 void rsllighting_diffuseSpecular(vec3 N, vec3 V, float roughness, vec3 P, out vec3 D, out vec3 S)

@@ -4,7 +4,7 @@
 //
 // The file is a list of items (see noise.glsl): `//@ NAME` names an item,
 // `//@ requires NAME...` lists the items above it that it uses. Public
-// functions are named by preludeName() (compiler/prelude.cpp); helpers start
+// functions are named by preludeName() (compiler/backend/prelude.cpp); helpers start
 // with `rslmath_`. color, point, vector and normal are vec3.
 //
 // Where GLSL leaves a result undefined and RSL (C) defines it, the function

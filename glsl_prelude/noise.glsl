@@ -9,7 +9,7 @@
 // `//@ NAME` (the item's name) and, when it uses other items, `//@ requires
 // NAME...`; the emitter copies only the items a shader calls, with what they
 // require, in file order (so an item only requires items above it). Public
-// functions are named by preludeName() in compiler/prelude.cpp; helpers start
+// functions are named by preludeName() in compiler/backend/prelude.cpp; helpers start
 // with `rslnoise_`. RSL's color, point and vector are vec3.
 
 // Perlin's reference permutation of 0..255. Indexing it with `& 255` is the
@@ -451,7 +451,7 @@ float rslnoise_random_next()
     return rslnoise_unit(rslnoise_mix32(rslnoise_random_state));
 }
 
-// ---- The built-ins, one function per overload of compiler/builtins.cpp ----
+// ---- The built-ins, one function per overload of compiler/frontend/builtins.cpp ----
 
 //@ requires rslnoise_random_next
 //@ rsl_random_f

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "compiler/globals.h"
-#include "compiler/stages_internal.h"
+#include "compiler/backend/stages_internal.h"
+#include "compiler/frontend/globals.h"
 
 namespace shadetree::render {
 

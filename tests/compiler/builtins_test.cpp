@@ -1,7 +1,7 @@
 // The built-in function table: its signature strings parse, it covers the
 // checklist of rsl-reference.md, and the overloads have the shapes the checker
 // and the back end rely on.
-#include "compiler/builtins.h"
+#include "compiler/frontend/builtins.h"
 
 #include <gtest/gtest.h>
 

@@ -72,7 +72,7 @@ const char* const kGlslWords[] = {
     "gl_x", "gl_Position", "gl_FragCoord", "a__b", "__c",
 };
 
-// RSL's own keywords (compiler/lexer.cpp) and the RSL types: not identifiers in RSL.
+// RSL's own keywords (compiler/frontend/lexer.cpp) and the RSL types: not identifiers in RSL.
 const std::set<std::string> kRslReserved = {
     "float", "string", "color", "point", "vector", "normal", "matrix", "void", "uniform", "varying",
     "output", "extern", "surface", "light", "displacement", "volume", "imager", "transformation", "if",

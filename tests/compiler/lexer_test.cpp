@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "tests/compiler/test_support.h"
-#include "compiler/lexer.h"
-#include "compiler/preprocess.h"
+#include "compiler/frontend/lexer.h"
+#include "compiler/frontend/preprocess.h"
 
 namespace sl = shadetree::sl;
 using sl::TokenKind;

@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "tests/compiler/test_support.h"
-#include "compiler/lexer.h"
-#include "compiler/parser.h"
-#include "compiler/preprocess.h"
+#include "compiler/frontend/lexer.h"
+#include "compiler/frontend/parser.h"
+#include "compiler/frontend/preprocess.h"
 
 namespace fs = std::filesystem;
 namespace sl = shadetree::sl;

@@ -2,10 +2,10 @@
 // every overload of the families that have a file, dependency picking, the
 // embedded text against the file on disk, and that the functions compile:
 // all together by glslangValidator, each alone with what it requires in-process.
+#include "compiler/backend/prelude.h"
 #include "compiler/glsl_abi.h"
-#include "compiler/prelude.h"
-#include "compiler/stages.h"
 #include "compiler/spirv.h"
+#include "compiler/stages.h"
 
 #include <gtest/gtest.h>
 

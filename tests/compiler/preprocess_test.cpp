@@ -1,8 +1,8 @@
 // Tests of the preprocessor: tokens, their locations through #include and
 // macro expansion, directives, diagnostics, and inputs that must not crash.
 // (Suite names are lower case so that `ctest -R preprocess` finds them.)
-#include "compiler/preprocess.h"
 #include "compiler/compiler.h"
+#include "compiler/frontend/preprocess.h"
 
 #include <gtest/gtest.h>
 

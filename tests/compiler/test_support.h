@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "compiler/diagnostics.h"
+#include "compiler/basic/diagnostics.h"
 
 namespace shadetree::sl::test {
 

@@ -28,9 +28,9 @@
 #include <string>
 #include <vector>
 
-#include "compiler/builtins.h"
+#include "compiler/backend/prelude.h"
+#include "compiler/frontend/builtins.h"
 #include "compiler/glsl_abi.h"
-#include "compiler/prelude.h"
 #include "prelude_kernel.h"
 #include "tests/support/color_reference.h"
 #include "vk_test_support.h"

@@ -25,9 +25,9 @@
 #include <string>
 #include <vector>
 
-#include "compiler/builtins.h"
+#include "compiler/backend/prelude.h"
+#include "compiler/frontend/builtins.h"
 #include "compiler/glsl_abi.h"
-#include "compiler/prelude.h"
 #include "compiler/spirv.h"
 #include "compiler/stages.h"
 #include "prelude_kernel.h"

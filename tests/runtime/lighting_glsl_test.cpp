@@ -34,9 +34,9 @@
 #include <string>
 #include <vector>
 
-#include "compiler/builtins.h"
+#include "compiler/backend/prelude.h"
+#include "compiler/frontend/builtins.h"
 #include "compiler/glsl_abi.h"
-#include "compiler/prelude.h"
 #include "compiler/stages.h"
 #include "prelude_kernel.h"
 #include "tests/support/lighting_reference.h"
@@ -476,9 +476,9 @@ TEST_F(LightingGlsl, Specular) {
 }
 
 // diffuse and specular of one statement in one pass over the lights
-// (rsllighting_diffuseSpecular, compiler/light_fusion.h): each sum within the
-// bounds of its own check above, and equal to what the two separate passes
-// give, to the bit: the fused loop does each light's arithmetic as they do.
+// (rsllighting_diffuseSpecular, compiler/backend/light_fusion.h): each sum
+// within the bounds of its own check above, and equal to what the two separate
+// passes give, to the bit: the fused loop does each light's arithmetic as they do.
 TEST_F(LightingGlsl, DiffuseAndSpecularInOnePass) {
     const std::string diffuse = preludeNameOf("diffuse"), specular = preludeNameOf("specular");
     Check c{{"rsllighting_diffuseSpecular", diffuse, specular},

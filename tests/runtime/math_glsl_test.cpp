@@ -33,9 +33,9 @@
 #include <string>
 #include <vector>
 
-#include "compiler/builtins.h"
+#include "compiler/backend/prelude.h"
+#include "compiler/frontend/builtins.h"
 #include "compiler/glsl_abi.h"
-#include "compiler/prelude.h"
 #include "prelude_kernel.h"
 #include "runtime/vk/compute.h"
 #include "tests/support/math_reference.h"

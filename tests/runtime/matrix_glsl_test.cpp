@@ -25,9 +25,9 @@
 #include <string>
 #include <vector>
 
-#include "compiler/builtins.h"
+#include "compiler/backend/prelude.h"
+#include "compiler/frontend/builtins.h"
 #include "compiler/glsl_abi.h"
-#include "compiler/prelude.h"
 #include "runtime/vk/compute.h"
 #include "tests/support/matrix_reference.h"
 #include "vk_test_support.h"

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "compiler/prelude.h"
+#include "compiler/backend/prelude.h"
 #include "runtime/vk/compute.h"
 #include "tests/support/noise_reference.h"
 #include "vk_test_support.h"

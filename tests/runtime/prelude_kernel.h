@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "compiler/prelude.h"
+#include "compiler/backend/prelude.h"
 #include "compiler/glsl_abi.h"
 #include "runtime/vk/compute.h"
 

@@ -1,0 +1,34 @@
+// Pieces of stage assembly shared by the default harness (stages.cpp) and
+// the renderer's stages (runtime/render/render_stages.cpp).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "compiler/emit_glsl.h"
+
+namespace shadetree::sl::stages {
+
+int components(BaseType t);
+bool hasPrelude(const EmittedShader& m, BuiltinFamily f);
+bool isUniformGlobal(const std::string& g);
+// #version, extensions, the ABI prologue and the hook declarations.
+std::string header(bool derivatives);
+// The prelude items the modules call (each once), the message-hook
+// declarations, then the modules' code.
+std::string preludeAndModules(const std::vector<const EmittedShader*>& modules);
+std::string messageHookSignature(const MessageHook& h);
+std::vector<MessageHook> messageHooks(const std::vector<const EmittedShader*>& modules);
+// The std140 block of a module's uniform parameters at set 1, binding 0.
+// With `nested`, that module's uniform parameters follow as a struct member
+// `<its prefix>part`, at offset max(16, m.uniformBlockSize) (a displacement's, after the surface's).
+std::string uniformBlock(const EmittedShader& m, const EmittedShader* nested = nullptr);
+// A value of `comps` floats read from / written to float array `buf` at base + offset
+// (ReadBy::Call: `buf` is a function of the index, `buf(base + offset)`).
+enum class ReadBy { Index, Call };
+std::string readFloats(const std::string& buf, const std::string& base, int offset, int comps, BaseType t,
+                       ReadBy by = ReadBy::Index);
+std::string writeFloats(const std::string& buf, const std::string& base, int offset, int comps,
+                        const std::string& value);
+
+}  // namespace shadetree::sl::stages
