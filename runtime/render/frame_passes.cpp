@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 
@@ -80,23 +81,26 @@ bool FrameRenderer::createBuffers() {
     const ViewedBuffers built = buffersInViews();  // the stages were written for `viewed`
     if (built != viewed)
         return fail("internal error: a scene buffer outgrew its uniform view after the stages were written");
-    auto buffer = [&](size_t bytes, VkBufferUsageFlags usage, const void* data) -> vk::Buffer* {
+    // A buffer of at least `bytes`, holding `dataBytes` of `data` (all of it by default) and zeros after.
+    auto buffer = [&](size_t bytes, VkBufferUsageFlags usage, const void* data,
+                      size_t dataBytes = SIZE_MAX) -> vk::Buffer* {
         const BufferPool::Key key{std::max<size_t>(bytes, 16), usage};
         fo.buffers.emplace_back(key, vk::Buffer{});
         vk::Buffer& b = fo.buffers.back().second;
         if (!fo.pool.take(key.first, key.second, b, error)) return nullptr;
         // Buffers without data are filled or written by the GPU before they are read.
         if (data) {
-            std::memcpy(b.mapped, data, bytes);
-            std::memset(static_cast<char*>(b.mapped) + bytes, 0, b.size - bytes);
+            const size_t n = std::min(bytes, dataBytes);
+            std::memcpy(b.mapped, data, n);
+            std::memset(static_cast<char*>(b.mapped) + n, 0, b.size - n);
         }
         return &b;
     };
     const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
     // The buffers with uniform views (stage_abi.h) are at least as large as the views' blocks.
-    const VkBufferUsageFlags viewed = storage | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT;
+    const VkBufferUsageFlags viewedUsage = storage | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT;
     auto viewedBuffer = [&](const auto& values) {
-        return buffer(std::max<size_t>(values.size() * 4, kUniformViewBytes), viewed, values.data());
+        return buffer(std::max<size_t>(values.size() * 4, kUniformViewBytes), viewedUsage, values.data(), values.size() * 4);
     };
     const size_t gbufferBytesPerSample = size_t(gbLayout.stride()) * 4;
     buf.vertices = buffer(vertices.size() * 4, storage, vertices.data());
