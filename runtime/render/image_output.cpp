@@ -107,6 +107,7 @@ io::ImageToWrite displayImage(const Image& image, const scene::Display& display,
     out.height = image.height;
     out.channels = displayChannels(display);
     const bool depth = lower(display.mode) == "z";
+    const bool isValue = !outputVariableOf(display).empty();
     const scene::Quantize& q = depth ? camera.quantizeZ : camera.quantizeRgba;
     const bool quantize = q.one != 0;
     const size_t nc = out.channels.size(), npix = size_t(image.width) * image.height;
@@ -119,15 +120,15 @@ io::ImageToWrite displayImage(const Image& image, const scene::Display& display,
                 v = image.z[p];
             } else if (ch == "A") {
                 v = image.rgba[p * 4 + 3];
-            } else if (!outputVariableOf(display).empty()) {
-                v = image.rgba[p * 4 + (ch == "R" ? 0 : ch == "G" ? 1 : 2)];  // a value, not a colour: no Exposure
             } else {
                 v = image.rgba[p * 4 + (ch == "R" ? 0 : ch == "G" ? 1 : 2)];
                 // Exposure: gain, then gamma (RiExposure). A filter's negative lobes may make a value
-                // negative: kept as it is at gamma 1, where no power needs it positive.
-                v = camera.exposureGamma == 1.0
-                        ? float(camera.exposureGain * v)
-                        : float(std::pow(std::max(0.0, camera.exposureGain * v), 1.0 / camera.exposureGamma));
+                // negative: kept as it is at gamma 1, where no power needs it positive. An output
+                // variable is a value, not a colour: no Exposure.
+                if (!isValue)
+                    v = camera.exposureGamma == 1.0
+                            ? float(camera.exposureGain * v)
+                            : float(std::pow(std::max(0.0, camera.exposureGain * v), 1.0 / camera.exposureGamma));
             }
             if (quantize) {
                 v = std::round(float(q.one) * v + float(q.dither) * ditherAt(p * nc + c) * 2.0f);

@@ -667,10 +667,6 @@ std::string lightField(const std::string& light, LightRecordField f) {
            "xyzw"[f % 4];
 }
 
-// rsl_evalLight: a non-ambient light's result at (Ps, Ns). diffuse(), specular()
-// and the illuminance loops of a shading point each run the lights again:
-// keeping their results in private arrays was slower on lavapipe, for point
-// lights and shadowed spot lights alike (the arrays live in memory there).
 // `name`(light, kind, Ps, Ns, L, Cl, Ol): runs light `light`'s shader at Ps, dispatching on its
 // module among the modules with (`lit`) or without an illuminate or solar: the light loops and
 // ambient() each get only their own, since llvmpipe runs every branch of a dispatch it cannot
@@ -715,6 +711,10 @@ std::string runLight(const char* name, const std::vector<const EmittedShader*>& 
     return s;
 }
 
+// rsl_evalLight: a non-ambient light's result at (Ps, Ns). diffuse(), specular()
+// and the illuminance loops of a shading point each run the lights again:
+// keeping their results in private arrays was slower on lavapipe, for point
+// lights and shadowed spot lights alike (the arrays live in memory there).
 std::string evalLight() {
     return "bool rsl_evalLight(int light, vec3 Ps, vec3 Ns, out vec3 L, out vec3 Cl, out vec3 Ol)\n{\n"
            "    int kind = rsl_lightKind(light);\n"
