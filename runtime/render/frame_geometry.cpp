@@ -281,7 +281,9 @@ bool FrameRenderer::planFrameBuckets() {
     bucketInput.guard = anySmooth ? largestCell : 0;
     bucketInput.bytesPerSample = bytesPerSample;
     bucketInput.budgetBytes = kBucketBudgetBytes;
+    // The G-buffer is also read as texels of one float (vk::TexelView).
     bucketInput.maxSamples = std::min({size_t(limits.maxStorageBufferRange) / std::max<size_t>(gbufferBytesPerSample, 16),
+                                       size_t(limits.maxTexelBufferElements) / std::max<size_t>(gbufferBytesPerSample / 4, 4),
                                        size_t(limits.maxComputeWorkGroupCount[0]) * 64});
     bucketInput.maxWidth = int(std::min({limits.maxFramebufferWidth, limits.maxViewportDimensions[0], limits.maxImageDimension2D}));
     // The per-sample passes dispatch a row of work groups per sample row.

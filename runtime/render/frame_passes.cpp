@@ -38,6 +38,15 @@ uint32_t bits(float f) {
     return u;
 }
 
+// The Vulkan format of a sample buffer's texel view.
+VkFormat texelFormat(const SampleTexelView& view) {
+    const VkFormat f[3] = {VK_FORMAT_R32_SFLOAT, VK_FORMAT_R32G32_SFLOAT, VK_FORMAT_R32G32B32A32_SFLOAT};
+    const VkFormat i[3] = {VK_FORMAT_R32_SINT, VK_FORMAT_R32G32_SINT, VK_FORMAT_R32G32B32A32_SINT};
+    const VkFormat u[3] = {VK_FORMAT_R32_UINT, VK_FORMAT_R32G32_UINT, VK_FORMAT_R32G32B32A32_UINT};
+    const int c = view.channels == 1 ? 0 : view.channels == 2 ? 1 : 2;
+    return view.kind == 'u' ? u[c] : view.kind == 'i' ? i[c] : f[c];
+}
+
 void computeToCompute(VkCommandBuffer cmd) {
     vk::writesToShaders(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
                         VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
@@ -57,6 +66,7 @@ vk::ComputeLayout lightingResources(int textureCount) {
     vk::ComputeLayout l(kLightingBindingCount);
     l.uniformBuffer = true;
     l.uniformViewCount = kLightingViewCount;
+    l.texelViewCount = kLightingTexelViewCount;
     l.pushConstantSize = sizeof(LightingPush);
     l.sampledImageCount = uint32_t(textureCount);
     return l;
@@ -96,7 +106,8 @@ bool FrameRenderer::createBuffers() {
         }
         return &b;
     };
-    const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+    const VkBufferUsageFlags storage =
+        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
     // The buffers with uniform views (stage_abi.h) are at least as large as the views' blocks.
     const VkBufferUsageFlags viewedUsage = storage | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT;
     auto viewedBuffer = [&](const auto& values) {
@@ -209,6 +220,7 @@ bool FrameRenderer::createPipelines() {
     // the composite only where there are layers, and in a depth-only frame only the resolve.
     vk::ComputeLayout sampleResources(kSampleBindingCount);
     sampleResources.pushConstantSize = sizeof(SamplePassPush);
+    sampleResources.texelViewCount = kSampleTexelViewCount;
     for (SamplePass pass : kSamplePasses) {
         const bool separablePass = pass == SamplePass::ResolveRows || pass == SamplePass::ResolveColumns;
         if ((pass == SamplePass::Resolve && resolvesInRowsAndColumns()) || (separablePass && !resolvesInRowsAndColumns()))
@@ -297,9 +309,14 @@ bool FrameRenderer::createDescriptorSets() {
     sampleBindings[kBindRows] = buf.rows;
     sampleBindings[kBindRowExtras] = buf.rowExtras;
     sampleBindings[kBindPoints] = buf.points;
+    vk::TexelView sampleTexels[kSampleTexelViewCount];
+    for (int v = 0; v < kSampleTexelViewCount; ++v)
+        sampleTexels[v] = {sampleBindings[kSampleTexelViews[v].buffer], texelFormat(kSampleTexelViews[v])};
     for (auto& [pass, pipeAndSet] : samplePipelines) {
         fo.sets.emplace_back();
-        if (!vk::createStorageBufferSet(device, *pipeAndSet.first, sampleBindings, fo.sets.back(), error)) return fail(error);
+        if (!vk::createStorageBufferSet(device, *pipeAndSet.first, sampleBindings, fo.sets.back(), error, nullptr, {}, {},
+                                        sampleTexels))
+            return fail(error);
         pipeAndSet.second = fo.sets.size() - 1;
     }
     return true;
@@ -320,12 +337,16 @@ bool FrameRenderer::createShadingSets() {
     lightingBindings[kLightingBindTables] = buf.tables;
     lightingBindings[kLightingBindLights] = buf.lights;
     lightingBindings[kLightingBindLightParams] = buf.lightParams;
+    static_assert(kLightingTexelGBuffer == kLightingBindingCount && kLightingTexelLists == kLightingBindingCount + 1);
+    const vk::TexelView lightingTexels[kLightingTexelViewCount] = {
+        {lightingBindings[kLightingTexelViewBuffers[0]], VK_FORMAT_R32_SFLOAT},
+        {lightingBindings[kLightingTexelViewBuffers[1]], VK_FORMAT_R32_UINT}};
     lightingSet.resize(instances.size());
     for (size_t k = 0; k < instances.size(); ++k) {
         const SurfaceProgram& p = programs[instances[k].program];
         fo.sets.emplace_back();
         if (!vk::createStorageBufferSet(device, *p.lightingPipeline, lightingBindings, fo.sets.back(), error, &instances[k].ubo,
-                                        imagePtrs, lightingViews))
+                                        imagePtrs, lightingViews, lightingTexels))
             return fail(error);
         lightingSet[k] = fo.sets.size() - 1;
     }

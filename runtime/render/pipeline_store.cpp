@@ -26,7 +26,8 @@ public:
         return add(h.high64).add(h.low64).add(words.size());
     }
     KeyBuilder& add(const vk::ComputeLayout& l) {
-        return add(l.storageBufferCount).add(l.uniformBuffer).add(l.uniformViewCount).add(l.pushConstantSize).add(l.sampledImageCount);
+        return add(l.storageBufferCount).add(l.uniformBuffer).add(l.uniformViewCount).add(l.texelViewCount).add(l.pushConstantSize)
+            .add(l.sampledImageCount);
     }
     std::string key() const { return std::string(bytes_.begin(), bytes_.end()); }
 

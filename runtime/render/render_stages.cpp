@@ -731,7 +731,8 @@ std::string outputValue(const EmittedShader& m, const GBufferLayout& layout, con
     if (std::find(m.globals.begin(), m.globals.end(), name) != m.globals.end())
         return asColor("g." + name, components(findGlobal(name)->type));
     if (const RecordField* f = layout.common.find(name))
-        return asColor(readFloats("rsl_gbuffer", "base", f->offset, f->components, BaseType::Float), f->components);
+        return asColor(readFloats("rsl_gbufferAt", "base", f->offset, f->components, BaseType::Float, ReadBy::Call),
+                       f->components);
     for (const ParamMember& pm : m.params)
         if (pm.rslName == name && pm.isOutput && !pm.type.isArray() && pm.type.base != BaseType::String &&
             components(pm.type.base) <= 3)
@@ -754,8 +755,11 @@ std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& 
     modules.push_back(&m);
     std::string s = header(false);
     s += "layout(local_size_x = 64) in;\n";
-    s += storageBuffer(kLightingBindGBuffer, "readonly", "RslGBuffer", "float", "rsl_gbuffer");
-    s += storageBuffer(kLightingBindLists, "readonly", "RslLists", "uint", "rsl_lists");
+    s += "layout(set = " + std::to_string(kBufferSet) + ", binding = " + std::to_string(kLightingTexelGBuffer) +
+         ") uniform samplerBuffer rsl_gbufferTexels;\n";
+    s += "layout(set = " + std::to_string(kBufferSet) + ", binding = " + std::to_string(kLightingTexelLists) +
+         ") uniform usamplerBuffer rsl_listTexels;\n";
+    s += "float rsl_gbufferAt(int i) { return texelFetch(rsl_gbufferTexels, i).x; }\n";
     s += storageBuffer(kLightingBindColor, "", "RslColor", "vec4", "rsl_color");
     s += sceneBuffers(resources.viewed);
     s += lightBuffers(resources.viewed);
@@ -805,30 +809,34 @@ std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& 
     s += messageDefaults(hooks, "lightsource");
     s += uniformBlock(m);
     s += "void main()\n{\n    int i = int(gl_GlobalInvocationID.x);\n    if (i >= rsl_push.count) return;\n";
-    s += "    int pixel = int(rsl_lists[rsl_push.listOffset + i]);\n";
+    s += "    int pixel = int(texelFetch(rsl_listTexels, rsl_push.listOffset + i).x);\n";
     s += "    int base = pixel * " + std::to_string(layout.stride()) + ";\n";
     s += "    " + P + "Globals g;\n    " + P + "Params p;\n";
     for (const std::string& g : m.globals) {
         const int c = components(findGlobal(g)->type);
         std::string value = c == 3 ? "vec3(0.0)" : "0.0";
-        if (const RecordField* f = layout.common.find(g)) value = readFloats("rsl_gbuffer", "base", f->offset, c, BaseType::Float);
+        if (const RecordField* f = layout.common.find(g))
+            value = readFloats("rsl_gbufferAt", "base", f->offset, c, BaseType::Float, ReadBy::Call);
         if (g == "ncomps") value = "3.0";
         if (g == "Oi") value = "vec3(1.0)";  // as Aqsis starts a shading point: Ci black, Oi opaque
         s += "    g." + g + " = " + value + ";\n";
     }
     for (const std::string& g : m.globals)
-        if (g == "I") s += "    g.I = " + readFloats("rsl_gbuffer", "base", layout.common.find("P")->offset, 3, BaseType::Float) + ";\n";
+        if (g == "I")
+            s += "    g.I = " + readFloats("rsl_gbufferAt", "base", layout.common.find("P")->offset, 3, BaseType::Float, ReadBy::Call) +
+                 ";\n";
     for (const ParamMember& pm : m.params) {
         if (pm.isUniform) {
             s += "    p." + pm.glslName + " = " + P + "u." + pm.glslName + ";\n";
         } else if (const RecordField* f = material.extras.find("param:" + pm.glslName)) {
-            s += loadParam("p." + pm.glslName, pm, "rsl_gbuffer", "base", layout.extraOffset + f->offset);
+            s += loadParam("p." + pm.glslName, pm, "rsl_gbufferAt", "base", layout.extraOffset + f->offset, ReadBy::Call);
         }
     }
     for (const RecordField& f : material.extras.fields)
         if (f.name.rfind("site", 0) == 0)
-            s += "    " + P + f.name + " = " + readFloats("rsl_gbuffer", "base", layout.extraOffset + f.offset, f.components, BaseType::Float) + ";\n";
-    s += "    rsl_objectId = int(rsl_gbuffer[base + 1]);\n    rsl_spaceRow = rsl_push.stringTableBase;\n"
+            s += "    " + P + f.name + " = " +
+                 readFloats("rsl_gbufferAt", "base", layout.extraOffset + f.offset, f.components, BaseType::Float, ReadBy::Call) + ";\n";
+    s += "    rsl_objectId = int(rsl_gbufferAt(base + 1));\n    rsl_spaceRow = rsl_push.stringTableBase;\n"
          "    rsl_shaderMatrix = rsl_push.shaderMatrix;\n";
     s += "    " + P + "shade(g, p);\n";
     const bool hasCi = std::find(m.globals.begin(), m.globals.end(), "Ci") != m.globals.end();

@@ -41,6 +41,11 @@ std::string header(int localX, int localY) {
     buffer(kBindRows, "vec4", "rows");
     buffer(kBindRowExtras, "vec2", "rowExtras");
     buffer(kBindPoints, "int", "points");
+    for (int v = 0; v < kSampleTexelViewCount; ++v) {
+        const SampleTexelView& t = kSampleTexelViews[v];
+        const char* type = t.kind == 'f' ? "samplerBuffer" : t.kind == 'i' ? "isamplerBuffer" : "usamplerBuffer";
+        s += "layout(set = 0, binding = " + std::to_string(kSampleBindingCount + v) + ") uniform " + type + " " + t.name + ";\n";
+    }
     s += R"(layout(push_constant) uniform Push
 {
     int width, height, originX, originY, frameWidth, frameHeight;
@@ -51,8 +56,9 @@ std::string header(int localX, int localY) {
 } push;
 // A sample's object (-1: no surface), from the compact buffer the G-buffer
 // pass writes; an object has one material (shader instance) in a frame.
-int objectOf(int s) { return surface[s]; }
-int materialOf(int s) { return surface[s] < 0 ? -1 : cells[surface[s]].w; }
+int objectOf(int s) { return texelFetch(surfaceTexels, s).x; }
+ivec4 cellOfObject(int object) { return texelFetch(cellTexels, object); }
+int materialOf(int s) { int object = objectOf(s); return object < 0 ? -1 : cellOfObject(object).w; }
 // A shading point found by elect or refine, for the scatters (kBindPoints; its cursor follows
 // both rounds' counts).
 void appendPoint(int i) { points[atomicAdd(counts[6 * push.materials], 1)] = i; }
@@ -101,7 +107,8 @@ int representativeNear(ivec2 at, ivec2 offset, ivec2 cell, ivec2 size, int objec
     ivec2 q = at + offset;
     if (q.x >= 0 && q.y >= 0 && q.x < push.width && q.y < push.height) {
         int j = q.y * push.width + q.x;
-        if (objectOf(j) == object && representative[j] >= 0) return representative[j];
+        int r = texelFetch(representativeTexels, j).x;
+        if (objectOf(j) == object && r >= 0) return r;
     }
     return findRepresentative(cell, size, object);
 }
@@ -124,7 +131,7 @@ void main()
         return;
     }
     int object = objectOf(i);
-    ivec2 size = cells[object].xy;
+    ivec2 size = cellOfObject(object).xy;
     ivec2 g = at + ivec2(push.originX, push.originY);
     int r = findRepresentative(cellOf(g, size), size, object);
     representative[i] = r;
@@ -140,7 +147,7 @@ void main()
 {
     int k = int(gl_GlobalInvocationID.x);  // the round's point
     if (k >= push.listCount) return;
-    int i = points[push.pointBase + k];
+    int i = texelFetch(pointTexels, push.pointBase + k).x;
     int material = materialOf(i);
     int base = 3 * push.materials * push.round;
     int slot = atomicAdd(counts[base + push.materials + material], 1);
@@ -161,16 +168,17 @@ void main()
     // SIMD row of samples, most of them no representative.
     int k = int(gl_GlobalInvocationID.x);
     if (k >= push.listCount) return;
-    int i = int(lists[k]);
+    int i = int(texelFetch(listTexels, k).x);
     ivec2 at = ivec2(i % push.width, i / push.width);  // the sample, bucket coordinates
     int object = objectOf(i);
-    ivec2 size = cells[object].xy;
+    ivec2 size = cellOfObject(object).xy;
     ivec2 c = cellOf(at + ivec2(push.originX, push.originY), size);
     float worst = 0.0;
+    vec4 own = texelFetch(colorTexels, i);
     const ivec2 neighbours[4] = ivec2[4](ivec2(-1, 0), ivec2(1, 0), ivec2(0, -1), ivec2(0, 1));
     for (int k = 0; k < 4; ++k) {
         int q = representativeNear(at, neighbours[k] * size, c + neighbours[k] * size, size, object);
-        if (q >= 0) worst = max(worst, contrast(color[i], color[q]));
+        if (q >= 0) worst = max(worst, contrast(own, texelFetch(colorTexels, q)));
     }
     refine[i] = worst > REFINE_CONTRAST ? 1 : 0;
 }
@@ -183,10 +191,10 @@ void main()
 {
     int k = int(gl_GlobalInvocationID.x);
     if (k >= push.listCount) return;
-    int r = int(lists[k]);
+    int r = int(texelFetch(listTexels, k).x);
     if (refine[r] != 1) return;
     int material = materialOf(r), object = objectOf(r);
-    ivec2 size = cells[object].xy, quarter = max(size / 2, ivec2(1));
+    ivec2 size = cellOfObject(object).xy, quarter = max(size / 2, ivec2(1));
     ivec2 origin = ivec2(push.originX, push.originY);
     ivec2 cell = cellOf(ivec2(r % push.width, r / push.width) + origin, size);
     int added = 0;
@@ -220,9 +228,9 @@ void main()
 {
     int k = int(gl_GlobalInvocationID.x);
     if (k >= push.listCount) return;
-    int r = int(lists[k]);
+    int r = int(texelFetch(listTexels, k).x);
     int object = objectOf(r);
-    ivec4 cell = cells[object];
+    ivec4 cell = cellOfObject(object);
     ivec2 origin = ivec2(push.originX, push.originY);
     ivec2 corner = cellOf(ivec2(r % push.width, r / push.width) + origin, cell.xy);  // bucket coordinates
     ivec2 own = ivec2(floor(vec2(corner + origin) / vec2(cell.xy)));  // the cell, in cells of the frame
@@ -231,7 +239,7 @@ void main()
     for (int n = 0; n < 9; ++n) {
         ivec2 d = ivec2(n % 3, n / 3) - 1;
         int q = d == ivec2(0) || cell.z == 0 ? r : findRepresentative(corner + d * cell.xy, cell.xy, object);
-        near[n] = color[q >= 0 ? q : r];
+        near[n] = texelFetch(colorTexels, q >= 0 ? q : r);
     }
     vec2 representativeAt = vec2(cell.xy / 2) + 0.5 - vec2(1 - (cell.xy & 1));
     for (int y = 0; y < cell.y; ++y)
@@ -239,9 +247,9 @@ void main()
             ivec2 at = corner + ivec2(x, y);
             if (at.x < 0 || at.y < 0 || at.x >= push.width || at.y >= push.height) continue;
             int i = at.y * push.width + at.x;
-            int ri = representative[i];
+            int ri = texelFetch(representativeTexels, i).x;
             if (ri < -1 && objectOf(i) == object) {  // a refined cell's sample: its quarter's point
-                shaded[i] = color[-2 - ri];
+                shaded[i] = texelFetch(colorTexels, -2 - ri);
                 continue;
             }
             if (ri != r) continue;  // another surface's sample
@@ -279,8 +287,8 @@ void main()
     if (at.x >= push.width || at.y >= push.height) return;
     int i = at.y * push.width + at.x;
     if (materialOf(i) < 0) return;
-    if (push.zOffset >= 0) nearestZ[i] = min(nearestZ[i], gbuffer[i * push.stride + push.zOffset]);
-    vec4 c = shaded[i];
+    if (push.zOffset >= 0) nearestZ[i] = min(nearestZ[i], texelFetch(gbufferTexels, i * push.stride + push.zOffset).x);
+    vec4 c = texelFetch(shadedTexels, i);
     if (push.layer == 0) opaque[i] = c;
     else accum[i] += (1.0 - accum[i].a) * c;
 }
@@ -303,7 +311,7 @@ void main()
         for (int di = -push.reachX; di < push.samplesX + push.reachX; ++di) {
             int gi = pixel.x * push.samplesX + di;
             if (gi < 0 || gi >= push.frameWidth) continue;
-            float w = weights[(dj + push.reachY) * tableWidth + di + push.reachX];
+            float w = texelFetch(weightTexels, (dj + push.reachY) * tableWidth + di + push.reachX).x;
             if (w == 0.0 || push.depthOnly != 0) continue;
             int s = (gj - push.originY) * push.width + gi - push.originX;
             sum += w * layered(s);
@@ -326,14 +334,14 @@ void main()
 constexpr const char* kLayered = R"(
 vec4 layered(int s)
 {
-    if (push.layered == 0) return shaded[s];
-    vec4 a = accum[s];
-    return a + (1.0 - a.a) * opaque[s];
+    if (push.layered == 0) return texelFetch(shadedTexels, s);
+    vec4 a = texelFetch(accumTexels, s);
+    return a + (1.0 - a.a) * texelFetch(opaqueTexels, s);
 }
 float nearestDepth(int s)
 {
-    if (push.layered != 0) return nearestZ[s];
-    return push.zOffset < 0 || surface[s] < 0 ? 1.0 / 0.0 : gbuffer[s * push.stride + push.zOffset];
+    if (push.layered != 0) return texelFetch(nearestZTexels, s).x;
+    return push.zOffset < 0 || objectOf(s) < 0 ? 1.0 / 0.0 : texelFetch(gbufferTexels, s * push.stride + push.zOffset).x;
 }
 int tableSize() { return (push.samplesX + 2 * push.reachX) * (push.samplesY + 2 * push.reachY); }
 )";
@@ -358,7 +366,7 @@ void main()
         z[j] = 1.0 / 0.0;
     }
     float across[RESOLVE_ROW_TAPS];  // the row's weights, read once
-    for (int k = 0; k < taps; ++k) across[k] = weights[tableSize() + k];
+    for (int k = 0; k < taps; ++k) across[k] = texelFetch(weightTexels, tableSize() + k).x;
     for (int t = 0; t < (RESOLVE_RUN - 1) * push.samplesX + taps; ++t) {
         int gi = g0 + t;
         if (gi < 0 || gi >= push.frameWidth) continue;
@@ -398,12 +406,13 @@ void main()
         int gj = pixelRow * push.samplesY + dj;
         if (gj < 0 || gj >= push.frameHeight) continue;
         int r = (gj - push.originY) * push.pixelsWide + p.x;
-        float w = weights[down + dj + push.reachY];
+        float w = texelFetch(weightTexels, down + dj + push.reachY).x;
+        vec2 extras = texelFetch(rowExtraTexels, r).xy;
         if (push.depthOnly == 0) {
-            sum += w * rows[r];
-            weightSum += w * rowExtras[r].x;
+            sum += w * texelFetch(rowTexels, r);
+            weightSum += w * extras.x;
         }
-        if (dj >= 0 && dj < push.samplesY) z = min(z, rowExtras[r].y);
+        if (dj >= 0 && dj < push.samplesY) z = min(z, extras.y);
     }
     int o = p.y * push.pixelsWide + p.x;
     pixels[o] = weightSum > 0.0 ? sum / weightSum : vec4(0.0);

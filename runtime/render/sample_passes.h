@@ -33,6 +33,7 @@
 // block (SamplePassPush), defined here once for the C++ and the GLSL.
 #pragma once
 
+#include <iterator>
 #include <string>
 
 namespace shadetree::render {
@@ -64,6 +65,27 @@ enum SampleBinding : int {
     kBindPoints = 17,
     kSampleBindingCount = 18,
 };
+
+// Read-only texel views of some of those buffers, at set 0 after them (binding
+// kSampleBindingCount + i, in this order): the passes read a buffer through its view where the
+// index differs between invocations and an earlier pass wrote it (llvmpipe reads a storage
+// buffer one invocation at a time, behind a branch each; a texel fetch is one gather).
+struct SampleTexelView {
+    SampleBinding buffer;
+    int channels;       // 32-bit channels a texel: 1, 2 or 4
+    char kind;          // 'f' float, 'i' int, 'u' uint
+    const char* name;   // the GLSL's
+};
+constexpr SampleTexelView kSampleTexelViews[] = {
+    {kBindGBuffer, 1, 'f', "gbufferTexels"},   {kBindColor, 4, 'f', "colorTexels"},
+    {kBindRepresentative, 1, 'i', "representativeTexels"}, {kBindLists, 1, 'u', "listTexels"},
+    {kBindCells, 4, 'i', "cellTexels"},        {kBindAccum, 4, 'f', "accumTexels"},
+    {kBindOpaque, 4, 'f', "opaqueTexels"},     {kBindNearestZ, 1, 'f', "nearestZTexels"},
+    {kBindWeights, 1, 'f', "weightTexels"},    {kBindShaded, 4, 'f', "shadedTexels"},
+    {kBindSurface, 1, 'i', "surfaceTexels"},   {kBindRows, 4, 'f', "rowTexels"},
+    {kBindRowExtras, 2, 'f', "rowExtraTexels"}, {kBindPoints, 1, 'i', "pointTexels"},
+};
+constexpr int kSampleTexelViewCount = int(std::size(kSampleTexelViews));
 
 struct SamplePassPush {
     int width, height;            // the bucket's sample grid

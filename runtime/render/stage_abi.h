@@ -75,6 +75,18 @@ enum LightingBinding : int {
     kLightingBindLightParams = 7,  // float: the lights' packed parameters (packedParamLayout)
     kLightingBindingCount = 8,
 };
+// Read-only texel views of two of them (uniform texel buffers, set 0, after the storage
+// buffers), for the reads of each shading point's own record: their index differs between
+// invocations, and llvmpipe reads a storage buffer one invocation at a time, behind a branch
+// each, where a texel fetch is one gather.
+// The stage reads those two buffers only through their views.
+enum LightingTexelView : int {
+    kLightingTexelGBuffer = kLightingBindingCount,    // kLightingBindGBuffer, a float a texel
+    kLightingTexelLists = kLightingBindingCount + 1,  // kLightingBindLists, a uint a texel
+};
+inline constexpr int kLightingTexelViewCount = 2;
+// The storage buffer each texel view shows, in LightingTexelView order.
+inline constexpr int kLightingTexelViewBuffers[kLightingTexelViewCount] = {kLightingBindGBuffer, kLightingBindLists};
 
 // Set 0 of the screen passes; the atmosphere and imager passes share one
 // pipeline layout, so their counts are equal and a binding one of them

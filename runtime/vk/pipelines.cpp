@@ -122,6 +122,15 @@ bool checkInterface(const Device& device, const ComputeInterface& iface, const C
             }
             continue;
         }
+        if (r.storageClass == kStorageClassUniformConstant && r.set == 0 && layout.texelViewCount > 0) {
+            if (r.binding < layout.storageBufferCount || r.binding >= layout.storageBufferCount + layout.texelViewCount) {
+                error = "the shader declares a texel buffer at " + where + ", but the pipeline's texel views are at set 0, bindings " +
+                        std::to_string(layout.storageBufferCount) + ".." +
+                        std::to_string(layout.storageBufferCount + layout.texelViewCount - 1);
+                return false;
+            }
+            continue;
+        }
         if (r.storageClass == kStorageClassUniformConstant && layout.sampledImageCount > 0) {
             if (r.set != 2 || r.binding != 0) {
                 error = "the shader declares an image or sampler at " + where +
@@ -218,11 +227,14 @@ VkResult createPipelineLayout(const Device& device, const ComputeLayout& layout,
     pipeline.storageBufferCount = layout.storageBufferCount;
     pipeline.uniformBuffer = layout.uniformBuffer;
     pipeline.uniformViewCount = layout.uniformViewCount;
+    pipeline.texelViewCount = layout.texelViewCount;
     pipeline.pushConstantSize = layout.pushConstantSize;
     pipeline.sampledImageCount = layout.sampledImageCount;
     std::vector<VkDescriptorSetLayoutBinding> storage;
     for (uint32_t b = 0; b < layout.storageBufferCount; ++b)
         storage.push_back({b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr});
+    for (uint32_t b = 0; b < layout.texelViewCount; ++b)
+        storage.push_back({layout.storageBufferCount + b, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 1, stages, nullptr});
     const std::vector<VkDescriptorSetLayoutBinding> uniform = uniformSetBindings(layout, stages);
     const VkDescriptorSetLayoutBinding image{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, layout.sampledImageCount,
                                              stages, nullptr};
@@ -302,10 +314,20 @@ void destroyComputePipeline(const Device& device, ComputePipeline& pipeline) {
 
 namespace {
 
+// The bytes of a texel of the formats texel views take; 0 for any other.
+VkDeviceSize texelBytes(VkFormat format) {
+    switch (format) {
+        case VK_FORMAT_R32_SFLOAT: case VK_FORMAT_R32_SINT: case VK_FORMAT_R32_UINT: return 4;
+        case VK_FORMAT_R32G32_SFLOAT: case VK_FORMAT_R32G32_SINT: case VK_FORMAT_R32G32_UINT: return 8;
+        case VK_FORMAT_R32G32B32A32_SFLOAT: case VK_FORMAT_R32G32B32A32_SINT: case VK_FORMAT_R32G32B32A32_UINT: return 16;
+        default: return 0;
+    }
+}
+
 // What createStorageBufferSet needs of its inputs: one of each kind the pipeline takes, within the device's limits.
 bool checkSetInputs(const Device& device, const ComputePipeline& pipeline, std::span<const Buffer* const> buffers,
                     const Buffer* uniformBuffer, std::span<const SampledImage* const> images,
-                    std::span<const Buffer* const> views, std::string& error) {
+                    std::span<const Buffer* const> views, std::span<const TexelView> texelViews, std::string& error) {
     auto count = [&](size_t given, uint32_t takes, const char* what) {
         if (given == takes) return true;
         error = "the pipeline takes " + std::to_string(takes) + " " + what + ", not " + std::to_string(given);
@@ -313,7 +335,8 @@ bool checkSetInputs(const Device& device, const ComputePipeline& pipeline, std::
     };
     if (!count(images.size(), pipeline.sampledImageCount, "sampled images") ||
         !count(buffers.size(), pipeline.storageBufferCount, "storage buffers") ||
-        !count(views.size(), pipeline.uniformViewCount, "uniform views"))
+        !count(views.size(), pipeline.uniformViewCount, "uniform views") ||
+        !count(texelViews.size(), pipeline.texelViewCount, "texel views"))
         return false;
     for (const SampledImage* im : images)
         if (!im || !im->view || !im->sampler) {
@@ -340,6 +363,14 @@ bool checkSetInputs(const Device& device, const ComputePipeline& pipeline, std::
         if (!fits(b, "storage buffer", limits.maxStorageBufferRange)) return false;
     for (const Buffer* b : views)
         if (!fits(b, "uniform view", VK_WHOLE_SIZE)) return false;  // bound up to maxUniformBufferRange
+    for (const TexelView& t : texelViews) {
+        const VkDeviceSize bytes = texelBytes(t.format);
+        if (bytes == 0) {
+            error = "a texel view has a format it cannot take (VkFormat " + std::to_string(int(t.format)) + ")";
+            return false;
+        }
+        if (!fits(t.buffer, "texel view", VkDeviceSize(limits.maxTexelBufferElements) * bytes)) return false;
+    }
     return !uniformBuffer || fits(uniformBuffer, "uniform buffer", limits.maxUniformBufferRange);
 }
 
@@ -382,16 +413,18 @@ std::vector<VkWriteDescriptorSet> bufferWrites(const Device& device, const Descr
 bool createStorageBufferSet(const Device& device, const ComputePipeline& pipeline,
                             std::span<const Buffer* const> buffers, DescriptorSet& set, std::string& error,
                             const Buffer* uniformBuffer, std::span<const SampledImage* const> images,
-                            std::span<const Buffer* const> views) {
+                            std::span<const Buffer* const> views, std::span<const TexelView> texelViews) {
     set = DescriptorSet{};
-    if (!checkSetInputs(device, pipeline, buffers, uniformBuffer, images, views, error)) return false;
+    if (!checkSetInputs(device, pipeline, buffers, uniformBuffer, images, views, texelViews, error)) return false;
     const bool uniformSet = uniformBuffer || !views.empty();
-    if (buffers.empty() && !uniformSet && images.empty()) return true;  // nothing to bind; vkCmdBindDescriptorSets is skipped too
+    if (buffers.empty() && texelViews.empty() && !uniformSet && images.empty())
+        return true;  // nothing to bind; vkCmdBindDescriptorSets is skipped too
 
     // One pool for the sets; set 0 (and set 1) is allocated empty when only a later set has
     // bindings, since a pipeline layout with set N has the sets before it too.
     std::vector<VkDescriptorPoolSize> poolSizes;
     if (!buffers.empty()) poolSizes.push_back({VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, pipeline.storageBufferCount});
+    if (!texelViews.empty()) poolSizes.push_back({VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, pipeline.texelViewCount});
     if (uniformSet) poolSizes.push_back({VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, uint32_t(views.size()) + (uniformBuffer ? 1 : 0)});
     if (!images.empty()) poolSizes.push_back({VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, uint32_t(images.size())});
     const uint32_t setCount = !images.empty() ? 3 : uniformSet ? 2 : 1;
@@ -421,6 +454,28 @@ bool createStorageBufferSet(const Device& device, const ComputePipeline& pipelin
 
     std::vector<VkDescriptorBufferInfo> infos;
     std::vector<VkWriteDescriptorSet> writes = bufferWrites(device, set, buffers, uniformBuffer, views, infos);
+    for (size_t i = 0; i < texelViews.size(); ++i) {
+        VkBufferViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
+        viewInfo.buffer = texelViews[i].buffer->buffer;
+        viewInfo.format = texelViews[i].format;
+        viewInfo.range = VK_WHOLE_SIZE;
+        VkBufferView view = VK_NULL_HANDLE;
+        if (VkResult r = vkCreateBufferView(device.device, &viewInfo, nullptr, &view); r != VK_SUCCESS) {
+            error = std::string("vkCreateBufferView failed: ") + resultName(r);
+            destroyDescriptorSet(device, set);
+            return false;
+        }
+        set.texelViews.push_back(view);
+    }
+    for (size_t i = 0; i < texelViews.size(); ++i) {
+        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        w.dstSet = set.set;
+        w.dstBinding = pipeline.storageBufferCount + uint32_t(i);
+        w.descriptorCount = 1;
+        w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
+        w.pTexelBufferView = &set.texelViews[i];
+        writes.push_back(w);
+    }
     std::vector<VkDescriptorImageInfo> imageInfos;
     for (const SampledImage* im : images)
         imageInfos.push_back({im->sampler, im->view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
@@ -439,6 +494,7 @@ bool createStorageBufferSet(const Device& device, const ComputePipeline& pipelin
 
 void destroyDescriptorSet(const Device& device, DescriptorSet& set) {
     if (set.pool) vkDestroyDescriptorPool(device.device, set.pool, nullptr);  // frees the set
+    for (VkBufferView view : set.texelViews) vkDestroyBufferView(device.device, view, nullptr);
     set = DescriptorSet{};
 }
 

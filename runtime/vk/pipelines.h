@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "device.h"
 #include "resources.h"
@@ -28,6 +29,11 @@ struct ComputeLayout {
     // storage buffers, for reads that must hold in every invocation (helper invocations
     // included) and that a driver can make once per draw when the index is uniform.
     uint32_t uniformViewCount = 0;
+    // Uniform texel buffers at set 0, bindings storageBufferCount .. storageBufferCount +
+    // texelViewCount - 1: read-only views of storage buffers for reads whose index differs
+    // between invocations, which a driver can gather as texels (llvmpipe loads a storage
+    // buffer one invocation at a time, behind a branch each).
+    uint32_t texelViewCount = 0;
     uint32_t pushConstantSize = 0;  // a multiple of 4; 0: no push constants
     // Combined image samplers at set 2, binding 0, an array of this many
     // (`uniform sampler2D x[N]`); 0: no set 2. Set 1 exists (empty when
@@ -45,6 +51,7 @@ struct ComputePipeline {
     uint32_t storageBufferCount = 0;
     bool uniformBuffer = false;
     uint32_t uniformViewCount = 0;
+    uint32_t texelViewCount = 0;
     uint32_t pushConstantSize = 0;
     uint32_t sampledImageCount = 0;
     std::array<uint32_t, 3> localSize{1, 1, 1};  // from the module's LocalSize execution mode
@@ -56,6 +63,13 @@ struct DescriptorSet {
     VkDescriptorSet set = VK_NULL_HANDLE;         // set 0 (null when the pipeline has no storage buffers)
     VkDescriptorSet uniformSet = VK_NULL_HANDLE;  // set 1 (null when the pipeline has no uniform buffer or view)
     VkDescriptorSet imageSet = VK_NULL_HANDLE;    // set 2 (null when the pipeline has no sampled images)
+    std::vector<VkBufferView> texelViews;         // the views its texel view bindings name
+};
+
+// A storage buffer read as texels of one format (ComputeLayout::texelViewCount).
+struct TexelView {
+    const Buffer* buffer = nullptr;
+    VkFormat format = VK_FORMAT_UNDEFINED;
 };
 
 // Whether a module's words go through spirv-val before the driver sees them (a driver may crash on
@@ -104,11 +118,13 @@ bool createGraphicsPipeline(const Device& device, const GraphicsPipelineDesc& de
 // Binds `buffers[i]` (whole) at binding i; needs exactly storageBufferCount buffers,
 // and `uniformBuffer` (whole, at set 1, binding 0) exactly when the pipeline has one,
 // and exactly sampledImageCount `images` (set 2, binding 0, element i), and exactly
-// uniformViewCount `views` (set 1, binding 1 + i: their first maxUniformBufferRange bytes).
+// uniformViewCount `views` (set 1, binding 1 + i: their first maxUniformBufferRange bytes), and
+// exactly texelViewCount `texelViews` (set 0, binding storageBufferCount + i: their whole buffer,
+// at most maxTexelBufferElements texels).
 bool createStorageBufferSet(const Device& device, const ComputePipeline& pipeline,
                             std::span<const Buffer* const> buffers, DescriptorSet& set, std::string& error,
                             const Buffer* uniformBuffer = nullptr, std::span<const SampledImage* const> images = {},
-                            std::span<const Buffer* const> views = {});
+                            std::span<const Buffer* const> views = {}, std::span<const TexelView> texelViews = {});
 void destroyDescriptorSet(const Device& device, DescriptorSet& set);
 
 }  // namespace shadetree::vk

@@ -139,15 +139,19 @@ struct Pass {
     std::span<const int> bindings;
     int bindingCount;  // the size of the renderer's binding array and pipeline layout
     int viewCount;     // uniform views at set 1, bindings 1..viewCount (UniformView)
+    int texelViewCount;  // texel views at set 0, bindings bindingCount.. (LightingTexelView)
+    std::span<const int> texelViewBuffers;  // the storage binding each shows (read through it alone)
     std::span<const PushMember> push;
     size_t pushSize;  // sizeof the C++ struct
 };
-const Pass kGBufferPass{"G-buffer", kGBufferBindings, kGBufferBindingCount, kSceneViewCount, kGBufferPushMembers, sizeof(GBufferPush)};
-const Pass kLightingPass{"lighting", kLightingBindings, kLightingBindingCount, kLightingViewCount, kLightingPushMembers,
-                         sizeof(LightingPush)};
-const Pass kAtmospherePass{"atmosphere", kAtmosphereBindings, kScreenBindingCount, kSceneViewCount, kVolumePushMembers,
+const Pass kGBufferPass{"G-buffer", kGBufferBindings, kGBufferBindingCount, kSceneViewCount, 0, {}, kGBufferPushMembers,
+                        sizeof(GBufferPush)};
+const Pass kLightingPass{"lighting", kLightingBindings, kLightingBindingCount, kLightingViewCount, kLightingTexelViewCount,
+                         kLightingTexelViewBuffers, kLightingPushMembers, sizeof(LightingPush)};
+const Pass kAtmospherePass{"atmosphere", kAtmosphereBindings, kScreenBindingCount, kSceneViewCount, 0, {}, kVolumePushMembers,
                            sizeof(VolumePush)};
-const Pass kImagerPass{"imager", kImagerBindings, kScreenBindingCount, kSceneViewCount, kImagerPushMembers, sizeof(ImagerPush)};
+const Pass kImagerPass{"imager", kImagerBindings, kScreenBindingCount, kSceneViewCount, 0, {}, kImagerPushMembers,
+                       sizeof(ImagerPush)};
 const Pass* const kPasses[] = {&kGBufferPass, &kLightingPass, &kAtmospherePass, &kImagerPass};
 
 // The renderer fills an array of bindingCount buffers by the enum: each
@@ -182,6 +186,10 @@ std::set<int> checkStage(const Pass& pass, const char* stageName, const std::str
         } else if (d.storageClass == kStorageUniform) {
             EXPECT_EQ(d.set, uint32_t(kUniformSet));
             EXPECT_LE(d.binding, uint32_t(pass.viewCount)) << "the instance's block (binding 0) or a view the pass binds";
+        } else if (d.storageClass == kStorageUniformConstant && d.set == uint32_t(kBufferSet)) {
+            EXPECT_GE(d.binding, uint32_t(pass.bindingCount)) << "a texel view follows the storage buffers";
+            EXPECT_LT(d.binding, uint32_t(pass.bindingCount + pass.texelViewCount)) << "a texel view the pass binds";
+            declared.insert(int(d.binding));
         } else if (d.storageClass == kStorageUniformConstant) {
             EXPECT_EQ(d.set, uint32_t(kTextureSet));
             EXPECT_EQ(d.binding, uint32_t(kTextureBinding));
@@ -199,9 +207,15 @@ std::set<int> checkStage(const Pass& pass, const char* stageName, const std::str
     return declared;
 }
 
-// The pass's stages together declare every binding its enum names.
+// The pass's stages together declare every binding its enum names, and every texel view in
+// place of the storage buffer it shows.
 void expectAllBindings(const Pass& pass, const std::set<int>& declared) {
-    EXPECT_EQ(declared, std::set<int>(pass.bindings.begin(), pass.bindings.end())) << pass.name << " pass";
+    std::set<int> expected(pass.bindings.begin(), pass.bindings.end());
+    for (int v = 0; v < pass.texelViewCount; ++v) {
+        expected.erase(pass.texelViewBuffers[v]);
+        expected.insert(pass.bindingCount + v);
+    }
+    EXPECT_EQ(declared, expected) << pass.name << " pass";
 }
 
 struct Compiled {

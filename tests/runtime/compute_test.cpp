@@ -349,5 +349,72 @@ void main() { x[0] = k; }
     destroyBuffer(device, storage);
 }
 
+// Texel views: storage buffers read as uniform texel buffers at set 0 after the storage
+// buffers, one format each; the counts and formats are checked.
+TEST_F(VkPipelines, TexelViewsReadTheirBuffers) {
+    std::vector<uint32_t> words = compile(R"(#version 450
+layout(local_size_x = 8) in;
+layout(std430, set = 0, binding = 0) buffer Out { vec4 y[]; };
+layout(set = 0, binding = 1) uniform samplerBuffer colours;
+layout(set = 0, binding = 2) uniform isamplerBuffer order;
+void main() {
+    int i = int(gl_GlobalInvocationID.x);
+    y[i] = texelFetch(colours, texelFetch(order, i).x) + vec4(float(i));
+}
+)");
+    ComputeLayout layout(1);
+    layout.texelViewCount = 2;
+    ComputePipeline pipeline;
+    std::string error;
+    ASSERT_TRUE(createComputePipeline(device, words, layout, pipeline, error)) << error;
+    const VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT;
+    Buffer out, colours, order;
+    ASSERT_TRUE(createBuffer(device, 8 * 16, usage, out, error)) << error;
+    ASSERT_TRUE(createBuffer(device, 8 * 16, usage, colours, error)) << error;
+    ASSERT_TRUE(createBuffer(device, 8 * 4, usage, order, error)) << error;
+    std::vector<float> c(32);
+    std::vector<int32_t> o(8);
+    for (int i = 0; i < 32; ++i) c[i] = 0.5f * float(i);
+    for (int i = 0; i < 8; ++i) o[i] = 7 - i;
+    ASSERT_TRUE(uploadBuffer(colours, c.data(), c.size() * 4, error)) << error;
+    ASSERT_TRUE(uploadBuffer(order, o.data(), o.size() * 4, error)) << error;
+    const Buffer* storage[] = {&out};
+    DescriptorSet set;
+    const TexelView one[] = {{&colours, VK_FORMAT_R32G32B32A32_SFLOAT}};
+    EXPECT_FALSE(createStorageBufferSet(device, pipeline, storage, set, error, nullptr, {}, {}, one));
+    EXPECT_NE(error.find("2 texel views, not 1"), std::string::npos) << error;
+    const TexelView badFormat[] = {{&colours, VK_FORMAT_R8G8B8A8_UNORM}, {&order, VK_FORMAT_R32_SINT}};
+    EXPECT_FALSE(createStorageBufferSet(device, pipeline, storage, set, error, nullptr, {}, {}, badFormat));
+    EXPECT_NE(error.find("format"), std::string::npos) << error;
+    const TexelView views[] = {{&colours, VK_FORMAT_R32G32B32A32_SFLOAT}, {&order, VK_FORMAT_R32_SINT}};
+    ASSERT_TRUE(createStorageBufferSet(device, pipeline, storage, set, error, nullptr, {}, {}, views)) << error;
+    EXPECT_EQ(set.texelViews.size(), 2u);
+    ASSERT_TRUE(submitAndWait(device, [&](VkCommandBuffer cmd) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.pipeline);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.layout, 0, 1, &set.set, 0, nullptr);
+        vkCmdDispatch(cmd, 1, 1, 1);
+        shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+    }, error)) << error;
+    std::vector<float> y(32);
+    ASSERT_TRUE(readbackBuffer(out, y.data(), y.size() * 4, error)) << error;
+    for (int i = 0; i < 8; ++i)
+        for (int k = 0; k < 4; ++k) EXPECT_EQ(y[4 * i + k], 0.5f * float(4 * (7 - i) + k) + float(i)) << i << " " << k;
+    destroyDescriptorSet(device, set);
+    destroyComputePipeline(device, pipeline);
+
+    // A texel buffer past the layout's texel views is an error.
+    std::vector<uint32_t> beyond = compile(R"(#version 450
+layout(local_size_x = 1) in;
+layout(std430, set = 0, binding = 0) buffer Out { vec4 y[]; };
+layout(set = 0, binding = 3) uniform samplerBuffer colours;
+void main() { y[0] = texelFetch(colours, 0); }
+)");
+    EXPECT_FALSE(createComputePipeline(device, beyond, layout, pipeline, error));
+    EXPECT_NE(error.find("set 0, binding 3"), std::string::npos) << error;
+    destroyBuffer(device, order);
+    destroyBuffer(device, colours);
+    destroyBuffer(device, out);
+}
+
 }  // namespace
 }  // namespace shadetree::vk
