@@ -47,11 +47,12 @@ constexpr int kMaxLights = 512;  // 16 KiB of uniform block, which every Vulkan 
 
 const char* kPlasticUnderPointLights = R"(#version 450
 layout(local_size_x = 64) in;
-struct Sample { vec4 P; vec4 N; };          // camera space (the eye at the origin); w unused
 struct PointLight { vec4 from; vec4 cl; };  // from.xyz in camera space; cl = intensity * lightcolor
-layout(std430, set = 0, binding = 0) readonly buffer Samples { Sample samples[]; };
+// The samples, P then N (camera space, the eye at the origin; w unused), read as texels (a gather
+// each on lavapipe, as the lighting pass reads its G-buffer).
+layout(set = 0, binding = 1) uniform samplerBuffer samples;
 layout(std140, set = 1, binding = 0) uniform Lights { PointLight lights[MAX_LIGHTS]; };
-layout(std430, set = 0, binding = 1) writeonly buffer Colours { vec4 Ci[]; };
+layout(std430, set = 0, binding = 0) writeonly buffer Colours { vec4 Ci[]; };
 layout(push_constant) uniform Plastic {
     vec4 Cs, ambient, specularcolor;  // ambient: the sum of the ambient lights' Cl
     float Ka, Kd, Ks, roughness;
@@ -60,8 +61,8 @@ layout(push_constant) uniform Plastic {
 void main() {
     uint i = gl_GlobalInvocationID.x;
     if (i >= pc.count) return;
-    vec3 P = samples[i].P.xyz;
-    vec3 N = normalize(samples[i].N.xyz);
+    vec3 P = texelFetch(samples, int(2 * i)).xyz;
+    vec3 N = normalize(texelFetch(samples, int(2 * i + 1)).xyz);
     vec3 Nf = dot(P, N) > 0.0 ? -N : N;  // faceforward(N, I), I = P
     vec3 V = -normalize(P);
     float exponent = 8.0 / pc.roughness;
@@ -220,20 +221,23 @@ std::optional<Timing> runHandWritten(const vk::Device& device, const std::vector
         return std::nullopt;
     }
     HandWritten objects(device);
-    vk::ComputeLayout layout(2);  // samples, colours; the lights are the uniform block
+    vk::ComputeLayout layout(1);  // colours; the samples are a texel view, the lights the uniform block
+    layout.texelViewCount = 1;
     layout.uniformBuffer = true;
     layout.pushConstantSize = sizeof(PlasticPush);
     if (!vk::createComputePipeline(device, spirv.words, layout, objects.pipeline, error)) return std::nullopt;
     const size_t sizes[3] = {samples.size() * sizeof(Sample), kMaxLights * sizeof(PointLight), samples.size() * sizeof(Vec4)};
-    const VkBufferUsageFlags usage[3] = {VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+    const VkBufferUsageFlags usage[3] = {VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                          VK_BUFFER_USAGE_STORAGE_BUFFER_BIT};
     for (int b = 0; b < 3; ++b)
         if (!vk::createBuffer(device, sizes[b], usage[b], objects.buffers[b], error)) return std::nullopt;
     if (!vk::uploadBuffer(objects.buffers[0], samples.data(), sizes[0], error) ||
         (!lights.empty() && !vk::uploadBuffer(objects.buffers[1], lights.data(), lights.size() * sizeof(PointLight), error)))
         return std::nullopt;
-    const vk::Buffer* bound[2] = {&objects.buffers[0], &objects.buffers[2]};
-    if (!vk::createStorageBufferSet(device, objects.pipeline, bound, objects.set, error, &objects.buffers[1]))
+    const vk::Buffer* bound[1] = {&objects.buffers[2]};
+    const vk::TexelView sampleTexels[1] = {{&objects.buffers[0], VK_FORMAT_R32G32B32A32_SFLOAT}};
+    if (!vk::createStorageBufferSet(device, objects.pipeline, bound, objects.set, error, &objects.buffers[1], {}, {},
+                                    sampleTexels))
         return std::nullopt;
     if (queueHasTimestamps(device)) {
         VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
