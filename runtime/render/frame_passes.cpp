@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <span>
+#include <vector>
 
 #include "runtime/render/frame_renderer.h"
 
@@ -38,13 +40,20 @@ uint32_t bits(float f) {
     return u;
 }
 
-// The Vulkan format of a sample buffer's texel view.
-VkFormat texelFormat(const SampleTexelView& view) {
+// The Vulkan format of a texel view.
+VkFormat texelFormat(const TexelViewRow& view) {
     const VkFormat f[3] = {VK_FORMAT_R32_SFLOAT, VK_FORMAT_R32G32_SFLOAT, VK_FORMAT_R32G32B32A32_SFLOAT};
     const VkFormat i[3] = {VK_FORMAT_R32_SINT, VK_FORMAT_R32G32_SINT, VK_FORMAT_R32G32B32A32_SINT};
     const VkFormat u[3] = {VK_FORMAT_R32_UINT, VK_FORMAT_R32G32_UINT, VK_FORMAT_R32G32B32A32_UINT};
     const int c = view.channels == 1 ? 0 : view.channels == 2 ? 1 : 2;
     return view.kind == 'u' ? u[c] : view.kind == 'i' ? i[c] : f[c];
+}
+
+// A pass's texel views, in their rows' order, of the buffers it binds (`bindings`, by binding).
+std::vector<vk::TexelView> texelViews(std::span<const TexelViewRow> rows, std::span<const vk::Buffer* const> bindings) {
+    std::vector<vk::TexelView> views;
+    for (const TexelViewRow& row : rows) views.push_back({bindings[size_t(row.buffer)], texelFormat(row)});
+    return views;
 }
 
 void computeToCompute(VkCommandBuffer cmd) {
@@ -309,9 +318,7 @@ bool FrameRenderer::createDescriptorSets() {
     sampleBindings[kBindRows] = buf.rows;
     sampleBindings[kBindRowExtras] = buf.rowExtras;
     sampleBindings[kBindPoints] = buf.points;
-    vk::TexelView sampleTexels[kSampleTexelViewCount];
-    for (int v = 0; v < kSampleTexelViewCount; ++v)
-        sampleTexels[v] = {sampleBindings[kSampleTexelViews[v].buffer], texelFormat(kSampleTexelViews[v])};
+    const std::vector<vk::TexelView> sampleTexels = texelViews(kSampleTexelViews, sampleBindings);
     for (auto& [pass, pipeAndSet] : samplePipelines) {
         fo.sets.emplace_back();
         if (!vk::createStorageBufferSet(device, *pipeAndSet.first, sampleBindings, fo.sets.back(), error, nullptr, {}, {},
@@ -337,10 +344,7 @@ bool FrameRenderer::createShadingSets() {
     lightingBindings[kLightingBindTables] = buf.tables;
     lightingBindings[kLightingBindLights] = buf.lights;
     lightingBindings[kLightingBindLightParams] = buf.lightParams;
-    static_assert(kLightingTexelGBuffer == kLightingBindingCount && kLightingTexelLists == kLightingBindingCount + 1);
-    const vk::TexelView lightingTexels[kLightingTexelViewCount] = {
-        {lightingBindings[kLightingTexelViewBuffers[0]], VK_FORMAT_R32_SFLOAT},
-        {lightingBindings[kLightingTexelViewBuffers[1]], VK_FORMAT_R32_UINT}};
+    const std::vector<vk::TexelView> lightingTexels = texelViews(kLightingTexelViews, lightingBindings);
     lightingSet.resize(instances.size());
     for (size_t k = 0; k < instances.size(); ++k) {
         const SurfaceProgram& p = programs[instances[k].program];

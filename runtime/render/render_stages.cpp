@@ -755,10 +755,8 @@ std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& 
     modules.push_back(&m);
     std::string s = header(false);
     s += "layout(local_size_x = 64) in;\n";
-    s += "layout(set = " + std::to_string(kBufferSet) + ", binding = " + std::to_string(kLightingTexelGBuffer) +
-         ") uniform samplerBuffer rsl_gbufferTexels;\n";
-    s += "layout(set = " + std::to_string(kBufferSet) + ", binding = " + std::to_string(kLightingTexelLists) +
-         ") uniform usamplerBuffer rsl_listTexels;\n";
+    s += texelViewGlsl(kLightingTexelGBuffer, kLightingTexelViews[kLightingTexelGBuffer - int(kLightingBindingCount)]);
+    s += texelViewGlsl(kLightingTexelLists, kLightingTexelViews[kLightingTexelLists - int(kLightingBindingCount)]);
     s += "float rsl_gbufferAt(int i) { return texelFetch(rsl_gbufferTexels, i).x; }\n";
     s += storageBuffer(kLightingBindColor, "", "RslColor", "vec4", "rsl_color");
     s += sceneBuffers(resources.viewed);

@@ -41,11 +41,7 @@ std::string header(int localX, int localY) {
     buffer(kBindRows, "vec4", "rows");
     buffer(kBindRowExtras, "vec2", "rowExtras");
     buffer(kBindPoints, "int", "points");
-    for (int v = 0; v < kSampleTexelViewCount; ++v) {
-        const SampleTexelView& t = kSampleTexelViews[v];
-        const char* type = t.kind == 'f' ? "samplerBuffer" : t.kind == 'i' ? "isamplerBuffer" : "usamplerBuffer";
-        s += "layout(set = 0, binding = " + std::to_string(kSampleBindingCount + v) + ") uniform " + type + " " + t.name + ";\n";
-    }
+    for (int v = 0; v < kSampleTexelViewCount; ++v) s += texelViewGlsl(kSampleBindingCount + v, kSampleTexelViews[v]);
     s += R"(layout(push_constant) uniform Push
 {
     int width, height, originX, originY, frameWidth, frameHeight;

@@ -36,6 +36,8 @@
 #include <iterator>
 #include <string>
 
+#include "runtime/render/stage_abi.h"
+
 namespace shadetree::render {
 
 enum SampleBinding : int {
@@ -66,17 +68,9 @@ enum SampleBinding : int {
     kSampleBindingCount = 18,
 };
 
-// Read-only texel views of some of those buffers, at set 0 after them (binding
-// kSampleBindingCount + i, in this order): the passes read a buffer through its view where the
-// index differs between invocations and an earlier pass wrote it (llvmpipe reads a storage
-// buffer one invocation at a time, behind a branch each; a texel fetch is one gather).
-struct SampleTexelView {
-    SampleBinding buffer;
-    int channels;       // 32-bit channels a texel: 1, 2 or 4
-    char kind;          // 'f' float, 'i' int, 'u' uint
-    const char* name;   // the GLSL's
-};
-constexpr SampleTexelView kSampleTexelViews[] = {
+// Read-only texel views of some of those buffers (stage_abi.h's TexelViewRow), at set 0 after
+// them: binding kSampleBindingCount + i, in this order.
+constexpr TexelViewRow kSampleTexelViews[] = {
     {kBindGBuffer, 1, 'f', "gbufferTexels"},   {kBindColor, 4, 'f', "colorTexels"},
     {kBindRepresentative, 1, 'i', "representativeTexels"}, {kBindLists, 1, 'u', "listTexels"},
     {kBindCells, 4, 'i', "cellTexels"},        {kBindAccum, 4, 'f', "accumTexels"},

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstddef>
+#include <iterator>
 #include <span>
 #include <string>
 #include <string_view>
@@ -75,18 +76,36 @@ enum LightingBinding : int {
     kLightingBindLightParams = 7,  // float: the lights' packed parameters (packedParamLayout)
     kLightingBindingCount = 8,
 };
-// Read-only texel views of two of them (uniform texel buffers, set 0, after the storage
-// buffers), for the reads of each shading point's own record: their index differs between
-// invocations, and llvmpipe reads a storage buffer one invocation at a time, behind a branch
-// each, where a texel fetch is one gather.
-// The stage reads those two buffers only through their views.
+// A read-only texel view of one of a pass's storage buffers: a uniform texel buffer at set 0,
+// after the storage buffers (binding storage count + its row's index). A pass reads a buffer
+// through its view where the index differs between invocations and an earlier pass wrote it:
+// llvmpipe reads a storage buffer one invocation at a time, behind a branch each, where a texel
+// fetch is one gather.
+struct TexelViewRow {
+    int buffer;        // the storage binding it shows
+    int channels;      // 32-bit channels a texel: 1, 2 or 4
+    char kind;         // 'f' float, 'i' int, 'u' uint
+    const char* name;  // the GLSL's
+};
+// Its GLSL declaration at `binding`.
+inline std::string texelViewGlsl(int binding, const TexelViewRow& view) {
+    const char* type = view.kind == 'f' ? "samplerBuffer" : view.kind == 'i' ? "isamplerBuffer" : "usamplerBuffer";
+    return "layout(set = " + std::to_string(kBufferSet) + ", binding = " + std::to_string(binding) + ") uniform " + type +
+           " " + view.name + ";\n";
+}
+
+// The lighting pass's texel views, for each shading point's own record and its list entry; it
+// reads those two buffers only through them.
 enum LightingTexelView : int {
-    kLightingTexelGBuffer = kLightingBindingCount,    // kLightingBindGBuffer, a float a texel
-    kLightingTexelLists = kLightingBindingCount + 1,  // kLightingBindLists, a uint a texel
+    kLightingTexelGBuffer = kLightingBindingCount,
+    kLightingTexelLists = kLightingBindingCount + 1,
+};
+inline constexpr TexelViewRow kLightingTexelViews[] = {
+    {kLightingBindGBuffer, 1, 'f', "rsl_gbufferTexels"},
+    {kLightingBindLists, 1, 'u', "rsl_listTexels"},
 };
 inline constexpr int kLightingTexelViewCount = 2;
-// The storage buffer each texel view shows, in LightingTexelView order.
-inline constexpr int kLightingTexelViewBuffers[kLightingTexelViewCount] = {kLightingBindGBuffer, kLightingBindLists};
+static_assert(std::size(kLightingTexelViews) == kLightingTexelViewCount, "a row per LightingTexelView, in its order");
 
 // Set 0 of the screen passes; the atmosphere and imager passes share one
 // pipeline layout, so their counts are equal and a binding one of them

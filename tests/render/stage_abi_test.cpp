@@ -140,14 +140,14 @@ struct Pass {
     int bindingCount;  // the size of the renderer's binding array and pipeline layout
     int viewCount;     // uniform views at set 1, bindings 1..viewCount (UniformView)
     int texelViewCount;  // texel views at set 0, bindings bindingCount.. (LightingTexelView)
-    std::span<const int> texelViewBuffers;  // the storage binding each shows (read through it alone)
+    std::span<const TexelViewRow> texelViews;  // each shows a storage binding, read through it alone
     std::span<const PushMember> push;
     size_t pushSize;  // sizeof the C++ struct
 };
 const Pass kGBufferPass{"G-buffer", kGBufferBindings, kGBufferBindingCount, kSceneViewCount, 0, {}, kGBufferPushMembers,
                         sizeof(GBufferPush)};
 const Pass kLightingPass{"lighting", kLightingBindings, kLightingBindingCount, kLightingViewCount, kLightingTexelViewCount,
-                         kLightingTexelViewBuffers, kLightingPushMembers, sizeof(LightingPush)};
+                         kLightingTexelViews, kLightingPushMembers, sizeof(LightingPush)};
 const Pass kAtmospherePass{"atmosphere", kAtmosphereBindings, kScreenBindingCount, kSceneViewCount, 0, {}, kVolumePushMembers,
                            sizeof(VolumePush)};
 const Pass kImagerPass{"imager", kImagerBindings, kScreenBindingCount, kSceneViewCount, 0, {}, kImagerPushMembers,
@@ -212,7 +212,7 @@ std::set<int> checkStage(const Pass& pass, const char* stageName, const std::str
 void expectAllBindings(const Pass& pass, const std::set<int>& declared) {
     std::set<int> expected(pass.bindings.begin(), pass.bindings.end());
     for (int v = 0; v < pass.texelViewCount; ++v) {
-        expected.erase(pass.texelViewBuffers[v]);
+        expected.erase(pass.texelViews[v].buffer);
         expected.insert(pass.bindingCount + v);
     }
     EXPECT_EQ(declared, expected) << pass.name << " pass";
