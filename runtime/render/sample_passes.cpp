@@ -121,13 +121,14 @@ void main()
     ivec2 at = ivec2(gl_GlobalInvocationID.xy);  // the sample, bucket coordinates
     if (at.x >= push.width || at.y >= push.height) return;
     int i = at.y * push.width + at.x;
-    int material = materialOf(i);
-    if (material < 0) {
+    int object = objectOf(i);
+    if (object < 0) {
         representative[i] = -1;
         return;
     }
-    int object = objectOf(i);
-    ivec2 size = cellOfObject(object).xy;
+    ivec4 shading = cellOfObject(object);  // its shading cells' size, and its material
+    int material = shading.w;
+    ivec2 size = shading.xy;
     ivec2 g = at + ivec2(push.originX, push.originY);
     int r = findRepresentative(cellOf(g, size), size, object);
     representative[i] = r;
@@ -189,8 +190,10 @@ void main()
     if (k >= push.listCount) return;
     int r = int(texelFetch(listTexels, k).x);
     if (refine[r] != 1) return;
-    int material = materialOf(r), object = objectOf(r);
-    ivec2 size = cellOfObject(object).xy, quarter = max(size / 2, ivec2(1));
+    int object = objectOf(r);
+    ivec4 shading = cellOfObject(object);  // its shading cells' size, and its material
+    int material = shading.w;
+    ivec2 size = shading.xy, quarter = max(size / 2, ivec2(1));
     ivec2 origin = ivec2(push.originX, push.originY);
     ivec2 cell = cellOf(ivec2(r % push.width, r / push.width) + origin, size);
     int added = 0;
