@@ -228,8 +228,11 @@ bool FrameRenderer::buildGeometry() {
                 for (float o : mv.values) transparent = transparent || o < 1.0f;
         // Chunks of a mesh, each with its bounds, so that a bucket draws only what reaches it.
         // Displaced triangles move within their displacementbound; without one, anywhere.
-        for (int first = 0; first < int(mesh.triangleCount()); first += kTrianglesPerChunk) {
-            const int count = std::min(kTrianglesPerChunk, int(mesh.triangleCount()) - first);
+        // A displaced mesh's chunks are one draw of patches each: every bucket tessellates
+        // and displaces what it draws, so tight bounds save most of that work.
+        const int chunk = program.displacementMovesP ? kPatchesPerDraw : kTrianglesPerChunk;
+        for (int first = 0; first < int(mesh.triangleCount()); first += chunk) {
+            const int count = std::min(chunk, int(mesh.triangleCount()) - first);
             const bool unbounded = program.displacementMovesP && displacementBound[i] <= 0;
             const SampleBounds bounds =
                 unbounded ? SampleBounds::everywhere()

@@ -436,12 +436,8 @@ void FrameRenderer::recordDraws(VkCommandBuffer cmd, bool depthOnly, int layer) 
         push.displacementMatrix = inst.displacementMatrix;
         push.displacementTableBase = inst.displacementTableBase;
         vkCmdPushConstants(cmd, pipe.layout, pipe.stages, 0, sizeof push, &push);
-        // Tessellated patches go in small batches: lavapipe silently drops the patches of a
-        // draw beyond its budget of generated vertices (seen with 850 patches at level 16,
-        // and 8 at level 64); docs/renderer.md.
-        const int batch = p.displacementMovesP ? kPatchesPerDraw : d.triangles;
-        for (int first = 0; first < d.triangles; first += batch)
-            vkCmdDraw(cmd, uint32_t(3 * std::min(batch, d.triangles - first)), 1, uint32_t(3 * first), 0);
+        // A displaced mesh's draws hold kPatchesPerDraw patches at most (buildGeometry's chunks).
+        vkCmdDraw(cmd, uint32_t(3 * d.triangles), 1, 0, 0);
     }
     if (counted) vk::endSampleCount(cmd, state.peeledSamples);
     vkCmdEndRenderPass(cmd);

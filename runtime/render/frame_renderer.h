@@ -51,7 +51,8 @@ inline double msSince(Clock::time_point t) { return std::chrono::duration<double
 constexpr int kMaxPixelSamples = 16;
 // Transparent surfaces behind each other that a sample composites (depth peeling).
 constexpr int kMaxTransparentLayers = 8;
-// Tessellated patches per draw (frame_passes.cpp says why).
+// Tessellated patches per draw: lavapipe silently drops the patches of a draw beyond its
+// budget of generated vertices (seen with 850 patches at level 16, and 8 at level 64).
 constexpr int kPatchesPerDraw = 16;
 // Triangles per draw: a mesh's chunks are culled against each bucket by their bounds.
 constexpr int kTrianglesPerChunk = 4096;

@@ -55,10 +55,13 @@ def stat(stdout, pattern):
 
 
 class Buckets(unittest.TestCase):
-    def compare(self, scene, extra_options=""):
+    def compare(self, scene, extra_options="", edits=()):
         refscenes = os.path.join(ARGS.shared, "refscenes")
         with open(os.path.join(refscenes, "scenes", scene + ".rib")) as f:
             text = f.read()
+        for old, new in edits:
+            self.assertIn(old, text)
+            text = text.replace(old, new)
         work = tempfile.mkdtemp(prefix="buckets_")
         try:
             # Rendered from the refscenes folder, as their README says (its shaders and textures).
@@ -88,6 +91,13 @@ class Buckets(unittest.TestCase):
 
     def test_textures_and_a_shadow_map_in_buckets(self):
         self.compare("spot_shadow")
+
+    def test_displaced_patches_in_buckets(self):
+        # A bucket draws only the displaced chunks whose bounds, grown by the displacementbound,
+        # reach it. Ridges four times the scene's height move P far enough past the undisplaced
+        # bounds that a chunk culled by those would leave gaps at the bucket borders.
+        self.compare("displacement", edits=[('"sphere" [0.1]', '"sphere" [0.4]'),
+                                            ('"float Km" [0.08] "float sfreq"', '"float Km" [0.32] "float sfreq"')])
 
 
 SHARING = """Option "searchpath" "string shader" ["{shaders}:&"]

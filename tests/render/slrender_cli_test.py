@@ -569,7 +569,7 @@ WorldEnd
                + SCENE.format(surface="paintedplastic").replace(
                    'Surface "paintedplastic"', 'Surface "paintedplastic" "texturename" ["grid.tex"]'))
         self.write("found.rib", rib)
-        r = self.run_slrender("found.rib", "-o", "found.exr")
+        r = self.run_slrender("found.rib", "-o", "found.exr", own_cache=True)  # made here, not restored
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertNotIn("cannot be read", r.stderr)
         self.assertTrue(os.path.exists(os.path.join(self.dir, "maps", "grid.tex")))
