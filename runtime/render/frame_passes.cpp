@@ -461,6 +461,14 @@ void FrameRenderer::screenPass(VkCommandBuffer cmd, const ScreenInstance& si, co
     vkCmdDispatch(cmd, groupsX, groupsY, 1);
 }
 
+void FrameRenderer::addPassTime(const TimedPass& pass, double ms) {
+    *pass.into += ms;
+    auto& named = stats.passMs;
+    auto it = std::find_if(named.begin(), named.end(), [&](const auto& p) { return p.first == pass.name; });
+    if (it == named.end()) it = named.insert(named.end(), {pass.name, 0.0});
+    it->second += ms;
+}
+
 // The passes in one submission, each one's GPU time (from timestamps) added to its stat. Each
 // starts with a barrier over the writes before it: they run one after another. Where the device
 // has no timestamps, each pass is a submission of its own, timed by the wall clock around it.
@@ -478,7 +486,7 @@ bool FrameRenderer::submitPasses(const std::vector<TimedPass>& passes) {
         for (const TimedPass& pass : passes) {
             const auto t0 = Clock::now();
             if (!vk::submitAndWait(device, [&](VkCommandBuffer cmd) { record(cmd, pass, 0); }, error)) return false;
-            *pass.into += msSince(t0);
+            addPassTime(pass, msSince(t0));
         }
         return true;
     }
@@ -491,7 +499,7 @@ bool FrameRenderer::submitPasses(const std::vector<TimedPass>& passes) {
     }, error);
     if (!ok) return false;
     const std::vector<double> at = vk::gpuTimerMarksMs(device, timer, count + 1);
-    for (uint32_t k = 0; k < count; ++k) *passes[k].into += at[k + 1] - at[k];
+    for (uint32_t k = 0; k < count; ++k) addPassTime(passes[k], at[k + 1] - at[k]);
     stats.submitMs += std::max(0.0, msSince(t0) - at[count]);
     if (count < passes.size())
         return submitPasses(std::vector<TimedPass>(passes.begin() + count, passes.end()));
@@ -593,14 +601,16 @@ bool FrameRenderer::drawLayer(int layer, bool& more) {
         samplePass(cmd, SamplePass::Elect);
         vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
     };
-    if (depthOnly) return submitPasses({{&stats.depthMs, depth}, {&stats.gbufferMs, gbuffer}}) || fail(error);
+    if (depthOnly) return submitPasses({{&stats.depthMs, "depth", depth}, {&stats.gbufferMs, "G-buffer", gbuffer}}) || fail(error);
     if (layer > 0 && state.peeledSamples.pool) {
-        if (!submitPasses({{&stats.depthMs, depth}})) return fail(error);
+        if (!submitPasses({{&stats.depthMs, "depth", depth}})) return fail(error);
         more = vk::countedSamples(device, state.peeledSamples) > 0;
         if (!more) return true;
-        return submitPasses({{&stats.gbufferMs, gbuffer}, {&stats.sharingMs, elect}}) || fail(error);
+        return submitPasses({{&stats.gbufferMs, "G-buffer", gbuffer}, {&stats.sharingMs, "elect", elect}}) || fail(error);
     }
-    if (!submitPasses({{&stats.depthMs, depth}, {&stats.gbufferMs, gbuffer}, {&stats.sharingMs, elect}})) return fail(error);
+    if (!submitPasses({{&stats.depthMs, "depth", depth}, {&stats.gbufferMs, "G-buffer", gbuffer},
+                       {&stats.sharingMs, "elect", elect}}))
+        return fail(error);
     return true;
 }
 
@@ -655,16 +665,19 @@ bool FrameRenderer::renderLayer(int layer, int& layers, bool& more) {
         };
     };
     const int cellPoints = total;
-    auto refine = [&, cellPoints](VkCommandBuffer cmd) {
+    auto contrast = [&, cellPoints](VkCommandBuffer cmd) {
         sp.listCount = cellPoints;
         samplePass(cmd, SamplePass::Contrast);
-        computeToCompute(cmd);
+    };
+    auto refine = [&, cellPoints](VkCommandBuffer cmd) {
+        sp.listCount = cellPoints;
         samplePass(cmd, SamplePass::Refine);
         vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
     };
     if (!finishPipelines()) return false;
-    if (!submitPasses({{&stats.sharingMs, scatter(0, 0, cellPoints)}, {&stats.lightingMs, light(ranges0)},
-                       {&stats.sharingMs, refine}}))
+    if (!submitPasses({{&stats.sharingMs, "scatter", scatter(0, 0, cellPoints)},
+                       {&stats.lightingMs, "lighting", light(ranges0)}, {&stats.sharingMs, "contrast", contrast},
+                       {&stats.sharingMs, "refine", refine}}))
         return fail(error);
     lists(1);
     stats.refinedPoints += size_t(total - cellPoints);
@@ -673,10 +686,10 @@ bool FrameRenderer::renderLayer(int layer, int& layers, bool& more) {
     // ---- the refinement's points, every sample's colour, each object's atmosphere over it, then into the layers
     std::vector<TimedPass> passes;
     if (total > cellPoints) {
-        passes.push_back({&stats.sharingMs, scatter(1, cellPoints, total - cellPoints)});
-        passes.push_back({&stats.lightingMs, light(listRange)});
+        passes.push_back({&stats.sharingMs, "scatter", scatter(1, cellPoints, total - cellPoints)});
+        passes.push_back({&stats.lightingMs, "lighting", light(listRange)});
     }
-    passes.push_back({&stats.sharingMs, [&](VkCommandBuffer cmd) {
+    passes.push_back({&stats.sharingMs, "spread", [&](VkCommandBuffer cmd) {
                           // Spread writes the samples of surfaces; those with none stay 0.
                           vkCmdFillBuffer(cmd, buf.shaded->buffer, 0, VK_WHOLE_SIZE, 0);
                           vk::writesToShaders(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
@@ -684,7 +697,7 @@ bool FrameRenderer::renderLayer(int layer, int& layers, bool& more) {
                           samplePass(cmd, SamplePass::Spread);
                       }});
     if (!atmospheres.empty())
-        passes.push_back({&stats.atmosphereMs, [&](VkCommandBuffer cmd) {
+        passes.push_back({&stats.atmosphereMs, "atmosphere", [&](VkCommandBuffer cmd) {
                               for (size_t k = 0; k < atmospheres.size(); ++k) {
                                   const ScreenInstance& si = atmospheres[k];
                                   VolumePush vp{plan.width * plan.height, objectAtmosphereBase, int(k),
@@ -694,7 +707,7 @@ bool FrameRenderer::renderLayer(int layer, int& layers, bool& more) {
                               }
                           }});
     if (sp.layered)
-        passes.push_back({&stats.resolveMs, [&](VkCommandBuffer cmd) { samplePass(cmd, SamplePass::Composite); }});
+        passes.push_back({&stats.resolveMs, "composite", [&](VkCommandBuffer cmd) { samplePass(cmd, SamplePass::Composite); }});
     else
         resolvePasses(*bucket, passes);
     if (!submitPasses(passes)) return fail(error);
@@ -703,18 +716,21 @@ bool FrameRenderer::renderLayer(int layer, int& layers, bool& more) {
 
 // The pixel filter over the bucket's samples, then the frame's imager over its pixels.
 void FrameRenderer::resolvePasses(const Bucket& b, std::vector<TimedPass>& passes) {
-    passes.push_back({&stats.resolveMs, [&](VkCommandBuffer cmd) {
-                          if (resolvesInRowsAndColumns()) {
-                              samplePass(cmd, SamplePass::ResolveRows);
-                              computeToCompute(cmd);
+    if (resolvesInRowsAndColumns()) {
+        passes.push_back({&stats.resolveMs, "resolve rows",
+                          [&](VkCommandBuffer cmd) { samplePass(cmd, SamplePass::ResolveRows); }});
+        passes.push_back({&stats.resolveMs, "resolve columns", [&](VkCommandBuffer cmd) {
                               samplePass(cmd, SamplePass::ResolveColumns);
-                          } else {
+                              vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+                          }});
+    } else {
+        passes.push_back({&stats.resolveMs, "resolve", [&](VkCommandBuffer cmd) {
                               samplePass(cmd, SamplePass::Resolve);
-                          }
-                          vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
-                      }});
+                              vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+                          }});
+    }
     if (imager && !depthOnly)
-        passes.push_back({&stats.imagerMs, [&](VkCommandBuffer cmd) {
+        passes.push_back({&stats.imagerMs, "imager", [&](VkCommandBuffer cmd) {
                               ImagerPush ip{b.pixelsWide, b.pixelsHigh, imager->bound.tableBase,
                                                 imager->bound.shaderMatrix, b.pixelX0, b.pixelY0};
                               screenPass(cmd, *imager, &ip, sizeof ip, uint32_t((b.pixelsWide + 7) / 8),

@@ -252,9 +252,11 @@ struct Draw {
     SampleBounds bounds;  // where its triangles land in the frame's sample grid
 };
 
-// A pass of a submission: what it records, and the stat its GPU time adds to.
+// A pass of a submission: the stat its GPU time adds to, its own name in
+// RenderStats::passMs, and what it records.
 struct TimedPass {
     double* into;
+    const char* name;
     std::function<void(VkCommandBuffer)> record;
 };
 
@@ -341,6 +343,7 @@ private:
                     uint32_t groupsY);
     void dispatchLighting(VkCommandBuffer cmd, int k, int first, int count);
     bool submitPasses(const std::vector<TimedPass>& passes);
+    void addPassTime(const TimedPass& pass, double ms);
 
     RendererState& state;
     const vk::Device& device;

@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "runtime/scene/scene.h"
@@ -31,6 +32,8 @@ struct RenderStats {
     // submission); submitMs: what submitting and waiting added to them.
     bool gpuTimestamps = false;
     double submitMs = 0;
+    // Each pass's own time (the groups above, split: elect, scatter, contrast, ...), in the order they first ran.
+    std::vector<std::pair<std::string, double>> passMs;
     int gbufferFloatsPerSample = 0;
     std::vector<std::string> gbufferFields;  // what the G-buffer holds
     int graphicsPipelines = 0, computePipelines = 0;

@@ -1117,6 +1117,17 @@ WorldEnd
         for name in ("depth", "G-buffer", "sharing", "lighting", "resolve"):
             self.assertGreater(ms[name], 0.0, (name, times))
         self.assertLess(sum(ms.values()), wall_ms, times)
+        # Each pass on its own, the groups above split: they add up to their group (to rounding).
+        line = next(l for l in r.stdout.splitlines() if "passes (ms):" in l).split(":", 1)[1]
+        passes = {name: float(value) for name, _, value in (t.strip().rpartition(" ") for t in line.split(","))}
+        groups = {"sharing": ("elect", "scatter", "contrast", "refine", "spread"),
+                  "resolve": ("resolve rows", "resolve columns"), "depth": ("depth",), "G-buffer": ("G-buffer",),
+                  "lighting": ("lighting",)}
+        for group, names in groups.items():
+            for name in names:
+                self.assertGreater(passes[name], 0.0, (name, line))
+            self.assertAlmostEqual(sum(passes[n] for n in names), ms[group], delta=0.05 * len(names) + 0.05,
+                                   msg=(group, line, times))
 
     def test_later_frames_keep_the_pipelines_of_earlier_ones(self):
         frame = """FrameBegin {n}

@@ -49,6 +49,9 @@ void printStats(const shadetree::render::RenderStats& s, int frame) {
                 "atmosphere %.1f, resolve %.1f, imager %.1f\n",
                 s.compileMs, s.setupMs, s.depthMs, s.gbufferMs, s.sharingMs, s.lightingMs, s.atmosphereMs, s.resolveMs,
                 s.imagerMs);
+    std::printf("  passes (ms):");
+    for (size_t k = 0; k < s.passMs.size(); ++k) std::printf("%s %s %.1f", k ? "," : "", s.passMs[k].first.c_str(), s.passMs[k].second);
+    std::printf("%s\n", s.passMs.empty() ? " none" : "");
     if (s.gpuTimestamps)
         std::printf("  pass times: GPU timestamps; submitting and waiting took %.1f ms more\n", s.submitMs);
     else
