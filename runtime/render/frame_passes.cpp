@@ -614,11 +614,40 @@ bool FrameRenderer::drawLayer(int layer, bool& more) {
     return true;
 }
 
+// The samples elect and composite visit in `layer` of the bucket: all of them in the opaque
+// layer; in a peeled one, the rectangle its transparent draws' bounds reach (no other sample has
+// a surface there, and those passes leave a sample without one as the layer before left it).
+void FrameRenderer::setSampleRegion(int layer) {
+    sp.regionX0 = sp.regionY0 = 0;
+    sp.regionWidth = plan.width;
+    sp.regionHeight = plan.height;
+    if (layer == 0) return;
+    const double bx0 = bucket->originX, by0 = bucket->originY, bx1 = bx0 + plan.width, by1 = by0 + plan.height;
+    double x0 = bx1, y0 = by1, x1 = bx0, y1 = by0;
+    for (const Draw& d : draws) {
+        if (!d.transparent || !d.bounds.overlaps(bx0, by0, bx1, by1)) continue;
+        x0 = std::min(x0, d.bounds.x0);
+        y0 = std::min(y0, d.bounds.y0);
+        x1 = std::max(x1, d.bounds.x1);
+        y1 = std::max(y1, d.bounds.y1);
+    }
+    // Whole samples, within the bucket.
+    const int ix0 = int(std::clamp(std::floor(x0 - bx0), 0.0, double(plan.width)));
+    const int iy0 = int(std::clamp(std::floor(y0 - by0), 0.0, double(plan.height)));
+    const int ix1 = int(std::clamp(std::ceil(x1 - bx0) + 1, 0.0, double(plan.width)));
+    const int iy1 = int(std::clamp(std::ceil(y1 - by0) + 1, 0.0, double(plan.height)));
+    sp.regionX0 = ix0;
+    sp.regionY0 = iy0;
+    sp.regionWidth = std::max(0, ix1 - ix0);
+    sp.regionHeight = std::max(0, iy1 - iy0);
+}
+
 // A layer: drawn; its shading points (the cells' representatives, then the refinement's) lit; every
 // sample's colour and atmosphere; composited into the layers. In a frame of one layer the bucket's
 // resolve joins the last submission. `more`: false when the layer holds nothing (no more to peel).
 bool FrameRenderer::renderLayer(int layer, int& layers, bool& more) {
     sp.layer = layer;
+    setSampleRegion(layer);
     if (!drawLayer(layer, more)) return false;
     if (!more) return true;  // nothing more to peel
     if (depthOnly) {  // one layer, nothing shaded: the nearest depths

@@ -330,6 +330,7 @@ private:
     bool renderBuckets();
     bool renderLayer(int layer, int& layers, bool& more);
     bool drawLayer(int layer, bool& more);
+    void setSampleRegion(int layer);
     bool resolveBucket(const Bucket& b);
     void resolvePasses(const Bucket& b, std::vector<TimedPass>& passes);
     // A separable filter whose rows fit the rows pass: rows, then columns; else the one pass.

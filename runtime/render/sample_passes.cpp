@@ -13,7 +13,7 @@ constexpr int kPixelGroup = 8;
 constexpr int kResolveRun = 8;
 
 // The GLSL block below lists SamplePassPush's fields in order.
-static_assert(sizeof(SamplePassPush) == 23 * sizeof(int), "SamplePassPush and the passes' push block differ");
+static_assert(sizeof(SamplePassPush) == 27 * sizeof(int), "SamplePassPush and the passes' push block differ");
 
 // The bindings and push constants every pass declares (sample_passes.h).
 std::string header(int localX, int localY) {
@@ -49,6 +49,7 @@ std::string header(int localX, int localY) {
     int samplesX, samplesY, reachX, reachY;
     int pixelX0, pixelY0, pixelsWide, pixelsHigh;
     int round, layered, depthOnly, listCount, pointBase;
+    int regionX0, regionY0, regionWidth, regionHeight;
 } push;
 // A sample's object (-1: no surface), from the compact buffer the G-buffer
 // pass writes; an object has one material (shader instance) in a frame.
@@ -115,11 +116,21 @@ ivec2 cellOf(ivec2 g, ivec2 size)
 }
 )";
 
+// Elect and composite visit the samples of their region (SamplePassPush).
+constexpr const char* kRegionSample = R"(
+bool regionSample(out ivec2 at)
+{
+    ivec2 r = ivec2(gl_GlobalInvocationID.xy);
+    at = r + ivec2(push.regionX0, push.regionY0);  // the sample, bucket coordinates
+    return r.x < push.regionWidth && r.y < push.regionHeight;
+}
+)";
+
 constexpr const char* kElect = R"(
 void main()
 {
-    ivec2 at = ivec2(gl_GlobalInvocationID.xy);  // the sample, bucket coordinates
-    if (at.x >= push.width || at.y >= push.height) return;
+    ivec2 at;
+    if (!regionSample(at)) return;
     int i = at.y * push.width + at.x;
     int object = objectOf(i);
     if (object < 0) {
@@ -282,8 +293,8 @@ void main()
 constexpr const char* kComposite = R"(
 void main()
 {
-    ivec2 at = ivec2(gl_GlobalInvocationID.xy);
-    if (at.x >= push.width || at.y >= push.height) return;
+    ivec2 at;
+    if (!regionSample(at)) return;
     int i = at.y * push.width + at.x;
     if (materialOf(i) < 0) return;
     if (push.zOffset >= 0) nearestZ[i] = min(nearestZ[i], texelFetch(gbufferTexels, i * push.stride + push.zOffset).x);
@@ -438,12 +449,12 @@ const char* samplePassName(SamplePass pass) {
 
 std::string samplePassGlsl(SamplePass pass) {
     switch (pass) {
-        case SamplePass::Elect: return header(kSampleGroup, 1) + kFindRepresentative + kElect;
+        case SamplePass::Elect: return header(kSampleGroup, 1) + kFindRepresentative + kRegionSample + kElect;
         case SamplePass::Scatter: return header(kSampleGroup, 1) + kScatter;
         case SamplePass::Contrast: return header(kSampleGroup, 1) + kFindRepresentative + kContrast;
         case SamplePass::Refine: return header(kSampleGroup, 1) + kFindRepresentative + kRefine;
         case SamplePass::Spread: return header(kSampleGroup, 1) + kFindRepresentative + kSpread;
-        case SamplePass::Composite: return header(kSampleGroup, 1) + kComposite;
+        case SamplePass::Composite: return header(kSampleGroup, 1) + kRegionSample + kComposite;
         case SamplePass::Resolve: return header(kPixelGroup, kPixelGroup) + kLayered + kResolve;
         case SamplePass::ResolveRows:
             return header(kPixelGroup, kPixelGroup) + "#define RESOLVE_RUN " + std::to_string(kResolveRun) + "\n" +
@@ -468,8 +479,9 @@ void samplePassGroups(SamplePass pass, const SamplePassPush& push, unsigned grou
         groups[1] = 1;
         return;
     }
-    groups[0] = unsigned(push.width + kSampleGroup - 1) / kSampleGroup;  // a row of groups per sample row
-    groups[1] = unsigned(push.height);
+    const bool region = pass == SamplePass::Elect || pass == SamplePass::Composite;
+    groups[0] = unsigned((region ? push.regionWidth : push.width) + kSampleGroup - 1) / kSampleGroup;  // a row of groups per sample row
+    groups[1] = unsigned(region ? push.regionHeight : push.height);
 }
 
 }  // namespace shadetree::render

@@ -102,6 +102,9 @@ struct SamplePassPush {
     // scatter: the points of its round
     int listCount;
     int pointBase;  // scatter: its round's first point in kBindPoints
+    // elect, composite: the samples they visit (bucket coordinates): the whole bucket in the
+    // opaque layer, in a peeled one where its transparent surfaces' bounds reach
+    int regionX0, regionY0, regionWidth, regionHeight;
 };
 
 // A cell refines when its representative's colour and a neighbouring cell's
