@@ -109,46 +109,6 @@ bool readsLights(const BuiltinFunction& fn) {
     return fn.family == BuiltinFamily::Lighting && fn.has(kSurfaceOnly);
 }
 
-// "name", value options of a `params` built-in: the options struct and its members.
-struct OptionMember {
-    const char* rslName;
-    const char* members[2];  // the struct members it sets ("blur" sets sblur and tblur)
-    BaseType type;
-};
-struct OptionSet {
-    const char* structName;
-    std::vector<OptionMember> options;
-    const char* defaults;  // GLSL constructor arguments, in member order
-};
-
-const OptionSet* optionsFor(const std::string& function) {
-    static const OptionSet filterstep{
-        "rsl_filterstepOptions",
-        {{"width", {"width", nullptr}, BaseType::Float}, {"filter", {"filter", nullptr}, BaseType::String}},
-        "1.0, rsl_str_catmull_rom"};
-    // sblur, tblur, swidth, twidth, samples, filter, fill, bias
-    static const OptionSet texture{
-        "rsl_textureOptions",
-        {{"blur", {"sblur", "tblur"}, BaseType::Float},
-         {"sblur", {"sblur", nullptr}, BaseType::Float},
-         {"tblur", {"tblur", nullptr}, BaseType::Float},
-         {"width", {"swidth", "twidth"}, BaseType::Float},
-         {"swidth", {"swidth", nullptr}, BaseType::Float},
-         {"twidth", {"twidth", nullptr}, BaseType::Float},
-         {"samples", {"samples", nullptr}, BaseType::Float},
-         {"filter", {"filter", nullptr}, BaseType::String},
-         {"fill", {"fill", nullptr}, BaseType::Float},
-         {"bias", {"bias", nullptr}, BaseType::Float}},
-        "0.0, 0.0, 1.0, 1.0, 16.0, rsl_str_gaussian, 0.0, 0.0"};
-    if (function == "filterstep") return &filterstep;
-    if (function == "texture" || function == "environment" || function == "shadow" || function == "bump")
-        return &texture;
-    return nullptr;
-}
-
-// The texture struct's member order, for building it from options.
-constexpr const char* kTextureMembers[] = {"sblur", "tblur", "swidth", "twidth", "samples", "filter", "fill", "bias"};
-constexpr const char* kFilterstepMembers[] = {"width", "filter"};
 
 SourceLoc userLoc(const SourceManager& sources, SourceLoc loc) {
     // The outermost macro call site: the line the user wrote.
@@ -268,7 +228,7 @@ private:
     std::string emitBuiltin(const CallExpr& e);
     std::string emitBuiltinPlain(const CallExpr& e);
     std::string emitUserCall(const CallExpr& e);
-    std::string emitOptions(const CallExpr& e, size_t first, const OptionSet& set);
+    std::string emitOptions(const CallExpr& e, size_t first, const BuiltinOptionSet& set);
     std::string emitMessage(const CallExpr& e);
     std::string padArray(const Expr& arrayExpr);
     std::string packValues(const CallExpr& e, size_t first, Type element);
@@ -471,7 +431,7 @@ void Emitter::computeTaint() {
     if (shader_.body) stmts(*shader_.body, false);
     // Globals the light loop sets.
     for (const auto& g : unit_.globalSymbols)
-        if (g->name == "L" || g->name == "Cl" || g->name == "Ol") tainted_.insert(g.get());
+        if (const GlobalInfo* info = findGlobal(g->name); info && info->lightLoopOnly) tainted_.insert(g.get());
     bool changed = true;
     while (changed) {
         changed = false;
@@ -952,14 +912,14 @@ std::string Emitter::emitCall(const CallExpr& e) {
     if (e.function) return emitUserCall(e);
     if (e.builtin) {
         // The texture names and coordinate systems the renderer must bind.
-        const std::string& name = e.builtin->function->name;
-        if ((e.builtin->function->has(kTextureName) || name == "textureinfo") && !e.args.empty()) {
+        const BuiltinFunction& fn = *e.builtin->function;
+        if ((fn.has(kTextureName) || fn.id == BuiltinId::textureinfo) && !e.args.empty()) {
             const Expr* texName = e.args[0].get();
             if (auto* ix = texName->as<IndexExpr>(); ix && ix->base->type.isString()) texName = ix->base.get();
             note(out_.textures, exprText(*texName));
-            if (name == "shadow") note(out_.shadows, exprText(*texName));
+            if (fn.id == BuiltinId::shadow) note(out_.shadows, exprText(*texName));
         }
-        if (name == "transform" || name == "vtransform" || name == "ntransform")
+        if (fn.id == BuiltinId::transform || fn.id == BuiltinId::vtransform || fn.id == BuiltinId::ntransform)
             for (const ExprPtr& a : e.args)
                 if (a->type.isString()) note(out_.spaces, exprText(*a));
         return emitBuiltin(e);
@@ -1044,9 +1004,8 @@ std::string Emitter::packValues(const CallExpr& e, size_t first, Type element) {
     return s + "), " + std::to_string(n);
 }
 
-std::string Emitter::emitOptions(const CallExpr& e, size_t first, const OptionSet& set) {
-    std::map<std::string, std::string> values;
-    const bool isTexture = std::string(set.structName) == "rsl_textureOptions";
+std::string Emitter::emitOptions(const CallExpr& e, size_t first, const BuiltinOptionSet& set) {
+    std::map<std::string_view, std::string> values;
     for (size_t i = first; i + 1 < e.args.size(); i += 2) {
         auto* name = e.args[i]->as<StringLiteralExpr>();
         if (!name) {
@@ -1054,13 +1013,8 @@ std::string Emitter::emitOptions(const CallExpr& e, size_t first, const OptionSe
                                                "' is not a literal string; the option is ignored");
             continue;
         }
-        const OptionMember* m = nullptr;
-        for (const OptionMember& o : set.options)
-            if (name->value == o.rslName) m = &o;
-        if (!m) {
-            diags_.warning(e.args[i]->loc, "unknown option \"" + name->value + "\" of '" + e.name + "' is ignored");
-            continue;
-        }
+        const BuiltinOption* m = set.find(name->value);
+        if (!m) continue;  // the checker said it is unknown
         std::string v = val(*e.args[i + 1]);
         if (m->type == BaseType::Float && !e.args[i + 1]->type.isFloat()) {
             diags_.warning(e.args[i + 1]->loc, "option \"" + name->value + "\" takes a float; it is ignored");
@@ -1070,12 +1024,12 @@ std::string Emitter::emitOptions(const CallExpr& e, size_t first, const OptionSe
             diags_.warning(e.args[i + 1]->loc, "option \"" + name->value + "\" takes a string; it is ignored");
             continue;
         }
-        for (const char* member : m->members)
-            if (member) values[member] = v;
+        for (std::string_view member : m->members)
+            if (!member.empty()) values[member] = v;
     }
     std::vector<std::string> defaults;
     {
-        std::string d = set.defaults;
+        std::string d(set.defaults);
         size_t pos = 0;
         while (pos <= d.size()) {
             size_t comma = d.find(',', pos);
@@ -1087,16 +1041,9 @@ std::string Emitter::emitOptions(const CallExpr& e, size_t first, const OptionSe
         }
     }
     std::string s = std::string(set.structName) + "(";
-    if (isTexture) {
-        for (size_t i = 0; i < std::size(kTextureMembers); ++i) {
-            auto it = values.find(kTextureMembers[i]);
-            s += (i ? ", " : "") + (it != values.end() ? it->second : defaults[i]);
-        }
-    } else {
-        for (size_t i = 0; i < std::size(kFilterstepMembers); ++i) {
-            auto it = values.find(kFilterstepMembers[i]);
-            s += (i ? ", " : "") + (it != values.end() ? it->second : defaults[i]);
-        }
+    for (size_t i = 0; i < set.members.size(); ++i) {
+        auto it = values.find(set.members[i]);
+        s += (i ? ", " : "") + (it != values.end() ? it->second : defaults[i]);
     }
     return s + ")";
 }
@@ -1123,9 +1070,9 @@ std::string Emitter::emitBuiltinPlain(const CallExpr& e) {
     const std::string& name = fn.name;
 
     // Ray tracing: what the RISpec asks of a renderer without rays.
-    if (fn.family == BuiltinFamily::Raytrace || name == "trace") {
-        if (name == "visibility") return e.type.isFloat() ? "1.0" : "vec3(1.0)";
-        if (name == "rayinfo") {
+    if (fn.family == BuiltinFamily::Raytrace || fn.id == BuiltinId::trace) {
+        if (fn.id == BuiltinId::visibility) return e.type.isFloat() ? "1.0" : "vec3(1.0)";
+        if (fn.id == BuiltinId::rayinfo) {
             const auto* keyword = e.args[0]->as<StringLiteralExpr>();
             static const std::set<std::string> kDepths = {"depth", "speculardepth", "diffusedepth", "shadowdepth"};
             if (keyword && kDepths.count(keyword->value) && e.args[1]->type.isFloat())
@@ -1135,19 +1082,19 @@ std::string Emitter::emitBuiltinPlain(const CallExpr& e) {
         return zeroOf(e.type);
     }
     if (fn.family == BuiltinFamily::Message) {
-        if (name == "shadername") {
+        if (fn.id == BuiltinId::shadername) {
             if (e.args.empty()) return std::to_string(stringId(shader_.name));
             useHook("shadername", "int");
             return "rsl_shadername(" + val(*e.args[0]) + ")";
         }
-        if (name == "lightsource") out_.usesLights = true;
+        if (fn.id == BuiltinId::lightsource) out_.usesLights = true;
         return emitMessage(e);
     }
-    if (name == "textureinfo") return emitMessage(e);
+    if (fn.id == BuiltinId::textureinfo) return emitMessage(e);
     if (fn.family == BuiltinFamily::String) {
         int k = static_cast<int>(out_.stringCalls.size());
         out_.stringCalls.push_back({k, name, exprText(e), e.loc, &e});
-        if (name == "printf") {
+        if (fn.id == BuiltinId::printf) {
             // No console on the GPU: the renderer prints uniform printfs once per instance (docs/abi.md).
             for (const ExprPtr& a : e.args)
                 if (a->variability == Variability::Varying) {
@@ -1157,15 +1104,15 @@ std::string Emitter::emitBuiltinPlain(const CallExpr& e) {
             return "0.0";
         }
         std::string v = pfx_ + "rsl_stringCall[" + std::to_string(k) + "]";
-        return name == "match" ? "float(" + v + ")" : v;
+        return fn.id == BuiltinId::match ? "float(" + v + ")" : v;
     }
-    if (name == "calculatenormal" && options_.mode == EmitMode::NoDerivatives) return globalVar("N");
+    if (fn.id == BuiltinId::calculatenormal && options_.mode == EmitMode::NoDerivatives) return globalVar("N");
     if (fn.has(kBaking)) return e.type.isVoid() ? "" : "0.0";  // no baking pass: the checker warned
     if (fn.has(kSurfaceOnly) && fn.family == BuiltinFamily::Lighting) out_.usesLights = true;
 
     // min and max of more than two values fold into the two-value function.
     std::string pname = preludeName(o);
-    if ((name == "min" || name == "max") && e.args.size() > 2) {
+    if ((fn.id == BuiltinId::min || fn.id == BuiltinId::max) && e.args.size() > 2) {
         usePrelude(fn.family, pname);
         const std::string first = val(*e.args[0]), second = val(*e.args[1]);
         std::string acc = pname + "(" + first + ", " + second + ")";
@@ -1187,7 +1134,7 @@ std::string Emitter::emitBuiltinPlain(const CallExpr& e) {
         }
         i = 1;
     }
-    if (o.rest == Rest::SameType && name == "spline") {
+    if (o.rest == Rest::SameType && fn.id == BuiltinId::spline) {
         // spline(value, f1, ...) and spline(basis, value, f1, ...): the values as one array.
         size_t valuesAt = o.params.size() - 4;
         for (; i < valuesAt; ++i) args.push_back(val(*e.args[i]));
@@ -1212,9 +1159,8 @@ std::string Emitter::emitBuiltinPlain(const CallExpr& e) {
         }
     }
     if (o.rest == Rest::Pairs) {
-        const OptionSet* set = optionsFor(name);
-        if (set) {
-            usePrelude(fn.family, set->structName);
+        if (const BuiltinOptionSet* set = fn.options) {
+            usePrelude(fn.family, std::string(set->structName));
             args.push_back(emitOptions(e, fixed, *set));
         } else if (e.args.size() > fixed) {
             diags_.warning(e.args[fixed]->loc, "the options of '" + name + "' are ignored");

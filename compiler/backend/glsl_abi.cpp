@@ -3,8 +3,12 @@
 #include <cstdint>
 #include <cstdio>
 
+#include "compiler/frontend/builtins.h"
+
 namespace shadetree::sl {
 namespace {
+
+static_assert(std::size(kColorSpaceNames) == 6, "kPredefined lists every colour space of the table");
 
 constexpr PredefinedString kPredefined[] = {
     {"", "empty"},
@@ -17,13 +21,13 @@ constexpr PredefinedString kPredefined[] = {
     {"screen", "screen"},
     {"raster", "raster"},
     {"NDC", "NDC"},
-    // Colour spaces of ctransform and colour casts.
-    {"rgb", "rgb"},
-    {"hsv", "hsv"},
-    {"hsl", "hsl"},
-    {"XYZ", "XYZ"},
-    {"xyY", "xyY"},
-    {"YIQ", "YIQ"},
+    // Colour spaces of ctransform and colour casts: the table's list, in its order.
+    {kColorSpaceNames[0], kColorSpaceNames[0]},
+    {kColorSpaceNames[1], kColorSpaceNames[1]},
+    {kColorSpaceNames[2], kColorSpaceNames[2]},
+    {kColorSpaceNames[3], kColorSpaceNames[3]},
+    {kColorSpaceNames[4], kColorSpaceNames[4]},
+    {kColorSpaceNames[5], kColorSpaceNames[5]},
     // The texture name that asks environment() to trace rays.
     {"raytrace", "raytrace"},
     // Filters of filterstep and the texture calls' "filter" parameter.

@@ -36,7 +36,7 @@ void scan(const Expr& e, bool conditional, bool top, Scan& s) {
             s.blocked = true;
             return;
         }
-        const bool isDiffuse = fn.name == "diffuse", isSpecular = fn.name == "specular";
+        const bool isDiffuse = fn.id == BuiltinId::diffuse, isSpecular = fn.id == BuiltinId::specular;
         if (isDiffuse || isSpecular) {
             ++s.lightingCalls;
             if (!conditional) (isDiffuse ? s.diffuse : s.specular) = c;

@@ -385,24 +385,29 @@ std::array<float, 3> xyzToRgb(float x, float y, float z) {
     return dot3(m, x, y, z);
 }
 
-bool colorToRgb(const std::string& space, std::array<float, 3>& c) {
-    if (space == "rgb") return true;
-    if (space == "hsv") c = hsvToRgb(c[0], c[1], c[2]);
-    else if (space == "hsl") c = hslToRgb(c[0], c[1], c[2]);
-    else if (space == "XYZ") c = xyzToRgb(c[0], c[1], c[2]);
-    else if (space == "xyY") {
-        if (c[1] == 0) c = {0, 0, 0};
-        else {
-            float k = c[2] / c[1];
-            c = xyzToRgb(c[0] * k, c[2], (1 - c[0] - c[1]) * k);
+bool colorToRgb(const std::string& name, std::array<float, 3>& c) {
+    const std::optional<ColorSpace> space = colorSpaceNamed(name);
+    if (!space) return false;
+    switch (*space) {
+        case ColorSpace::rgb: break;
+        case ColorSpace::hsv: c = hsvToRgb(c[0], c[1], c[2]); break;
+        case ColorSpace::hsl: c = hslToRgb(c[0], c[1], c[2]); break;
+        case ColorSpace::XYZ: c = xyzToRgb(c[0], c[1], c[2]); break;
+        case ColorSpace::xyY:
+            if (c[1] == 0) {
+                c = {0, 0, 0};
+            } else {
+                float k = c[2] / c[1];
+                c = xyzToRgb(c[0] * k, c[2], (1 - c[0] - c[1]) * k);
+            }
+            break;
+        case ColorSpace::YIQ: {
+            static const float m[3][3] = {{1.0f, 0.95488920f, 0.62210394f},
+                                          {1.0f, -0.27135478f, -0.64751203f},
+                                          {1.0f, -1.10725101f, 1.70246037f}};
+            c = dot3(m, c[0], c[1], c[2]);
+            break;
         }
-    } else if (space == "YIQ") {
-        static const float m[3][3] = {{1.0f, 0.95488920f, 0.62210394f},
-                                      {1.0f, -0.27135478f, -0.64751203f},
-                                      {1.0f, -1.10725101f, 1.70246037f}};
-        c = dot3(m, c[0], c[1], c[2]);
-    } else {
-        return false;
     }
     return true;
 }
@@ -469,8 +474,8 @@ private:
         auto it = frames_.back().find(&s);
         return it == frames_.back().end() ? nullptr : &it->second;
     }
-    BindValue stringCall(const CallExpr& e, const std::string& name);
-    BindValue mathCall(const CallExpr& e, const std::string& name, std::vector<BindValue>& args);
+    BindValue stringCall(const CallExpr& e, const BuiltinFunction& fn);
+    BindValue mathCall(const CallExpr& e, const BuiltinFunction& fn, std::vector<BindValue>& args);
 
     const ParamValues& params_;
     const EvalOptions& options_;
@@ -795,21 +800,15 @@ BindValue Evaluator::call(const CallExpr& e) {
     if (e.function) return userCall(e);
     if (!e.builtin) return notEvaluable(e, "an unresolved call");
     const BuiltinFunction& fn = *e.builtin->function;
-    if (fn.family == BuiltinFamily::String) return stringCall(e, fn.name);
-    static const char* const kMath[] = {
-        "abs", "acos", "asin", "atan", "ceil", "clamp", "comp", "cos", "degrees", "distance", "exp", "floor",
-        "inversesqrt", "length", "log", "max", "min", "mix", "mod", "normalize", "pow", "radians", "round",
-        "sign", "sin", "smoothstep", "sqrt", "step", "tan", "xcomp", "ycomp", "zcomp"};
-    if (std::find_if(std::begin(kMath), std::end(kMath), [&](const char* n) { return fn.name == n; }) ==
-        std::end(kMath))
-        return notEvaluable(e, "the built-in '" + fn.name + "' is not computed at bind time");
+    if (!fn.has(kBindTime)) return notEvaluable(e, "the built-in '" + fn.name + "' is not computed at bind time");
+    if (fn.family == BuiltinFamily::String) return stringCall(e, fn);
     std::vector<BindValue> args;
     for (const ExprPtr& a : e.args) {
         BindValue v = eval(*a);
         if (v.isError()) return v;
         args.push_back(std::move(v));
     }
-    return mathCall(e, fn.name, args);
+    return mathCall(e, fn, args);
 }
 
 // A user function runs when its body is straight-line code over its formals
@@ -900,7 +899,7 @@ Evaluator::Flow Evaluator::exec(const Stmt& st, const FunctionDecl& f, BindValue
                 *slot = std::move(v);
                 return Flow::Next;
             }
-            if (auto* c = x.as<CallExpr>(); c && c->builtin && c->builtin->function->name == "printf")
+            if (auto* c = x.as<CallExpr>(); c && c->builtin && c->builtin->function->id == BuiltinId::printf)
                 return Flow::Next;  // printed by the renderer only where the shader itself calls it
             BindValue v = eval(x);
             if (v.isError()) return fail(v);
@@ -926,7 +925,8 @@ Evaluator::Flow Evaluator::exec(const Stmt& st, const FunctionDecl& f, BindValue
     }
 }
 
-BindValue Evaluator::mathCall(const CallExpr& e, const std::string& name, std::vector<BindValue>& args) {
+BindValue Evaluator::mathCall(const CallExpr& e, const BuiltinFunction& fn, std::vector<BindValue>& args) {
+    const std::string& name = fn.name;
     auto bad = [&]() { return failure(e, exprText(e) + ": unexpected arguments"); };
     auto unaryFloat = [&](auto f) -> BindValue {
         if (args.size() != 1 || !args[0].type.isFloat()) return bad();
@@ -953,42 +953,42 @@ BindValue Evaluator::mathCall(const CallExpr& e, const std::string& name, std::v
         if (e.type.isTriple() || e.type.isFloat()) t = e.type;
         return withNumbers(t, std::move(r));
     };
-    if (name == "abs") return unaryFloat([](float x) { return std::abs(x); });
-    if (name == "floor") return unaryFloat([](float x) { return std::floor(x); });
-    if (name == "ceil") return unaryFloat([](float x) { return std::ceil(x); });
-    if (name == "round") return unaryFloat(rslRound);
-    if (name == "sign") return unaryFloat(rslSign);
-    if (name == "sqrt") return unaryFloat([](float x) { return std::sqrt(std::max(x, 0.0f)); });
-    if (name == "inversesqrt") return unaryFloat([](float x) { return 1.0f / std::sqrt(x); });
-    if (name == "sin") return unaryFloat([](float x) { return std::sin(x); });
-    if (name == "cos") return unaryFloat([](float x) { return std::cos(x); });
-    if (name == "tan") return unaryFloat([](float x) { return std::tan(x); });
-    if (name == "asin") return unaryFloat([](float x) { return std::asin(std::clamp(x, -1.0f, 1.0f)); });
-    if (name == "acos") return unaryFloat([](float x) { return std::acos(std::clamp(x, -1.0f, 1.0f)); });
-    if (name == "exp") return unaryFloat([](float x) { return std::exp(x); });
-    if (name == "radians") return unaryFloat([](float x) { return x * 0.017453292519943295f; });
-    if (name == "degrees") return unaryFloat([](float x) { return x * 57.29577951308232f; });
-    if (name == "atan") {
+    if (fn.id == BuiltinId::abs) return unaryFloat([](float x) { return std::abs(x); });
+    if (fn.id == BuiltinId::floor) return unaryFloat([](float x) { return std::floor(x); });
+    if (fn.id == BuiltinId::ceil) return unaryFloat([](float x) { return std::ceil(x); });
+    if (fn.id == BuiltinId::round) return unaryFloat(rslRound);
+    if (fn.id == BuiltinId::sign) return unaryFloat(rslSign);
+    if (fn.id == BuiltinId::sqrt) return unaryFloat([](float x) { return std::sqrt(std::max(x, 0.0f)); });
+    if (fn.id == BuiltinId::inversesqrt) return unaryFloat([](float x) { return 1.0f / std::sqrt(x); });
+    if (fn.id == BuiltinId::sin) return unaryFloat([](float x) { return std::sin(x); });
+    if (fn.id == BuiltinId::cos) return unaryFloat([](float x) { return std::cos(x); });
+    if (fn.id == BuiltinId::tan) return unaryFloat([](float x) { return std::tan(x); });
+    if (fn.id == BuiltinId::asin) return unaryFloat([](float x) { return std::asin(std::clamp(x, -1.0f, 1.0f)); });
+    if (fn.id == BuiltinId::acos) return unaryFloat([](float x) { return std::acos(std::clamp(x, -1.0f, 1.0f)); });
+    if (fn.id == BuiltinId::exp) return unaryFloat([](float x) { return std::exp(x); });
+    if (fn.id == BuiltinId::radians) return unaryFloat([](float x) { return x * 0.017453292519943295f; });
+    if (fn.id == BuiltinId::degrees) return unaryFloat([](float x) { return x * 57.29577951308232f; });
+    if (fn.id == BuiltinId::atan) {
         if (args.size() == 2) return BindValue::ofFloat(std::atan2(args[0].asFloat(), args[1].asFloat()));
         return unaryFloat([](float x) { return std::atan(x); });
     }
-    if (name == "log") {
+    if (fn.id == BuiltinId::log) {
         if (args.size() == 2) return BindValue::ofFloat(std::log(args[0].asFloat()) / std::log(args[1].asFloat()));
         return unaryFloat([](float x) { return std::log(x); });
     }
-    if (name == "pow") {
+    if (fn.id == BuiltinId::pow) {
         if (args.size() != 2) return bad();
         return BindValue::ofFloat(rslPow(args[0].asFloat(), args[1].asFloat()));
     }
-    if (name == "mod") {
+    if (fn.id == BuiltinId::mod) {
         if (args.size() != 2) return bad();
         return BindValue::ofFloat(floorMod(args[0].asFloat(), args[1].asFloat()));
     }
-    if (name == "step") {
+    if (fn.id == BuiltinId::step) {
         if (args.size() != 2) return bad();
         return BindValue::ofFloat(args[1].asFloat() < args[0].asFloat() ? 0.0f : 1.0f);
     }
-    if (name == "smoothstep") {
+    if (fn.id == BuiltinId::smoothstep) {
         if (args.size() != 3) return bad();
         float a = args[0].asFloat(), b = args[1].asFloat(), x = args[2].asFloat();
         if (x < a) return BindValue::ofFloat(0);
@@ -996,17 +996,17 @@ BindValue Evaluator::mathCall(const CallExpr& e, const std::string& name, std::v
         float t = (x - a) / (b - a);
         return BindValue::ofFloat(t * t * (3 - 2 * t));
     }
-    if (name == "min") return componentwise([](const std::vector<float>& xs) { return *std::min_element(xs.begin(), xs.end()); });
-    if (name == "max") return componentwise([](const std::vector<float>& xs) { return *std::max_element(xs.begin(), xs.end()); });
-    if (name == "clamp") {
+    if (fn.id == BuiltinId::min) return componentwise([](const std::vector<float>& xs) { return *std::min_element(xs.begin(), xs.end()); });
+    if (fn.id == BuiltinId::max) return componentwise([](const std::vector<float>& xs) { return *std::max_element(xs.begin(), xs.end()); });
+    if (fn.id == BuiltinId::clamp) {
         if (args.size() != 3) return bad();
         return componentwise([](const std::vector<float>& xs) { return std::min(std::max(xs[0], xs[1]), xs[2]); });
     }
-    if (name == "mix") {
+    if (fn.id == BuiltinId::mix) {
         if (args.size() != 3) return bad();
         return componentwise([](const std::vector<float>& xs) { return xs[0] * (1 - xs[2]) + xs[1] * xs[2]; });
     }
-    if (name == "comp") {
+    if (fn.id == BuiltinId::comp) {
         if (args.size() == 2 && args[0].numbers.size() == 3) {
             int i = static_cast<int>(args[1].asFloat());
             return BindValue::ofFloat(i >= 0 && i < 3 ? args[0].numbers[static_cast<size_t>(i)] : 0.0f);
@@ -1018,14 +1018,14 @@ BindValue Evaluator::mathCall(const CallExpr& e, const std::string& name, std::v
         }
         return bad();
     }
-    if (name == "xcomp" || name == "ycomp" || name == "zcomp") {
+    if (fn.id == BuiltinId::xcomp || fn.id == BuiltinId::ycomp || fn.id == BuiltinId::zcomp) {
         if (args.size() != 1 || args[0].numbers.size() != 3) return bad();
         return BindValue::ofFloat(args[0].numbers[static_cast<size_t>(name[0] - 'x')]);
     }
-    if (name == "length" || name == "normalize" || name == "distance") {
+    if (fn.id == BuiltinId::length || fn.id == BuiltinId::normalize || fn.id == BuiltinId::distance) {
         if (args.empty() || args[0].numbers.size() != 3) return bad();
         std::vector<float> v = args[0].numbers;
-        if (name == "distance") {
+        if (fn.id == BuiltinId::distance) {
             if (args.size() != 2 || args[1].numbers.size() != 3) return bad();
             for (int i = 0; i < 3; ++i) v[i] -= args[1].numbers[i];
         }
@@ -1037,14 +1037,15 @@ BindValue Evaluator::mathCall(const CallExpr& e, const std::string& name, std::v
     return bad();
 }
 
-BindValue Evaluator::stringCall(const CallExpr& e, const std::string& name) {
+BindValue Evaluator::stringCall(const CallExpr& e, const BuiltinFunction& fn) {
+    const std::string& name = fn.name;
     std::vector<BindValue> args;
     for (const ExprPtr& a : e.args) {
         BindValue v = eval(*a);
         if (v.isError()) return v;
         args.push_back(std::move(v));
     }
-    if (name == "concat") {
+    if (fn.id == BuiltinId::concat) {
         std::string s;
         for (const BindValue& a : args) {
             if (!a.type.isString()) return failure(e, exprText(e) + ": concat of a " + typeName(a.type));
@@ -1052,7 +1053,7 @@ BindValue Evaluator::stringCall(const CallExpr& e, const std::string& name) {
         }
         return BindValue::ofString(std::move(s));
     }
-    if (name == "format" || name == "printf") {
+    if (fn.id == BuiltinId::format || fn.id == BuiltinId::printf) {
         if (args.empty() || !args[0].type.isString())
             return failure(e, exprText(e) + ": the first argument is not a pattern string");
         std::string out, error;
@@ -1060,7 +1061,7 @@ BindValue Evaluator::stringCall(const CallExpr& e, const std::string& name) {
             return failure(e, name + "(\"" + args[0].asString() + "\", ...): " + error);
         return BindValue::ofString(std::move(out));
     }
-    if (name == "match") {
+    if (fn.id == BuiltinId::match) {
         if (args.size() != 2 || !args[0].type.isString() || !args[1].type.isString())
             return failure(e, exprText(e) + ": match takes two strings");
         try {
@@ -1115,15 +1116,16 @@ StringCallValues resolveStringCalls(const EmittedShader& module, const FunctionD
             continue;
         }
         BindValue v = evaluateUniform(*sc.call, params, options);
+        const BuiltinId id = sc.call->builtin ? sc.call->builtin->function->id : BuiltinId::Count;
         if (v.isError()) {
-            if (sc.function == "printf")
+            if (id == BuiltinId::printf)
                 r.errors.push_back({Severity::Warning, sc.call->loc, "printf prints nothing: " + v.error});
             else
                 r.errors.push_back({Severity::Error, v.errorLoc.valid() ? v.errorLoc : sc.call->loc, v.error});
             continue;
         }
-        if (sc.function == "match") r.values[k] = v.asFloat() != 0 ? 1 : 0;
-        else if (sc.function == "printf") r.printed.push_back({sc.index, v.asString()});
+        if (id == BuiltinId::match) r.values[k] = v.asFloat() != 0 ? 1 : 0;
+        else if (id == BuiltinId::printf) r.printed.push_back({sc.index, v.asString()});
         else r.values[k] = strings.intern(v.asString());
     }
     return r;

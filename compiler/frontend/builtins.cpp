@@ -339,6 +339,18 @@ bool sameOverload(const BuiltinOverload& a, const BuiltinOverload& b) {
 // ---------------------------------------------------------------------------
 // The table
 
+constexpr const char* kIdNames[] = {
+#define SL_BUILTIN(name) #name,
+#include "compiler/frontend/builtin_ids.def"
+#undef SL_BUILTIN
+};
+
+BuiltinId idOf(std::string_view name) {
+    for (size_t k = 0; k < std::size(kIdNames); ++k)
+        if (name == kIdNames[k]) return BuiltinId(k);
+    return BuiltinId::Count;
+}
+
 struct Entry {
     std::string_view name;
     BuiltinFamily family;
@@ -352,6 +364,44 @@ struct Entry {
     // environment, shadow and filterstep read nothing for them.
     std::string_view globals;
     std::vector<std::string_view> signatures;
+    const BuiltinOptionSet* options = nullptr;
+};
+
+// Ray tracing's options, which a rasterizer takes and ignores (environment("raytrace", ...)).
+const std::vector<BuiltinOption> kRayOptions = {
+    {"label", BaseType::String, {}},    {"subset", BaseType::String, {}}, {"coordsys", BaseType::String, {}},
+    {"maxdist", BaseType::Float, {}},   {"hitmode", BaseType::String, {}}, {"hitsides", BaseType::String, {}},
+    {"bucket", BaseType::String, {}},
+};
+
+std::vector<BuiltinOption> withRayOptions(std::vector<BuiltinOption> options) {
+    options.insert(options.end(), kRayOptions.begin(), kRayOptions.end());
+    return options;
+}
+
+// texture, environment, shadow and bump (glsl_prelude/texture.glsl's rsl_textureOptions).
+const BuiltinOptionSet kTextureOptions = {
+    "rsl_textureOptions",
+    {"sblur", "tblur", "swidth", "twidth", "samples", "filter", "fill", "bias"},
+    "0.0, 0.0, 1.0, 1.0, 16.0, rsl_str_gaussian, 0.0, 0.0",
+    withRayOptions({{"blur", BaseType::Float, {"sblur", "tblur"}},
+                    {"sblur", BaseType::Float, {"sblur"}},
+                    {"tblur", BaseType::Float, {"tblur"}},
+                    {"width", BaseType::Float, {"swidth", "twidth"}},
+                    {"swidth", BaseType::Float, {"swidth"}},
+                    {"twidth", BaseType::Float, {"twidth"}},
+                    {"samples", BaseType::Float, {"samples"}},
+                    {"filter", BaseType::String, {"filter"}},
+                    {"fill", BaseType::Float, {"fill"}},
+                    {"bias", BaseType::Float, {"bias"}}}),
+};
+
+// filterstep (glsl_prelude/math.glsl's rsl_filterstepOptions).
+const BuiltinOptionSet kFilterstepOptions = {
+    "rsl_filterstepOptions",
+    {"width", "filter"},
+    "1.0, rsl_str_catmull_rom",
+    {{"width", BaseType::Float, {"width"}}, {"filter", BaseType::String, {"filter"}}},
 };
 
 using F = BuiltinFamily;
@@ -373,35 +423,36 @@ std::vector<Entry> tableEntries() {
     const uint32_t kShading = kAlwaysVarying | kSurfaceOnly;  // integrate over the lights at P
     return {
         // ---- Math (RISpec 15.1) --------------------------------------------
-        {"radians", Math, kNoFlags, "", {"float radians(float degrees)"}},
-        {"degrees", Math, kNoFlags, "", {"float degrees(float radians)"}},
-        {"sin", Math, kNoFlags, "", {"float sin(float a)"}},
-        {"asin", Math, kNoFlags, "", {"float asin(float a)"}},
-        {"cos", Math, kNoFlags, "", {"float cos(float a)"}},
-        {"acos", Math, kNoFlags, "", {"float acos(float a)"}},
-        {"tan", Math, kNoFlags, "", {"float tan(float a)"}},
-        {"atan", Math, kNoFlags, "", {"float atan(float yoverx)", "float atan(float y, float x)"}},
-        {"pow", Math, kNoFlags, "", {"float pow(float x, float y)"}},
-        {"exp", Math, kNoFlags, "", {"float exp(float x)"}},
-        {"sqrt", Math, kNoFlags, "", {"float sqrt(float x)"}},
-        {"inversesqrt", Math, kNoFlags, "", {"float inversesqrt(float x)"}},
-        {"log", Math, kNoFlags, "", {"float log(float x)", "float log(float x, float base)"}},
-        {"mod", Math, kNoFlags, "", {"float mod(float a, float b)"}},
-        {"abs", Math, kNoFlags, "", {"float abs(float x)"}},
-        {"sign", Math, kNoFlags, "", {"float sign(float x)"}},
-        {"min", Math, kNoFlags, "", {"T min(T a, T b, T...)"}},
-        {"max", Math, kNoFlags, "", {"T max(T a, T b, T...)"}},
-        {"clamp", Math, kNoFlags, "", {"T clamp(T a, T lo, T hi)"}},
-        {"mix", Math, kNoFlags, "", {"T mix(T x, T y, float alpha)", "C mix(C x, C y, C alpha)"}},
-        {"floor", Math, kNoFlags, "", {"float floor(float x)"}},
-        {"ceil", Math, kNoFlags, "", {"float ceil(float x)"}},
-        {"round", Math, kNoFlags, "", {"float round(float x)"}},
-        {"step", Math, kNoFlags, "", {"float step(float edge, float x)"}},
-        {"smoothstep", Math, kNoFlags, "", {"float smoothstep(float edge0, float edge1, float x)"}},
+        {"radians", Math, kBindTime, "", {"float radians(float degrees)"}},
+        {"degrees", Math, kBindTime, "", {"float degrees(float radians)"}},
+        {"sin", Math, kBindTime, "", {"float sin(float a)"}},
+        {"asin", Math, kBindTime, "", {"float asin(float a)"}},
+        {"cos", Math, kBindTime, "", {"float cos(float a)"}},
+        {"acos", Math, kBindTime, "", {"float acos(float a)"}},
+        {"tan", Math, kBindTime, "", {"float tan(float a)"}},
+        {"atan", Math, kBindTime, "", {"float atan(float yoverx)", "float atan(float y, float x)"}},
+        {"pow", Math, kBindTime, "", {"float pow(float x, float y)"}},
+        {"exp", Math, kBindTime, "", {"float exp(float x)"}},
+        {"sqrt", Math, kBindTime, "", {"float sqrt(float x)"}},
+        {"inversesqrt", Math, kBindTime, "", {"float inversesqrt(float x)"}},
+        {"log", Math, kBindTime, "", {"float log(float x)", "float log(float x, float base)"}},
+        {"mod", Math, kBindTime, "", {"float mod(float a, float b)"}},
+        {"abs", Math, kBindTime, "", {"float abs(float x)"}},
+        {"sign", Math, kBindTime, "", {"float sign(float x)"}},
+        {"min", Math, kBindTime, "", {"T min(T a, T b, T...)"}},
+        {"max", Math, kBindTime, "", {"T max(T a, T b, T...)"}},
+        {"clamp", Math, kBindTime, "", {"T clamp(T a, T lo, T hi)"}},
+        {"mix", Math, kBindTime, "", {"T mix(T x, T y, float alpha)", "C mix(C x, C y, C alpha)"}},
+        {"floor", Math, kBindTime, "", {"float floor(float x)"}},
+        {"ceil", Math, kBindTime, "", {"float ceil(float x)"}},
+        {"round", Math, kBindTime, "", {"float round(float x)"}},
+        {"step", Math, kBindTime, "", {"float step(float edge, float x)"}},
+        {"smoothstep", Math, kBindTime, "", {"float smoothstep(float edge0, float edge1, float x)"}},
         // "width", "filter" options
         {"filterstep", Math, kDerivatives, "",
          {"float filterstep(float edge, float s1, params)",
-          "float filterstep(float edge, float s1, float s2, params)"}},
+          "float filterstep(float edge, float s1, float s2, params)"},
+         &kFilterstepOptions},
         // At least four control values; basis defaults to "catmull-rom".
         {"spline", Math, kNoFlags, "",
          {"S spline(float value, S f1, S f2, S f3, S f4, S...)",
@@ -427,15 +478,15 @@ std::vector<Entry> tableEntries() {
           "S cellnoise(point pt, float t)"}},
 
         // ---- Geometric (RISpec 15.2) -----------------------------------------
-        {"xcomp", Geometry, kNoFlags, "", {"float xcomp(V p)"}},
-        {"ycomp", Geometry, kNoFlags, "", {"float ycomp(V p)"}},
-        {"zcomp", Geometry, kNoFlags, "", {"float zcomp(V p)"}},
+        {"xcomp", Geometry, kBindTime, "", {"float xcomp(V p)"}},
+        {"ycomp", Geometry, kBindTime, "", {"float ycomp(V p)"}},
+        {"zcomp", Geometry, kBindTime, "", {"float zcomp(V p)"}},
         {"setxcomp", Geometry, kNoFlags, "", {"void setxcomp(output V p, float x)"}},
         {"setycomp", Geometry, kNoFlags, "", {"void setycomp(output V p, float y)"}},
         {"setzcomp", Geometry, kNoFlags, "", {"void setzcomp(output V p, float z)"}},
-        {"length", Geometry, kNoFlags, "", {"float length(V v)"}},
-        {"normalize", Geometry, kNoFlags, "", {"V normalize(V v)"}},
-        {"distance", Geometry, kNoFlags, "", {"float distance(point p1, point p2)"}},
+        {"length", Geometry, kBindTime, "", {"float length(V v)"}},
+        {"normalize", Geometry, kBindTime, "", {"V normalize(V v)"}},
+        {"distance", Geometry, kBindTime, "", {"float distance(point p1, point p2)"}},
         {"ptlined", Geometry, kNoFlags, "", {"float ptlined(point P0, point P1, point Q)"}},
         // length(Du(P)*du ^ Dv(P)*dv): varying through du, dv
         {"area", Geometry, kDerivatives | kAlwaysVarying, "u v du dv", {"float area(point P)"}},
@@ -470,7 +521,7 @@ std::vector<Entry> tableEntries() {
         {"calculatenormal", Geometry, kDerivatives, kDerivGlobals, {"normal calculatenormal(point P)"}},
 
         // ---- Color (RISpec 15.3); comp/setcomp also take the other triples ----
-        {"comp", Color, kNoFlags, "",
+        {"comp", Color, kBindTime, "",
          {"float comp(C c, float index)", "float comp(matrix m, float row, float column)"}},
         {"setcomp", Color, kNoFlags, "",
          {"void setcomp(output C c, float index, float value)",
@@ -489,10 +540,10 @@ std::vector<Entry> tableEntries() {
         {"scale", Matrix, kNoFlags, "", {"matrix scale(matrix m, point s)"}},
 
         // ---- String (RISpec 15.5) ---------------------------------------------
-        {"concat", String, kNoFlags, "", {"string concat(string a, string b, string...)"}},
-        {"printf", String, kNoFlags, "", {"void printf(string pattern, ...)"}},
-        {"format", String, kNoFlags, "", {"string format(string pattern, ...)"}},
-        {"match", String, kNoFlags, "", {"float match(string pattern, string subject)"}},
+        {"concat", String, kBindTime, "", {"string concat(string a, string b, string...)"}},
+        {"printf", String, kBindTime, "", {"void printf(string pattern, ...)"}},
+        {"format", String, kBindTime, "", {"string format(string pattern, ...)"}},
+        {"match", String, kBindTime, "", {"float match(string pattern, string subject)"}},
 
         // ---- Shading and lighting (RISpec 15.6) -------------------------------
         // ambient/diffuse/specular/phong run the lights at P (L and Cl come from
@@ -519,17 +570,20 @@ std::vector<Entry> tableEntries() {
           "color texture(string name, float s, float t, params)",
           "color texture(string name, float s1, float t1, float s2, float t2, float s3, float t3, "
           "float s4, float t4, params)",
-          "color texture(string name, params) reads s t"}},
+          "color texture(string name, params) reads s t"},
+         &kTextureOptions},
         {"environment", Texture, kTex, "",
          {"float environment(string name, vector R, params)",
           "float environment(string name, vector R1, vector R2, vector R3, vector R4, params)",
           "color environment(string name, vector R, params)",
-          "color environment(string name, vector R1, vector R2, vector R3, vector R4, params)"}},
+          "color environment(string name, vector R1, vector R2, vector R3, vector R4, params)"},
+         &kTextureOptions},
         {"shadow", Texture, kTex, "",
          {"float shadow(string name, point P, params)",
           "float shadow(string name, point P1, point P2, point P3, point P4, params)",
           "color shadow(string name, point P, params)",
-          "color shadow(string name, point P1, point P2, point P3, point P4, params)"}},
+          "color shadow(string name, point P1, point P2, point P3, point P4, params)"},
+         &kTextureOptions},
         {"textureinfo", Texture, kNoFlags, "",
          {"float textureinfo(string texturename, string dataname, output any value)"}},
         // RISpec 3.1 bump mapping: the displacement of N; s, t by default.
@@ -537,7 +591,8 @@ std::vector<Entry> tableEntries() {
          {"point bump(string name, normal N, vector dPds, vector dPdt, params) reads s t",
           "point bump(string name, normal N, vector dPds, vector dPdt, float s, float t, params)",
           "point bump(string name, normal N, vector dPds, vector dPdt, float s1, float t1, "
-          "float s2, float t2, float s3, float t3, float s4, float t4, params)"}},
+          "float s2, float t2, float s3, float t3, float s4, float t4, params)"},
+         &kTextureOptions},
         // PRMan point clouds: params are channel names with (output) values; the
         // default lookup/bake radius comes from the micropolygon size.
         {"texture3d", Texture, kDerivatives | kBaking, "",
@@ -607,10 +662,16 @@ BuiltinTable::BuiltinTable() {
             continue;
         }
         BuiltinFunction fn;
+        fn.id = idOf(e.name);
+        if (fn.id == BuiltinId::Count) {
+            errors_.push_back(where("") + "has no id in builtin_ids.def");
+            continue;
+        }
         fn.name = std::string(e.name);
         fn.family = e.family;
         fn.flags = e.flags;
         fn.implicitGlobals = std::string(e.globals);
+        fn.options = e.options;
         for (std::string_view text : e.signatures) {
             // "SIGNATURE reads G..." gives one overload globals of its own
             // (texture() without coordinates reads s and t; with them it does not).
@@ -653,6 +714,26 @@ BuiltinTable::BuiltinTable() {
     // Back pointers last: functions_ no longer moves.
     for (BuiltinFunction& fn : functions_)
         for (BuiltinOverload& o : fn.overloads) o.function = &fn;
+    byId_.assign(size_t(BuiltinId::Count), 0);
+    std::vector<bool> listed(size_t(BuiltinId::Count), false);
+    for (size_t i = 0; i < functions_.size(); ++i) {
+        byId_[size_t(functions_[i].id)] = i;
+        listed[size_t(functions_[i].id)] = true;
+    }
+    for (size_t k = 0; k < listed.size(); ++k)
+        if (!listed[k]) errors_.push_back("built-in id '" + std::string(kIdNames[k]) + "' has no entry in the table");
+}
+
+std::optional<ColorSpace> colorSpaceNamed(std::string_view name) {
+    for (size_t k = 0; k < std::size(kColorSpaceNames); ++k)
+        if (kColorSpaceNames[k] == name) return ColorSpace(k);
+    return std::nullopt;
+}
+
+const BuiltinOption* BuiltinOptionSet::find(std::string_view name) const {
+    for (const BuiltinOption& o : options)
+        if (o.name == name) return &o;
+    return nullptr;
 }
 
 const BuiltinFunction* BuiltinTable::find(std::string_view name) const {

@@ -3,6 +3,8 @@
 // (glsl_prelude/, one file per family) implements each entry.
 #pragma once
 
+#include <array>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -11,6 +13,21 @@
 #include "compiler/basic/types.h"
 
 namespace shadetree::sl {
+
+// A built-in function's id, one per entry of the table (builtin_ids.def): the passes
+// that treat a function apart switch on it, not on its name.
+enum class BuiltinId : uint16_t {
+#define SL_BUILTIN(name) name,
+#include "compiler/frontend/builtin_ids.def"
+#undef SL_BUILTIN
+    Count
+};
+
+// The colour spaces of colour casts and ctransform (RISpec 3.2, section 15.3), by name: the one
+// list the checker, bind-time evaluation and the GLSL string ids take them from.
+enum class ColorSpace : uint8_t { rgb, hsv, hsl, XYZ, xyY, YIQ };
+inline constexpr std::string_view kColorSpaceNames[] = {"rgb", "hsv", "hsl", "XYZ", "xyY", "YIQ"};
+std::optional<ColorSpace> colorSpaceNamed(std::string_view name);
 
 // Which prelude file implements the function.
 enum class BuiltinFamily : uint8_t {
@@ -29,6 +46,7 @@ enum BuiltinFlag : uint32_t {
     kSurfaceOnly = 1u << 6,     // only where lights are gathered: surface and volume shaders (diffuse, ...)
     kLightOnly = 1u << 7,       // only in light shaders (surface() message passing, ...)
     kBaking = 1u << 8,          // reads or writes a bake file or point cloud: no baking pass here, a warning
+    kBindTime = 1u << 9,        // computed at bind time (bindtime.cpp) when its arguments are known there
 };
 
 // How arguments past the fixed ones are taken.
@@ -45,6 +63,24 @@ struct BuiltinParam {
     bool anyType = false;  // `output` of any type (surface("Kd", x), attribute(...))
 };
 
+// A "name", value option of a `params` built-in (texture's "blur", filterstep's "width"): the
+// type of its value and the members of the prelude's options struct it sets. An option with no
+// member is accepted and has no effect here (ray tracing's "label", "maxdist", ...).
+struct BuiltinOption {
+    std::string_view name;
+    BaseType type;
+    std::array<std::string_view, 2> members;
+};
+
+// The options a `params` built-in takes, and the prelude's struct they fill.
+struct BuiltinOptionSet {
+    std::string_view structName;
+    std::vector<std::string_view> members;  // the struct's members, in order
+    std::string_view defaults;              // GLSL constructor arguments, in member order
+    std::vector<BuiltinOption> options;
+    const BuiltinOption* find(std::string_view name) const;
+};
+
 struct BuiltinFunction;
 
 struct BuiltinOverload {
@@ -57,11 +93,13 @@ struct BuiltinOverload {
 };
 
 struct BuiltinFunction {
+    BuiltinId id = BuiltinId::Count;
     std::string name;
     BuiltinFamily family;
     uint32_t flags = 0;
     std::vector<BuiltinOverload> overloads;  // table order: the first is the default when context does not choose
     std::string implicitGlobals;  // the default of its overloads' implicitGlobals, space separated ("P N")
+    const BuiltinOptionSet* options = nullptr;  // what its `params` may name (none: they name channels, or nothing)
     bool has(BuiltinFlag f) const { return (flags & f) != 0; }
 };
 
@@ -75,6 +113,7 @@ class BuiltinTable {
 public:
     BuiltinTable();
     const BuiltinFunction* find(std::string_view name) const;
+    const BuiltinFunction& get(BuiltinId id) const { return functions_[byId_[size_t(id)]]; }
     const BuiltinConstant* findConstant(std::string_view name) const;
     std::span<const BuiltinFunction> functions() const { return functions_; }
     // Malformed or conflicting signature strings found while building the table
@@ -83,6 +122,7 @@ public:
 
 private:
     std::vector<BuiltinFunction> functions_;
+    std::vector<size_t> byId_;  // each id's index in functions_
     std::vector<std::string> errors_;
 };
 

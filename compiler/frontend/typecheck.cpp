@@ -14,23 +14,6 @@
 namespace shadetree::sl::sema {
 namespace {
 
-// Colour spaces a `color "space" (...)` cast may name.
-bool isColorSpace(const std::string& s) {
-    static const char* names[] = {"rgb", "hsv", "hsl", "XYZ", "xyY", "YIQ"};
-    for (const char* n : names)
-        if (s == n) return true;
-    return false;
-}
-
-bool isTextureOption(const std::string& s) {
-    static const char* names[] = {"blur",  "sblur", "tblur",  "width", "swidth", "twidth",
-                                  "samples", "filter", "fill", "bias", "label", "subset",
-                                  "coordsys", "maxdist", "hitmode", "hitsides", "bucket"};
-    for (const char* n : names)
-        if (s == n) return true;
-    return false;
-}
-
 // Two definitions of one function: the same result and formals (types and output).
 bool sameSignature(const FunctionDecl& a, const FunctionDecl& b) {
     if (a.returnType != b.returnType || a.params.size() != b.params.size()) return false;
@@ -833,15 +816,15 @@ Type TypeChecker::checkBuiltinCall(CallExpr& e, const BuiltinFunction& fn, std::
         } else if (best->rest == Rest::SameType) {
             coerce(e.args[i], best->params.back().type, "cannot convert argument " + std::to_string(i + 1));
         } else if (best->rest == Rest::Pairs && (i - best->params.size()) % 2 == 0 &&
-                   fn.has(kTextureName)) {  // texture3d/bake3d pairs name channels instead
-            if (auto* name = e.args[i]->as<StringLiteralExpr>(); name && !isTextureOption(name->value))
+                   fn.options) {  // texture3d/bake3d pairs name channels instead
+            if (auto* name = e.args[i]->as<StringLiteralExpr>(); name && !fn.options->find(name->value))
                 diags_.warning(name->loc, "unknown option " + quote(name->value) + " of " + quote(fn.name) +
                                               " (ignored)");
         }
     }
     if (fn.has(kRaytrace)) recordRaytrace(e.loc, fn.name);
     if (fn.has(kSurfaceOnly)) facts_[function_].surfaceOnlyCalls.push_back({e.loc, fn.name});
-    if (fn.name == "environment" && !e.args.empty())
+    if (fn.id == BuiltinId::environment && !e.args.empty())
         if (auto* name = e.args[0]->as<StringLiteralExpr>(); name && name->value == "raytrace")
             recordRaytrace(e.loc, "environment(\"raytrace\")");
     if (fn.has(kLightLoopOnly) && illuminanceDepth_ == 0 && function_ && function_->isShader)
@@ -1140,7 +1123,7 @@ Type TypeChecker::checkCast(CastExpr& e) {
     Type t = checkExpr(e.operand, target);
     if (!e.space.empty()) {
         if (e.target == BaseType::Color) {
-            if (!isColorSpace(e.space))
+            if (!colorSpaceNamed(e.space))
                 diags_.error(e.spaceLoc, "unknown color space " + quote(e.space) +
                                              " (rgb, hsv, hsl, XYZ, xyY or YIQ)");
         } else if (!target.isPointLike() && !target.isMatrix()) {

@@ -5,6 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <regex>
+
+#include "compiler/backend/prelude.h"
+#include "compiler/glsl_abi.h"
+
 #include <cmath>
 #include <optional>
 #include <set>
@@ -568,6 +573,69 @@ TEST(SignatureParser, RejectsMalformedSignatures) {
         EXPECT_TRUE(parseBuiltinSignature(bad, &error).empty()) << "accepted: " << bad;
         EXPECT_FALSE(error.empty()) << bad;
     }
+}
+
+// builtin_ids.def and the table list the same functions: each id leads to the entry of its name.
+TEST(BuiltinTable, EveryIdNamesItsEntry) {
+    const BuiltinTable& table = builtinTable();
+    ASSERT_TRUE(table.errors().empty()) << table.errors()[0];
+    std::set<BuiltinId> seen;
+    for (const BuiltinFunction& f : table.functions()) {
+        ASSERT_NE(f.id, BuiltinId::Count) << f.name;
+        EXPECT_EQ(&table.get(f.id), &f) << f.name;
+        seen.insert(f.id);
+    }
+    EXPECT_EQ(seen.size(), size_t(BuiltinId::Count));
+    EXPECT_EQ(table.get(BuiltinId::shadow).name, "shadow");
+    EXPECT_EQ(table.get(BuiltinId::calculatenormal).name, "calculatenormal");
+}
+
+// An options set's members are the prelude struct's fields, in order ("filter" is filterName
+// there: a GLSL reserved word), and the functions that fill the struct share one set.
+TEST(BuiltinTable, OptionSetsAreThePreludesStructs) {
+    for (const char* name : {"texture", "environment", "shadow", "bump", "filterstep"}) {
+        const BuiltinOptionSet* set = fn(name).options;
+        ASSERT_NE(set, nullptr) << name;
+        const std::string prelude(preludeSource(fn(name).family));
+        std::smatch m;
+        ASSERT_TRUE(std::regex_search(prelude, m, std::regex("struct " + std::string(set->structName) + R"(\s*\{([^}]*)\})")))
+            << name;
+        std::vector<std::string> fields;
+        const std::string body = m[1];
+        const std::regex field(R"((float|int)\s+([^;]+);)");
+        for (auto it = std::sregex_iterator(body.begin(), body.end(), field); it != std::sregex_iterator(); ++it) {
+            std::stringstream names((*it)[2].str());
+            for (std::string f; std::getline(names, f, ',');) {
+                f.erase(0, f.find_first_not_of(' '));
+                fields.push_back(f == "filterName" ? "filter" : f);
+            }
+        }
+        EXPECT_EQ(fields, std::vector<std::string>(set->members.begin(), set->members.end())) << name;
+        size_t defaults = 1;
+        for (char c : set->defaults) defaults += c == ',';
+        EXPECT_EQ(defaults, set->members.size()) << name;
+        for (const BuiltinOption& o : set->options)
+            for (std::string_view member : o.members)
+                if (!member.empty())
+                    EXPECT_NE(std::find(set->members.begin(), set->members.end(), member), set->members.end())
+                        << name << " " << o.name;
+    }
+    EXPECT_EQ(fn("texture").options, fn("shadow").options);
+    EXPECT_EQ(fn("texture3d").options, nullptr);  // its pairs name channels
+    ASSERT_NE(fn("texture").options->find("label"), nullptr);  // ray tracing's, taken and ignored
+    EXPECT_TRUE(fn("texture").options->find("label")->members[0].empty());
+}
+
+// The colour spaces have their string ids in the table's order, and names lead back to them.
+TEST(BuiltinTable, ColorSpacesAreOneList) {
+    const int first = predefinedStringId(kColorSpaceNames[0]);
+    ASSERT_GE(first, 0);
+    for (size_t k = 0; k < std::size(kColorSpaceNames); ++k) {
+        EXPECT_EQ(predefinedStringId(kColorSpaceNames[k]), first + int(k)) << kColorSpaceNames[k];
+        ASSERT_TRUE(colorSpaceNamed(kColorSpaceNames[k]).has_value());
+        EXPECT_EQ(*colorSpaceNamed(kColorSpaceNames[k]), ColorSpace(k));
+    }
+    EXPECT_FALSE(colorSpaceNamed("cmyk").has_value());
 }
 
 }  // namespace
