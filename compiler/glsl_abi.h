@@ -22,9 +22,8 @@ struct PredefinedString {
 std::span<const PredefinedString> predefinedStrings();
 // The id of a predefined string, or -1.
 int predefinedStringId(std::string_view text);
-// Arrays given to built-ins (spline's values, the repeated arguments of
-// spline) are passed as T[kMaxBuiltinArray] followed by an int count.
-inline constexpr int kMaxBuiltinArray = 64;
+// Arrays given to built-ins are passed as T[kMaxBuiltinArray] (builtins.h)
+// followed by an int count: RSL_MAX_ARRAY in GLSL.
 
 // Where every stage's std140 block of uniform parameters lives (docs/abi.md):
 // the default harness's and the renderer's stages alike.

@@ -984,18 +984,12 @@ std::string Emitter::padArray(const Expr& arrayExpr) {
     } else {
         name = it->second;
     }
-    if (t.arrayLength > kMaxBuiltinArray)
-        diags_.warning(arrayExpr.loc, "only the first " + std::to_string(kMaxBuiltinArray) +
-                                          " values of the array are used");
     return name + "(" + val(arrayExpr) + "), " + std::to_string(std::min(t.arrayLength, kMaxBuiltinArray));
 }
 
 std::string Emitter::packValues(const CallExpr& e, size_t first, Type element) {
     size_t n = e.args.size() - first;
-    if (n > static_cast<size_t>(kMaxBuiltinArray)) {
-        diags_.error(e.loc, "'" + e.name + "' takes at most " + std::to_string(kMaxBuiltinArray) + " values here");
-        n = kMaxBuiltinArray;
-    }
+    n = std::min(n, static_cast<size_t>(kMaxBuiltinArray));  // the checker said so where there are more
     std::string T = glslType(element.base);
     std::string zero = T == "float" ? "0.0" : T + "(0.0)";
     std::string s = T + "[RSL_MAX_ARRAY](";
@@ -1005,27 +999,17 @@ std::string Emitter::packValues(const CallExpr& e, size_t first, Type element) {
 }
 
 std::string Emitter::emitOptions(const CallExpr& e, size_t first, const BuiltinOptionSet& set) {
+    // The checker warned of names it does not know and values of the wrong type: they are left out.
     std::map<std::string_view, std::string> values;
     for (size_t i = first; i + 1 < e.args.size(); i += 2) {
         auto* name = e.args[i]->as<StringLiteralExpr>();
-        if (!name) {
-            diags_.warning(e.args[i]->loc, "the option name of '" + e.name +
-                                               "' is not a literal string; the option is ignored");
+        const BuiltinOption* m = name ? set.find(name->value) : nullptr;
+        if (!m) continue;
+        const Type value = e.args[i + 1]->type;
+        if ((m->type == BaseType::Float && !value.isFloat()) || (m->type == BaseType::String && !value.isString()))
             continue;
-        }
-        const BuiltinOption* m = set.find(name->value);
-        if (!m) continue;  // the checker said it is unknown
-        std::string v = val(*e.args[i + 1]);
-        if (m->type == BaseType::Float && !e.args[i + 1]->type.isFloat()) {
-            diags_.warning(e.args[i + 1]->loc, "option \"" + name->value + "\" takes a float; it is ignored");
-            continue;
-        }
-        if (m->type == BaseType::String && !e.args[i + 1]->type.isString()) {
-            diags_.warning(e.args[i + 1]->loc, "option \"" + name->value + "\" takes a string; it is ignored");
-            continue;
-        }
         for (std::string_view member : m->members)
-            if (!member.empty()) values[member] = v;
+            if (!member.empty()) values[member] = val(*e.args[i + 1]);
     }
     std::vector<std::string> defaults;
     {

@@ -49,6 +49,11 @@ enum BuiltinFlag : uint32_t {
     kBindTime = 1u << 9,        // computed at bind time (bindtime.cpp) when its arguments are known there
 };
 
+// The most values a built-in takes in one array argument, or in one list of values (spline's):
+// the prelude holds them as T[kMaxBuiltinArray] (glsl_abi.h). The checker says where a call
+// passes more.
+inline constexpr int kMaxBuiltinArray = 64;
+
 // How arguments past the fixed ones are taken.
 enum class Rest : uint8_t {
     None,       // exactly the fixed parameters

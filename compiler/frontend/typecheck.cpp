@@ -106,6 +106,7 @@ private:
     Type checkIndex(IndexExpr& e);
     Type checkCall(ExprPtr& slot, CallExpr& e, std::optional<Type> expected);
     Type checkBuiltinCall(CallExpr& e, const BuiltinFunction& fn, std::optional<Type> expected);
+    void checkOption(const CallExpr& e, size_t at, const BuiltinOptionSet& options);
     Type checkUserCall(CallExpr& e, const std::vector<FunctionDecl*>& candidates,
                        std::optional<Type> expected);
     Type checkUnary(UnaryExpr& e);
@@ -723,6 +724,28 @@ int resultRank(Type result, std::optional<Type> expected) {
     return 2;
 }
 
+// The "name", value pair of a `params` built-in at argument `at`: a name the function does not
+// know, or a value of the wrong type, is ignored with a warning.
+void TypeChecker::checkOption(const CallExpr& e, size_t at, const BuiltinOptionSet& options) {
+    auto* name = e.args[at]->as<StringLiteralExpr>();
+    if (!name) {
+        diags_.warning(e.args[at]->loc, "the option name of " + quote(e.name) +
+                                            " is not a literal string; the option is ignored");
+        return;
+    }
+    const BuiltinOption* option = options.find(name->value);
+    if (!option) {
+        diags_.warning(name->loc, "unknown option " + quote(name->value) + " of " + quote(e.name) + " (ignored)");
+        return;
+    }
+    if (at + 1 >= e.args.size()) return;
+    const Type value = e.args[at + 1]->type;
+    if (option->type == BaseType::Float && !value.isFloat())
+        diags_.warning(e.args[at + 1]->loc, "option \"" + name->value + "\" takes a float; it is ignored");
+    if (option->type == BaseType::String && !value.isString())
+        diags_.warning(e.args[at + 1]->loc, "option \"" + name->value + "\" takes a string; it is ignored");
+}
+
 Type TypeChecker::checkBuiltinCall(CallExpr& e, const BuiltinFunction& fn, std::optional<Type> expected) {
     // The arguments are typed first, with no expectation: RSL chooses the
     // overload from them and from the type the call's context wants.
@@ -817,11 +840,18 @@ Type TypeChecker::checkBuiltinCall(CallExpr& e, const BuiltinFunction& fn, std::
             coerce(e.args[i], best->params.back().type, "cannot convert argument " + std::to_string(i + 1));
         } else if (best->rest == Rest::Pairs && (i - best->params.size()) % 2 == 0 &&
                    fn.options) {  // texture3d/bake3d pairs name channels instead
-            if (auto* name = e.args[i]->as<StringLiteralExpr>(); name && !fn.options->find(name->value))
-                diags_.warning(name->loc, "unknown option " + quote(name->value) + " of " + quote(fn.name) +
-                                              " (ignored)");
+            checkOption(e, i, *fn.options);
         }
     }
+    // More values than the prelude holds (kMaxBuiltinArray): a list is an error, an array uses its
+    // first ones. Said here, so that a front-end check (sl2glsl --check) says it too.
+    const std::string limit = std::to_string(kMaxBuiltinArray);
+    if (best->rest == Rest::SameType && fn.id == BuiltinId::spline &&
+        e.args.size() > best->params.size() - 4 + size_t(kMaxBuiltinArray))
+        diags_.error(e.loc, quote(fn.name) + " takes at most " + limit + " values here");
+    for (size_t i = 0; i < e.args.size() && i < best->params.size(); ++i)
+        if (best->params[i].type.isArray() && e.args[i]->type.arrayLength > kMaxBuiltinArray)
+            diags_.warning(e.args[i]->loc, "only the first " + limit + " values of the array are used");
     if (fn.has(kRaytrace)) recordRaytrace(e.loc, fn.name);
     if (fn.has(kSurfaceOnly)) facts_[function_].surfaceOnlyCalls.push_back({e.loc, fn.name});
     if (fn.id == BuiltinId::environment && !e.args.empty())

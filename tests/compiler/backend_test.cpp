@@ -307,15 +307,28 @@ TEST(BackEnd, InternalErrorsInGeneratedCodeSayWhere) {
 
 // An error the emitter reports (here: more values than spline() takes)
 // fails the back end, as an internal one does.
+// A diagnostic of the emitter's that is an error (a warning under -Werror: a printf of varying
+// values, which prints nothing on the GPU) fails the compile, as the shader's error, not the
+// compiler's.
 TEST(BackEnd, EmitterErrorsFailTheCompile) {
-    std::string values;
-    for (int i = 0; i <= 64; ++i) values += ", " + std::to_string(i);
-    FrontEndResult fe = compileSource("big.sl", "surface big() { Ci = spline(s" + values + "); }", {});
+    FrontEndOptions options;
+    options.diagnostics.warningsAsErrors = true;
+    FrontEndResult fe = compileSource("say.sl", "surface say() { printf(\"%f\\n\", s); }", options);
     ASSERT_EQ(fe.status, FrontEndStatus::Ok) << errorsOf(*fe.diagnostics);
     BackEndResult r = compileBackEnd(fe, {});
     EXPECT_FALSE(r.ok);
-    EXPECT_FALSE(r.internalError);  // the shader's error, not the compiler's
+    EXPECT_FALSE(r.internalError);
     EXPECT_EQ(fe.diagnostics->errorCount(), 1) << fe.diagnostics->renderAll();
+}
+
+// More values than the prelude's arrays hold is the checker's error: a front-end check sees it.
+TEST(BackEnd, ValuesBeyondThePreludesArraysAreTheCheckersError) {
+    std::string values;
+    for (int i = 0; i <= 64; ++i) values += ", " + std::to_string(i);
+    FrontEndResult fe = compileSource("big.sl", "surface big() { Ci = spline(s" + values + "); }", {});
+    EXPECT_EQ(fe.status, FrontEndStatus::Errors);
+    EXPECT_NE(fe.diagnostics->renderAll().find("'spline' takes at most 64 values here"), std::string::npos)
+        << fe.diagnostics->renderAll();
 }
 
 }  // namespace

@@ -61,9 +61,9 @@ TEST(FuzzRegressions, RibInputs) {
     }
 }
 
-// An error in the shader that only the back end finds (here: more values
-// than spline() takes) fails the compile, but is no bug of the compiler's.
-TEST(FuzzRegressions, AnErrorOnlyTheBackEndFindsIsNotABrokenProperty) {
+// More values than spline() takes fails the compile (the checker's error, once the back end's),
+// and is no bug of the compiler's.
+TEST(FuzzRegressions, ASplineLongerThanThePreludeHoldsIsNotABrokenProperty) {
     std::string source = "surface big() { Ci = spline(s";
     for (int i = 0; i <= 64; ++i) source += ", " + std::to_string(i);
     source += "); }\n";

@@ -394,9 +394,9 @@ WorldEnd
         self.assertEqual(r.returncode, 1)
         self.assertIn("broken.sl:3:10: error: use of undeclared identifier 'undefinedthing'", r.stderr)
 
-    def test_an_error_only_the_back_end_finds_fails_the_shader(self):
-        # A spline of 65 values passes the checker; the back end holds at most 64. That is an
-        # error, named with its place, and no image (the renderer used the first 64 values).
+    def test_a_spline_longer_than_the_prelude_holds_fails_the_shader(self):
+        # The prelude holds at most 64 values: a spline of 65 is the checker's error, named with its
+        # place, and no image (the renderer once used the first 64 values).
         values = ", ".join("%g" % (k % 7 / 7) for k in range(65))
         self.write("shaders/long.sl", "surface long() {\n    Ci = spline(s, %s);\n}\n" % values)
         self.write("long.rib", 'Option "searchpath" "string shader" ["shaders:&"]\n' + SCENE.format(surface="long"))

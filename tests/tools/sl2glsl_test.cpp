@@ -174,10 +174,9 @@ TEST_F(Sl2glslTest, OutputFolderGetsTheReflection) {
     EXPECT_FALSE(fs::exists(out / "bad.frag.glsl"));
 }
 
-// An error that only the back end finds (the emitter's, or one of its
-// warnings under -Werror) fails the compile as a front-end one does: status
-// 1, and no file is written.
-TEST_F(Sl2glslTest, BackEndErrorsAreStatusOneAndWriteNothing) {
+// More values than the prelude holds (64) is an error, and a longer array a warning, of the
+// checker: status 1 (or 1 under -Werror), no file written, and --check says the same.
+TEST_F(Sl2glslTest, ValuesBeyondThePreludesArraysAreTheCheckersErrorsAndWarnings) {
     std::string values;
     for (int i = 0; i <= 64; ++i) values += ", " + std::to_string(i);  // 65 values, one past the limit
     std::string file = write("big.sl", "surface big()\n{\n    Ci = spline(s" + values + ");\n}\n");
@@ -188,6 +187,10 @@ TEST_F(Sl2glslTest, BackEndErrorsAreStatusOneAndWriteNothing) {
         << r.output;
     EXPECT_NE(r.output.find("1 error generated."), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(out)) << "files were written";
+    Result checked = sl2glsl("--check '" + file + "'");
+    EXPECT_EQ(checked.status, 1) << checked.output;
+    EXPECT_NE(checked.output.find(file + ":3:10: error: 'spline' takes at most 64 values here"), std::string::npos)
+        << checked.output;
 
     // Reading a 65-element array, spline() warns that it uses the first 64.
     std::string array = write("array.sl", "surface array()\n{\n    float w[65];\n    Ci = spline(s, w);\n}\n");
@@ -200,6 +203,9 @@ TEST_F(Sl2glslTest, BackEndErrorsAreStatusOneAndWriteNothing) {
     EXPECT_EQ(werror.status, 1) << werror.output;
     EXPECT_NE(werror.output.find("error: only the first 64 values"), std::string::npos) << werror.output;
     EXPECT_FALSE(fs::exists(out)) << "files were written";
+    Result checkedWerror = sl2glsl("--check -Werror '" + array + "'");
+    EXPECT_EQ(checkedWerror.status, 1) << checkedWerror.output;
+    EXPECT_NE(checkedWerror.output.find("error: only the first 64 values"), std::string::npos) << checkedWerror.output;
 }
 
 // Without flags: one GLSL file per stage in the current folder; --spirv adds
