@@ -605,9 +605,14 @@ void Emitter::emitStmt(const Stmt& s) {
             taintedDepth_ -= tainted;
             break;
         }
+        // A loop's condition and step run once per iteration, as its body does: a derivative
+        // there runs more than once per shading point, so their loop depth is the body's.
         case StmtKind::While: {
             auto& st = *s.as<WhileStmt>();
-            emitLoop(s, "while (" + cond(*st.cond) + ")", st.body.get(), "");
+            ++loopDepth_;
+            const std::string test = cond(*st.cond);
+            --loopDepth_;
+            emitLoop(s, "while (" + test + ")", st.body.get(), "");
             break;
         }
         case StmtKind::For: {
@@ -615,8 +620,10 @@ void Emitter::emitStmt(const Stmt& s) {
             line("{");
             ++indent_;
             if (st.init) emitStmt(*st.init);
+            ++loopDepth_;
             const std::string test = st.cond ? cond(*st.cond) : std::string("true");
             const std::string step = st.step ? raw(*st.step) : std::string();
+            --loopDepth_;
             std::string header = "for (; " + test + "; " + step + ")";
             emitLoop(s, header, st.body.get(), "");
             --indent_;

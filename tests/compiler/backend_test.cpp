@@ -4,6 +4,8 @@
 // Also the reflection's layout facts and which stages each shader type gets.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -162,6 +164,20 @@ TEST(BackEnd, DerivativeSitesAreStoredOnlyWhereTheyRunOnce) {
     EXPECT_FALSE(j["derivativeSites"][1]["stored"]);  // in a loop
     EXPECT_FALSE(j["derivativeSites"][2]["stored"]);  // depends on the lights
     EXPECT_EQ(j["textures"], nlohmann::json::array({"\"x.tex\""}));
+}
+
+// A derivative in a loop's condition or step runs once per iteration, as one in its body does:
+// not stored once per shading point. One in a for loop's init runs once, and is.
+TEST(BackEnd, DerivativesInLoopHeadersRunPerIteration) {
+    nlohmann::json j = reflection(
+        "surface s() { float i = 0, k; while (i < Du(s) * 100) i += 1;"
+        " for (k = Dv(t); k < 1; k += Du(t)) i += 1; Ci = i; }");
+    ASSERT_EQ(j["derivativeSites"].size(), 3u) << j.dump(2);
+    std::map<std::string, bool> stored;
+    for (const auto& site : j["derivativeSites"]) stored[site["call"]] = site["stored"];
+    EXPECT_FALSE(stored.at("Du(s)")) << j.dump(2);  // the while condition
+    EXPECT_TRUE(stored.at("Dv(t)")) << j.dump(2);   // the for init
+    EXPECT_FALSE(stored.at("Du(t)")) << j.dump(2);  // the for step
 }
 
 // The reflection's lists follow the source (docs/abi.md), not the order in
