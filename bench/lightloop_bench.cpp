@@ -28,6 +28,7 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -339,10 +340,15 @@ std::optional<double> slrenderLightingMs(const Setup& s, const fs::path& folder,
             error = "slrender " + rib + " failed: " + text.substr(0, text.find('\n'));
             return std::nullopt;
         }
+        // Each frame's "times (ms):" line (the "passes (ms):" line repeats the figure).
         double total = 0;
         bool found = false;
-        for (size_t at = text.find("lighting "); at != std::string::npos; at = text.find("lighting ", at + 1)) {
-            total += std::atof(text.c_str() + at + 9);
+        std::istringstream lines(text);
+        for (std::string line; std::getline(lines, line);) {
+            const size_t times = line.find("times (ms):");
+            const size_t at = times == std::string::npos ? times : line.find("lighting ", times);
+            if (at == std::string::npos) continue;
+            total += std::atof(line.c_str() + at + 9);
             found = true;
         }
         if (!found) {

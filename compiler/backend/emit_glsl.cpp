@@ -185,7 +185,8 @@ private:
     void lineDirective(SourceLoc loc);
     void emitStmt(const Stmt& s);
     void emitBlockBody(const Stmt& s);
-    void emitLoop(const Stmt& loop, const std::string& header, const Stmt* body, const std::string& pre);
+    void emitLoop(const Stmt& loop, const std::string& header, const Stmt* body, const std::string& pre,
+                  const std::string& post = "");
     void emitIlluminance(const IlluminanceStmt& s);
     void emitIlluminate(const Stmt& s, const Expr* from, const Expr* axis, const Expr* angle, const Stmt* body);
     void emitVarDecl(const VarDeclStmt& s);
@@ -517,7 +518,8 @@ void Emitter::emitVarDecl(const VarDeclStmt& s) {
 // A loop with its multi-level break/continue flags: an inner loop that leaves
 // or continues this one sets the flag and breaks; after each inner loop the
 // flag is tested and passed outwards.
-void Emitter::emitLoop(const Stmt& loop, const std::string& header, const Stmt* body, const std::string& pre) {
+void Emitter::emitLoop(const Stmt& loop, const std::string& header, const Stmt* body, const std::string& pre,
+                       const std::string& post) {
     LoopFrame frame{&loop, "", ""};
     size_t flagAt = body_.size();
     int flagIndent = indent_;
@@ -528,6 +530,7 @@ void Emitter::emitLoop(const Stmt& loop, const std::string& header, const Stmt* 
     ++loopDepth_;
     if (!pre.empty()) body_ += pre;
     if (body) emitBlockBody(*body);
+    if (!post.empty()) body_ += post;
     --loopDepth_;
     --indent_;
     line("}");
@@ -718,17 +721,29 @@ void Emitter::emitIlluminance(const IlluminanceStmt& s) {
     // What a light reads as N (and Aqsis's Ns): the loop's axis when it has one, as in Aqsis, else
     // the surface normal when the shader has it.
     std::string nVar = s.axis ? axisVar : shader_.globals.read.count("N") ? globalVar("N") : "vec3(0.0)";
-    std::string pre;
+    // The body runs inside ifs, not after a `continue` per light that does not reach P: a
+    // continue that differs between invocations makes the loop's counter, and so every read of
+    // the lights' data by it, per invocation (lavapipe then loads them a lane at a time).
+    std::string pre, post;
     auto add = [&](const std::string& t) { pre += std::string((indent_ + 1) * 4, ' ') + t + "\n"; };
     add("vec3 rsl_Lfrom, rsl_Clight, rsl_Olight;");
-    add("if (!rsl_evalLight(" + li + ", " + pos + ", " + nVar + ", rsl_Lfrom, rsl_Clight, rsl_Olight)) continue;");
-    if (s.category) add("if (!rsl_lightInCategory(" + li + ", " + category + ")) continue;");
+    // A light outside the category is not run at all.
+    std::string reaches = "rsl_evalLight(" + li + ", " + pos + ", " + nVar + ", rsl_Lfrom, rsl_Clight, rsl_Olight)";
+    if (s.category) reaches = "rsl_lightInCategory(" + li + ", " + category + ") && " + reaches;
+    const std::string close = std::string((indent_ + 1) * 4, ' ') + "}\n";
+    add("if (" + reaches + ")");
+    add("{");
+    post = close;
     add(globalVar("L") + " = -rsl_Lfrom;");
     add(globalVar("Cl") + " = rsl_Clight;");
     add(globalVar("Ol") + " = rsl_Olight;");
-    if (s.axis) add("if (!rsllighting_inCone(" + globalVar("L") + ", " + axisVar + ", " + angleVar + ")) continue;");
+    if (s.axis) {
+        add("if (rsllighting_inCone(" + globalVar("L") + ", " + axisVar + ", " + angleVar + "))");
+        add("{");
+        post += close;
+    }
     add("rsl_currentLight = " + li + ";");
-    emitLoop(s, "for (int " + li + " = 0; " + li + " < rsl_lightCount(); ++" + li + ")", s.body.get(), pre);
+    emitLoop(s, "for (int " + li + " = 0; " + li + " < rsl_lightCount(); ++" + li + ")", s.body.get(), pre, post);
 }
 
 // illuminate (from [, axis, angle]) / solar ([axis, angle]) in a light shader:

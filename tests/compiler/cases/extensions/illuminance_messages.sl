@@ -5,7 +5,7 @@
 // check-glsl: (v_c += illuminance_messages_g_Cl);
 // check-glsl: vec3 rsl_illumAxis1 = illuminance_messages_g_N;
 // check-glsl-NEXT: float rsl_illumAngle1 = (3.14159274 / 2.0);
-// check-glsl: if (!rsl_lightInCategory(rsl_light1, {{[0-9]+}})) continue;
+// check-glsl: if (rsl_lightInCategory(rsl_light1, {{[0-9]+}}) && rsl_evalLight(rsl_light1,
 // check-glsl: (v_c += (illuminance_messages_g_Cl * vec3((1.0 - v_shadowed))));
 surface illuminance_messages(float Kd = 1)
 {
