@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "compiler/backend/stages_internal.h"
+#include "compiler/stage_assembly.h"
 #include "compiler/frontend/globals.h"
 #include "compiler/glsl_abi.h"
 
@@ -63,6 +63,11 @@ float rsl_shadowSample(int name, vec3 P, vec3 dPdx, vec3 dPdy, rsl_textureOption
 )";
 
 int components(BaseType t) { return gpuFloatCount(t); }
+
+int globalComponents(const std::string& name) {
+    const GlobalInfo* info = findGlobal(name);
+    return info ? components(info->type) : 0;
+}
 
 bool hasPrelude(const EmittedShader& m, BuiltinFamily f) {
     return std::any_of(m.prelude.begin(), m.prelude.end(), [&](const PreludeRef& r) { return r.family == f; });

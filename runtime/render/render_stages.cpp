@@ -2,8 +2,7 @@
 
 #include <algorithm>
 
-#include "compiler/backend/stages_internal.h"
-#include "compiler/frontend/globals.h"
+#include "compiler/stage_assembly.h"
 
 namespace shadetree::render {
 
@@ -333,7 +332,7 @@ std::vector<std::string> gbufferGlobals(const EmittedShader& lighting) {
     return out;
 }
 
-bool storableGlobal(const std::string& g) { return !g.empty() && findGlobal(g) && !derivedOrLightLoop(g); }
+bool storableGlobal(const std::string& g) { return !g.empty() && globalComponents(g) > 0 && !derivedOrLightLoop(g); }
 
 MaterialLayout materialLayout(const EmittedShader& gbuffer, const EmittedShader& lighting, const EmittedShader* displacement,
                               const std::string& alsoGlobal) {
@@ -346,7 +345,7 @@ MaterialLayout materialLayout(const EmittedShader& gbuffer, const EmittedShader&
             return;
         }
         if (derivedOrLightLoop(g)) return;
-        m.vertex.add(g, components(findGlobal(g)->type));
+        m.vertex.add(g, globalComponents(g));
     };
     for (const std::string& g : gbuffer.globals) vertexGlobal(g);
     for (const std::string& g : gbufferGlobals(lighting)) vertexGlobal(g);
@@ -372,7 +371,7 @@ GBufferLayout gbufferLayout(const std::vector<std::string>& globals, int maxExtr
     GBufferLayout l;
     l.common.add("material", 1);
     l.common.add("object", 1);
-    for (const std::string& g : globals) l.common.add(g, components(findGlobal(g)->type));
+    for (const std::string& g : globals) l.common.add(g, globalComponents(g));
     l.extraOffset = l.common.stride;
     l.extraFloats = maxExtraFloats;
     return l;
@@ -447,7 +446,7 @@ std::string runDisplacement(const EmittedShader& d, const EmittedShader& surface
     const std::string& D = d.prefix;
     std::string s = "    {\n        " + D + "Globals g;\n        " + D + "Params p;\n";
     for (const std::string& g : d.globals) {
-        const int c = components(findGlobal(g)->type);
+        const int c = globalComponents(g);
         std::string value = c == 3 ? "vec3(0.0)" : "0.0";
         if (g == "P" || g == "I") value = "rsl_P";
         else if (g == "N") value = "rsl_N";
@@ -605,7 +604,7 @@ std::string rendererGBufferStage(const EmittedShader& m, const MaterialLayout& m
         if (const RecordField* f = vfield(g)) return c == 3 ? attr3(f->offset) : attr(f->offset);
         return c == 3 ? "vec3(0.0)" : "0.0";
     };
-    for (const std::string& g : m.globals) s += "    g." + g + " = " + globalValue(g, components(findGlobal(g)->type)) + ";\n";
+    for (const std::string& g : m.globals) s += "    g." + g + " = " + globalValue(g, globalComponents(g)) + ";\n";
     for (const ParamMember& pm : m.params) {
         if (pm.isUniform) {
             s += "    p." + pm.glslName + " = " + P + "u." + pm.glslName + ";\n";
@@ -697,7 +696,7 @@ std::string runLight(const char* name, const std::vector<const EmittedShader*>& 
             if (g == "Ps" || g == "P") value = "Ps";
             else if (g == "I") value = "Ps";  // an extension (docs/frontend.md): Ps - E, the eye at the origin
             else if (g == "N" || g == "Ng" || g == "Ns") value = "Ns";
-            else if (components(findGlobal(g)->type) == 1) value = "0.0";
+            else if (globalComponents(g) == 1) value = "0.0";
             s += "        g." + g + " = " + value + ";\n";
         }
         s += "        g.lit = false;\n";
@@ -729,7 +728,7 @@ std::string outputValue(const EmittedShader& m, const GBufferLayout& layout, con
     auto asColor = [](const std::string& v, int c) { return c == 3 ? v : "vec3(" + v + ")"; };
     if (name == "Ci" || name == "Oi") return name;
     if (std::find(m.globals.begin(), m.globals.end(), name) != m.globals.end())
-        return asColor("g." + name, components(findGlobal(name)->type));
+        return asColor("g." + name, globalComponents(name));
     if (const RecordField* f = layout.common.find(name))
         return asColor(readFloats("rsl_gbufferAt", "base", f->offset, f->components, BaseType::Float, ReadBy::Call),
                        f->components);
@@ -811,7 +810,7 @@ std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& 
     s += "    int base = pixel * " + std::to_string(layout.stride()) + ";\n";
     s += "    " + P + "Globals g;\n    " + P + "Params p;\n";
     for (const std::string& g : m.globals) {
-        const int c = components(findGlobal(g)->type);
+        const int c = globalComponents(g);
         std::string value = c == 3 ? "vec3(0.0)" : "0.0";
         if (const RecordField* f = layout.common.find(g))
             value = readFloats("rsl_gbufferAt", "base", f->offset, c, BaseType::Float, ReadBy::Call);
@@ -858,7 +857,7 @@ std::string screenPassCommon(const EmittedShader& m, const StageResources& resou
 std::string setGlobals(const EmittedShader& m, const std::vector<std::pair<std::string, std::string>>& values) {
     std::string s = "    " + m.prefix + "Globals g;\n    " + m.prefix + "Params p;\n";
     for (const std::string& g : m.globals) {
-        std::string value = components(findGlobal(g)->type) == 3 ? "vec3(0.0)" : "0.0";
+        std::string value = globalComponents(g) == 3 ? "vec3(0.0)" : "0.0";
         if (g == "ncomps") value = "3.0";
         for (const auto& [name, v] : values)
             if (name == g) value = v;

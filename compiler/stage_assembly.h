@@ -1,5 +1,7 @@
-// Pieces of stage assembly shared by the default harness (stages.cpp) and
-// the renderer's stages (runtime/render/render_stages.cpp).
+// Pieces of stage assembly: the default harness (backend/stages.cpp) builds its
+// stages from them, and so does the renderer (runtime/render/render_stages.cpp).
+// Public: the renderer reads the shading language's globals through it, not
+// through the front end's table.
 #pragma once
 
 #include <string>
@@ -10,6 +12,9 @@
 namespace shadetree::sl::stages {
 
 int components(BaseType t);
+// The floats a global of the shading language holds (3 for a point or colour, 1 for a float),
+// or 0 for a name that is no global.
+int globalComponents(const std::string& name);
 bool hasPrelude(const EmittedShader& m, BuiltinFamily f);
 bool isUniformGlobal(const std::string& g);
 // #version, extensions, the ABI prologue and the hook declarations.
