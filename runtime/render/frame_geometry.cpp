@@ -269,9 +269,9 @@ bool FrameRenderer::planFrameBuckets() {
         anySmooth = anySmooth || smooth;
     }
     const size_t gbufferBytesPerSample = size_t(gbLayout.stride()) * 4;
-    // G-buffer, colour, shaded, accumulated, opaque, list, peel, representative, refine, surface, nearest z,
-    // points, depth.
-    const size_t bytesPerSample = gbufferBytesPerSample + 4 * 16 + 8 * 4;
+    // G-buffer, colour, shaded, accumulated, opaque, list, peel, representative, refine, surface (object and
+    // depth), nearest z, points, depth.
+    const size_t bytesPerSample = gbufferBytesPerSample + 4 * 16 + 9 * 4;
     const VkPhysicalDeviceLimits& limits = device.properties.limits;
     BucketPlanInput bucketInput;
     bucketInput.xres = xres;

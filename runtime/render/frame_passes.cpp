@@ -138,7 +138,7 @@ bool FrameRenderer::createBuffers() {
     buf.shaded = buffer(bucketSamples * 16, storage, nullptr);
     buf.representative = buffer(bucketSamples * 4, storage, nullptr);
     buf.refine = buffer(bucketSamples * 4, storage, nullptr);
-    buf.surface = buffer(bucketSamples * 4, storage, nullptr);
+    buf.surface = buffer(bucketSamples * 8, storage, nullptr);  // per sample: its object and depth
     buf.counts = buffer((instances.size() * 6 + 1) * 4, storage, nullptr);  // two rounds, the points' cursor
     buf.points = buffer(bucketSamples * 4, storage, nullptr);
     buf.cells = buffer(cells.size() * 4, storage, cells.data());

@@ -572,7 +572,7 @@ std::string rendererGBufferStage(const EmittedShader& m, const MaterialLayout& m
     s += "layout(early_fragment_tests) in;\n";
     s += vertexBuffers();
     s += storageBuffer(kGBufferBindGBuffer, "", "RslGBuffer", "float", "rsl_gbuffer");
-    s += storageBuffer(kGBufferBindSurface, "writeonly", "RslSurface", "int", "rsl_surface");
+    s += storageBuffer(kGBufferBindSurface, "writeonly", "RslSurface", "ivec2", "rsl_surface");
     s += sceneBuffers(resources.viewed);
     s += gbufferPushBlock();
     s += peelBuffer();
@@ -624,9 +624,12 @@ std::string rendererGBufferStage(const EmittedShader& m, const MaterialLayout& m
     s += "    " + P + "Globals before = g;\n";
     s += "    " + P + "shade(g, p);\n";
     // The record: what the lighting pass reads, as it was before shading.
-    // The object in its compact buffer too: the passes after look at many samples' objects.
+    // The object and the depth (P.z, as the record holds it) in their compact buffer too: the passes
+    // after look at many samples' objects, and the resolve at their depths.
+    const bool shadedP = std::find(m.globals.begin(), m.globals.end(), "P") != m.globals.end();
+    const std::string depth = (shadedP ? std::string("before.P") : "(" + globalValue("P", 3) + ")") + ".z";
     s += "    int rsl_at = int(gl_FragCoord.y) * rsl_push.width + int(gl_FragCoord.x);\n";
-    s += "    rsl_surface[rsl_at] = rsl_push.objectId;\n";
+    s += "    rsl_surface[rsl_at] = ivec2(rsl_push.objectId, floatBitsToInt(" + depth + "));\n";
     s += "    int base = rsl_at * " + std::to_string(layout.stride()) + ";\n";
     s += "    rsl_gbuffer[base] = float(rsl_push.materialId);\n    rsl_gbuffer[base + 1] = float(rsl_push.objectId);\n";
     s += "    if (rsl_push.peel != 0) rsl_peel[int(gl_FragCoord.y) * rsl_push.width + int(gl_FragCoord.x)] = gl_FragCoord.z;\n";
@@ -876,7 +879,7 @@ std::string rendererVolumeStage(const EmittedShader& m, const GBufferLayout& lay
     s += "layout(local_size_x = 64) in;\n";
     s += storageBuffer(kAtmosphereBindGBuffer, "readonly", "RslGBuffer", "float", "rsl_gbuffer");
     s += storageBuffer(kAtmosphereBindColor, "", "RslColor", "vec4", "rsl_color");
-    s += storageBuffer(kAtmosphereBindSurface, "readonly", "RslSurface", "int", "rsl_surface");
+    s += storageBuffer(kAtmosphereBindSurface, "readonly", "RslSurface", "ivec2", "rsl_surface");
     s += pushConstantBlockGlsl(kVolumePushMembers);
     s += screenPassCommon(m, resources);
     const RecordField* P = layout.common.find("P");
@@ -884,7 +887,7 @@ std::string rendererVolumeStage(const EmittedShader& m, const GBufferLayout& lay
     s += "void main()\n{\n    int i = int(gl_GlobalInvocationID.x);\n    if (i >= rsl_push.count) return;\n";
     s += "    int base = i * " + std::to_string(layout.stride()) + ";\n";
     // Samples with no surface keep their colour: the atmosphere lies between the eye and a surface.
-    s += "    rsl_objectId = rsl_surface[i];\n";
+    s += "    rsl_objectId = rsl_surface[i].x;\n";
     s += "    if (rsl_objectId < 0) return;\n";
     s += "    if (rsl_table(rsl_push.objectTableBase + rsl_objectId) != rsl_push.instance) return;\n";
     s += "    rsl_spaceRow = rsl_push.stringTableBase;\n    rsl_shaderMatrix = rsl_push.shaderMatrix;\n";

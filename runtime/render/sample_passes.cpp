@@ -37,7 +37,7 @@ std::string header(int localX, int localY) {
     buffer(kBindPixelZ, "float", "pixelZ");
     buffer(kBindShaded, "vec4", "shaded");
     buffer(kBindRefine, "int", "refine");
-    buffer(kBindSurface, "int", "surface");
+    buffer(kBindSurface, "ivec2", "surface");
     buffer(kBindRows, "vec4", "rows");
     buffer(kBindRowExtras, "vec2", "rowExtras");
     buffer(kBindPoints, "int", "points");
@@ -297,7 +297,7 @@ void main()
     if (!regionSample(at)) return;
     int i = at.y * push.width + at.x;
     if (materialOf(i) < 0) return;
-    if (push.zOffset >= 0) nearestZ[i] = min(nearestZ[i], texelFetch(gbufferTexels, i * push.stride + push.zOffset).x);
+    nearestZ[i] = min(nearestZ[i], intBitsToFloat(texelFetch(surfaceTexels, i).y));
     vec4 c = texelFetch(shadedTexels, i);
     if (push.layer == 0) opaque[i] = c;
     else accum[i] += (1.0 - accum[i].a) * c;
@@ -351,7 +351,8 @@ vec4 layered(int s)
 float nearestDepth(int s)
 {
     if (push.layered != 0) return texelFetch(nearestZTexels, s).x;
-    return push.zOffset < 0 || objectOf(s) < 0 ? 1.0 / 0.0 : texelFetch(gbufferTexels, s * push.stride + push.zOffset).x;
+    ivec2 surface = texelFetch(surfaceTexels, s).xy;  // the object, and the bits of its depth
+    return surface.x < 0 ? 1.0 / 0.0 : intBitsToFloat(surface.y);
 }
 int tableSize() { return (push.samplesX + 2 * push.reachX) * (push.samplesY + 2 * push.reachY); }
 )";

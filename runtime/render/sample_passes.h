@@ -1,7 +1,7 @@
 // The renderer's own compute passes over a bucket's samples (docs/renderer.md,
 // "Buckets" and "Shading sharing"): between the G-buffer pass and the image.
 //
-//   (the G-buffer pass writes each sample's object into a compact buffer, kBindSurface)
+//   (the G-buffer pass writes each sample's object and depth into a compact buffer, kBindSurface)
 //   elect      each sample finds the representative of its shading cell: the
 //              sample nearest the cell's centre covered by the same surface;
 //              representatives are counted per material
@@ -59,7 +59,8 @@ enum SampleBinding : int {
     kBindPixelZ = 11,    // float per output pixel of the bucket
     kBindShaded = 12,    // vec4 per sample: every sample's colour after the spread
     kBindRefine = 13,    // int per sample: 1 at a representative whose cell refines; 2 at a sample the refinement shades
-    kBindSurface = 14,   // int per sample: its object, -1 where no surface (the G-buffer pass's kGBufferBindSurface)
+    kBindSurface = 14,   // ivec2 per sample: its object (-1 where no surface) and the bits of its camera-space
+                         // depth (the G-buffer pass's kGBufferBindSurface)
     kBindRows = 15,      // vec4 per sample row and output pixel column: the rows pass's sums
     kBindRowExtras = 16, // vec2 for each of them: the weights' sum, the nearest depth of the pixel's own samples
     // int per shading point, as elect and refine find them: the cells' representatives, then the
@@ -76,7 +77,7 @@ constexpr TexelViewRow kSampleTexelViews[] = {
     {kBindCells, 4, 'i', "cellTexels"},        {kBindAccum, 4, 'f', "accumTexels"},
     {kBindOpaque, 4, 'f', "opaqueTexels"},     {kBindNearestZ, 1, 'f', "nearestZTexels"},
     {kBindWeights, 1, 'f', "weightTexels"},    {kBindShaded, 4, 'f', "shadedTexels"},
-    {kBindSurface, 1, 'i', "surfaceTexels"},   {kBindRows, 4, 'f', "rowTexels"},
+    {kBindSurface, 2, 'i', "surfaceTexels"},   {kBindRows, 4, 'f', "rowTexels"},
     {kBindRowExtras, 2, 'f', "rowExtraTexels"}, {kBindPoints, 1, 'i', "pointTexels"},
 };
 constexpr int kSampleTexelViewCount = int(std::size(kSampleTexelViews));

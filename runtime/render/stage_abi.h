@@ -60,7 +60,8 @@ enum GBufferBinding : int {
     kGBufferBindMatrices = kSceneBindMatrices,
     kGBufferBindTables = kSceneBindTables,
     kGBufferBindPeel = 6,      // float per sample: the depth of the layer in front (depth peeling)
-    kGBufferBindSurface = 7,   // int per sample: the object drawn there (filled with -1: none); the sample passes' too
+    kGBufferBindSurface = 7,   // ivec2 per sample: the object drawn there (filled with -1: none) and the bits of
+                               // its P.z (the resolve's depth, read without the record); the sample passes' too
     kGBufferBindingCount = 8,
 };
 
@@ -113,7 +114,7 @@ static_assert(std::size(kLightingTexelViews) == kLightingTexelViewCount, "a row 
 enum AtmosphereBinding : int {
     kAtmosphereBindGBuffer = 0,
     kAtmosphereBindColor = 1,  // vec4 per sample, read and written
-    kAtmosphereBindSurface = 2,  // int per sample: its object, -1 where none (kGBufferBindSurface)
+    kAtmosphereBindSurface = 2,  // ivec2 per sample: its object, -1 where none, and depth (kGBufferBindSurface)
     kAtmosphereBindObjects = kSceneBindObjects,
     kAtmosphereBindMatrices = kSceneBindMatrices,
     kAtmosphereBindTables = kSceneBindTables,
