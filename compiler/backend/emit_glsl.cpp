@@ -1026,30 +1026,15 @@ std::string Emitter::emitOptions(const CallExpr& e, size_t first, const BuiltinO
     for (size_t i = first; i + 1 < e.args.size(); i += 2) {
         auto* name = e.args[i]->as<StringLiteralExpr>();
         const BuiltinOption* m = name ? set.find(name->value) : nullptr;
-        if (!m) continue;
-        const Type value = e.args[i + 1]->type;
-        if ((m->type == BaseType::Float && !value.isFloat()) || (m->type == BaseType::String && !value.isString()))
-            continue;
+        if (!m || !m->takes(e.args[i + 1]->type)) continue;
+        const std::string v = val(*e.args[i + 1]);  // once, whatever members it sets
         for (std::string_view member : m->members)
-            if (!member.empty()) values[member] = val(*e.args[i + 1]);
-    }
-    std::vector<std::string> defaults;
-    {
-        std::string d(set.defaults);
-        size_t pos = 0;
-        while (pos <= d.size()) {
-            size_t comma = d.find(',', pos);
-            std::string item = d.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
-            while (!item.empty() && item.front() == ' ') item.erase(0, 1);
-            defaults.push_back(item);
-            if (comma == std::string::npos) break;
-            pos = comma + 1;
-        }
+            if (!member.empty()) values[member] = v;
     }
     std::string s = std::string(set.structName) + "(";
     for (size_t i = 0; i < set.members.size(); ++i) {
-        auto it = values.find(set.members[i]);
-        s += (i ? ", " : "") + (it != values.end() ? it->second : defaults[i]);
+        auto it = values.find(set.members[i].name);
+        s += (i ? ", " : "") + (it != values.end() ? it->second : std::string(set.members[i].glslDefault));
     }
     return s + ")";
 }

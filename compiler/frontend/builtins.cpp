@@ -382,8 +382,8 @@ std::vector<BuiltinOption> withRayOptions(std::vector<BuiltinOption> options) {
 // texture, environment, shadow and bump (glsl_prelude/texture.glsl's rsl_textureOptions).
 const BuiltinOptionSet kTextureOptions = {
     "rsl_textureOptions",
-    {"sblur", "tblur", "swidth", "twidth", "samples", "filter", "fill", "bias"},
-    "0.0, 0.0, 1.0, 1.0, 16.0, rsl_str_gaussian, 0.0, 0.0",
+    {{"sblur", "0.0"}, {"tblur", "0.0"}, {"swidth", "1.0"}, {"twidth", "1.0"}, {"samples", "16.0"},
+     {"filter", "rsl_str_gaussian"}, {"fill", "0.0"}, {"bias", "0.0"}},
     withRayOptions({{"blur", BaseType::Float, {"sblur", "tblur"}},
                     {"sblur", BaseType::Float, {"sblur"}},
                     {"tblur", BaseType::Float, {"tblur"}},
@@ -399,8 +399,7 @@ const BuiltinOptionSet kTextureOptions = {
 // filterstep (glsl_prelude/math.glsl's rsl_filterstepOptions).
 const BuiltinOptionSet kFilterstepOptions = {
     "rsl_filterstepOptions",
-    {"width", "filter"},
-    "1.0, rsl_str_catmull_rom",
+    {{"width", "1.0"}, {"filter", "rsl_str_catmull_rom"}},
     {{"width", BaseType::Float, {"width"}}, {"filter", BaseType::String, {"filter"}}},
 };
 

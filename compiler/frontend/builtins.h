@@ -75,13 +75,19 @@ struct BuiltinOption {
     std::string_view name;
     BaseType type;
     std::array<std::string_view, 2> members;
+    bool takes(const Type& value) const {
+        return type == BaseType::Float ? value.isFloat() : type == BaseType::String ? value.isString() : true;
+    }
 };
 
 // The options a `params` built-in takes, and the prelude's struct they fill.
 struct BuiltinOptionSet {
+    struct Member {
+        std::string_view name;
+        std::string_view glslDefault;  // its value where no option sets it
+    };
     std::string_view structName;
-    std::vector<std::string_view> members;  // the struct's members, in order
-    std::string_view defaults;              // GLSL constructor arguments, in member order
+    std::vector<Member> members;  // the struct's members, in order
     std::vector<BuiltinOption> options;
     const BuiltinOption* find(std::string_view name) const;
 };

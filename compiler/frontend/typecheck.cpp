@@ -739,11 +739,9 @@ void TypeChecker::checkOption(const CallExpr& e, size_t at, const BuiltinOptionS
         return;
     }
     if (at + 1 >= e.args.size()) return;
-    const Type value = e.args[at + 1]->type;
-    if (option->type == BaseType::Float && !value.isFloat())
-        diags_.warning(e.args[at + 1]->loc, "option \"" + name->value + "\" takes a float; it is ignored");
-    if (option->type == BaseType::String && !value.isString())
-        diags_.warning(e.args[at + 1]->loc, "option \"" + name->value + "\" takes a string; it is ignored");
+    if (!option->takes(e.args[at + 1]->type))
+        diags_.warning(e.args[at + 1]->loc, "option \"" + name->value + "\" takes a " + typeName(Type::scalar(option->type)) +
+                                                "; it is ignored");
 }
 
 Type TypeChecker::checkBuiltinCall(CallExpr& e, const BuiltinFunction& fn, std::optional<Type> expected) {

@@ -610,15 +610,16 @@ TEST(BuiltinTable, OptionSetsAreThePreludesStructs) {
                 fields.push_back(f == "filterName" ? "filter" : f);
             }
         }
-        EXPECT_EQ(fields, std::vector<std::string>(set->members.begin(), set->members.end())) << name;
-        size_t defaults = 1;
-        for (char c : set->defaults) defaults += c == ',';
-        EXPECT_EQ(defaults, set->members.size()) << name;
+        std::vector<std::string> members;
+        for (const BuiltinOptionSet::Member& m : set->members) {
+            members.emplace_back(m.name);
+            EXPECT_FALSE(m.glslDefault.empty()) << name << " " << m.name;
+        }
+        EXPECT_EQ(fields, members) << name;
         for (const BuiltinOption& o : set->options)
             for (std::string_view member : o.members)
                 if (!member.empty())
-                    EXPECT_NE(std::find(set->members.begin(), set->members.end(), member), set->members.end())
-                        << name << " " << o.name;
+                    EXPECT_NE(std::find(members.begin(), members.end(), member), members.end()) << name << " " << o.name;
     }
     EXPECT_EQ(fn("texture").options, fn("shadow").options);
     EXPECT_EQ(fn("texture3d").options, nullptr);  // its pairs name channels
