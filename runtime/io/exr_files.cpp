@@ -6,9 +6,12 @@
 #include <ImfHeader.h>
 #include <ImfMatrixAttribute.h>
 #include <ImfOutputFile.h>
+#include <ImfThreading.h>
 #include <Imath/half.h>
 
 #include <exception>
+#include <mutex>
+#include <thread>
 
 namespace shadetree::io {
 
@@ -31,6 +34,9 @@ bool writeExr(const std::string& path, const ImageToWrite& image, std::string& e
     }
     const bool half = image.type == SampleType::Half;
     const size_t nc = image.channels.size();
+    // Line blocks compress on every core.
+    static std::once_flag threads;
+    std::call_once(threads, [] { Imf::setGlobalThreadCount(int(std::max(1u, std::thread::hardware_concurrency()))); });
     try {
         Imf::Header header(image.width, image.height);
         header.compression() = Imf::ZIP_COMPRESSION;
