@@ -531,8 +531,6 @@ bool FrameRenderer::renderBuckets() {
     push.height = plan.height;
     sp.width = plan.width;
     sp.height = plan.height;
-    sp.frameWidth = W;
-    sp.frameHeight = H;
     sp.stride = gbLayout.stride();
     const sl::RecordField* pField = gbLayout.common.find("P");
     sp.zOffset = pField ? pField->offset + 2 : -1;

@@ -13,7 +13,7 @@ constexpr int kPixelGroup = 8;
 constexpr int kResolveRun = 8;
 
 // The GLSL block below lists SamplePassPush's fields in order.
-static_assert(sizeof(SamplePassPush) == 27 * sizeof(int), "SamplePassPush and the passes' push block differ");
+static_assert(sizeof(SamplePassPush) == 25 * sizeof(int), "SamplePassPush and the passes' push block differ");
 
 // The bindings and push constants every pass declares (sample_passes.h).
 std::string header(int localX, int localY) {
@@ -44,7 +44,7 @@ std::string header(int localX, int localY) {
     for (int v = 0; v < kSampleTexelViewCount; ++v) s += texelViewGlsl(kSampleBindingCount + v, kSampleTexelViews[v]);
     s += R"(layout(push_constant) uniform Push
 {
-    int width, height, originX, originY, frameWidth, frameHeight;
+    int width, height, originX, originY;
     int stride, zOffset, materials, layer;
     int samplesX, samplesY, reachX, reachY;
     int pixelX0, pixelY0, pixelsWide, pixelsHigh;
@@ -304,8 +304,8 @@ void main()
 }
 )";
 
-// Samples outside the frame's sample grid do not count (the weights are
-// normalised over those that do), as at the image's borders.
+// The filter reads the samples beyond the image's edge as well (a bucket's grid reaches
+// past its pixels by the filter's reach), as RenderMan renderers do.
 constexpr const char* kResolve = R"(
 void main()
 {
@@ -317,10 +317,8 @@ void main()
     float weightSum = 0.0;
     for (int dj = -push.reachY; dj < push.samplesY + push.reachY; ++dj) {
         int gj = pixel.y * push.samplesY + dj;
-        if (gj < 0 || gj >= push.frameHeight) continue;
         for (int di = -push.reachX; di < push.samplesX + push.reachX; ++di) {
             int gi = pixel.x * push.samplesX + di;
-            if (gi < 0 || gi >= push.frameWidth) continue;
             float w = texelFetch(weightTexels, (dj + push.reachY) * tableWidth + di + push.reachX).x;
             if (w == 0.0 || push.depthOnly != 0) continue;
             int s = (gj - push.originY) * push.width + gi - push.originX;
@@ -380,7 +378,6 @@ void main()
     for (int k = 0; k < taps; ++k) across[k] = texelFetch(weightTexels, tableSize() + k).x;
     for (int t = 0; t < (RESOLVE_RUN - 1) * push.samplesX + taps; ++t) {
         int gi = g0 + t;
-        if (gi < 0 || gi >= push.frameWidth) continue;
         int s = rowStart + gi;
         vec4 c = push.depthOnly == 0 ? layered(s) : vec4(0.0);
         bool inside = t >= push.reachX && t < push.reachX + RESOLVE_RUN * push.samplesX;
@@ -415,7 +412,6 @@ void main()
     float weightSum = 0.0, z = 1.0 / 0.0;
     for (int dj = -push.reachY; dj < push.samplesY + push.reachY; ++dj) {
         int gj = pixelRow * push.samplesY + dj;
-        if (gj < 0 || gj >= push.frameHeight) continue;
         int r = (gj - push.originY) * push.pixelsWide + p.x;
         float w = texelFetch(weightTexels, down + dj + push.reachY).x;
         vec2 extras = texelFetch(rowExtraTexels, r).xy;

@@ -85,7 +85,6 @@ constexpr int kSampleTexelViewCount = int(std::size(kSampleTexelViews));
 struct SamplePassPush {
     int width, height;            // the bucket's sample grid
     int originX, originY;         // its first sample in the frame's sample grid
-    int frameWidth, frameHeight;  // the frame's sample grid
     int stride;                   // G-buffer floats per sample
     int zOffset;                  // where P.z lies in a G-buffer record (-1: no P)
     int materials;

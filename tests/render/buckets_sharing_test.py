@@ -32,6 +32,7 @@ DATA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data")
 ROUNDING = 1e-4
 MOST_PIXELS = 0.999
 WORST = 0.25
+BORDER_PIXELS = 0.98
 
 
 def render(rib_text, name, cwd, *extra):
@@ -98,6 +99,47 @@ class Buckets(unittest.TestCase):
         # bounds that a chunk culled by those would leave gaps at the bucket borders.
         self.compare("displacement", edits=[('"sphere" [0.1]', '"sphere" [0.4]'),
                                             ('"float Km" [0.08] "float sfreq"', '"float Km" [0.32] "float sfreq"')])
+
+
+class ImageEdge(unittest.TestCase):
+    # The pixel filter of an edge pixel reads the samples beyond the image, as RenderMan renderers
+    # render them: an image equals the middle of a larger one whose screen window is grown by the
+    # same pixels on every side (8 pixels: 16 samples at 2x2, so the shading cells line up too).
+    def test_edge_pixels_filter_the_samples_beyond_the_image(self):
+        refscenes = os.path.join(ARGS.shared, "refscenes")
+        with open(os.path.join(refscenes, "scenes", "quadrics.rib")) as f:
+            text = f.read()
+        # A zoomed view, so that surfaces cross every edge; a sinc 6 wide reaches 3 pixels beyond it.
+        self.assertIn("Format 320 240 1\n", text)
+        self.assertIn('PixelFilter "gaussian" 2 2\n', text)
+        text = text.replace('PixelFilter "gaussian" 2 2\n', 'PixelFilter "sinc" 6 6\n')
+        w, h, pixel, grow = 160, 120, 1.0 / 120, 8
+        def framed(width, height, x, y):
+            return text.replace("Format 320 240 1\n", f"Format {width} {height} 1\nScreenWindow {-x} {x} {-y} {y}\n")
+        work = tempfile.mkdtemp(prefix="edge_")
+        try:
+            cwd = os.path.join(work, "refscenes")
+            shutil.copytree(refscenes, cwd, ignore=shutil.ignore_patterns("ref"))
+            image, _ = render(framed(w, h, w / 2 * pixel, h / 2 * pixel), "image", cwd)
+            larger, _ = render(framed(w + 2 * grow, h + 2 * grow, (w / 2 + grow) * pixel, (h / 2 + grow) * pixel),
+                               "larger", cwd)
+        finally:
+            shutil.rmtree(work, ignore_errors=True)
+        self.assertEqual(image.shape[:2], (h, w))
+        middle = larger[grow:grow + h, grow:grow + w]
+        diff = np.abs(image - middle).max(axis=2)
+        border = np.zeros(diff.shape, bool)
+        border[:3, :] = border[-3:, :] = border[:, :3] = border[:, -3:] = True  # the filter's reach
+        close, edge = float(np.mean(diff <= ROUNDING)), float(np.mean(diff[border] <= ROUNDING))
+        print(f"\n  {close * 100:.3f} % of pixels within {ROUNDING} ({edge * 100:.3f} % of the 3-pixel border), "
+              f"worst {diff.max():.4f}")
+        self.assertGreater(float(image[border][:, 3].mean()), 0.3)  # surfaces do cross the edges
+        self.assertGreaterEqual(close, MOST_PIXELS)
+        # A sample that rounds to the other side of a triangle edge (the two clip spaces differ, as
+        # between buckets) moves every pixel the sinc reaches, up to 6x6 of them; the border's 1,644
+        # pixels allow a few such. Where the filter stopped at the edge, half the border differed.
+        self.assertGreaterEqual(edge, BORDER_PIXELS)
+        self.assertLessEqual(float(diff.max()), WORST)
 
 
 SHARING = """Option "searchpath" "string shader" ["{shaders}:&"]

@@ -6,7 +6,9 @@ scene's samples.
 
 The samples come from the same scene rendered at three times the size with
 one sample a pixel and a 1-pixel box (each pixel is then one sample, at the
-place of the 3x3-sample render's sample). The scene is flat colours on
+place of the 3x3-sample render's sample), its screen window grown by the
+widest filter's reach, since an edge pixel's filter reads the samples beyond
+the image too. The scene is flat colours on
 polygons (two triangles each, however large the image), shaded once a sample
 (ShadingRate 1/9), so both renders see the same samples; its edges do not
 pass through sample centres. Threshold: 1e-5 (colours are at most 1): float
@@ -39,7 +41,7 @@ PixelFilter "{filter}" {fw} {fh}
 Quantize "rgba" 0 0 0 0
 Display "out.exr" "exr" "rgba"
 Projection "orthographic"
-ScreenWindow -1.333333 1.333333 -1 1
+ScreenWindow {x0} {x1} {y0} {y1}
 WorldBegin
   Surface "constant"
   Color [0.1 0.2 0.3]
@@ -54,6 +56,8 @@ WorldEnd
 """
 
 W, H, S = 48, 36, 3
+SCREEN = (-4 / 3, 4 / 3, -1, 1)
+MARGIN = 12  # pixels: the reach of the widest filter below (gaussian 24)
 
 
 def sinc_pi(t):
@@ -124,16 +128,19 @@ def weight(name, x, y, w, h):
 
 
 def resolve(samples, name, fw, fh):
-    """Each pixel: the weighted mean of the samples in the image within the filter's support."""
+    """Each pixel: the weighted mean of the samples within the filter's support (MARGIN pixels beyond the image)."""
     out = np.zeros((H, W, samples.shape[2]))
-    centres = (np.arange(W * S) + 0.5) / S, (np.arange(H * S) + 0.5) / S
+    centres = (np.arange((W + 2 * MARGIN) * S) + 0.5) / S - MARGIN, (np.arange((H + 2 * MARGIN) * S) + 0.5) / S - MARGIN
+    reach = (int(math.ceil(fw / 2)) + 1) * S, (int(math.ceil(fh / 2)) + 1) * S  # samples beyond a pixel's own
     for py in range(H):
-        dy = centres[1] - (py + 0.5)
+        ys = slice(max(0, (py + MARGIN) * S - reach[1]), (py + MARGIN + 1) * S + reach[1])
+        dy = centres[1][ys] - (py + 0.5)
         for px in range(W):
-            dx = centres[0] - (px + 0.5)
-            wgt = weight(name, dx[None, :], dy[:, None], fw, fh)
+            xs = slice(max(0, (px + MARGIN) * S - reach[0]), (px + MARGIN + 1) * S + reach[0])
+            dx = centres[0][xs] - (px + 0.5)
+            wgt = weight(name, dx[None, :], dy[:, None], fw, fh)  # zero beyond the support
             total = wgt.sum()
-            out[py, px] = (wgt[:, :, None] * samples).sum(axis=(0, 1)) / total if total > 0 else 0
+            out[py, px] = (wgt[:, :, None] * samples[ys, xs]).sum(axis=(0, 1)) / total if total > 0 else 0
     return out
 
 
@@ -149,17 +156,21 @@ class PixelFilters(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.dir = tempfile.mkdtemp(prefix="filters_")
-        cls.samples = cls.render("samples", W * S, H * S, 1, 1.0, "box", 1, 1)[:, :, :4]
+        x0, x1, y0, y1 = SCREEN
+        grow = MARGIN * (x1 - x0) / W  # the same pixels on every side
+        cls.samples = cls.render("samples", (W + 2 * MARGIN) * S, (H + 2 * MARGIN) * S, 1, 1.0, "box", 1, 1,
+                                 (x0 - grow, x1 + grow, y0 - grow, y1 + grow))[:, :, :4]
 
     @classmethod
     def tearDownClass(cls):
         shutil.rmtree(cls.dir, ignore_errors=True)
 
     @classmethod
-    def render(cls, name, w, h, s, rate, filt, fw, fh):
+    def render(cls, name, w, h, s, rate, filt, fw, fh, screen=SCREEN):
         path = os.path.join(cls.dir, name + ".rib")
         with open(path, "w") as f:
-            f.write(SCENE.format(w=w, h=h, s=s, rate=rate, filter=filt, fw=fw, fh=fh))
+            f.write(SCENE.format(w=w, h=h, s=s, rate=rate, filter=filt, fw=fw, fh=fh, x0=screen[0], x1=screen[1],
+                                 y0=screen[2], y1=screen[3]))
         out = os.path.join(cls.dir, name + ".exr")
         env = dict(os.environ, SHADETREE_VALIDATE="1")
         r = subprocess.run([ARGS.slrender, path, "-o", out], cwd=cls.dir, env=env, capture_output=True, text=True,
@@ -169,7 +180,7 @@ class PixelFilters(unittest.TestCase):
         return imagecompare.load_rgba(out)
 
     def test_every_filter_matches_its_formula(self):
-        self.assertEqual(self.samples.shape, (H * S, W * S, 4))
+        self.assertEqual(self.samples.shape, ((H + 2 * MARGIN) * S, (W + 2 * MARGIN) * S, 4))
         self.assertGreater(len(np.unique(self.samples[:, :, 0])), 3)  # the polygons are there
         for name, fw, fh in FILTERS:
             with self.subTest(filter=name, width=fw, height=fh):
