@@ -10,6 +10,7 @@
 
 #include "compiler/backend/prelude.h"
 #include "compiler/basic/diagnostics.h"
+#include "compiler/builtin_id.h"
 #include "compiler/frontend/ast.h"
 
 namespace shadetree::sl {
@@ -65,7 +66,7 @@ struct ParamMember {
 // A message-passing or texture-information hook the stage must define, with
 // the GLSL type of its value: e.g. {"surface", "float"}.
 struct MessageHook {
-    std::string function;
+    BuiltinId function = BuiltinId::Count;  // surface, displacement, lightsource, ..., shadername, textureinfo
     std::string glslType;
     bool operator<(const MessageHook& o) const {
         return function != o.function ? function < o.function : glslType < o.glslType;

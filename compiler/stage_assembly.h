@@ -23,6 +23,8 @@ std::string header(bool derivatives);
 // declarations, then the modules' code.
 std::string preludeAndModules(const std::vector<const EmittedShader*>& modules);
 std::string messageHookSignature(const MessageHook& h);
+// Its definition where nothing answers it: 0 (shadername: the empty string).
+std::string messageHookDefault(const MessageHook& h);
 std::vector<MessageHook> messageHooks(const std::vector<const EmittedShader*>& modules);
 // The std140 block of a module's uniform parameters at set 1, binding 0.
 // With `nested`, that module's uniform parameters follow as a struct member

@@ -168,7 +168,7 @@ private:
     static void note(std::vector<std::string>& list, const std::string& item) {
         if (std::find(list.begin(), list.end(), item) == list.end()) list.push_back(item);
     }
-    void useHook(const std::string& function, const std::string& type) {
+    void useHook(BuiltinId function, const std::string& type) {
         MessageHook h{function, type};
         if (std::find(out_.messageHooks.begin(), out_.messageHooks.end(), h) == out_.messageHooks.end())
             out_.messageHooks.push_back(h);
@@ -1049,7 +1049,7 @@ std::string Emitter::emitMessage(const CallExpr& e) {
         diags_.warning(e.loc, "'" + fn + "' into an array is not supported; it returns 0");
         return "0.0";
     }
-    useHook(fn, type);
+    useHook(e.builtin->function->id, type);
     std::string args;
     for (size_t i = 0; i + 1 < e.args.size(); ++i) args += val(*e.args[i]) + ", ";
     return "rsl_" + fn + "(" + args + lvalue(value) + ")";
@@ -1075,7 +1075,7 @@ std::string Emitter::emitBuiltinPlain(const CallExpr& e) {
     if (fn.family == BuiltinFamily::Message) {
         if (fn.id == BuiltinId::shadername) {
             if (e.args.empty()) return std::to_string(stringId(shader_.name));
-            useHook("shadername", "int");
+            useHook(BuiltinId::shadername, "int");
             return "rsl_shadername(" + val(*e.args[0]) + ")";
         }
         if (fn.id == BuiltinId::lightsource) out_.usesLights = true;

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "compiler/stage_assembly.h"
+#include "compiler/frontend/builtins.h"
 #include "compiler/frontend/globals.h"
 #include "compiler/glsl_abi.h"
 
@@ -82,9 +83,13 @@ std::string header(bool derivatives) {
 }
 
 std::string messageHookSignature(const MessageHook& h) {
-    if (h.function == "shadername") return "int rsl_shadername(int type)";
-    if (h.function == "textureinfo") return "float rsl_textureinfo(int name, int dataname, inout " + h.glslType + " v)";
-    return "float rsl_" + h.function + "(int name, inout " + h.glslType + " v)";
+    if (h.function == BuiltinId::shadername) return "int rsl_shadername(int type)";
+    if (h.function == BuiltinId::textureinfo) return "float rsl_textureinfo(int name, int dataname, inout " + h.glslType + " v)";
+    return "float rsl_" + builtinTable().get(h.function).name + "(int name, inout " + h.glslType + " v)";
+}
+
+std::string messageHookDefault(const MessageHook& h) {
+    return messageHookSignature(h) + (h.function == BuiltinId::shadername ? " { return rsl_str_empty; }\n" : " { return 0.0; }\n");
 }
 
 std::vector<MessageHook> messageHooks(const std::vector<const EmittedShader*>& modules) {
@@ -118,8 +123,7 @@ std::string preludeAndModule(const EmittedShader& m) { return preludeAndModules(
 std::string harnessHooks(const EmittedShader& m) {
     std::string s = "#line 1 \"<harness>\"\n";
     s += standaloneHookDefinitions(hasPrelude(m, BuiltinFamily::Texture));
-    for (const MessageHook& h : m.messageHooks)
-        s += messageHookSignature(h) + (h.function == "shadername" ? " { return rsl_str_empty; }\n" : " { return 0.0; }\n");
+    for (const MessageHook& h : m.messageHooks) s += messageHookDefault(h);
     return s;
 }
 

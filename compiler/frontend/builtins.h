@@ -11,17 +11,9 @@
 #include <vector>
 
 #include "compiler/basic/types.h"
+#include "compiler/builtin_id.h"
 
 namespace shadetree::sl {
-
-// A built-in function's id, one per entry of the table (builtin_ids.def): the passes
-// that treat a function apart switch on it, not on its name.
-enum class BuiltinId : uint16_t {
-#define SL_BUILTIN(name) name,
-#include "compiler/frontend/builtin_ids.def"
-#undef SL_BUILTIN
-    Count
-};
 
 // The colour spaces of colour casts and ctransform (RISpec 3.2, section 15.3), by name: the one
 // list the checker, bind-time evaluation and the GLSL string ids take them from.

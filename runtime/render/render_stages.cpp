@@ -292,12 +292,11 @@ float rsl_lightNonDiffuse(int light) { return 0.0; }
 float rsl_lightNonSpecular(int light) { return 0.0; }
 )";
 
-std::string messageDefaults(const std::vector<MessageHook>& hooks, const std::string& skip) {
+// The hooks' defaults, but for those of `answered` (the stage defines them itself).
+std::string messageDefaults(const std::vector<MessageHook>& hooks, sl::BuiltinId answered = sl::BuiltinId::Count) {
     std::string s;
-    for (const MessageHook& h : hooks) {
-        if (h.function == skip) continue;
-        s += messageHookSignature(h) + (h.function == "shadername" ? " { return rsl_str_empty; }\n" : " { return 0.0; }\n");
-    }
+    for (const MessageHook& h : hooks)
+        if (h.function != answered) s += messageHookDefault(h);
     return s;
 }
 
@@ -311,7 +310,7 @@ std::string modulesWithoutLights(const std::vector<const EmittedShader*>& module
     s += kNoLights;
     if (std::any_of(modules.begin(), modules.end(), [](const EmittedShader* m) { return hasPrelude(*m, BuiltinFamily::Texture); }))
         s += textureHooks(textureCount);
-    s += messageDefaults(messageHooks(modules), "");
+    s += messageDefaults(messageHooks(modules));
     return s;
 }
 
@@ -793,7 +792,7 @@ std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& 
         s += textureHooks(resources.textureCount);
     // lightsource("name", v): the current light's output parameter of that name and type.
     for (const MessageHook& h : hooks) {
-        if (h.function != "lightsource") continue;
+        if (h.function != sl::BuiltinId::lightsource) continue;
         s += messageHookSignature(h) + "\n{\n    if (rsl_currentLight < 0) return 0.0;\n"
              "    int module = rsl_lightKind(rsl_currentLight) & " + std::to_string(kLightModuleBits) + ";\n";
         for (size_t k = 0; k < lights.size(); ++k)
@@ -806,7 +805,7 @@ std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& 
             }
         s += "    return 0.0;\n}\n";
     }
-    s += messageDefaults(hooks, "lightsource");
+    s += messageDefaults(hooks, sl::BuiltinId::lightsource);
     s += uniformBlock(m);
     s += "void main()\n{\n    int i = int(gl_GlobalInvocationID.x);\n    if (i >= rsl_push.count) return;\n";
     s += "    int pixel = int(texelFetch(rsl_listTexels, rsl_push.listOffset + i).x);\n";
