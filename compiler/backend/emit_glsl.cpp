@@ -1344,8 +1344,8 @@ void Emitter::emitShaderFunction() {
         if (bit < 32) {
             lineDirective(p.init->loc);
             const std::string param = symbolName(p.symbol.get()), value = val(*p.init);
-            line("if ((" + pfx_ + "rsl_defaults & " + std::to_string(1u << bit) + "u) != 0u) " + param + " = " +
-                 value + ";");
+            line("if ((" + pfx_ + "rsl_defaults & " + pfx_ + "RSL_DEFAULTS_USED & " + std::to_string(1u << bit) + "u) != 0u) " +
+                 param + " = " + value + ";");
             defaultBits_[p.symbol->name] = bit;
             ++bit;
         }
@@ -1407,6 +1407,10 @@ void Emitter::emitShaderFunction() {
     code += helperCode_;
     for (const std::string& p : prototypes_) code += p + "\n";
     for (const std::string& f : functionBodies_) code += f;
+    // The bits some instance of the stage may set; a stage that knows them defines the macro
+    // first, and the other defaults' code folds away (llvmpipe runs a branch no lane takes).
+    if (!defaultBits_.empty())
+        code += "#ifndef " + pfx_ + "RSL_DEFAULTS_USED\n#define " + pfx_ + "RSL_DEFAULTS_USED 0xffffffffu\n#endif\n";
     code += "void " + pfx_ + "body()\n{\n" + defaultsText + bodyText + "}\n";
     code += "#line 1 \"<shade function>\"\n";
     code += "void " + pfx_ + "shade(inout " + pfx_ + "Globals g, inout " + pfx_ + "Params p)\n{\n";

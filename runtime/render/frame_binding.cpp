@@ -319,6 +319,7 @@ BoundModule FrameRenderer::bindModule(const CompiledShader& shader, const sl::Em
     BoundModule m;
     m.strings = sl::StringTable(module.strings);
     BoundParams b = bindParams(shader, module, &instance, worldToCamera, m.strings, result.warnings);
+    defaultsUsed[module.prefix] |= b.defaultsMask;
     std::map<int, std::pair<std::string, std::string>> textureIds;
     std::set<int> shadowIds;
     textureNames(shader, module, &instance, b, m.strings, textureIds, shadowIds);
@@ -335,6 +336,7 @@ void FrameRenderer::bindLights() {
         const scene::Light& l = frame.lights[i];
         LightProgram& lp = lightPrograms[lightProgramOf[i]];
         BoundParams b = bindParams(*lp.shader, lp.module, &l.shader, worldToCamera, lp.strings, result.warnings);
+        defaultsUsed[lp.module.prefix] |= b.defaultsMask;
         textureNames(*lp.shader, lp.module, &l.shader, b, lp.strings, lp.textureIds, lp.shadowIds);
         const RecordLayout packed = packedParamLayout(lp.module);
         const int base = int(lightParams.size());
@@ -382,6 +384,7 @@ void FrameRenderer::bindSurfaces() {
         inst.strings = sl::StringTable(p.lighting.strings);
         BoundParams b = bindParams(*p.shader, p.lighting, inst.instance, worldToCamera, inst.strings, result.warnings,
                                    inst.overrides, inst.overridesToCamera);
+        defaultsUsed[p.lighting.prefix] |= b.defaultsMask;  // the G-buffer module's prefix and bits are the same
         std::map<int, std::pair<std::string, std::string>> textureIds;
         std::set<int> shadowIds;
         textureNames(*p.shader, p.lighting, inst.instance, b, inst.strings, textureIds, shadowIds);
@@ -462,6 +465,12 @@ void FrameRenderer::bindShadowsAndObjects() {
         tables.resize(size_t(objectLightBase));
         objectLightBase = -1;
     }
+
+    // The ambient lights, so that ambient() visits only them.
+    ambientLightBase = int(tables.size());
+    for (size_t li = 0; li < frame.lights.size(); ++li)
+        if (!lightPrograms[lightProgramOf[li]].module.hasIlluminate) tables.push_back(int(li));
+    ambientLightCount = int(tables.size()) - ambientLightBase;
 
     // Each object's atmosphere instance (-1: none).
     objectAtmosphereBase = int(tables.size());

@@ -519,6 +519,8 @@ void FrameRenderer::dispatchLighting(VkCommandBuffer cmd, int k, int first, int 
     lp.stringTableBase = inst.tableBase;
     lp.stringCount = int(inst.strings.size());
     lp.objectLightBase = objectLightBase;
+    lp.ambientLightBase = ambientLightBase;
+    lp.ambientLightCount = ambientLightCount;
     for (size_t m = 0; m < lightPrograms.size(); ++m) lp.lightModuleBase[m] = lightPrograms[m].tableBase;
     vkCmdPushConstants(cmd, p.lightingPipeline->layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof lp, &lp);
     vkCmdDispatch(cmd, uint32_t((count + 63) / 64), 1, 1);

@@ -389,7 +389,8 @@ private:
     std::set<std::string> shadowStats;
     std::vector<float> lightRecords, lightParams;
     std::vector<std::string> lightCategories;
-    int textureCount = 0, objectLightBase = 0, objectAtmosphereBase = 0;
+    int textureCount = 0, objectLightBase = 0, objectAtmosphereBase = 0, ambientLightBase = 0, ambientLightCount = 0;
+    std::map<std::string, uint32_t> defaultsUsed;  // per module prefix: the rsl_defaults bits its instances set
     ViewedBuffers viewed;  // what the stages read through the uniform views (buffersInViews, once bound)
 
     // Geometry and buckets.

@@ -300,11 +300,22 @@ std::string messageDefaults(const std::vector<MessageHook>& hooks, sl::BuiltinId
     return s;
 }
 
+// The rsl_defaults bits the instances of each module set (StageResources::defaultsUsed), as the
+// macro its code reads, ahead of the modules.
+std::string defaultsUsedMacros(const std::vector<const EmittedShader*>& modules, const StageResources& resources) {
+    std::string s;
+    for (const EmittedShader* m : modules)
+        if (auto it = resources.defaultsUsed.find(m->prefix); it != resources.defaultsUsed.end())
+            s += "#define " + m->prefix + "RSL_DEFAULTS_USED " + std::to_string(it->second) + "u\n";
+    return s;
+}
+
 // The modules of a stage that runs no lights (the G-buffer, tessellation and
 // screen passes), with the prelude they call and the scene's spaces,
 // textures and message hooks.
-std::string modulesWithoutLights(const std::vector<const EmittedShader*>& modules, int textureCount) {
-    std::string s = preludeAndModules(modules);
+std::string modulesWithoutLights(const std::vector<const EmittedShader*>& modules, const StageResources& resources) {
+    const int textureCount = resources.textureCount;
+    std::string s = defaultsUsedMacros(modules, resources) + preludeAndModules(modules);
     s += "#line 1 \"<renderer>\"\n";
     s += kSceneSpaceHooks;
     s += kNoLights;
@@ -545,7 +556,7 @@ std::string rendererTessEvaluationStage(const EmittedShader& displacement, const
     s += gbufferPushBlock();
     s += "layout(location = 0) in vec4 rsl_in[][" + n + "];\n";
     s += "layout(location = 0) out vec4 rsl_attrOut[" + n + "];\n";
-    s += modulesWithoutLights({&displacement}, resources.textureCount);
+    s += modulesWithoutLights({&displacement}, resources);
     s += uniformBlock(surface, &displacement);
     s += "void main()\n{\n    vec3 b = gl_TessCoord;\n    vec4 rsl_attr[" + n + "];\n";
     s += "    for (int i = 0; i < " + n + "; ++i)\n    {\n"
@@ -578,7 +589,7 @@ std::string rendererGBufferStage(const EmittedShader& m, const MaterialLayout& m
     s += "layout(location = 0) in vec4 rsl_attr[" + std::to_string(attributeVectors(material.vertex.stride)) + "];\n";
     s += modulesWithoutLights(displacement ? std::vector<const EmittedShader*>{displacement, &m}
                                            : std::vector<const EmittedShader*>{&m},
-                              resources.textureCount);
+                              resources);
     s += uniformBlock(m, displacement);
     s += "void main()\n{\n";
     s += kOneSidedTest;
@@ -763,7 +774,7 @@ std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& 
     s += sceneBuffers(resources.viewed);
     s += lightBuffers(resources.viewed);
     s += pushConstantBlockGlsl(kLightingPushMembers);
-    s += preludeAndModules(modules);
+    s += defaultsUsedMacros(modules, resources) + preludeAndModules(modules);
     s += "#line 1 \"<renderer>\"\n";
     // A running light's shader matrix is read from its record only where a transform asks for it
     // (rsl_shaderMatrix = -1 - light): most lights never do, and each read per light costs.
@@ -783,11 +794,12 @@ std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& 
     s += runLight("rsl_runAmbientLight", lights, false, resources);
     std::vector<MessageHook> hooks = messageHooks(modules);
     s += evalLight();
+    // ambient(): the ambient lights only, from their list (walking every light for them cost
+    // manylights' lighting pass a fifth of its time).
     s += "vec3 rsl_ambientLight(vec3 Ps, vec3 Ns)\n{\n    vec3 sum = vec3(0.0);\n"
-         "    for (int i = 0; i < rsl_push.lightCount; ++i)\n    {\n"
-         "        int kind = rsl_lightKind(i);\n"
-         "        if ((kind & " + std::to_string(kLightAmbientBit) + ") == 0) continue;\n        vec3 L, Cl, Ol;\n"
-         "        if (rsl_runAmbientLight(i, kind, Ps, Ns, L, Cl, Ol)) sum += Cl;\n    }\n    return sum;\n}\n";
+         "    for (int k = 0; k < rsl_push.ambientLightCount; ++k)\n    {\n"
+         "        int i = rsl_table(rsl_push.ambientLightBase + k);\n        vec3 L, Cl, Ol;\n"
+         "        if (rsl_runAmbientLight(i, rsl_lightKind(i), Ps, Ns, L, Cl, Ol)) sum += Cl;\n    }\n    return sum;\n}\n";
     if (std::any_of(modules.begin(), modules.end(), [](const EmittedShader* x) { return hasPrelude(*x, BuiltinFamily::Texture); }))
         s += textureHooks(resources.textureCount);
     // lightsource("name", v): the current light's output parameter of that name and type.
@@ -853,7 +865,7 @@ namespace {
 // The declarations every screen pass shares: the scene buffers and spaces,
 // the module's hooks with no lights, its uniform block.
 std::string screenPassCommon(const EmittedShader& m, const StageResources& resources) {
-    return sceneBuffers(resources.viewed) + modulesWithoutLights({&m}, resources.textureCount) + uniformBlock(m);
+    return sceneBuffers(resources.viewed) + modulesWithoutLights({&m}, resources) + uniformBlock(m);
 }
 
 std::string setGlobals(const EmittedShader& m, const std::vector<std::pair<std::string, std::string>>& values) {

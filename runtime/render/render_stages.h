@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -82,6 +83,9 @@ struct StageResources {
     // An arbitrary output variable (renderer.h): the lighting pass writes it, times Oi, where
     // it writes the colour. Empty: the colour.
     std::string outputVariable;
+    // Per module prefix: the rsl_defaults bits its instances set; the code of the other computed
+    // defaults is left out of the stage. A module not named here keeps all of it.
+    std::map<std::string, uint32_t> defaultsUsed;
 };
 
 // The vertex stage of the depth pre-pass and the G-buffer pass for meshes

@@ -252,6 +252,8 @@ struct LightingPush {
     int stringCount;      // strings in the material's table (the row length)
     int objectLightBase;  // rows of lightCount ints per object: 1 where the light is on for it (Illuminate);
                           // -1 where every light is on for every object (no rows, nothing to read)
+    int ambientLightBase;   // in the tables buffer: the ambient lights' indices, in order (ambient() runs only them)
+    int ambientLightCount;
     int lightModuleBase[kMaxLightModules];  // per light module: its space row in the tables buffer
 };
 inline constexpr PushMember kLightingPushMembers[] = {
@@ -262,6 +264,8 @@ inline constexpr PushMember kLightingPushMembers[] = {
     {"int", "stringTableBase", 0, offsetof(LightingPush, stringTableBase)},
     {"int", "stringCount", 0, offsetof(LightingPush, stringCount)},
     {"int", "objectLightBase", 0, offsetof(LightingPush, objectLightBase)},
+    {"int", "ambientLightBase", 0, offsetof(LightingPush, ambientLightBase)},
+    {"int", "ambientLightCount", 0, offsetof(LightingPush, ambientLightCount)},
     {"int", "lightModuleBase", kMaxLightModules, offsetof(LightingPush, lightModuleBase)},
 };
 static_assert(pushMembersMatch(kLightingPushMembers, sizeof(LightingPush)), "LightingPush and kLightingPushMembers differ");

@@ -61,6 +61,33 @@ class Cli(unittest.TestCase):
         self.assertTrue(os.path.exists(os.path.join(self.dir, "out.exr")))
         self.assertEqual(self.leftovers(), [])
 
+    def test_computed_defaults_are_left_out_only_where_no_instance_asks_for_them(self):
+        # pointlight's "from" defaults to the shader space's origin, computed by the light's code when
+        # an instance does not give it. A stage whose instances all give it leaves that code out
+        # (llvmpipe would run it for every light, taken or not); one instance without it keeps it.
+        import flip_evaluator
+        given = '  LightSource "pointlight" {n} "intensity" [4] "from" [{x} 1 -2]\n'
+        translated = '  TransformBegin\n    Translate {x} 1 -2\n    LightSource "pointlight" {n} "intensity" [4]\n  TransformEnd\n'
+        def scene(second):
+            return SCENE.format(surface="matte").replace(
+                '  LightSource "distantlight" 1\n', given.format(n=1, x=-2) + second.format(n=2, x=2))
+        images = {}
+        for name, second in [("both_given", given), ("one_default", translated)]:
+            stages = os.path.join(self.dir, name + "_stages")
+            os.makedirs(stages)
+            self.write(name + ".rib", scene(second))
+            env = dict(os.environ, SHADETREE_VALIDATE="1", SHADETREE_DUMP_STAGES=stages)
+            r = subprocess.run([ARGS.slrender, name + ".rib", "-o", name + ".exr"], cwd=self.dir, env=env,
+                               capture_output=True, text=True, timeout=300)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(os.path.join(stages, "lighting_stage_of__matte_.comp.glsl")) as f:
+                lighting = f.read()
+            self.assertIn("#define L0_RSL_DEFAULTS_USED " + ("0u" if name == "both_given" else "1u"), lighting)
+            images[name] = flip_evaluator.load(os.path.join(self.dir, name + ".exr"))
+        diff = float(abs(images["both_given"] - images["one_default"]).max())
+        self.assertLess(diff, 1e-5)  # the translated light's computed "from" is where the given one is
+        self.assertGreater(float(images["one_default"][:, :, :3].max()), 0.2)  # lit
+
     def test_a_surface_that_never_sets_oi_is_opaque(self):
         # Aqsis starts a shading point with Ci black and Oi opaque; a shader that only sets Ci
         # (a tenth of classic surface shaders) renders opaque, in its colour. One that sets Oi 0.5
