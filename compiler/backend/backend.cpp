@@ -1,6 +1,9 @@
 #include "compiler/backend.h"
 
+#include <algorithm>
+#include <atomic>
 #include <stdexcept>
+#include <thread>
 
 #include "compiler/backend/reflect.h"
 
@@ -22,6 +25,38 @@ void reportInternal(Diagnostics& diags, const SourceManager& sources, const std:
     if (!loc.valid() && !m.file.empty())
         d.notes.push_back({SourceLoc{}, "in generated code: " + m.file + " line " + std::to_string(m.line)});
     d.notes.push_back({SourceLoc{}, "this is a bug in sl2glsl, not in the shader"});
+}
+
+// Every stage's GLSL to SPIR-V, the stages on every core (glslang compiles on several threads
+// once its built-in tables are built); internal errors reported in stage order.
+void compileStagesToSpirv(BackEndResult& result, const BackEndOptions& options, Diagnostics& diags,
+                          const SourceManager& sources) {
+    std::vector<std::pair<const ShaderOutput*, StageOutput*>> stages;
+    for (ShaderOutput& shader : result.shaders)
+        for (StageOutput& so : shader.stages) stages.push_back({&shader, &so});
+    std::vector<SpirvResult> compiled(stages.size());
+    SpirvOptions spirvOptions;
+    spirvOptions.optimize = options.optimize;
+    std::atomic<size_t> next{0};
+    auto work = [&] {
+        for (size_t k; (k = next++) < stages.size();)
+            compiled[k] = compileGlslToSpirv(stages[k].second->glsl, stages[k].second->stage, spirvOptions);
+    };
+    std::vector<std::thread> helpers;
+    const size_t threads = std::min<size_t>(std::max(1u, std::thread::hardware_concurrency()), stages.size());
+    for (size_t t = 1; t < threads; ++t) helpers.emplace_back(work);
+    work();
+    for (std::thread& t : helpers) t.join();
+    for (size_t k = 0; k < stages.size(); ++k) {
+        SpirvResult& r = compiled[k];
+        if (r.ok) {
+            stages[k].second->spirv = std::move(r.words);
+            continue;
+        }
+        result.ok = false;
+        result.internalError = true;
+        reportInternalErrors(diags, sources, stages[k].first->shader->name, stages[k].second->fileName, r.messages, r.log);
+    }
 }
 
 }  // namespace
@@ -60,22 +95,11 @@ BackEndResult compileBackEnd(FrontEndResult& fe, const BackEndOptions& options) 
             so.stage = st.stage;
             so.role = st.role;
             so.glsl = st.glsl;
-            if (options.spirv) {
-                SpirvOptions so2;
-                so2.optimize = options.optimize;
-                SpirvResult r = compileGlslToSpirv(so.glsl, so.stage, so2);
-                if (!r.ok) {
-                    result.ok = false;
-                    result.internalError = true;
-                    reportInternalErrors(diags, *fe.sources, shader->name, so.fileName, r.messages, r.log);
-                } else {
-                    so.spirv = std::move(r.words);
-                }
-            }
             out.stages.push_back(std::move(so));
         }
         result.shaders.push_back(std::move(out));
     }
+    if (options.spirv) compileStagesToSpirv(result, options, diags, *fe.sources);
     // An error the emitter reported (or one of its warnings under -Werror)
     // fails the compile as an internal one does.
     if (diags.errorCount() > frontEndErrors) result.ok = false;

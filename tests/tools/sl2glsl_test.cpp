@@ -236,3 +236,38 @@ TEST_F(Sl2glslTest, WritesEveryStageAndOnRequestSpirvAndDot) {
 }
 
 }  // namespace
+
+// Several sources in one command (a build's way to share glslang's start-up): each is compiled
+// and written on its own, one that fails writes nothing and does not stop the others, and the
+// exit status is the worst of them.
+TEST_F(Sl2glslTest, SeveralSourcesAreEachCompiledOnTheirOwn) {
+    const std::string good = write("simple.sl", kPlastic);
+    const std::string bad = write("bad.sl", "surface bad()\n{\n    Ci = nothere;\n}\n");
+    const std::string other = write("other.sl", "surface other() { Ci = Cs; }\n");
+    const fs::path out = dir_ / "out";
+    Result r = sl2glsl("--spirv -o '" + out.string() + "' '" + good + "' '" + bad + "' '" + other + "'");
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find(bad + ":3:10: error: use of undeclared identifier 'nothere'"), std::string::npos) << r.output;
+    for (const char* f : {"simple.frag.glsl", "simple.frag.spv", "simple.comp.spv", "other.frag.spv", "other.comp.spv"})
+        EXPECT_TRUE(fs::exists(out / f)) << f;
+    for (const auto& e : fs::directory_iterator(out))
+        EXPECT_EQ(e.path().filename().string().rfind("bad.", 0), std::string::npos) << e.path();
+}
+
+TEST_F(Sl2glslTest, TwoSourcesOfOneShaderNameDoNotOverwriteEachOther) {
+    const std::string first = write("simple.sl", kPlastic);
+    const std::string second = write("again.sl", "surface simple() { Ci = color(1, 0, 0); }\n");
+    const fs::path out = dir_ / "out";
+    Result r = sl2glsl("-o '" + out.string() + "' '" + first + "' '" + second + "'");
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find(second + ": its output"), std::string::npos) << r.output;
+    std::ifstream in(out / "simple.frag.glsl");
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("tint"), std::string::npos);  // the first source's shader
+}
+
+TEST_F(Sl2glslTest, StandardInputIsReadOnce) {
+    Result r = sl2glsl("--check - -");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.output.find("standard input ('-') can be read once"), std::string::npos) << r.output;
+}
