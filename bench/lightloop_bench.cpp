@@ -401,8 +401,9 @@ bool parseArgs(int argc, char** argv, Setup& s) {
         else if (a == "--height") s.height = std::atoi(v);
         else if (a == "--samples") s.samples = std::atoi(v);
         else if (a == "--runs") s.runs = std::atoi(v);
-        else if (a == "--slrender") s.slrender = v;
-        else if (a == "--refscenes") s.refscenes = v;
+        // Absolute: slrender runs in the RIB's folder.
+        else if (a == "--slrender") s.slrender = fs::absolute(v).string();
+        else if (a == "--refscenes") s.refscenes = fs::absolute(v).string();
         else return false;
     }
     return s.lights >= 1 && s.lights <= 4096 && s.width >= 1 && s.height >= 1 && s.samples >= 1 && s.samples <= 16 &&
