@@ -69,6 +69,8 @@ struct OptState {
     scene::Camera camera;
     scene::Options options;
     std::vector<scene::Display> displays;
+    // DisplayChannel: a channel's name -> the value a display of it writes ("type variable").
+    std::map<std::string, std::string> displayChannels;
     std::shared_ptr<const scene::ShaderInstance> imager;
     std::vector<std::pair<std::string, Matrix>> preWorldSystems;  // CoordinateSystem before WorldBegin: space to camera
     std::vector<std::string> archivePath;
@@ -182,6 +184,7 @@ public:
     bool textureRequest(const Request& q);
     bool geometryRequest(const Request& q);
     void readArchive(const Request& q);
+    void displayChannel(const Request& q, const std::string& spec, const std::vector<scene::Value>& params);
 
     // Geometry (rib_geometry.cpp).
     void addPrimitive(scene::Primitive&& p);

@@ -161,6 +161,29 @@ void Reader::dispatch(const Request& q) {
     warn(q.origin, "unknown request '" + n + "': ignored with its arguments");
 }
 
+// DisplayChannel "type name" [params]: a channel a Display's mode may name (PRMan's request). Its
+// value is the variable of its name, or its "source"; the parameters that would give it a filter,
+// quantization or exclusivity of its own are not applied, and say so.
+void Reader::displayChannel(const Request& q, const std::string& spec, const std::vector<Value>& params) {
+    const size_t space = spec.find_last_of(' ');
+    Decl d;
+    if (space == std::string::npos || !parseTypeSpec(spec.substr(0, space), d))
+        fail(q.origin, "DisplayChannel: \"" + spec + "\" is no \"type name\" (such as \"color diffuse\")");
+    const std::string name = spec.substr(space + 1);
+    std::string value = spec;
+    for (const Value& p : params) {
+        if (p.name == "source" && p.type == ValueType::String && p.strings.size() == 1) {
+            const std::string& source = p.strings[0];
+            value = spec.substr(0, space) + " " + source.substr(source.find_last_of(' ') + 1);
+        } else {
+            warn(p.origin, "DisplayChannel \"" + name + "\": \"" + p.name +
+                               "\" is not applied (a channel's own filter, quantization and exclusivity are not done): "
+                               "it is filtered with the frame's PixelFilter and written as a float value");
+        }
+    }
+    opt_.displayChannels[name] = value;
+}
+
 // ---------------------------------------------------------------- blocks
 
 bool Reader::blockRequest(const Request& q) {
@@ -371,10 +394,16 @@ bool Reader::optionRequest(const Request& q) {
         d.type = a.string("the type");
         d.mode = a.string("the mode");
         d.params = a.params(ParamUse::Lenient);
+        // A mode naming a DisplayChannel writes what the channel declares.
+        if (auto it = opt_.displayChannels.find(d.mode); it != opt_.displayChannels.end()) d.mode = it->second;
         bool add = !d.name.empty() && d.name[0] == '+';
         if (add) d.name.erase(0, 1);
         if (!add) opt_.displays.clear();
         opt_.displays.push_back(std::move(d));
+    } else if (n == "DisplayChannel") {
+        requireOptions("DisplayChannel");
+        const std::string spec = a.string("the channel");
+        displayChannel(q, spec, a.params(ParamUse::Lenient));
     } else if (n == "Imager") {
         requireOptions("Imager");
         auto s = std::make_shared<ShaderInstance>(makeShader(ShaderKind::Imager, a));

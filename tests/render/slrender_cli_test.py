@@ -391,6 +391,33 @@ WorldEnd
         self.assertEqual(typo, [0.0, 0.0, 0.0])
         self.assertEqual(len(self.pixels("n.exr")[0]), 3)  # R, G, B
 
+    def test_display_channels_name_what_a_display_writes(self):
+        # DisplayChannel (PRMan's request) declares a channel; a Display whose mode names it writes
+        # the channel's variable, or its "source". What would filter or quantize it apart says
+        # that it is not applied; a declaration without a type is a located error.
+        self.write("aovs.sl", "surface aovs(output varying color mask = 0)\n"
+                   "{\n    mask = color(s, t, 0.25);\n    Ci = Cs * 0.5;\n}\n")
+        channels = ('DisplayChannel "color m" "string source" ["color mask"]\n'
+                    'DisplayChannel "normal N" "string filter" ["box"]\n')
+        displays = ('Display "beauty.exr" "exr" "rgba"\nDisplay "+m.exr" "exr" "m"\n'
+                    'Display "+inline.exr" "exr" "color mask"\nDisplay "+n.exr" "exr" "N"\n')
+        scene = SCENE.replace('Display "out.exr" "exr" "rgba"\n', displays).format(surface="aovs")
+        self.write("channels.rib", 'Option "searchpath" "string shader" [".:&"]\n' + channels + scene)
+        r = self.run_slrender("channels.rib")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn('channels.rib:3: warning: DisplayChannel "N": "filter" is not applied', r.stderr)
+        self.assertNotIn("unknown request", r.stderr)
+        centre = 12 * 32 + 16
+        m, inline, n = (self.pixels(f)[centre] for f in ("m.exr", "inline.exr", "n.exr"))
+        self.assertEqual(m, inline)  # the channel's source, as an inline declaration writes it
+        self.assertAlmostEqual(m[2], 0.25, delta=1e-5)
+        self.assertLess(n[2], -0.98)  # N at the centre faces the eye
+        self.write("badchannel.rib", 'DisplayChannel "m"\n' + SCENE.format(surface="plastic"))
+        r = self.run_slrender("badchannel.rib", "-o", "bad.exr")
+        self.assertEqual(r.returncode, 1)
+        self.assertIn('badchannel.rib:1: error: DisplayChannel: "m" is no "type name"', r.stderr)
+        self.assertFalse(os.path.exists(os.path.join(self.dir, "bad.exr")))
+
     def test_malformed_rib_is_a_located_error_and_writes_nothing(self):
         self.write("bad.rib", SCENE.format(surface="plastic").replace("Sphere 1 -1 1 360", 'Sphere 1 -1 "one" 360'))
         r = self.run_slrender("bad.rib")
