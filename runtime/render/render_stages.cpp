@@ -9,14 +9,14 @@ namespace shadetree::render {
 using namespace sl;
 using namespace sl::stages;
 
-std::string pushConstantBlockGlsl(std::span<const PushMember> members) {
+std::string pushConstantBlockGlsl(std::span<const PushMember> members, std::string_view instance) {
     std::string s = "layout(push_constant) uniform RslPush\n{\n";
     for (const PushMember& m : members) {
         s += "    " + std::string(m.glslType) + " " + std::string(m.name);
         if (m.arrayLength > 0) s += "[" + std::to_string(m.arrayLength) + "]";
         s += ";\n";
     }
-    return s + "} rsl_push;\n";
+    return s + "} " + std::string(instance) + ";\n";
 }
 
 const RecordField* RecordLayout::find(const std::string& name) const {

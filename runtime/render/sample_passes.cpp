@@ -12,8 +12,6 @@ constexpr int kPixelGroup = 8;
 // Output pixels per invocation of the resolve's rows pass.
 constexpr int kResolveRun = 8;
 
-// The GLSL block below lists SamplePassPush's fields in order.
-static_assert(sizeof(SamplePassPush) == 25 * sizeof(int), "SamplePassPush and the passes' push block differ");
 
 // The bindings and push constants every pass declares (sample_passes.h).
 std::string header(int localX, int localY) {
@@ -42,15 +40,8 @@ std::string header(int localX, int localY) {
     buffer(kBindRowExtras, "vec2", "rowExtras");
     buffer(kBindPoints, "int", "points");
     for (int v = 0; v < kSampleTexelViewCount; ++v) s += texelViewGlsl(kSampleBindingCount + v, kSampleTexelViews[v]);
-    s += R"(layout(push_constant) uniform Push
-{
-    int width, height, originX, originY;
-    int stride, zOffset, materials, layer;
-    int samplesX, samplesY, reachX, reachY;
-    int pixelX0, pixelY0, pixelsWide, pixelsHigh;
-    int round, layered, depthOnly, listCount, pointBase;
-    int regionX0, regionY0, regionWidth, regionHeight;
-} push;
+    s += pushConstantBlockGlsl(kSamplePassPushMembers, "push");
+    s += R"(
 // A sample's object (-1: no surface), from the compact buffer the G-buffer
 // pass writes; an object has one material (shader instance) in a frame.
 int objectOf(int s) { return texelFetch(surfaceTexels, s).x; }

@@ -33,6 +33,7 @@
 // block (SamplePassPush), defined here once for the C++ and the GLSL.
 #pragma once
 
+#include <cstddef>
 #include <iterator>
 #include <string>
 
@@ -106,6 +107,35 @@ struct SamplePassPush {
     // opaque layer, in a peeled one where its transparent surfaces' bounds reach
     int regionX0, regionY0, regionWidth, regionHeight;
 };
+// Its GLSL block, written from this list (the passes name it `push`).
+inline constexpr PushMember kSamplePassPushMembers[] = {
+    {"int", "width", 0, offsetof(SamplePassPush, width)},
+    {"int", "height", 0, offsetof(SamplePassPush, height)},
+    {"int", "originX", 0, offsetof(SamplePassPush, originX)},
+    {"int", "originY", 0, offsetof(SamplePassPush, originY)},
+    {"int", "stride", 0, offsetof(SamplePassPush, stride)},
+    {"int", "zOffset", 0, offsetof(SamplePassPush, zOffset)},
+    {"int", "materials", 0, offsetof(SamplePassPush, materials)},
+    {"int", "layer", 0, offsetof(SamplePassPush, layer)},
+    {"int", "samplesX", 0, offsetof(SamplePassPush, samplesX)},
+    {"int", "samplesY", 0, offsetof(SamplePassPush, samplesY)},
+    {"int", "reachX", 0, offsetof(SamplePassPush, reachX)},
+    {"int", "reachY", 0, offsetof(SamplePassPush, reachY)},
+    {"int", "pixelX0", 0, offsetof(SamplePassPush, pixelX0)},
+    {"int", "pixelY0", 0, offsetof(SamplePassPush, pixelY0)},
+    {"int", "pixelsWide", 0, offsetof(SamplePassPush, pixelsWide)},
+    {"int", "pixelsHigh", 0, offsetof(SamplePassPush, pixelsHigh)},
+    {"int", "round", 0, offsetof(SamplePassPush, round)},
+    {"int", "layered", 0, offsetof(SamplePassPush, layered)},
+    {"int", "depthOnly", 0, offsetof(SamplePassPush, depthOnly)},
+    {"int", "listCount", 0, offsetof(SamplePassPush, listCount)},
+    {"int", "pointBase", 0, offsetof(SamplePassPush, pointBase)},
+    {"int", "regionX0", 0, offsetof(SamplePassPush, regionX0)},
+    {"int", "regionY0", 0, offsetof(SamplePassPush, regionY0)},
+    {"int", "regionWidth", 0, offsetof(SamplePassPush, regionWidth)},
+    {"int", "regionHeight", 0, offsetof(SamplePassPush, regionHeight)},
+};
+static_assert(pushMembersMatch(kSamplePassPushMembers, sizeof(SamplePassPush)), "SamplePassPush and kSamplePassPushMembers differ");
 
 // A cell refines when its representative's colour and a neighbouring cell's
 // differ by more than this (the largest channel of sqrt(c / (1 + c)): about

@@ -198,8 +198,8 @@ constexpr bool pushMembersMatch(std::span<const PushMember> members, size_t stru
     }
     return end == structSize;
 }
-// `layout(push_constant) uniform RslPush { ... } rsl_push;` with `members`.
-std::string pushConstantBlockGlsl(std::span<const PushMember> members);
+// `layout(push_constant) uniform RslPush { ... } rsl_push;` with `members` (`instance` names it).
+std::string pushConstantBlockGlsl(std::span<const PushMember> members, std::string_view instance = "rsl_push");
 
 // Push constants of the G-buffer pipeline (vertex and fragment stages).
 struct GBufferPush {

@@ -20,6 +20,7 @@
 #include "compiler/emit_glsl.h"
 #include "compiler/spirv.h"
 #include "runtime/render/render_stages.h"
+#include "runtime/render/sample_passes.h"
 
 namespace shadetree::render {
 namespace {
@@ -152,7 +153,13 @@ const Pass kAtmospherePass{"atmosphere", kAtmosphereBindings, kScreenBindingCoun
                            sizeof(VolumePush)};
 const Pass kImagerPass{"imager", kImagerBindings, kScreenBindingCount, kSceneViewCount, 0, {}, kImagerPushMembers,
                        sizeof(ImagerPush)};
-const Pass* const kPasses[] = {&kGBufferPass, &kLightingPass, &kAtmospherePass, &kImagerPass};
+constexpr int kSampleBindings[] = {kBindGBuffer, kBindColor,     kBindRepresentative, kBindCounts,   kBindLists,
+                                   kBindCells,   kBindAccum,     kBindOpaque,         kBindNearestZ, kBindWeights,
+                                   kBindPixels,  kBindPixelZ,    kBindShaded,         kBindRefine,   kBindSurface,
+                                   kBindRows,    kBindRowExtras, kBindPoints};
+const Pass kSamplePass{"sample",          kSampleBindings,       kSampleBindingCount, 0, kSampleTexelViewCount,
+                       kSampleTexelViews, kSamplePassPushMembers, sizeof(SamplePassPush)};
+const Pass* const kPasses[] = {&kGBufferPass, &kLightingPass, &kAtmospherePass, &kImagerPass, &kSamplePass};
 
 // The renderer fills an array of bindingCount buffers by the enum: each
 // binding is distinct and lies within it.
@@ -290,6 +297,13 @@ TEST_F(StageAbi, ScreenPassesAgreeWithTheContract) {
                                                   ShaderStage::Compute));
     expectAllBindings(kImagerPass, checkStage(kImagerPass, "imager", rendererImagerStage(background, {kTextures}),
                                               ShaderStage::Compute));
+}
+
+// Every sample pass (elect ... resolve) declares the bindings of SampleBinding and the push block of
+// SamplePassPush, member for member. (They share one header of every buffer and view, so the
+// pass-by-pass union the other passes are held to does not apply.)
+TEST(StageAbiSamplePasses, AgreeWithTheContract) {
+    for (SamplePass pass : kSamplePasses) checkStage(kSamplePass, samplePassName(pass), samplePassGlsl(pass), ShaderStage::Compute);
 }
 
 // The reader above finds what it should: a hand-written module with known
