@@ -300,7 +300,6 @@ bool FrameRenderer::createDescriptorSets() {
         gbufferSet[k] = fo.sets.size() - 1;
     }
     const vk::Buffer* sampleBindings[kSampleBindingCount];
-    sampleBindings[kBindGBuffer] = buf.gbuffer;
     sampleBindings[kBindColor] = buf.color;
     sampleBindings[kBindRepresentative] = buf.representative;
     sampleBindings[kBindCounts] = buf.counts;
@@ -533,9 +532,6 @@ bool FrameRenderer::renderBuckets() {
     push.height = plan.height;
     sp.width = plan.width;
     sp.height = plan.height;
-    sp.stride = gbLayout.stride();
-    const sl::RecordField* pField = gbLayout.common.find("P");
-    sp.zOffset = pField ? pField->offset + 2 : -1;
     sp.materials = int(instances.size());
     sp.samplesX = sx;
     sp.samplesY = sy;

@@ -21,7 +21,6 @@ std::string header(int localX, int localY) {
         s += "layout(std430, set = 0, binding = " + std::to_string(int(b)) + ") buffer B" + name + " { " + type + " " +
              name + "[]; };\n";
     };
-    buffer(kBindGBuffer, "float", "gbuffer");
     buffer(kBindColor, "vec4", "color");
     buffer(kBindRepresentative, "int", "representative");
     buffer(kBindCounts, "int", "counts");

@@ -42,39 +42,38 @@
 namespace shadetree::render {
 
 enum SampleBinding : int {
-    kBindGBuffer = 0,    // float records, the G-buffer's stride per sample
-    kBindColor = 1,      // vec4 per sample: the lit colour (premultiplied Ci, alpha)
+    kBindColor = 0,      // vec4 per sample: the lit colour (premultiplied Ci, alpha)
     // int per sample: the sample whose shading it takes, -1 where no surface; after the refine pass,
     // -2 - s in refined cells (s the quarter's representative)
-    kBindRepresentative = 2,
+    kBindRepresentative = 1,
     // ints, per round (of 3 * materials): per material its count, then its cursor, then its list
     // offset; then, after both rounds, the cursor of kBindPoints
-    kBindCounts = 3,
-    kBindLists = 4,      // uint: the samples each material's lighting pass shades
-    kBindCells = 5,      // ivec4 per object: shading cell width, height (samples), smooth, its material
-    kBindAccum = 6,      // vec4 per sample: the transparent layers composited so far
-    kBindOpaque = 7,     // vec4 per sample: the opaque layer
-    kBindNearestZ = 8,   // float per sample: the nearest surface's camera-space z
-    kBindWeights = 9,    // float: the pixel filter table (pixel_filter.h), then its across and down factors
-    kBindPixels = 10,    // vec4 per output pixel of the bucket
-    kBindPixelZ = 11,    // float per output pixel of the bucket
-    kBindShaded = 12,    // vec4 per sample: every sample's colour after the spread
-    kBindRefine = 13,    // int per sample: 1 at a representative whose cell refines; 2 at a sample the refinement shades
-    kBindSurface = 14,   // ivec2 per sample: its object (-1 where no surface) and the bits of its camera-space
+    kBindCounts = 2,
+    kBindLists = 3,      // uint: the samples each material's lighting pass shades
+    kBindCells = 4,      // ivec4 per object: shading cell width, height (samples), smooth, its material
+    kBindAccum = 5,      // vec4 per sample: the transparent layers composited so far
+    kBindOpaque = 6,     // vec4 per sample: the opaque layer
+    kBindNearestZ = 7,   // float per sample: the nearest surface's camera-space z
+    kBindWeights = 8,    // float: the pixel filter table (pixel_filter.h), then its across and down factors
+    kBindPixels = 9,     // vec4 per output pixel of the bucket
+    kBindPixelZ = 10,    // float per output pixel of the bucket
+    kBindShaded = 11,    // vec4 per sample: every sample's colour after the spread
+    kBindRefine = 12,    // int per sample: 1 at a representative whose cell refines; 2 at a sample the refinement shades
+    kBindSurface = 13,   // ivec2 per sample: its object (-1 where no surface) and the bits of its camera-space
                          // depth (the G-buffer pass's kGBufferBindSurface)
-    kBindRows = 15,      // vec4 per sample row and output pixel column: the rows pass's sums
-    kBindRowExtras = 16, // vec2 for each of them: the weights' sum, the nearest depth of the pixel's own samples
+    kBindRows = 14,      // vec4 per sample row and output pixel column: the rows pass's sums
+    kBindRowExtras = 15, // vec2 for each of them: the weights' sum, the nearest depth of the pixel's own samples
     // int per shading point, as elect and refine find them: the cells' representatives, then the
     // refinement's points (what the scatters put into the lists, without a pass over every sample)
-    kBindPoints = 17,
-    kSampleBindingCount = 18,
+    kBindPoints = 16,
+    kSampleBindingCount = 17,
 };
 
 // Read-only texel views of some of those buffers (stage_abi.h's TexelViewRow), at set 0 after
 // them: binding kSampleBindingCount + i, in this order.
 constexpr TexelViewRow kSampleTexelViews[] = {
-    {kBindGBuffer, 1, 'f', "gbufferTexels"},   {kBindColor, 4, 'f', "colorTexels"},
-    {kBindRepresentative, 1, 'i', "representativeTexels"}, {kBindLists, 1, 'u', "listTexels"},
+    {kBindColor, 4, 'f', "colorTexels"},       {kBindRepresentative, 1, 'i', "representativeTexels"},
+    {kBindLists, 1, 'u', "listTexels"},
     {kBindCells, 4, 'i', "cellTexels"},        {kBindAccum, 4, 'f', "accumTexels"},
     {kBindOpaque, 4, 'f', "opaqueTexels"},     {kBindNearestZ, 1, 'f', "nearestZTexels"},
     {kBindWeights, 1, 'f', "weightTexels"},    {kBindShaded, 4, 'f', "shadedTexels"},
@@ -86,8 +85,6 @@ constexpr int kSampleTexelViewCount = int(std::size(kSampleTexelViews));
 struct SamplePassPush {
     int width, height;            // the bucket's sample grid
     int originX, originY;         // its first sample in the frame's sample grid
-    int stride;                   // G-buffer floats per sample
-    int zOffset;                  // where P.z lies in a G-buffer record (-1: no P)
     int materials;
     int layer;                    // 0: the opaque layer
     int samplesX, samplesY;       // per pixel
@@ -113,8 +110,6 @@ inline constexpr PushMember kSamplePassPushMembers[] = {
     {"int", "height", 0, offsetof(SamplePassPush, height)},
     {"int", "originX", 0, offsetof(SamplePassPush, originX)},
     {"int", "originY", 0, offsetof(SamplePassPush, originY)},
-    {"int", "stride", 0, offsetof(SamplePassPush, stride)},
-    {"int", "zOffset", 0, offsetof(SamplePassPush, zOffset)},
     {"int", "materials", 0, offsetof(SamplePassPush, materials)},
     {"int", "layer", 0, offsetof(SamplePassPush, layer)},
     {"int", "samplesX", 0, offsetof(SamplePassPush, samplesX)},

@@ -153,10 +153,9 @@ const Pass kAtmospherePass{"atmosphere", kAtmosphereBindings, kScreenBindingCoun
                            sizeof(VolumePush)};
 const Pass kImagerPass{"imager", kImagerBindings, kScreenBindingCount, kSceneViewCount, 0, {}, kImagerPushMembers,
                        sizeof(ImagerPush)};
-constexpr int kSampleBindings[] = {kBindGBuffer, kBindColor,     kBindRepresentative, kBindCounts,   kBindLists,
-                                   kBindCells,   kBindAccum,     kBindOpaque,         kBindNearestZ, kBindWeights,
-                                   kBindPixels,  kBindPixelZ,    kBindShaded,         kBindRefine,   kBindSurface,
-                                   kBindRows,    kBindRowExtras, kBindPoints};
+constexpr int kSampleBindings[] = {kBindColor,  kBindRepresentative, kBindCounts, kBindLists,  kBindCells,  kBindAccum,
+                                   kBindOpaque, kBindNearestZ,       kBindWeights, kBindPixels, kBindPixelZ, kBindShaded,
+                                   kBindRefine, kBindSurface,        kBindRows,    kBindRowExtras, kBindPoints};
 const Pass kSamplePass{"sample",          kSampleBindings,       kSampleBindingCount, 0, kSampleTexelViewCount,
                        kSampleTexelViews, kSamplePassPushMembers, sizeof(SamplePassPush)};
 const Pass* const kPasses[] = {&kGBufferPass, &kLightingPass, &kAtmospherePass, &kImagerPass, &kSamplePass};
