@@ -3,7 +3,8 @@
 # Layout. The headers at the top of compiler/ are the public API, what the
 # tools, the renderer (runtime/) and the benchmarks include: compiler.h (the
 # front end in one call), backend.h (the back end in one call), emit_glsl.h,
-# stages.h, glsl_abi.h, bindtime.h, spirv.h, info.h and dot.h. Everything in
+# stages.h, glsl_abi.h, bindtime.h, spirv.h, info.h, dot.h and parallel.h (work
+# over every core, which the renderer uses too). Everything in
 # the folders below is the implementation, one folder per phase, each using
 # only the ones above it in this list:
 #   basic/     source files and locations, diagnostics, RSL's types
@@ -43,10 +44,11 @@ add_library(shadetree_compiler STATIC
   backend/backend.cpp
   backend/dot.cpp
   bindtime/bindtime.cpp
+  parallel.cpp
 )
 target_include_directories(shadetree_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
-target_link_libraries(shadetree_compiler PUBLIC Boost::wave nlohmann_json::nlohmann_json)
+target_link_libraries(shadetree_compiler PUBLIC Boost::wave nlohmann_json::nlohmann_json Threads::Threads)
 # The GLSL prelude, embedded at build time (backend/prelude.cpp).
 target_link_libraries(shadetree_compiler PRIVATE shadetree_prelude)
 

@@ -1,11 +1,9 @@
 #include "compiler/backend.h"
 
-#include <algorithm>
-#include <atomic>
 #include <stdexcept>
-#include <thread>
 
 #include "compiler/backend/reflect.h"
+#include "compiler/parallel.h"
 
 namespace shadetree::sl {
 namespace {
@@ -37,16 +35,9 @@ void compileStagesToSpirv(BackEndResult& result, const BackEndOptions& options, 
     std::vector<SpirvResult> compiled(stages.size());
     SpirvOptions spirvOptions;
     spirvOptions.optimize = options.optimize;
-    std::atomic<size_t> next{0};
-    auto work = [&] {
-        for (size_t k; (k = next++) < stages.size();)
-            compiled[k] = compileGlslToSpirv(stages[k].second->glsl, stages[k].second->stage, spirvOptions);
-    };
-    std::vector<std::thread> helpers;
-    const size_t threads = std::min<size_t>(std::max(1u, std::thread::hardware_concurrency()), stages.size());
-    for (size_t t = 1; t < threads; ++t) helpers.emplace_back(work);
-    work();
-    for (std::thread& t : helpers) t.join();
+    forEachOnEveryCore(stages.size(), [&](size_t k) {
+        compiled[k] = compileGlslToSpirv(stages[k].second->glsl, stages[k].second->stage, spirvOptions);
+    });
     for (size_t k = 0; k < stages.size(); ++k) {
         SpirvResult& r = compiled[k];
         if (r.ok) {

@@ -19,7 +19,6 @@ add_library(shadetree_render STATIC
   buckets.cpp
   sample_passes.cpp
   pipeline_store.cpp
-  parallel.cpp
   mesh_cache.cpp
   buffer_pool.cpp
   render_stages.cpp

@@ -3,7 +3,7 @@
 
 #include "runtime/geometry/mesh.h"
 #include "runtime/render/frame_renderer.h"
-#include "runtime/render/parallel.h"
+#include "compiler/parallel.h"
 
 namespace shadetree::render {
 

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cstring>
 
-#include "runtime/render/parallel.h"
+#include "compiler/parallel.h"
 
 namespace shadetree::render {
 

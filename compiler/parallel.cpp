@@ -1,11 +1,11 @@
-#include "parallel.h"
+#include "compiler/parallel.h"
 
 #include <algorithm>
 #include <atomic>
 #include <thread>
 #include <vector>
 
-namespace shadetree::render {
+namespace shadetree {
 
 void forEachOnEveryCore(size_t count, const std::function<void(size_t)>& work) {
     std::atomic<size_t> next{0};
@@ -19,4 +19,4 @@ void forEachOnEveryCore(size_t count, const std::function<void(size_t)>& work) {
     for (std::thread& t : helpers) t.join();
 }
 
-}  // namespace shadetree::render
+}  // namespace shadetree
