@@ -314,13 +314,12 @@ std::string defaultsUsedMacros(const std::vector<const EmittedShader*>& modules,
 // screen passes), with the prelude they call and the scene's spaces,
 // textures and message hooks.
 std::string modulesWithoutLights(const std::vector<const EmittedShader*>& modules, const StageResources& resources) {
-    const int textureCount = resources.textureCount;
     std::string s = defaultsUsedMacros(modules, resources) + preludeAndModules(modules);
     s += "#line 1 \"<renderer>\"\n";
     s += kSceneSpaceHooks;
     s += kNoLights;
     if (std::any_of(modules.begin(), modules.end(), [](const EmittedShader* m) { return hasPrelude(*m, BuiltinFamily::Texture); }))
-        s += textureHooks(textureCount);
+        s += textureHooks(resources.textureCount);
     s += messageDefaults(messageHooks(modules));
     return s;
 }

@@ -12,7 +12,6 @@ constexpr int kPixelGroup = 8;
 // Output pixels per invocation of the resolve's rows pass.
 constexpr int kResolveRun = 8;
 
-
 // The bindings and push constants every pass declares (sample_passes.h).
 std::string header(int localX, int localY) {
     std::string s = "#version 450\n#define REFINE_CONTRAST " + std::to_string(kRefineContrast) + "\n";
