@@ -109,7 +109,6 @@ bool readsLights(const BuiltinFunction& fn) {
     return fn.family == BuiltinFamily::Lighting && fn.has(kSurfaceOnly);
 }
 
-
 SourceLoc userLoc(const SourceManager& sources, SourceLoc loc) {
     // The outermost macro call site: the line the user wrote.
     int guard = 0;
