@@ -4,10 +4,9 @@
 // Also the reflection's layout facts and which stages each shader type gets.
 #include <gtest/gtest.h>
 
-#include <map>
-
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -321,8 +320,6 @@ TEST(BackEnd, InternalErrorsInGeneratedCodeSayWhere) {
     EXPECT_NE(text.find("a bug in sl2glsl"), std::string::npos) << text;
 }
 
-// An error the emitter reports (here: more values than spline() takes)
-// fails the back end, as an internal one does.
 // A diagnostic of the emitter's that is an error (a warning under -Werror: a printf of varying
 // values, which prints nothing on the GPU) fails the compile, as the shader's error, not the
 // compiler's.
