@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <system_error>
 
 namespace shadetree::vk {
 
@@ -34,9 +36,15 @@ bool hasInstanceExtension(const char* layer, const char* name) {
 }
 
 VKAPI_ATTR VkBool32 VKAPI_CALL collectMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
-                                              VkDebugUtilsMessageTypeFlagsEXT,
+                                              VkDebugUtilsMessageTypeFlagsEXT type,
                                               const VkDebugUtilsMessengerCallbackDataEXT* data, void* userData) {
     auto* log = static_cast<ValidationLog*>(userData);
+    // The loader's general warnings are about the installation (drivers it skips, among them those
+    // that selectCpuDriversWhereNoGpuCanBe leaves out), not about how the renderer uses Vulkan.
+    const bool loaderWarning = type == VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT &&
+                               !(severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) && data &&
+                               data->pMessageIdName && std::strcmp(data->pMessageIdName, "Loader Message") == 0;
+    if (loaderWarning) return VK_FALSE;
     std::string text = (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) ? "error: " : "warning: ";
     if (data && data->pMessage) text += data->pMessage;
     std::lock_guard lock(log->mutex);
@@ -56,7 +64,36 @@ VkDebugUtilsMessengerCreateInfoEXT messengerInfo(ValidationLog* log) {
     return info;
 }
 
+// The loader opens every installed driver, and the hardware ones (radv, anv) pull in tens of
+// megabytes of libraries: about 6 ms of a 90 ms render on lavapipe. Without a GPU's device node
+// (a container, a CI machine) only a CPU driver can give a device, so unless the user chose
+// drivers, the loader is asked for those alone (VK_LOADER_DRIVERS_SELECT, loader 1.3.234).
+constexpr const char* kDriverSelection = "VK_LOADER_DRIVERS_SELECT";
+constexpr const char* kCpuDrivers = "*lvp*,*swiftshader*";
+
+bool hasGpuDeviceNode() {
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator("/dev/dri", ec))
+        if (entry.path().filename().string().rfind("renderD", 0) == 0) return true;
+    for (const auto& entry : std::filesystem::directory_iterator("/dev", ec)) {
+        const std::string name = entry.path().filename().string();
+        if (name.rfind("nvidia", 0) == 0 || name == "dxg" || name.rfind("kgsl", 0) == 0 || name.rfind("mali", 0) == 0)
+            return true;
+    }
+    return false;
+}
+
+// True when it set the selection (createInstance takes it back if no driver matches).
+bool selectCpuDriversWhereNoGpuCanBe() {
+    for (const char* chosen : {"VK_DRIVER_FILES", "VK_ICD_FILENAMES", "VK_ADD_DRIVER_FILES", kDriverSelection,
+                               "VK_LOADER_DRIVERS_DISABLE"})
+        if (std::getenv(chosen)) return false;
+    if (hasGpuDeviceNode()) return false;
+    return setenv(kDriverSelection, kCpuDrivers, 0) == 0;
+}
+
 bool createInstance(Device& device, std::string& error) {
+    static const bool cpuDriversSelected = selectCpuDriversWhereNoGpuCanBe();
     uint32_t loaderVersion = VK_API_VERSION_1_0;
     if (vkEnumerateInstanceVersion(&loaderVersion) != VK_SUCCESS || loaderVersion < kApiVersion) {
         error = "the Vulkan loader supports only Vulkan " + std::to_string(VK_API_VERSION_MAJOR(loaderVersion)) + "." +
@@ -97,7 +134,12 @@ bool createInstance(Device& device, std::string& error) {
     info.ppEnabledLayerNames = layers.data();
     info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
     info.ppEnabledExtensionNames = extensions.data();
-    if (VkResult r = vkCreateInstance(&info, nullptr, &device.instance); r != VK_SUCCESS) {
+    VkResult r = vkCreateInstance(&info, nullptr, &device.instance);
+    if (r == VK_ERROR_INCOMPATIBLE_DRIVER && cpuDriversSelected) {  // no CPU driver installed: all of them
+        unsetenv(kDriverSelection);
+        r = vkCreateInstance(&info, nullptr, &device.instance);
+    }
+    if (r != VK_SUCCESS) {
         device.instance = VK_NULL_HANDLE;
         error = fail("vkCreateInstance", r);
         return false;
