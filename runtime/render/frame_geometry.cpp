@@ -259,6 +259,7 @@ bool FrameRenderer::planFrameBuckets() {
     filterTable = makeFilterTable(filter, sx, sy, frame.origin);
     if (!filterTable.warning.empty()) result.warnings.push_back(filterTable.warning);
     int largestCell = 1;
+    sp.electCellX = sp.electCellY = kMaxShadingCell;
     bool anySmooth = false;
     for (size_t i = 0; i < frame.primitives.size(); ++i) {
         const scene::Primitive& prim = frame.primitives[i];
@@ -266,12 +267,14 @@ bool FrameRenderer::planFrameBuckets() {
         const bool smooth = prim.attributes && prim.attributes->smoothInterpolation;
         cells.insert(cells.end(), {c.width, c.height, smooth ? 1 : 0, primitiveInstance[i]});
         largestCell = std::max({largestCell, c.width, c.height});
+        sp.electCellX = std::min(sp.electCellX, c.width);
+        sp.electCellY = std::min(sp.electCellY, c.height);
         anySmooth = anySmooth || smooth;
     }
     const size_t gbufferBytesPerSample = size_t(gbLayout.stride()) * 4;
-    // G-buffer, colour, shaded, accumulated, opaque, list, peel, representative, refine, surface (object and
-    // depth), nearest z, points, depth.
-    const size_t bytesPerSample = gbufferBytesPerSample + 4 * 16 + 9 * 4;
+    // G-buffer, colour, shaded, accumulated, opaque, list, peel, refine, surface (object and depth),
+    // nearest z, points, depth.
+    const size_t bytesPerSample = gbufferBytesPerSample + 4 * 16 + 8 * 4;
     const VkPhysicalDeviceLimits& limits = device.properties.limits;
     BucketPlanInput bucketInput;
     bucketInput.xres = xres;

@@ -136,7 +136,6 @@ bool FrameRenderer::createBuffers() {
     buf.lists = buffer(bucketSamples * 4, storage, nullptr);
     buf.peel = buffer(bucketSamples * 4, storage, nullptr);  // the depth of the last peeled layer
     buf.shaded = buffer(bucketSamples * 16, storage, nullptr);
-    buf.representative = buffer(bucketSamples * 4, storage, nullptr);
     buf.refine = buffer(bucketSamples * 4, storage, nullptr);
     buf.surface = buffer(bucketSamples * 8, storage, nullptr);  // per sample: its object and depth
     buf.counts = buffer((instances.size() * 6 + 1) * 4, storage, nullptr);  // two rounds, the points' cursor
@@ -156,7 +155,7 @@ bool FrameRenderer::createBuffers() {
     buf.pixels = buffer(bucketPixels * 16, storage, nullptr);  // a bucket's filtered pixels
     buf.pixelZ = buffer(bucketPixels * 4, storage, nullptr);
     for (vk::Buffer* b : {buf.vertices, buf.indices, buf.gbuffer, buf.objects, buf.matrices, buf.tables, buf.lights,
-                          buf.lightParams, buf.color, buf.lists, buf.peel, buf.shaded, buf.representative, buf.refine,
+                          buf.lightParams, buf.color, buf.lists, buf.peel, buf.shaded, buf.refine,
                           buf.surface, buf.counts, buf.cells, buf.accum, buf.opaque, buf.nearestZ, buf.weights, buf.rows,
                           buf.rowExtras, buf.pixels, buf.pixelZ, buf.points, buf.opaqueDepth})
         if (!b) return fail(error);
@@ -237,7 +236,7 @@ bool FrameRenderer::createPipelines() {
         if (depthOnly && pass != SamplePass::Resolve && !separablePass) continue;
         if (pass == SamplePass::Composite && !anyTransparent) continue;  // one layer: nothing to composite
         samplePassSpirv.emplace_back();
-        if (!compileStage(samplePassGlsl(pass), sl::ShaderStage::Compute, std::string(samplePassName(pass)) + " pass",
+        if (!compileStage(samplePassGlsl(pass, {anyTransparent, depthOnly}), sl::ShaderStage::Compute, std::string(samplePassName(pass)) + " pass",
                           samplePassSpirv.back(), error, state.cache))
             return fail(error);
         samplePipelines[pass] = {store.compute(samplePassSpirv.back(), sampleResources), 0};
@@ -301,7 +300,6 @@ bool FrameRenderer::createDescriptorSets() {
     }
     const vk::Buffer* sampleBindings[kSampleBindingCount];
     sampleBindings[kBindColor] = buf.color;
-    sampleBindings[kBindRepresentative] = buf.representative;
     sampleBindings[kBindCounts] = buf.counts;
     sampleBindings[kBindLists] = buf.lists;
     sampleBindings[kBindCells] = buf.cells;
@@ -537,8 +535,6 @@ bool FrameRenderer::renderBuckets() {
     sp.samplesY = sy;
     sp.reachX = filterTable.reachX;
     sp.reachY = filterTable.reachY;
-    sp.layered = anyTransparent ? 1 : 0;
-    sp.depthOnly = depthOnly ? 1 : 0;
     Image& img = result.image;
     img.width = xres;
     img.height = yres;
@@ -573,7 +569,7 @@ bool FrameRenderer::renderBuckets() {
 bool FrameRenderer::drawLayer(int layer, bool& more) {
     std::memset(buf.counts->mapped, 0, (instances.size() * 6 + 1) * 4);
     auto depth = [&](VkCommandBuffer cmd) {
-        if (layer == 0 && sp.layered) {
+        if (layer == 0 && anyTransparent) {
             // Reversed depth lies in [0, 1]: nothing is peeled yet.
             vkCmdFillBuffer(cmd, buf.peel->buffer, 0, VK_WHOLE_SIZE, bits(2.0f));
             vkCmdFillBuffer(cmd, buf.nearestZ->buffer, 0, VK_WHOLE_SIZE, bits(std::numeric_limits<float>::infinity()));
@@ -583,7 +579,7 @@ bool FrameRenderer::drawLayer(int layer, bool& more) {
                                 VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
         }
         recordDraws(cmd, true, layer);
-        if (layer == 0 && sp.layered) vk::copyDepthToBuffer(cmd, fo.depth, *buf.opaqueDepth);
+        if (layer == 0 && anyTransparent) vk::copyDepthToBuffer(cmd, fo.depth, *buf.opaqueDepth);
     };
     auto gbuffer = [&](VkCommandBuffer cmd) {
         // Every sample starts as "no surface" (object -1); the records of the others are written.
@@ -731,7 +727,7 @@ bool FrameRenderer::renderLayer(int layer, int& layers, bool& more) {
                                   computeToCompute(cmd);
                               }
                           }});
-    if (sp.layered)
+    if (anyTransparent)
         passes.push_back({&stats.resolveMs, "composite", [&](VkCommandBuffer cmd) { samplePass(cmd, SamplePass::Composite); }});
     else
         resolvePasses(*bucket, passes);
@@ -766,7 +762,7 @@ void FrameRenderer::resolvePasses(const Bucket& b, std::vector<TimedPass>& passe
 
 // The bucket's filtered pixels into the image (resolved first when the frame has layers to composite).
 bool FrameRenderer::resolveBucket(const Bucket& b) {
-    if (sp.layered) {
+    if (anyTransparent) {
         std::vector<TimedPass> passes;
         resolvePasses(b, passes);
         if (!submitPasses(passes)) return fail(error);

@@ -265,7 +265,7 @@ struct FrameBuffers {
     vk::Buffer *vertices = nullptr, *indices = nullptr, *gbuffer = nullptr, *objects = nullptr, *matrices = nullptr,
                *tables = nullptr, *lights = nullptr, *lightParams = nullptr;
     // Per bucket sample (sample_passes.h names each).
-    vk::Buffer *color = nullptr, *lists = nullptr, *peel = nullptr, *shaded = nullptr, *representative = nullptr,
+    vk::Buffer *color = nullptr, *lists = nullptr, *peel = nullptr, *shaded = nullptr,
                *refine = nullptr, *surface = nullptr, *counts = nullptr, *cells = nullptr, *accum = nullptr,
                *opaque = nullptr, *nearestZ = nullptr, *weights = nullptr, *rows = nullptr, *rowExtras = nullptr,
                *pixels = nullptr, *pixelZ = nullptr, *points = nullptr;
@@ -333,10 +333,8 @@ private:
     void setSampleRegion(int layer);
     bool resolveBucket(const Bucket& b);
     void resolvePasses(const Bucket& b, std::vector<TimedPass>& passes);
-    // A separable filter whose rows fit the rows pass: rows, then columns; else the one pass.
-    bool resolvesInRowsAndColumns() const {
-        return filterTable.separable && filterTable.columns() <= kResolveRowTaps;
-    }
+    // A separable filter: rows, then columns; else the one pass.
+    bool resolvesInRowsAndColumns() const { return filterTable.separable; }
     void bindPipeline(VkCommandBuffer cmd, VkPipelineBindPoint point, const vk::ComputePipeline& pipe, size_t set);
     void recordDraws(VkCommandBuffer cmd, bool depthOnly, int layer);
     void samplePass(VkCommandBuffer cmd, SamplePass pass);

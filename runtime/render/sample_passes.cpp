@@ -1,5 +1,6 @@
 #include "sample_passes.h"
 
+#include <cmath>
 #include <string>
 
 namespace shadetree::render {
@@ -9,19 +10,19 @@ namespace {
 // group as one call of its compiled shader, so larger groups cost less per sample.
 constexpr int kSampleGroup = 64;
 constexpr int kPixelGroup = 8;
-// Output pixels per invocation of the resolve's rows pass.
-constexpr int kResolveRun = 8;
 
-// The bindings and push constants every pass declares (sample_passes.h).
-std::string header(int localX, int localY) {
+// The bindings and push constants every pass declares (sample_passes.h). The frame's variant is
+// compiled in: lavapipe runs the memory reads of a branch no invocation takes.
+std::string header(int localX, int localY, SamplePassVariant variant) {
     std::string s = "#version 450\n#define REFINE_CONTRAST " + std::to_string(kRefineContrast) + "\n";
+    s += std::string("const bool kLayered = ") + (variant.layered ? "true" : "false") + ";\n";
+    s += std::string("const bool kDepthOnly = ") + (variant.depthOnly ? "true" : "false") + ";\n";
     s += "layout(local_size_x = " + std::to_string(localX) + ", local_size_y = " + std::to_string(localY) + ") in;\n";
     auto buffer = [&](SampleBinding b, const char* type, const char* name) {
         s += "layout(std430, set = 0, binding = " + std::to_string(int(b)) + ") buffer B" + name + " { " + type + " " +
              name + "[]; };\n";
     };
     buffer(kBindColor, "vec4", "color");
-    buffer(kBindRepresentative, "int", "representative");
     buffer(kBindCounts, "int", "counts");
     buffer(kBindLists, "uint", "lists");
     buffer(kBindCells, "ivec4", "cells");
@@ -85,19 +86,6 @@ int findRepresentative(ivec2 cell, ivec2 size, int object)
         }
     return best;
 }
-// The representative, for sample i's surface, of the cell `offset` samples
-// from i's (its first sample at `cell`): most often the one the sample at the
-// same place there already found.
-int representativeNear(ivec2 at, ivec2 offset, ivec2 cell, ivec2 size, int object)
-{
-    ivec2 q = at + offset;
-    if (q.x >= 0 && q.y >= 0 && q.x < push.width && q.y < push.height) {
-        int j = q.y * push.width + q.x;
-        int r = texelFetch(representativeTexels, j).x;
-        if (objectOf(j) == object && r >= 0) return r;
-    }
-    return findRepresentative(cell, size, object);
-}
 // The bucket coordinates of the first sample of the cell holding sample `g` (frame coordinates).
 ivec2 cellOf(ivec2 g, ivec2 size)
 {
@@ -105,7 +93,7 @@ ivec2 cellOf(ivec2 g, ivec2 size)
 }
 )";
 
-// Elect and composite visit the samples of their region (SamplePassPush).
+// Composite visits the samples of its region (SamplePassPush).
 constexpr const char* kRegionSample = R"(
 bool regionSample(out ivec2 at)
 {
@@ -115,26 +103,54 @@ bool regionSample(out ivec2 at)
 }
 )";
 
+// One invocation per cell of the frame's smallest shading cell (push.electCellX, Y) that meets the
+// region: for each surface among its samples, the representative of that surface's shading cell
+// (which holds this one), appended where it lies in this cell, so once however many cells of a
+// larger shading cell the surface meets. A scan finds the cell's surfaces (two of them, and whether
+// there are more) with one read a sample; the search runs once per surface, not per sample.
 constexpr const char* kElect = R"(
+bool inRegion(ivec2 at)
+{
+    ivec2 first = ivec2(push.regionX0, push.regionY0);
+    return all(greaterThanEqual(at, first)) && all(lessThan(at, first + ivec2(push.regionWidth, push.regionHeight)));
+}
+int regionObject(ivec2 at) { return inRegion(at) ? objectOf(at.y * push.width + at.x) : -1; }
+void elect(ivec2 corner, ivec2 size, int object)
+{
+    ivec4 shading = cellOfObject(object);  // its shading cells' size, and its material
+    int r = findRepresentative(cellOf(corner + ivec2(push.originX, push.originY), shading.xy), shading.xy, object);
+    ivec2 at = ivec2(r % push.width, r / push.width);
+    if (all(greaterThanEqual(at, corner)) && all(lessThan(at, corner + size)) && inRegion(at)) {
+        atomicAdd(counts[shading.w], 1);
+        appendPoint(r);
+    }
+}
 void main()
 {
-    ivec2 at;
-    if (!regionSample(at)) return;
-    int i = at.y * push.width + at.x;
-    int object = objectOf(i);
-    if (object < 0) {
-        representative[i] = -1;
-        return;
-    }
-    ivec4 shading = cellOfObject(object);  // its shading cells' size, and its material
-    int material = shading.w;
-    ivec2 size = shading.xy;
-    ivec2 g = at + ivec2(push.originX, push.originY);
-    int r = findRepresentative(cellOf(g, size), size, object);
-    representative[i] = r;
-    if (r == i) {
-        atomicAdd(counts[material], 1);
-        appendPoint(i);
+    ivec2 size = ivec2(push.electCellX, push.electCellY);
+    ivec2 corner = cellOf(ivec2(push.regionX0, push.regionY0) + ivec2(push.originX, push.originY), size) +
+                   ivec2(gl_GlobalInvocationID.xy) * size;  // bucket coordinates
+    if (corner.x >= push.regionX0 + push.regionWidth || corner.y >= push.regionY0 + push.regionHeight) return;
+    int first = -1, second = -1;
+    bool more = false;
+    for (int y = 0; y < size.y; ++y)
+        for (int x = 0; x < size.x; ++x) {
+            int object = regionObject(corner + ivec2(x, y));
+            if (object < 0 || object == first || object == second) continue;
+            if (first < 0) first = object;
+            else if (second < 0) second = object;
+            else more = true;
+        }
+    if (first >= 0) elect(corner, size, first);
+    if (second >= 0) elect(corner, size, second);
+    if (!more) return;
+    // A third surface or more (rare): each where it first appears in scan order.
+    for (int k = 0; k < size.x * size.y; ++k) {
+        int object = regionObject(corner + ivec2(k % size.x, k / size.x));
+        if (object < 0 || object == first || object == second) continue;
+        bool before = false;
+        for (int j = 0; j < k && !before; ++j) before = regionObject(corner + ivec2(j % size.x, j / size.x)) == object;
+        if (!before) elect(corner, size, object);
     }
 }
 )";
@@ -174,7 +190,7 @@ void main()
     vec4 own = texelFetch(colorTexels, i);
     const ivec2 neighbours[4] = ivec2[4](ivec2(-1, 0), ivec2(1, 0), ivec2(0, -1), ivec2(0, 1));
     for (int k = 0; k < 4; ++k) {
-        int q = representativeNear(at, neighbours[k] * size, c + neighbours[k] * size, size, object);
+        int q = findRepresentative(c + neighbours[k] * size, size, object);
         if (q >= 0) worst = max(worst, contrast(own, texelFetch(colorTexels, q)));
     }
     refine[i] = worst > REFINE_CONTRAST ? 1 : 0;
@@ -202,9 +218,8 @@ void main()
             ivec2 at = cell + ivec2(x, y);  // bucket coordinates
             if (at.x < 0 || at.y < 0 || at.x >= push.width || at.y >= push.height) continue;
             int i = at.y * push.width + at.x;
-            if (representative[i] != r) continue;  // another surface's sample, or none
+            if (objectOf(i) != object) continue;  // another surface's sample, or none
             int q = findRepresentative(cellOf(at + origin, quarter), quarter, object);
-            representative[i] = -2 - q;
             if (q == i && i != r) {
                 refine[i] = 2;
                 appendPoint(i);
@@ -241,17 +256,18 @@ void main()
         near[n] = texelFetch(colorTexels, q >= 0 ? q : r);
     }
     vec2 representativeAt = vec2(cell.xy / 2) + 0.5 - vec2(1 - (cell.xy & 1));
+    bool refined = refine[r] == 1;
+    ivec2 quarter = max(cell.xy / 2, ivec2(1));
     for (int y = 0; y < cell.y; ++y)
         for (int x = 0; x < cell.x; ++x) {
             ivec2 at = corner + ivec2(x, y);
             if (at.x < 0 || at.y < 0 || at.x >= push.width || at.y >= push.height) continue;
             int i = at.y * push.width + at.x;
-            int ri = texelFetch(representativeTexels, i).x;
-            if (ri < -1 && objectOf(i) == object) {  // a refined cell's sample: its quarter's point
-                shaded[i] = texelFetch(colorTexels, -2 - ri);
+            if (objectOf(i) != object) continue;  // another surface's sample
+            if (refined) {  // its quarter's point
+                shaded[i] = texelFetch(colorTexels, findRepresentative(cellOf(at + origin, quarter), quarter, object));
                 continue;
             }
-            if (ri != r) continue;  // another surface's sample
             if (cell.z == 0) {
                 shaded[i] = near[4];
                 continue;
@@ -309,7 +325,7 @@ void main()
         for (int di = -push.reachX; di < push.samplesX + push.reachX; ++di) {
             int gi = pixel.x * push.samplesX + di;
             float w = texelFetch(weightTexels, (dj + push.reachY) * tableWidth + di + push.reachX).x;
-            if (w == 0.0 || push.depthOnly != 0) continue;
+            if (w == 0.0 || kDepthOnly) continue;
             int s = (gj - push.originY) * push.width + gi - push.originX;
             sum += w * layered(s);
             weightSum += w;
@@ -331,62 +347,42 @@ void main()
 constexpr const char* kLayered = R"(
 vec4 layered(int s)
 {
-    if (push.layered == 0) return texelFetch(shadedTexels, s);
+    if (!kLayered) return texelFetch(shadedTexels, s);
     vec4 a = texelFetch(accumTexels, s);
     return a + (1.0 - a.a) * texelFetch(opaqueTexels, s);
 }
 float nearestDepth(int s)
 {
-    if (push.layered != 0) return texelFetch(nearestZTexels, s).x;
+    if (kLayered) return texelFetch(nearestZTexels, s).x;
     ivec2 surface = texelFetch(surfaceTexels, s).xy;  // the object, and the bits of its depth
     return surface.x < 0 ? 1.0 / 0.0 : intBitsToFloat(surface.y);
 }
 int tableSize() { return (push.samplesX + 2 * push.reachX) * (push.samplesY + 2 * push.reachY); }
 )";
 
-// Rows: one invocation per sample row of the bucket and run of RESOLVE_RUN output pixel
-// columns. Each sample is read once for all the run's pixels its filter reaches (a pixel's taps
-// overlap its neighbours'); per pixel, its taps are summed in the same order as one at a time.
+// Rows: one invocation per sample row of the bucket and output pixel column: the pixel's taps
+// along the row, weighted, and the nearest depth of its own samples. Each SIMD row of
+// invocations runs the same taps in step (no per-lane branches), which costs less than
+// reading each sample once for several pixels.
 constexpr const char* kResolveRows = R"(
 void main()
 {
-    ivec2 p = ivec2(gl_GlobalInvocationID.xy);  // (run of pixel columns, sample row), bucket coordinates
-    int first = p.x * RESOLVE_RUN;
-    if (first >= push.pixelsWide || p.y >= push.height) return;
-    int rowStart = p.y * push.width - push.originX;
+    ivec2 p = ivec2(gl_GlobalInvocationID.xy);  // (pixel column, sample row), bucket coordinates
+    if (p.x >= push.pixelsWide || p.y >= push.height) return;
     int taps = push.samplesX + 2 * push.reachX;
-    int g0 = (first + push.pixelX0) * push.samplesX - push.reachX;  // the run's first tap (frame x)
-    vec4 sum[RESOLVE_RUN];
-    float weightSum[RESOLVE_RUN], z[RESOLVE_RUN];
-    for (int j = 0; j < RESOLVE_RUN; ++j) {
-        sum[j] = vec4(0.0);
-        weightSum[j] = 0.0;
-        z[j] = 1.0 / 0.0;
-    }
-    float across[RESOLVE_ROW_TAPS];  // the row's weights, read once
-    for (int k = 0; k < taps; ++k) across[k] = texelFetch(weightTexels, tableSize() + k).x;
-    for (int t = 0; t < (RESOLVE_RUN - 1) * push.samplesX + taps; ++t) {
-        int gi = g0 + t;
-        int s = rowStart + gi;
-        vec4 c = push.depthOnly == 0 ? layered(s) : vec4(0.0);
-        bool inside = t >= push.reachX && t < push.reachX + RESOLVE_RUN * push.samplesX;
-        float d = inside ? nearestDepth(s) : 1.0 / 0.0;
-        for (int j = 0; j < RESOLVE_RUN; ++j) {
-            int tap = t - j * push.samplesX;  // of pixel first + j
-            if (tap < 0 || tap >= taps) continue;
-            float w = across[tap];
-            if (w != 0.0 && push.depthOnly == 0) {
-                sum[j] += w * c;
-                weightSum[j] += w;
-            }
-            if (tap >= push.reachX && tap < push.reachX + push.samplesX) z[j] = min(z[j], d);
+    int s0 = p.y * push.width + (p.x + push.pixelX0) * push.samplesX - push.reachX - push.originX;  // first tap
+    int table = tableSize();
+    vec4 sum = vec4(0.0);
+    float weightSum = 0.0, z = 1.0 / 0.0;
+    if (!kDepthOnly)
+        for (int t = 0; t < taps; ++t) {
+            float w = weights[table + t];
+            sum += w * layered(s0 + t);
+            weightSum += w;
         }
-    }
-    for (int j = 0; j < RESOLVE_RUN; ++j) {
-        if (first + j >= push.pixelsWide) break;
-        rows[p.y * push.pixelsWide + first + j] = sum[j];
-        rowExtras[p.y * push.pixelsWide + first + j] = vec2(weightSum[j], z[j]);
-    }
+    for (int t = push.reachX; t < push.reachX + push.samplesX; ++t) z = min(z, nearestDepth(s0 + t));
+    rows[p.y * push.pixelsWide + p.x] = sum;
+    rowExtras[p.y * push.pixelsWide + p.x] = vec2(weightSum, z);
 }
 )";
 
@@ -404,7 +400,7 @@ void main()
         int r = (gj - push.originY) * push.pixelsWide + p.x;
         float w = texelFetch(weightTexels, down + dj + push.reachY).x;
         vec2 extras = texelFetch(rowExtraTexels, r).xy;
-        if (push.depthOnly == 0) {
+        if (!kDepthOnly) {
             sum += w * texelFetch(rowTexels, r);
             weightSum += w * extras.x;
         }
@@ -433,19 +429,17 @@ const char* samplePassName(SamplePass pass) {
     return "?";
 }
 
-std::string samplePassGlsl(SamplePass pass) {
+std::string samplePassGlsl(SamplePass pass, SamplePassVariant variant) {
     switch (pass) {
-        case SamplePass::Elect: return header(kSampleGroup, 1) + kFindRepresentative + kRegionSample + kElect;
-        case SamplePass::Scatter: return header(kSampleGroup, 1) + kScatter;
-        case SamplePass::Contrast: return header(kSampleGroup, 1) + kFindRepresentative + kContrast;
-        case SamplePass::Refine: return header(kSampleGroup, 1) + kFindRepresentative + kRefine;
-        case SamplePass::Spread: return header(kSampleGroup, 1) + kFindRepresentative + kSpread;
-        case SamplePass::Composite: return header(kSampleGroup, 1) + kRegionSample + kComposite;
-        case SamplePass::Resolve: return header(kPixelGroup, kPixelGroup) + kLayered + kResolve;
-        case SamplePass::ResolveRows:
-            return header(kPixelGroup, kPixelGroup) + "#define RESOLVE_RUN " + std::to_string(kResolveRun) + "\n" +
-                   "#define RESOLVE_ROW_TAPS " + std::to_string(kResolveRowTaps) + "\n" + kLayered + kResolveRows;
-        case SamplePass::ResolveColumns: return header(kPixelGroup, kPixelGroup) + kLayered + kResolveColumns;
+        case SamplePass::Elect: return header(kPixelGroup, kPixelGroup, variant) + kFindRepresentative + kElect;
+        case SamplePass::Scatter: return header(kSampleGroup, 1, variant) + kScatter;
+        case SamplePass::Contrast: return header(kSampleGroup, 1, variant) + kFindRepresentative + kContrast;
+        case SamplePass::Refine: return header(kSampleGroup, 1, variant) + kFindRepresentative + kRefine;
+        case SamplePass::Spread: return header(kSampleGroup, 1, variant) + kFindRepresentative + kSpread;
+        case SamplePass::Composite: return header(kSampleGroup, 1, variant) + kRegionSample + kComposite;
+        case SamplePass::Resolve: return header(kPixelGroup, kPixelGroup, variant) + kLayered + kResolve;
+        case SamplePass::ResolveRows: return header(kPixelGroup, kPixelGroup, variant) + kLayered + kResolveRows;
+        case SamplePass::ResolveColumns: return header(kPixelGroup, kPixelGroup, variant) + kLayered + kResolveColumns;
     }
     return {};
 }
@@ -453,10 +447,20 @@ std::string samplePassGlsl(SamplePass pass) {
 void samplePassGroups(SamplePass pass, const SamplePassPush& push, unsigned groups[3]) {
     groups[2] = 1;
     if (pass == SamplePass::Resolve || pass == SamplePass::ResolveColumns || pass == SamplePass::ResolveRows) {
-        const unsigned across = pass == SamplePass::ResolveRows ? unsigned(push.pixelsWide + kResolveRun - 1) / kResolveRun
-                                                                : unsigned(push.pixelsWide);
-        groups[0] = (across + kPixelGroup - 1) / kPixelGroup;
+        groups[0] = unsigned(push.pixelsWide + kPixelGroup - 1) / kPixelGroup;
         groups[1] = unsigned((pass == SamplePass::ResolveRows ? push.height : push.pixelsHigh) + kPixelGroup - 1) / kPixelGroup;
+        return;
+    }
+    if (pass == SamplePass::Elect) {  // per cell of electCellX x electCellY samples meeting the region
+        for (int axis = 0; axis < 2; ++axis) {
+            const int size = axis == 0 ? push.electCellX : push.electCellY;
+            const int first = axis == 0 ? push.regionX0 : push.regionY0;
+            const int origin = axis == 0 ? push.originX : push.originY;
+            const int end = first + (axis == 0 ? push.regionWidth : push.regionHeight);
+            const int corner = int(std::floor(double(first + origin) / size)) * size - origin;  // as the pass's cellOf
+            const unsigned cells = end > corner ? unsigned((end - corner + size - 1) / size) : 0u;
+            groups[axis] = (cells + kPixelGroup - 1) / kPixelGroup;
+        }
         return;
     }
     if (pass == SamplePass::Contrast || pass == SamplePass::Refine || pass == SamplePass::Spread ||
@@ -465,7 +469,7 @@ void samplePassGroups(SamplePass pass, const SamplePassPush& push, unsigned grou
         groups[1] = 1;
         return;
     }
-    const bool region = pass == SamplePass::Elect || pass == SamplePass::Composite;
+    const bool region = pass == SamplePass::Composite;
     groups[0] = unsigned((region ? push.regionWidth : push.width) + kSampleGroup - 1) / kSampleGroup;  // a row of groups per sample row
     groups[1] = unsigned(region ? push.regionHeight : push.height);
 }

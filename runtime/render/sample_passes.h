@@ -2,18 +2,19 @@
 // "Buckets" and "Shading sharing"): between the G-buffer pass and the image.
 //
 //   (the G-buffer pass writes each sample's object and depth into a compact buffer, kBindSurface)
-//   elect      each sample finds the representative of its shading cell: the
-//              sample nearest the cell's centre covered by the same surface;
-//              representatives are counted per material
+//   elect      the representatives of the shading cells: per surface in a
+//              cell, the sample nearest the cell's centre that it covers;
+//              counted per material (one invocation per cell of the frame's
+//              smallest shading cell, not per sample)
 //   scatter    the representatives into per-material pixel lists (the
 //              lighting pass shades only them), from the points elect and
 //              refine append (one invocation per point)
 //   contrast   each representative compares its colour with its neighbouring
 //              cells' (same surface): past kRefineContrast, its cell refines;
 //              one invocation per entry of the lists, not per sample
-//   refine     (per list entry too) the samples of a refining cell take the representatives of
-//              its quarters (half the cell per side, at least one sample),
-//              and those not yet shaded are counted; a second scatter and
+//   refine     (per list entry too) a refining cell's quarters (half the cell
+//              per side, at least one sample) get representatives of their
+//              own, and those not yet shaded are counted; a second scatter and
 //              lighting pass shade them (pixels where the shading changes
 //              fast, texture and pattern edges, get more shading points)
 //   spread     (per list entry) every sample takes its representative's colour (or, for
@@ -25,9 +26,8 @@
 //              the one layer's colours and depths where they are)
 //   resolve    the pixel filter over the samples (a table of weights made on
 //              the CPU in double precision), and the nearest depth per pixel;
-//              a separable filter of at most kResolveRowTaps taps a row in two
-//              passes, rows (each sample row into the bucket's pixel columns)
-//              then columns
+//              a separable filter in two passes, rows (each sample row into
+//              the bucket's pixel columns) then columns
 //
 // All of them share one set of bindings (SampleBinding) and one push-constant
 // block (SamplePassPush), defined here once for the C++ and the GLSL.
@@ -43,37 +43,33 @@ namespace shadetree::render {
 
 enum SampleBinding : int {
     kBindColor = 0,      // vec4 per sample: the lit colour (premultiplied Ci, alpha)
-    // int per sample: the sample whose shading it takes, -1 where no surface; after the refine pass,
-    // -2 - s in refined cells (s the quarter's representative)
-    kBindRepresentative = 1,
     // ints, per round (of 3 * materials): per material its count, then its cursor, then its list
     // offset; then, after both rounds, the cursor of kBindPoints
-    kBindCounts = 2,
-    kBindLists = 3,      // uint: the samples each material's lighting pass shades
-    kBindCells = 4,      // ivec4 per object: shading cell width, height (samples), smooth, its material
-    kBindAccum = 5,      // vec4 per sample: the transparent layers composited so far
-    kBindOpaque = 6,     // vec4 per sample: the opaque layer
-    kBindNearestZ = 7,   // float per sample: the nearest surface's camera-space z
-    kBindWeights = 8,    // float: the pixel filter table (pixel_filter.h), then its across and down factors
-    kBindPixels = 9,     // vec4 per output pixel of the bucket
-    kBindPixelZ = 10,    // float per output pixel of the bucket
-    kBindShaded = 11,    // vec4 per sample: every sample's colour after the spread
-    kBindRefine = 12,    // int per sample: 1 at a representative whose cell refines; 2 at a sample the refinement shades
-    kBindSurface = 13,   // ivec2 per sample: its object (-1 where no surface) and the bits of its camera-space
+    kBindCounts = 1,
+    kBindLists = 2,      // uint: the samples each material's lighting pass shades
+    kBindCells = 3,      // ivec4 per object: shading cell width, height (samples), smooth, its material
+    kBindAccum = 4,      // vec4 per sample: the transparent layers composited so far
+    kBindOpaque = 5,     // vec4 per sample: the opaque layer
+    kBindNearestZ = 6,   // float per sample: the nearest surface's camera-space z
+    kBindWeights = 7,    // float: the pixel filter table (pixel_filter.h), then its across and down factors
+    kBindPixels = 8,     // vec4 per output pixel of the bucket
+    kBindPixelZ = 9,     // float per output pixel of the bucket
+    kBindShaded = 10,    // vec4 per sample: every sample's colour after the spread
+    kBindRefine = 11,    // int per sample: 1 at a representative whose cell refines; 2 at a sample the refinement shades
+    kBindSurface = 12,   // ivec2 per sample: its object (-1 where no surface) and the bits of its camera-space
                          // depth (the G-buffer pass's kGBufferBindSurface)
-    kBindRows = 14,      // vec4 per sample row and output pixel column: the rows pass's sums
-    kBindRowExtras = 15, // vec2 for each of them: the weights' sum, the nearest depth of the pixel's own samples
+    kBindRows = 13,      // vec4 per sample row and output pixel column: the rows pass's sums
+    kBindRowExtras = 14, // vec2 for each of them: the weights' sum, the nearest depth of the pixel's own samples
     // int per shading point, as elect and refine find them: the cells' representatives, then the
     // refinement's points (what the scatters put into the lists, without a pass over every sample)
-    kBindPoints = 16,
-    kSampleBindingCount = 17,
+    kBindPoints = 15,
+    kSampleBindingCount = 16,
 };
 
 // Read-only texel views of some of those buffers (stage_abi.h's TexelViewRow), at set 0 after
 // them: binding kSampleBindingCount + i, in this order.
 constexpr TexelViewRow kSampleTexelViews[] = {
-    {kBindColor, 4, 'f', "colorTexels"},       {kBindRepresentative, 1, 'i', "representativeTexels"},
-    {kBindLists, 1, 'u', "listTexels"},
+    {kBindColor, 4, 'f', "colorTexels"},       {kBindLists, 1, 'u', "listTexels"},
     {kBindCells, 4, 'i', "cellTexels"},        {kBindAccum, 4, 'f', "accumTexels"},
     {kBindOpaque, 4, 'f', "opaqueTexels"},     {kBindNearestZ, 1, 'f', "nearestZTexels"},
     {kBindWeights, 1, 'f', "weightTexels"},    {kBindShaded, 4, 'f', "shadedTexels"},
@@ -92,10 +88,6 @@ struct SamplePassPush {
     int pixelX0, pixelY0;         // the bucket's first output pixel
     int pixelsWide, pixelsHigh;   // its output pixels
     int round;                    // scatter: 0 the cells' representatives, 1 the refinement's
-    // 0: the frame has one layer (nothing transparent), which the resolve reads from kBindShaded and
-    // the G-buffer's depth, with no composite pass; 1: it reads the composited layers
-    int layered;
-    int depthOnly;  // 1: a depth-only frame (nothing shaded): the resolve writes the nearest depths, colour 0
     // contrast, refine, spread: the cells' representatives, the lists' first entries (round 0);
     // scatter: the points of its round
     int listCount;
@@ -103,6 +95,7 @@ struct SamplePassPush {
     // elect, composite: the samples they visit (bucket coordinates): the whole bucket in the
     // opaque layer, in a peeled one where its transparent surfaces' bounds reach
     int regionX0, regionY0, regionWidth, regionHeight;
+    int electCellX, electCellY;  // elect's cells: the frame's smallest shading cell (samples)
 };
 // Its GLSL block, written from this list (the passes name it `push`).
 inline constexpr PushMember kSamplePassPushMembers[] = {
@@ -121,14 +114,14 @@ inline constexpr PushMember kSamplePassPushMembers[] = {
     {"int", "pixelsWide", 0, offsetof(SamplePassPush, pixelsWide)},
     {"int", "pixelsHigh", 0, offsetof(SamplePassPush, pixelsHigh)},
     {"int", "round", 0, offsetof(SamplePassPush, round)},
-    {"int", "layered", 0, offsetof(SamplePassPush, layered)},
-    {"int", "depthOnly", 0, offsetof(SamplePassPush, depthOnly)},
     {"int", "listCount", 0, offsetof(SamplePassPush, listCount)},
     {"int", "pointBase", 0, offsetof(SamplePassPush, pointBase)},
     {"int", "regionX0", 0, offsetof(SamplePassPush, regionX0)},
     {"int", "regionY0", 0, offsetof(SamplePassPush, regionY0)},
     {"int", "regionWidth", 0, offsetof(SamplePassPush, regionWidth)},
     {"int", "regionHeight", 0, offsetof(SamplePassPush, regionHeight)},
+    {"int", "electCellX", 0, offsetof(SamplePassPush, electCellX)},
+    {"int", "electCellY", 0, offsetof(SamplePassPush, electCellY)},
 };
 static_assert(pushMembersMatch(kSamplePassPushMembers, sizeof(SamplePassPush)), "SamplePassPush and kSamplePassPushMembers differ");
 
@@ -137,11 +130,6 @@ static_assert(pushMembersMatch(kSamplePassPushMembers, sizeof(SamplePassPush)), 
 // perceptual, and bounded for HDR values).
 constexpr float kRefineContrast = 0.006f;
 
-// The most taps a row of a separable filter may have for the rows pass, which keeps a row's
-// weights in registers (read once per invocation, not once per tap and pixel); a wider filter
-// resolves in the one pass. A gaussian 2 wide at 16 samples a pixel has 48.
-constexpr int kResolveRowTaps = 64;
-
 enum class SamplePass { Elect, Scatter, Contrast, Refine, Spread, Composite, Resolve, ResolveRows, ResolveColumns };
 constexpr SamplePass kSamplePasses[] = {SamplePass::Elect,     SamplePass::Scatter, SamplePass::Contrast,
                                         SamplePass::Refine,    SamplePass::Spread,  SamplePass::Composite,
@@ -149,7 +137,14 @@ constexpr SamplePass kSamplePasses[] = {SamplePass::Elect,     SamplePass::Scatt
 
 const char* samplePassName(SamplePass pass);
 // GLSL 4.50 compute source of a pass.
-std::string samplePassGlsl(SamplePass pass);
+// What a frame compiles into its passes.
+struct SamplePassVariant {
+    // false: the frame has one layer (nothing transparent), which the resolve reads from kBindShaded
+    // and the G-buffer's depth, with no composite pass; true: it reads the composited layers
+    bool layered = false;
+    bool depthOnly = false;  // a depth-only frame (nothing shaded): the resolve writes the nearest depths, colour 0
+};
+std::string samplePassGlsl(SamplePass pass, SamplePassVariant variant);
 // Work groups of a pass over a bucket.
 void samplePassGroups(SamplePass pass, const SamplePassPush& push, unsigned groups[3]);
 

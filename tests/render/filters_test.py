@@ -147,8 +147,7 @@ def resolve(samples, name, fw, fh):
 FILTERS = [("box", 1, 1), ("box", 2, 1.5), ("triangle", 2, 2), ("catmull-rom", 4, 4), ("gaussian", 2, 2),
            ("gaussian", 3, 1), ("sinc", 4, 4), ("bessel", 6.49, 6.49), ("disk", 3, 3), ("mitchell", 4, 4),
            ("blackman-harris", 3, 3), ("lanczos", 4, 4), ("separable-catmull-rom", 4, 4),
-           # Separable, but its rows have more taps than the rows pass keeps (kResolveRowTaps, 64):
-           # the one-pass resolve.
+           # Separable and wide: rows of 96 taps through the rows pass.
            ("gaussian", 24, 2)]
 
 

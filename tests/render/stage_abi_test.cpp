@@ -153,9 +153,9 @@ const Pass kAtmospherePass{"atmosphere", kAtmosphereBindings, kScreenBindingCoun
                            sizeof(VolumePush)};
 const Pass kImagerPass{"imager", kImagerBindings, kScreenBindingCount, kSceneViewCount, 0, {}, kImagerPushMembers,
                        sizeof(ImagerPush)};
-constexpr int kSampleBindings[] = {kBindColor,  kBindRepresentative, kBindCounts, kBindLists,  kBindCells,  kBindAccum,
-                                   kBindOpaque, kBindNearestZ,       kBindWeights, kBindPixels, kBindPixelZ, kBindShaded,
-                                   kBindRefine, kBindSurface,        kBindRows,    kBindRowExtras, kBindPoints};
+constexpr int kSampleBindings[] = {kBindColor,   kBindCounts, kBindLists,  kBindCells,  kBindAccum,     kBindOpaque,
+                                   kBindNearestZ, kBindWeights, kBindPixels, kBindPixelZ, kBindShaded,    kBindRefine,
+                                   kBindSurface, kBindRows,    kBindRowExtras, kBindPoints};
 const Pass kSamplePass{"sample",          kSampleBindings,       kSampleBindingCount, 0, kSampleTexelViewCount,
                        kSampleTexelViews, kSamplePassPushMembers, sizeof(SamplePassPush)};
 const Pass* const kPasses[] = {&kGBufferPass, &kLightingPass, &kAtmospherePass, &kImagerPass, &kSamplePass};
@@ -302,7 +302,9 @@ TEST_F(StageAbi, ScreenPassesAgreeWithTheContract) {
 // SamplePassPush, member for member. (They share one header of every buffer and view, so the
 // pass-by-pass union the other passes are held to does not apply.)
 TEST(StageAbiSamplePasses, AgreeWithTheContract) {
-    for (SamplePass pass : kSamplePasses) checkStage(kSamplePass, samplePassName(pass), samplePassGlsl(pass), ShaderStage::Compute);
+    for (SamplePass pass : kSamplePasses)
+        for (SamplePassVariant variant : {SamplePassVariant{false, false}, SamplePassVariant{true, false}, SamplePassVariant{false, true}})
+            checkStage(kSamplePass, samplePassName(pass), samplePassGlsl(pass, variant), ShaderStage::Compute);
 }
 
 // The reader above finds what it should: a hand-written module with known
