@@ -231,48 +231,66 @@ void main()
 )";
 
 // One invocation per cell (its representative, from the lists), over its samples of its surface
-// (the samples with no surface keep the zeros the buffer was filled with). "smooth": each sample
-// blends the four cells around it, weighted bilinearly by where it lies between their
-// representatives (where a wholly covered cell has it: the sample nearest its centre, the first of
-// those); a cell the surface does not cover gives the cell's own representative instead. The
-// neighbourhood's nine cells are looked up once for all the cell's samples.
+// (the samples with no surface keep the zeros the buffer was filled with). A refined cell's samples
+// take their quarters' points. "smooth": each sample blends the four cells around it, weighted
+// bilinearly by where it lies between their representatives (where a wholly covered cell has it:
+// the sample nearest its centre, the first of those); a cell the surface does not cover gives the
+// cell's own representative instead. The neighbourhood's nine cells are looked up once for all the
+// cell's samples. The three kinds of cell have loops of their own: lavapipe runs a loop's body
+// once for a SIMD row of cells none of which takes it, and every time for one that does.
 constexpr const char* kSpread = R"(
-vec4 pickOf3(vec4 a, vec4 b, vec4 c, int k) { return k == 0 ? a : k == 1 ? b : c; }
-void main()
+struct Cell {
+    int r;          // its representative
+    int object;
+    ivec4 shading;  // cellOfObject
+    ivec2 corner;   // its first sample, bucket coordinates
+};
+// Sample (x, y) of the cell, where it is in the bucket and the cell's surface covers it.
+bool cellSample(Cell c, int x, int y, out int i)
 {
-    int k = int(gl_GlobalInvocationID.x);
-    if (k >= push.listCount) return;
-    int r = int(texelFetch(listTexels, k).x);
-    int object = objectOf(r);
-    ivec4 cell = cellOfObject(object);
+    ivec2 at = c.corner + ivec2(x, y);
+    i = at.y * push.width + at.x;
+    return at.x >= 0 && at.y >= 0 && at.x < push.width && at.y < push.height && objectOf(i) == c.object;
+}
+void spreadQuarters(Cell c)
+{
+    ivec2 quarter = max(c.shading.xy / 2, ivec2(1));
     ivec2 origin = ivec2(push.originX, push.originY);
-    ivec2 corner = cellOf(ivec2(r % push.width, r / push.width) + origin, cell.xy);  // bucket coordinates
-    ivec2 own = ivec2(floor(vec2(corner + origin) / vec2(cell.xy)));  // the cell, in cells of the frame
-    // The colours of the 3 x 3 cells around (row by row), for "smooth".
-    vec4 near[9];
+    for (int y = 0; y < c.shading.y; ++y)
+        for (int x = 0; x < c.shading.x; ++x) {
+            int i;
+            if (!cellSample(c, x, y, i)) continue;
+            ivec2 at = ivec2(i % push.width, i / push.width);
+            shaded[i] = texelFetch(colorTexels, findRepresentative(cellOf(at + origin, quarter), quarter, c.object));
+        }
+}
+void spreadConstant(Cell c)
+{
+    vec4 colour = texelFetch(colorTexels, c.r);
+    for (int y = 0; y < c.shading.y; ++y)
+        for (int x = 0; x < c.shading.x; ++x) {
+            int i;
+            if (cellSample(c, x, y, i)) shaded[i] = colour;
+        }
+}
+vec4 pickOf3(vec4 a, vec4 b, vec4 c, int k) { return k == 0 ? a : k == 1 ? b : c; }
+void spreadSmooth(Cell c)
+{
+    ivec2 size = c.shading.xy;
+    ivec2 origin = ivec2(push.originX, push.originY);
+    ivec2 own = ivec2(floor(vec2(c.corner + origin) / vec2(size)));  // the cell, in cells of the frame
+    vec4 near[9];  // the colours of the 3 x 3 cells around, row by row
     for (int n = 0; n < 9; ++n) {
         ivec2 d = ivec2(n % 3, n / 3) - 1;
-        int q = d == ivec2(0) || cell.z == 0 ? r : findRepresentative(corner + d * cell.xy, cell.xy, object);
-        near[n] = texelFetch(colorTexels, q >= 0 ? q : r);
+        int q = d == ivec2(0) ? c.r : findRepresentative(c.corner + d * size, size, c.object);
+        near[n] = texelFetch(colorTexels, q >= 0 ? q : c.r);
     }
-    vec2 representativeAt = vec2(cell.xy / 2) + 0.5 - vec2(1 - (cell.xy & 1));
-    bool refined = refine[r] == 1;
-    ivec2 quarter = max(cell.xy / 2, ivec2(1));
-    for (int y = 0; y < cell.y; ++y)
-        for (int x = 0; x < cell.x; ++x) {
-            ivec2 at = corner + ivec2(x, y);
-            if (at.x < 0 || at.y < 0 || at.x >= push.width || at.y >= push.height) continue;
-            int i = at.y * push.width + at.x;
-            if (objectOf(i) != object) continue;  // another surface's sample
-            if (refined) {  // its quarter's point
-                shaded[i] = texelFetch(colorTexels, findRepresentative(cellOf(at + origin, quarter), quarter, object));
-                continue;
-            }
-            if (cell.z == 0) {
-                shaded[i] = near[4];
-                continue;
-            }
-            vec2 f = (vec2(at + origin) + 0.5 - representativeAt) / vec2(cell.xy);
+    vec2 representativeAt = vec2(size / 2) + 0.5 - vec2(1 - (size & 1));
+    for (int y = 0; y < size.y; ++y)
+        for (int x = 0; x < size.x; ++x) {
+            int i;
+            if (!cellSample(c, x, y, i)) continue;
+            vec2 f = (vec2(c.corner + ivec2(x, y) + origin) + 0.5 - representativeAt) / vec2(size);
             vec2 c0 = floor(f);
             vec2 w = f - c0;
             ivec2 d0 = ivec2(c0) - own + 1;  // the first of the four cells in the 3 x 3, 0 or 1 each way
@@ -281,9 +299,9 @@ void main()
                 int rowIndex = d0.y + v;
                 vec4 a = pickOf3(near[0], near[3], near[6], rowIndex);
                 vec4 b = pickOf3(near[1], near[4], near[7], rowIndex);
-                vec4 c = pickOf3(near[2], near[5], near[8], rowIndex);
-                corners[2 * v] = pickOf3(a, b, c, d0.x);
-                corners[2 * v + 1] = pickOf3(a, b, c, d0.x + 1);
+                vec4 e = pickOf3(near[2], near[5], near[8], rowIndex);
+                corners[2 * v] = pickOf3(a, b, e, d0.x);
+                corners[2 * v + 1] = pickOf3(a, b, e, d0.x + 1);
             }
             vec4 sum = vec4(0.0);
             for (int n = 0; n < 4; ++n) {
@@ -292,6 +310,19 @@ void main()
             }
             shaded[i] = sum;
         }
+}
+void main()
+{
+    int k = int(gl_GlobalInvocationID.x);
+    if (k >= push.listCount) return;
+    Cell c;
+    c.r = int(texelFetch(listTexels, k).x);
+    c.object = objectOf(c.r);
+    c.shading = cellOfObject(c.object);
+    c.corner = cellOf(ivec2(c.r % push.width, c.r / push.width) + ivec2(push.originX, push.originY), c.shading.xy);
+    if (refine[c.r] == 1) spreadQuarters(c);
+    else if (c.shading.z == 0) spreadConstant(c);
+    else spreadSmooth(c);
 }
 )";
 
