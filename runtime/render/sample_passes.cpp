@@ -17,6 +17,7 @@ std::string header(int localX, int localY, SamplePassVariant variant) {
     std::string s = "#version 450\n#define REFINE_CONTRAST " + std::to_string(kRefineContrast) + "\n";
     s += std::string("const bool kLayered = ") + (variant.layered ? "true" : "false") + ";\n";
     s += std::string("const bool kDepthOnly = ") + (variant.depthOnly ? "true" : "false") + ";\n";
+    s += std::string("const bool kDepth = ") + (variant.depth ? "true" : "false") + ";\n";
     s += "layout(local_size_x = " + std::to_string(localX) + ", local_size_y = " + std::to_string(localY) + ") in;\n";
     auto buffer = [&](SampleBinding b, const char* type, const char* name) {
         s += "layout(std430, set = 0, binding = " + std::to_string(int(b)) + ") buffer B" + name + " { " + type + " " +
@@ -141,16 +142,22 @@ void main()
             else if (second < 0) second = object;
             else more = true;
         }
-    if (first >= 0) elect(corner, size, first);
-    if (second >= 0) elect(corner, size, second);
-    if (!more) return;
-    // A third surface or more (rare): each where it first appears in scan order.
-    for (int k = 0; k < size.x * size.y; ++k) {
-        int object = regionObject(corner + ivec2(k % size.x, k / size.x));
-        if (object < 0 || object == first || object == second) continue;
-        bool before = false;
-        for (int j = 0; j < k && !before; ++j) before = regionObject(corner + ivec2(j % size.x, j / size.x)) == object;
-        if (!before) elect(corner, size, object);
+    // One call of elect for all the cell's surfaces, in scan order: the first two, then (rarely)
+    // each later one where it first appears. A SIMD row of cells runs it as often as its cell of
+    // the most surfaces needs, not once per branch.
+    int cellSamples = size.x * size.y, k = 0;  // k: where the search for a third surface or later goes on
+    for (int n = 0; n < cellSamples; ++n) {
+        int object = n == 0 ? first : n == 1 ? second : -1;
+        if (n >= 2 && more)
+            for (; k < cellSamples && object < 0; ++k) {
+                int candidate = regionObject(corner + ivec2(k % size.x, k / size.x));
+                if (candidate < 0 || candidate == first || candidate == second) continue;
+                bool before = false;
+                for (int j = 0; j < k && !before; ++j) before = regionObject(corner + ivec2(j % size.x, j / size.x)) == candidate;
+                if (!before) object = candidate;
+            }
+        if (object < 0) break;
+        elect(corner, size, object);
     }
 }
 )";
@@ -363,7 +370,7 @@ void main()
         }
     }
     float z = 1.0 / 0.0;
-    for (int dj = 0; dj < push.samplesY; ++dj)
+    for (int dj = 0; dj < (kDepth ? push.samplesY : 0); ++dj)
         for (int di = 0; di < push.samplesX; ++di) {
             int s = (pixel.y * push.samplesY + dj - push.originY) * push.width + pixel.x * push.samplesX + di - push.originX;
             z = min(z, nearestDepth(s));
@@ -411,7 +418,8 @@ void main()
             sum += w * layered(s0 + t);
             weightSum += w;
         }
-    for (int t = push.reachX; t < push.reachX + push.samplesX; ++t) z = min(z, nearestDepth(s0 + t));
+    if (kDepth)
+        for (int t = push.reachX; t < push.reachX + push.samplesX; ++t) z = min(z, nearestDepth(s0 + t));
     rows[p.y * push.pixelsWide + p.x] = sum;
     rowExtras[p.y * push.pixelsWide + p.x] = vec2(weightSum, z);
 }
@@ -435,7 +443,7 @@ void main()
             sum += w * texelFetch(rowTexels, r);
             weightSum += w * extras.x;
         }
-        if (dj >= 0 && dj < push.samplesY) z = min(z, extras.y);
+        if (kDepth && dj >= 0 && dj < push.samplesY) z = min(z, extras.y);
     }
     int o = p.y * push.pixelsWide + p.x;
     pixels[o] = weightSum > 0.0 ? sum / weightSum : vec4(0.0);

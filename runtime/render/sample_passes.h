@@ -143,6 +143,7 @@ struct SamplePassVariant {
     // and the G-buffer's depth, with no composite pass; true: it reads the composited layers
     bool layered = false;
     bool depthOnly = false;  // a depth-only frame (nothing shaded): the resolve writes the nearest depths, colour 0
+    bool depth = true;       // false: no display needs depth, and the resolve leaves every pixel's at infinity
 };
 std::string samplePassGlsl(SamplePass pass, SamplePassVariant variant);
 // Work groups of a pass over a bucket.

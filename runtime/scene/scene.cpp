@@ -57,4 +57,10 @@ bool writesDepthOnly(const Frame& frame) {
            std::all_of(frame.displays.begin(), frame.displays.end(), [](const Display& d) { return writesDepthOnly(d); });
 }
 
+bool writesDepth(const Frame& frame) {
+    return frame.displays.empty() || std::any_of(frame.displays.begin(), frame.displays.end(), [](const Display& d) {
+               return writesDepthOnly(d) || lower(d.mode).find('z') != std::string::npos;
+           });
+}
+
 }  // namespace shadetree::scene

@@ -215,6 +215,9 @@ struct Frame {
 // A frame with displays that all write depth alone: a shadow map's depth
 // pass rather than a final image.
 bool writesDepthOnly(const Frame& frame);
+// Whether anything the frame writes holds depth: a depth driver, a mode with z, or no
+// displays at all (the caller takes the whole image).
+bool writesDepth(const Frame& frame);
 
 // A texture-making request between or inside frames (MakeTexture, MakeShadow, ...).
 struct TextureJob {
