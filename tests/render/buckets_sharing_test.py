@@ -207,6 +207,40 @@ class Sharing(unittest.TestCase):
         along = rgb - plane - t[:, :, None] * (disk - plane)
         self.assertLess(float(np.abs(along[between]).max()), 0.05)  # mixtures of the two, nothing else
 
+    def test_every_surface_of_a_cell_gets_its_own_point(self):
+        # Eight flat triangles, a fan inside the image, meet inside one cell of 8 x 8 pixels
+        # (ShadingRate 64, a sample a pixel, a 1-pixel box filter: each pixel is its one sample).
+        # Every sample takes its own surface's point, so each covered pixel is one of the eight
+        # colours; a surface that a cell missed would leave its samples empty (alpha 0) inside the
+        # fan. Flat colours refine nothing, so the points are exactly the cells' distinct surfaces
+        # (up to eight in a cell: the elect pass's rarer branches).
+        centre, radius = np.array([0.07, 0.03]), 0.9
+        colours = [((k * 37) % 8 / 8 + 0.1, (k * 53) % 8 / 8 + 0.05, (k * 11) % 8 / 8 + 0.02) for k in range(8)]
+        fan = ""
+        for k, c in enumerate(colours):
+            a0, a1 = 2 * np.pi * k / 8, 2 * np.pi * (k + 1) / 8
+            p0 = centre + radius * np.array([np.cos(a0), np.sin(a0)])
+            p1 = centre + radius * np.array([np.cos(a1), np.sin(a1)])
+            fan += (f'AttributeBegin\n Color [{c[0]} {c[1]} {c[2]}]\n Polygon "P" [{centre[0]} {centre[1]} 1  '
+                    f'{p0[0]} {p0[1]} 1  {p1[0]} {p1[1]} 1]\nAttributeEnd\n')
+        text = ('Format 64 64 1\nPixelSamples 1 1\nPixelFilter "box" 1 1\nShadingRate 64\nShadingInterpolation "constant"\n'
+                'Quantize "rgba" 0 0 0 0\nDisplay "out.exr" "exr" "rgba"\nProjection "orthographic"\n'
+                'ScreenWindow -1 1 -1 1\nWorldBegin\nSurface "constant"\n' + fan + 'WorldEnd\n')
+        image, stdout = render(text, "fan", self.dir)
+        # Pixel centres in screen space (y up); well inside the fan every pixel must be covered.
+        x = (np.arange(64) + 0.5) / 32 - 1
+        inside = np.hypot(x[None, :] - centre[0], -x[:, None] - centre[1]) < radius * np.cos(np.pi / 8) - 0.05
+        covered = image[:, :, 3] > 0.5
+        self.assertTrue(bool(covered[inside].all()), "samples inside the fan without their surface's shading")
+        distance = np.abs(image[:, :, None, :3] - np.array(colours)[None, None, :, :]).max(axis=3)
+        self.assertLess(float(distance.min(axis=2)[covered].max()), 1e-5)  # each a surface's own colour
+        index = np.where(covered, distance.argmin(axis=2), -1)
+        surfaces = [len(set(np.unique(index[y:y + 8, x:x + 8])) - {-1}) for y in range(0, 64, 8) for x in range(0, 64, 8)]
+        print(f"\n  the fan's cells hold up to {max(surfaces)} surfaces, {sum(surfaces)} in all")
+        self.assertGreaterEqual(max(surfaces), 5)
+        self.assertEqual(stat(stdout, r"shading points: (\d+)"), sum(surfaces))
+        self.assertEqual(stat(stdout, r"\((\d+) where cells refined\)"), 0)
+
     def test_constant_interpolation_holds_per_cell_smooth_blends(self):
         # ShadingRate 16 at one sample a pixel: cells of 4x4 pixels.
         constant, _, _ = self.render(1, 16, "ramp", 'ShadingInterpolation "constant"')
