@@ -74,4 +74,10 @@ Projection makeProjection(const scene::Camera& cam, int xres, int yres) {
     return p;
 }
 
+void fitOrthographicDepth(Projection& p, double farthestZ) {
+    const double n = p.nearClip, f = std::min(p.farClip, std::max(farthestZ * (1 + 1e-3) + 1e-3, 2 * n));
+    p.cameraToClip[2][2] = float(-1.0 / (f - n));  // 1 at the near plane, 0 at the farthest point
+    p.cameraToClip[3][2] = float(f / (f - n));
+}
+
 }  // namespace shadetree::render

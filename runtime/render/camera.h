@@ -20,4 +20,9 @@ struct Projection {
 
 Projection makeProjection(const scene::Camera& camera, int xres, int yres);
 
+// An orthographic camera's depth is linear in z from the near clip to the far one: with
+// RenderMan's default far clip (RI_INFINITY) every z would round to one depth, and the nearest
+// surface could not be told. The frame's farthest point (camera z) bounds it instead.
+void fitOrthographicDepth(Projection& p, double farthestZ);
+
 }  // namespace shadetree::render

@@ -196,6 +196,7 @@ bool FrameRenderer::buildGeometry() {
     stats.meshesKept = state.meshes.keptThisFrame();
     stats.meshesCulled = int(std::count(meshes.begin(), meshes.end(), nothing));
     stats.meshesMade = int(frame.primitives.size()) - stats.meshesKept - stats.meshesCulled;
+    double farthestZ = 0;
     for (size_t i = 0; i < frame.primitives.size(); ++i) {
         const scene::Primitive& prim = frame.primitives[i];
         const scene::Matrix objectToCamera = prim.objectToWorld * worldToCamera;
@@ -207,6 +208,10 @@ bool FrameRenderer::buildGeometry() {
         if (!t.ok) return fail(t.error);
         const geometry::Mesh& mesh = t.mesh;
         if (mesh.triangleCount() == 0) continue;
+        // Unbounded displacement may move P anywhere: twice as far, then.
+        const double reach = program.displacementMovesP ? std::max(double(displacementBound[i]), 0.0) : 0.0;
+        for (const glm::vec3& P : mesh.P)
+            farthestZ = std::max(farthestZ, (double(P.z) + reach) * (program.displacementMovesP && reach <= 0 ? 2 : 1));
         const SurfaceInstance& inst = instances[primitiveInstance[i]];
         const SurfaceProgram& p = programs[inst.program];
         const RecordLayout& vl = p.layout.vertex;
@@ -248,6 +253,7 @@ bool FrameRenderer::buildGeometry() {
             ++stats.bumpedPrimitives;
         }
     }
+    if (!cam.perspective) fitOrthographicDepth(proj, farthestZ);
     return true;
 }
 

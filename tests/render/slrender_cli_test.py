@@ -88,6 +88,21 @@ class Cli(unittest.TestCase):
         self.assertLess(diff, 1e-5)  # the translated light's computed "from" is where the given one is
         self.assertGreater(float(images["one_default"][:, :, :3].max()), 0.2)  # lit
 
+    def test_an_orthographic_camera_sees_the_nearest_surface_whatever_the_order(self):
+        # Orthographic depth is linear in z up to the far clip; RenderMan's default far clip
+        # (RI_INFINITY) left every z the same depth, and the surface drawn last was seen. The
+        # nearer square (z 4) must cover the farther one (z 5) in either order of the RIB.
+        near = 'Color [1 0.5 0]\n  Polygon "P" [-0.5 -0.5 4  0.5 -0.5 4  0.5 0.5 4  -0.5 0.5 4]\n'
+        far = 'Color [0.1 0.2 0.3]\n  Polygon "P" [-2 -2 5  2 -2 5  2 2 5  -2 2 5]\n'
+        for order, body in (("near first", near + far), ("far first", far + near)):
+            self.write("ortho.rib", 'Format 32 24 1\nPixelSamples 2 2\nQuantize "rgba" 0 0 0 0\nDisplay "ortho.exr" "exr" "rgba"\n'
+                                    'Projection "orthographic"\nWorldBegin\n  Surface "constant"\n  ' + body + 'WorldEnd\n')
+            r = self.run_slrender("ortho.rib")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            centre = self.pixels("ortho.exr")[12 * 32 + 16]
+            for got, want in zip(centre, [1, 0.5, 0, 1]):
+                self.assertAlmostEqual(got, want, delta=1e-5, msg="%s: %s" % (order, centre))
+
     def test_a_surface_that_never_sets_oi_is_opaque(self):
         # Aqsis starts a shading point with Ci black and Oi opaque; a shader that only sets Ci
         # (a tenth of classic surface shaders) renders opaque, in its colour. One that sets Oi 0.5
