@@ -424,7 +424,6 @@ void FrameRenderer::recordDraws(VkCommandBuffer cmd, bool depthOnly, int layer) 
         push.firstVertex = d.firstVertex;
         push.firstIndex = d.firstIndex;
         push.objectId = d.object;
-        push.materialId = d.instance;
         push.vertexStride = p.layout.vertex.stride;
         push.shaderMatrix = inst.shaderMatrix;
         push.stringTableBase = inst.tableBase;

@@ -378,8 +378,7 @@ MaterialLayout materialLayout(const EmittedShader& gbuffer, const EmittedShader&
 
 GBufferLayout gbufferLayout(const std::vector<std::string>& globals, int maxExtraFloats) {
     GBufferLayout l;
-    l.common.add("material", 1);
-    l.common.add("object", 1);
+    l.common.add("object", 1);  // the material is the object's (its cells row): not stored
     for (const std::string& g : globals) l.common.add(g, globalComponents(g));
     l.extraOffset = l.common.stride;
     l.extraFloats = maxExtraFloats;
@@ -640,10 +639,10 @@ std::string rendererGBufferStage(const EmittedShader& m, const MaterialLayout& m
     s += "    int rsl_at = int(gl_FragCoord.y) * rsl_push.width + int(gl_FragCoord.x);\n";
     s += "    rsl_surface[rsl_at] = ivec2(rsl_push.objectId, floatBitsToInt(" + depth + "));\n";
     s += "    int base = rsl_at * " + std::to_string(layout.stride()) + ";\n";
-    s += "    rsl_gbuffer[base] = float(rsl_push.materialId);\n    rsl_gbuffer[base + 1] = float(rsl_push.objectId);\n";
+    s += "    rsl_gbuffer[base + " + std::to_string(layout.common.find("object")->offset) + "] = float(rsl_push.objectId);\n";
     s += "    if (rsl_push.peel != 0) rsl_peel[int(gl_FragCoord.y) * rsl_push.width + int(gl_FragCoord.x)] = gl_FragCoord.z;\n";
     for (const RecordField& f : layout.common.fields) {
-        if (f.name == "material" || f.name == "object") continue;
+        if (f.name == "object") continue;
         std::string value;
         if (std::find(m.globals.begin(), m.globals.end(), f.name) != m.globals.end()) value = "before." + f.name;
         else value = globalValue(f.name, f.components);
@@ -846,7 +845,7 @@ std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& 
         if (f.name.rfind("site", 0) == 0)
             s += "    " + P + f.name + " = " +
                  readFloats("rsl_gbufferAt", "base", layout.extraOffset + f.offset, f.components, BaseType::Float, ReadBy::Call) + ";\n";
-    s += "    rsl_objectId = int(rsl_gbufferAt(base + 1));\n    rsl_spaceRow = rsl_push.stringTableBase;\n"
+    s += "    rsl_objectId = int(rsl_gbufferAt(base + " + std::to_string(layout.common.find("object")->offset) + "));\n    rsl_spaceRow = rsl_push.stringTableBase;\n"
          "    rsl_shaderMatrix = rsl_push.shaderMatrix;\n";
     s += "    " + P + "shade(g, p);\n";
     const bool hasCi = std::find(m.globals.begin(), m.globals.end(), "Ci") != m.globals.end();

@@ -208,7 +208,6 @@ struct GBufferPush {
     int firstVertex;         // in vertex records
     int firstIndex;          // in indices
     int objectId;
-    int materialId;
     int vertexStride;        // floats per vertex record
     int shaderMatrix;        // index of the instance's shader->camera matrix (and +1 its inverse)
     int stringTableBase;     // the material's rows in the tables buffer
@@ -226,7 +225,6 @@ inline constexpr PushMember kGBufferPushMembers[] = {
     {"int", "firstVertex", 0, offsetof(GBufferPush, firstVertex)},
     {"int", "firstIndex", 0, offsetof(GBufferPush, firstIndex)},
     {"int", "objectId", 0, offsetof(GBufferPush, objectId)},
-    {"int", "materialId", 0, offsetof(GBufferPush, materialId)},
     {"int", "vertexStride", 0, offsetof(GBufferPush, vertexStride)},
     {"int", "shaderMatrix", 0, offsetof(GBufferPush, shaderMatrix)},
     {"int", "stringTableBase", 0, offsetof(GBufferPush, stringTableBase)},

@@ -502,7 +502,7 @@ WorldEnd
         line = next(l for l in r.stdout.splitlines() if "G-buffer:" in l)
         fields = line.split(":", 2)[2].split()
         # showst reads Os, N, u, v, s, t and I (I comes from P); nothing else is stored.
-        self.assertEqual(fields, ["material", "object", "P", "Os", "N", "u", "v", "s", "t"], line)
+        self.assertEqual(fields, ["object", "P", "Os", "N", "u", "v", "s", "t"], line)
         self.assertIn("pipelines:", r.stdout)
         # Nothing displaced, nothing transparent, no shadow(): no tessellation, one layer, no shadow maps.
         self.assertIn("displacement: 0 primitives tessellated (0 patches), 0 bump only", r.stdout)
