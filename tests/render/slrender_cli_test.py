@@ -1072,6 +1072,28 @@ WorldEnd
         self.assertEqual([l for l in opened if "OpenImageIO" in l or "shadetree_oiio" in l], [])
         self.assertIn("OpenImageIO: not loaded", r.stdout)
 
+    def test_without_a_gpu_node_only_the_cpu_drivers_are_opened(self):
+        # The loader opens every installed driver unless told otherwise; with no GPU device node
+        # only a CPU driver can give a device, so slrender asks for those alone, unless the user
+        # chose drivers (then all that were named open).
+        drivers = sorted(glob.glob("/usr/share/vulkan/icd.d/*.json"))
+        hardware = [d for d in drivers if "lvp" not in os.path.basename(d) and "swiftshader" not in os.path.basename(d)]
+        self.assertTrue(hardware, "mesa-vulkan-drivers installs hardware drivers beside lavapipe: " + str(drivers))
+        gpu_node = bool(glob.glob("/dev/dri/renderD*") or glob.glob("/dev/nvidia*") or os.path.exists("/dev/dxg"))
+        self.write("ok.rib", SCENE.format(surface="plastic"))
+        r, opened = self.loaded_libraries("ok.rib")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        icds = {os.path.basename(l) for l in opened if os.path.basename(l).startswith("libvulkan_")}
+        self.assertIn("libvulkan_lvp.so", icds)
+        if gpu_node:
+            self.assertGreater(len(icds), 1, "a machine with a GPU keeps every driver: " + str(icds))
+        else:
+            self.assertEqual(icds, {"libvulkan_lvp.so"})
+        # The user's choice stands: every driver named is opened.
+        r, opened = self.loaded_libraries("ok.rib", env_extra={"VK_DRIVER_FILES": ":".join(drivers)})
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertGreater(len({l for l in opened if os.path.basename(l).startswith("libvulkan_")}), 1, opened)
+
     def test_a_png_texture_loads_openimageio_when_it_is_read(self):
         subprocess.run(["oiiotool", "--pattern", "checker", "16x16", "3", "-d", "uint8", "-o",
                         os.path.join(self.dir, "grid.png")], check=True, capture_output=True)
