@@ -40,6 +40,7 @@ bool writeExr(const std::string& path, const ImageToWrite& image, std::string& e
     try {
         Imf::Header header(image.width, image.height);
         header.compression() = Imf::ZIP_COMPRESSION;
+        header.zipCompressionLevel() = kDeflateLevel;
         putMatrix(header, "worldToCamera", image.camera.worldToCamera);
         putMatrix(header, "worldToScreen", image.camera.worldToScreen);
         putMatrix(header, "worldToNDC", image.camera.worldToNdc);

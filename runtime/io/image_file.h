@@ -15,6 +15,11 @@ using Matrix44 = std::array<float, 16>;
 
 enum class SampleType { UInt8, UInt16, Half, Float };
 
+// The deflate (zlib) level of the drivers that compress with it (OpenEXR's ZIP, TIFF's deflate,
+// PNG): the fastest. At 1920x1080 it takes a tenth off a render of quadrics (518 -> 477 ms,
+// median of 5) for a file 4 % larger than zlib's default level 6 gives.
+constexpr int kDeflateLevel = 1;
+
 // The matrices a rendered image records for the lookups of a shadow map
 // (worldtoNDC only in OpenEXR: TIFF has no tag for it).
 struct CameraMatrices {

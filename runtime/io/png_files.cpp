@@ -39,6 +39,7 @@ bool encode(std::FILE* file, int width, int height, int bits, int colourType, pn
         return false;
     }
     png_init_io(png, file);
+    png_set_compression_level(png, kDeflateLevel);
     png_set_IHDR(png, info, png_uint_32(width), png_uint_32(height), bits, colourType, PNG_INTERLACE_NONE,
                  PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     png_write_info(png, info);

@@ -107,6 +107,7 @@ bool writeTiff(const std::string& path, const ImageToWrite& image, std::string& 
     TIFFSetField(t, TIFFTAG_PLANARCONFIG, uint16_t(PLANARCONFIG_CONTIG));
     TIFFSetField(t, TIFFTAG_ORIENTATION, uint16_t(ORIENTATION_TOPLEFT));
     TIFFSetField(t, TIFFTAG_COMPRESSION, uint16_t(COMPRESSION_ADOBE_DEFLATE));
+    TIFFSetField(t, TIFFTAG_ZIPQUALITY, kDeflateLevel);
     TIFFSetField(t, TIFFTAG_PREDICTOR, uint16_t(floating ? PREDICTOR_FLOATINGPOINT : PREDICTOR_HORIZONTAL));
     TIFFSetField(t, TIFFTAG_ROWSPERSTRIP, uint32_t(32));  // as OpenImageIO writes them
     // Channels after the colour ones: alpha (associated, as rendered), then the rest unspecified.
