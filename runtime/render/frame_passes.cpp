@@ -236,7 +236,8 @@ bool FrameRenderer::createPipelines() {
         if (depthOnly && pass != SamplePass::Resolve && !separablePass) continue;
         if (pass == SamplePass::Composite && !anyTransparent) continue;  // one layer: nothing to composite
         samplePassSpirv.emplace_back();
-        if (!compileStage(samplePassGlsl(pass, {anyTransparent, depthOnly, scene::writesDepth(frame)}), sl::ShaderStage::Compute, std::string(samplePassName(pass)) + " pass",
+        const SamplePassVariant variant{anyTransparent, depthOnly, scene::writesDepth(frame)};
+        if (!compileStage(samplePassGlsl(pass, variant), sl::ShaderStage::Compute, std::string(samplePassName(pass)) + " pass",
                           samplePassSpirv.back(), error, state.cache))
             return fail(error);
         samplePipelines[pass] = {store.compute(samplePassSpirv.back(), sampleResources), 0};

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <initializer_list>
 #include <system_error>
 
 namespace shadetree::vk {
@@ -71,16 +72,20 @@ VkDebugUtilsMessengerCreateInfoEXT messengerInfo(ValidationLog* log) {
 constexpr const char* kDriverSelection = "VK_LOADER_DRIVERS_SELECT";
 constexpr const char* kCpuDrivers = "*lvp*,*swiftshader*";
 
-bool hasGpuDeviceNode() {
+// Whether a file in `dir` begins with one of `prefixes` (a folder that cannot be read has none).
+bool hasEntryStartingWith(const char* dir, std::initializer_list<const char*> prefixes) {
     std::error_code ec;
-    for (const auto& entry : std::filesystem::directory_iterator("/dev/dri", ec))
-        if (entry.path().filename().string().rfind("renderD", 0) == 0) return true;
-    for (const auto& entry : std::filesystem::directory_iterator("/dev", ec)) {
-        const std::string name = entry.path().filename().string();
-        if (name.rfind("nvidia", 0) == 0 || name == "dxg" || name.rfind("kgsl", 0) == 0 || name.rfind("mali", 0) == 0)
-            return true;
+    for (std::filesystem::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        for (const char* prefix : prefixes)
+            if (name.rfind(prefix, 0) == 0) return true;
     }
     return false;
+}
+
+// DRM render nodes (Mesa's and most drivers'), NVIDIA's nodes, WSL's GPU, Adreno's and Mali's.
+bool hasGpuDeviceNode() {
+    return hasEntryStartingWith("/dev/dri", {"renderD"}) || hasEntryStartingWith("/dev", {"nvidia", "dxg", "kgsl", "mali"});
 }
 
 // True when it set the selection (createInstance takes it back if no driver matches).
