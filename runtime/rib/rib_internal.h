@@ -69,8 +69,13 @@ struct OptState {
     scene::Camera camera;
     scene::Options options;
     std::vector<scene::Display> displays;
-    // DisplayChannel: a channel's name -> the value a display of it writes ("type variable").
-    std::map<std::string, std::string> displayChannels;
+    // DisplayChannel: a channel's name -> the value a display of it writes ("type variable"), and
+    // its own filter and quantization.
+    struct Channel {
+        std::string value;
+        scene::ChannelSettings settings;
+    };
+    std::map<std::string, Channel> displayChannels;
     std::shared_ptr<const scene::ShaderInstance> imager;
     std::vector<std::pair<std::string, Matrix>> preWorldSystems;  // CoordinateSystem before WorldBegin: space to camera
     std::vector<std::string> archivePath;

@@ -162,26 +162,45 @@ void Reader::dispatch(const Request& q) {
 }
 
 // DisplayChannel "type name" [params]: a channel a Display's mode may name (PRMan's request). Its
-// value is the variable of its name, or its "source"; the parameters that would give it a filter,
-// quantization or exclusivity of its own are not applied, and say so.
+// value is the variable of its name, or its "source"; "filter", "filterwidth", "quantize" and
+// "dither" give it a pixel filter and quantization of its own; "exclusive" is not applied, and
+// says so.
 void Reader::displayChannel(const Request& q, const std::string& spec, const std::vector<Value>& params) {
     const size_t space = spec.find_last_of(' ');
     Decl d;
     if (space == std::string::npos || !parseTypeSpec(spec.substr(0, space), d))
         fail(q.origin, "DisplayChannel: \"" + spec + "\" is no \"type name\" (such as \"color diffuse\")");
     const std::string name = spec.substr(space + 1);
-    std::string value = spec;
+    OptState::Channel channel{spec, {}};
+    scene::ChannelSettings& c = channel.settings;
+    const std::string what = "DisplayChannel \"" + name + "\": ";
     for (const Value& p : params) {
-        if (p.name == "source" && p.type == ValueType::String && p.strings.size() == 1) {
+        const bool oneString = p.type == ValueType::String && p.strings.size() == 1;
+        const bool numeric = p.type == ValueType::Float || p.type == ValueType::Integer;
+        if (p.name == "source" && oneString) {
             const std::string& source = p.strings[0];
-            value = spec.substr(0, space) + " " + source.substr(source.find_last_of(' ') + 1);
+            channel.value = spec.substr(0, space) + " " + source.substr(source.find_last_of(' ') + 1);
+        } else if (p.name == "filter" && oneString) {
+            if (!isKnownPixelFilter(p.strings[0])) fail(p.origin, what + "unknown filter \"" + p.strings[0] + "\"");
+            c.filter = p.strings[0];
+        } else if (p.name == "filterwidth" && numeric && p.numbers.size() == 2) {
+            if (!(p.numbers[0] > 0 && p.numbers[1] > 0)) fail(p.origin, what + "the filter's width and height must be positive");
+            c.filterWidth = std::array<double, 2>{p.numbers[0], p.numbers[1]};
+        } else if (p.name == "quantize" && numeric && p.numbers.size() == 4) {
+            // PRMan's zero, one, min, max; the RISpec's Quantize has no zero (black is 0).
+            if (p.numbers[0] != 0) warn(p.origin, what + "a quantize zero other than 0 is not applied: 0 is used");
+            c.quantize = scene::Quantize{p.numbers[1], p.numbers[2], p.numbers[3], 0.5};
+        } else if (p.name == "dither" && numeric && p.numbers.size() == 1) {
+            c.dither = p.numbers[0];
+        } else if (p.name == "exclusive") {
+            warn(p.origin, what + "\"exclusive\" is not applied: the channel is composited through transparent "
+                                  "surfaces like the colour");
         } else {
-            warn(p.origin, "DisplayChannel \"" + name + "\": \"" + p.name +
-                               "\" is not applied (a channel's own filter, quantization and exclusivity are not done): "
-                               "it is filtered with the frame's PixelFilter and written as a float value");
+            warn(p.origin, what + "\"" + p.name + "\" is not a parameter of DisplayChannel this renderer knows "
+                                  "(source, filter, filterwidth, quantize, dither, exclusive): ignored");
         }
     }
-    opt_.displayChannels[name] = value;
+    opt_.displayChannels[name] = std::move(channel);
 }
 
 // ---------------------------------------------------------------- blocks
@@ -395,7 +414,10 @@ bool Reader::optionRequest(const Request& q) {
         d.mode = a.string("the mode");
         d.params = a.params(ParamUse::Lenient);
         // A mode naming a DisplayChannel writes what the channel declares.
-        if (auto it = opt_.displayChannels.find(d.mode); it != opt_.displayChannels.end()) d.mode = it->second;
+        if (auto it = opt_.displayChannels.find(d.mode); it != opt_.displayChannels.end()) {
+            d.mode = it->second.value;
+            d.channel = it->second.settings;
+        }
         bool add = !d.name.empty() && d.name[0] == '+';
         if (add) d.name.erase(0, 1);
         if (!add) opt_.displays.clear();

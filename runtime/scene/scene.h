@@ -156,21 +156,31 @@ struct PixelFilter {
 bool isKnownPixelFilter(const std::string& name);
 const std::vector<std::string>& knownPixelFilterNames();
 
+// Quantize one/min/max/dither for a mode ("rgba" or "z").
+struct Quantize {
+    double one = 255, min = 0, max = 255, dither = 0.5;
+};
+
+// A DisplayChannel's own pixel filter and quantization (PRMan's "filter", "filterwidth",
+// "quantize", "dither"): what it leaves unset is the frame's.
+struct ChannelSettings {
+    std::optional<std::string> filter;
+    std::optional<std::array<double, 2>> filterWidth;
+    std::optional<Quantize> quantize;  // one, min, max; dither the frame's unless "dither" is given
+    std::optional<double> dither;
+};
+
 struct Display {
     std::string name;   // the file
     std::string type;   // "file", "tiff", "exr", "png", "zfile", "shadow", "framebuffer"
     std::string mode;   // "rgb", "rgba", "z", "rgbaz"
     std::vector<Value> params;
+    ChannelSettings channel;  // a mode that names a DisplayChannel: the channel's settings
     Origin origin;
 };
 
 // A display that writes depth alone: a "zfile" or "shadow" driver, or the mode "z".
 bool writesDepthOnly(const Display& display);
-
-// Quantize one/min/max/dither for a mode ("rgba" or "z").
-struct Quantize {
-    double one = 255, min = 0, max = 255, dither = 0.5;
-};
 
 struct Camera {
     // Format and aspects; ScreenWindow is derived from them unless given.

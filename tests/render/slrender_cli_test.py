@@ -408,19 +408,19 @@ WorldEnd
 
     def test_display_channels_name_what_a_display_writes(self):
         # DisplayChannel (PRMan's request) declares a channel; a Display whose mode names it writes
-        # the channel's variable, or its "source". What would filter or quantize it apart says
-        # that it is not applied; a declaration without a type is a located error.
+        # the channel's variable, or its "source". "exclusive" says that it is not applied; a
+        # declaration without a type is a located error.
         self.write("aovs.sl", "surface aovs(output varying color mask = 0)\n"
                    "{\n    mask = color(s, t, 0.25);\n    Ci = Cs * 0.5;\n}\n")
         channels = ('DisplayChannel "color m" "string source" ["color mask"]\n'
-                    'DisplayChannel "normal N" "string filter" ["box"]\n')
+                    'DisplayChannel "normal N" "int exclusive" [1]\n')
         displays = ('Display "beauty.exr" "exr" "rgba"\nDisplay "+m.exr" "exr" "m"\n'
                     'Display "+inline.exr" "exr" "color mask"\nDisplay "+n.exr" "exr" "N"\n')
         scene = SCENE.replace('Display "out.exr" "exr" "rgba"\n', displays).format(surface="aovs")
         self.write("channels.rib", 'Option "searchpath" "string shader" [".:&"]\n' + channels + scene)
         r = self.run_slrender("channels.rib")
         self.assertEqual(r.returncode, 0, r.stderr)
-        self.assertIn('channels.rib:3: warning: DisplayChannel "N": "filter" is not applied', r.stderr)
+        self.assertIn('channels.rib:3: warning: DisplayChannel "N": "exclusive" is not applied', r.stderr)
         self.assertNotIn("unknown request", r.stderr)
         centre = 12 * 32 + 16
         m, inline, n = (self.pixels(f)[centre] for f in ("m.exr", "inline.exr", "n.exr"))
@@ -432,6 +432,35 @@ WorldEnd
         self.assertEqual(r.returncode, 1)
         self.assertIn('badchannel.rib:1: error: DisplayChannel: "m" is no "type name"', r.stderr)
         self.assertFalse(os.path.exists(os.path.join(self.dir, "bad.exr")))
+
+    def test_a_display_channel_has_its_own_filter_and_quantization(self):
+        # A channel's "filter" and "filterwidth" filter its display as the frame's PixelFilter would:
+        # its image equals the frame rendered with that filter, and differs from the frame's own
+        # (a gaussian 2 wide) at the sphere's edge. Its "quantize" and "dither" write 8-bit values.
+        box = ('DisplayChannel "color cs" "string source" ["color Cs"] "string filter" ["box"] '
+               '"float[2] filterwidth" [1 1]\n'
+               'DisplayChannel "color q" "string source" ["color Cs"] "float[4] quantize" [0 255 0 255] '
+               '"float dither" [0]\n')
+        displays = ('Display "beauty.exr" "exr" "rgba"\nDisplay "+box.exr" "exr" "cs"\n'
+                    'Display "+frame.exr" "exr" "color Cs"\nDisplay "+q.tif" "tiff" "q"\n')
+        scene = SCENE.replace("PixelSamples 1 1", "PixelSamples 4 4").replace("Surface", 'Color [0.8 0.4 0.2]\n  Surface')
+        self.write("channel.rib", box + scene.replace('Display "out.exr" "exr" "rgba"\n', displays).format(surface="plastic"))
+        r = self.run_slrender("channel.rib")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertNotIn("not applied", r.stderr)
+        ref = scene.replace('Display "out.exr" "exr" "rgba"', 'PixelFilter "box" 1 1\nDisplay "ref.exr" "exr" "color Cs"')
+        self.write("ref.rib", ref.format(surface="plastic"))
+        r = self.run_slrender("ref.rib")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        channel, reference, frame = (self.pixels(f) for f in ("box.exr", "ref.exr", "frame.exr"))
+        self.assertEqual(channel, reference)  # the channel's box filter, exactly
+        self.assertGreater(max(abs(a - b) for p, q in zip(channel, frame) for a, b in zip(p, q)), 0.05)  # the edge
+        info = subprocess.run(["oiiotool", "--info", "-v", os.path.join(self.dir, "q.tif")], capture_output=True,
+                              text=True).stdout
+        self.assertIn("uint8", info)
+        centre = self.pixels("q.tif")[12 * 32 + 16]
+        for got, want in zip(centre, [0.8, 0.4, 0.2]):
+            self.assertAlmostEqual(got, round(want * 255) / 255, delta=1e-6)
 
     def test_malformed_rib_is_a_located_error_and_writes_nothing(self):
         self.write("bad.rib", SCENE.format(surface="plastic").replace("Sphere 1 -1 1 360", 'Sphere 1 -1 "one" 360'))

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <memory>
 #include <set>
 #include <string>
@@ -120,6 +121,16 @@ void applyOverrides(shadetree::scene::Frame& frame, const FinalImageOverrides& o
         frame.camera.pixelSamplesY = o.pixelSamples[1];
     }
     if (o.shadingRate) overrideShadingRate(frame, *o.shadingRate);
+}
+
+// The camera as a display of a DisplayChannel with its own filter or quantization sees it.
+shadetree::scene::Camera withChannelSettings(const shadetree::scene::Camera& camera, const shadetree::scene::ChannelSettings& c) {
+    shadetree::scene::Camera cam = camera;
+    if (c.filter) cam.filter.name = *c.filter;
+    if (c.filterWidth) cam.filter.width = (*c.filterWidth)[0], cam.filter.height = (*c.filterWidth)[1];
+    if (c.quantize) cam.quantizeRgba = {c.quantize->one, c.quantize->min, c.quantize->max, cam.quantizeRgba.dither};
+    if (c.dither) cam.quantizeRgba.dither = *c.dither;
+    return cam;
 }
 
 // ShadingRate is an area in pixels: finite and above 0.
@@ -257,15 +268,24 @@ int main(int argc, char** argv) {
         }
         if (stats) printStats(r.stats, frame.number);
         // A display of an output variable takes the frame rendered again with that value
-        // for the colour (once per variable).
+        // for the colour (once per variable and pixel filter: a DisplayChannel may have its own).
         std::map<std::string, shadetree::render::FrameResult> variables;
         for (const Output& o : outputsOf(i)) {
             const std::string variable = shadetree::render::outputVariableOf(o.display);
             const shadetree::render::FrameResult* image = &r;
+            const shadetree::scene::Camera camera = withChannelSettings(frame.camera, o.display.channel);
             if (!variable.empty()) {
-                auto it = variables.find(variable);
+                const shadetree::scene::PixelFilter& f = camera.filter;
+                const std::string key = variable + " " + f.name + " " + std::to_string(f.width) + " " + std::to_string(f.height);
+                auto it = variables.find(key);
                 if (it == variables.end()) {
-                    it = variables.emplace(variable, renderer->render(frame, rib.scene.baseDir, variable)).first;
+                    // A filter of the channel's own: the frame again with it (a copy only then).
+                    std::optional<shadetree::scene::Frame> filtered;
+                    if (o.display.channel.filter || o.display.channel.filterWidth) {
+                        filtered = frame;
+                        filtered->camera.filter = f;
+                    }
+                    it = variables.emplace(key, renderer->render(filtered ? *filtered : frame, rib.scene.baseDir, variable)).first;
                     for (const std::string& w : it->second.warnings)
                         if (said.insert(w).second) std::cerr << "warning: " << w << "\n";
                     if (!it->second.outputVariableKnown)
@@ -281,7 +301,7 @@ int main(int argc, char** argv) {
                     continue;
                 }
             }
-            if (!shadetree::render::writeDisplay(image->image, o.display, frame.camera, o.path, error)) {
+            if (!shadetree::render::writeDisplay(image->image, o.display, camera, o.path, error)) {
                 std::cerr << "slrender: error: " << error << "\n";
                 status = kExitErrors;
             }
