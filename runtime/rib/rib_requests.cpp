@@ -195,6 +195,12 @@ void Reader::displayChannel(const Request& q, const std::string& spec, const std
         } else if (p.name == "exclusive") {
             warn(p.origin, what + "\"exclusive\" is not applied: the channel is composited through transparent "
                                   "surfaces like the colour");
+        } else if (const char* takes = p.name == "source" || p.name == "filter" ? "one string"
+                                       : p.name == "filterwidth"                  ? "2 numbers (width, height)"
+                                       : p.name == "quantize"                     ? "4 numbers (zero, one, min, max)"
+                                       : p.name == "dither"                       ? "one number"
+                                                                                  : nullptr) {
+            warn(p.origin, what + "\"" + p.name + "\" takes " + takes + ": ignored");
         } else {
             warn(p.origin, what + "\"" + p.name + "\" is not a parameter of DisplayChannel this renderer knows "
                                   "(source, filter, filterwidth, quantize, dither, exclusive): ignored");
