@@ -56,7 +56,7 @@ PieceDomain revolution(scene::PrimitiveKind kind, const std::vector<double>& q) 
 
 TessellationResult tessellateQuadric(const scene::Primitive& prim, const Dicing& dicing) {
     using K = scene::PrimitiveKind;
-    const std::vector<double>& q = prim.quadric;
+    std::vector<double> q = prim.quadric;
     size_t need = 0;
     switch (prim.kind) {
         case K::Sphere:
@@ -72,6 +72,16 @@ TessellationResult tessellateQuadric(const scene::Primitive& prim, const Dicing&
         fail("expects " + std::to_string(need) + " parameters, got " + std::to_string(q.size()));
     for (double x : q)
         if (!std::isfinite(x)) fail("a parameter is NaN or infinite");
+    // A sweep of more than a full turn covers the same surface again: a full turn is drawn.
+    std::vector<std::string> warnings;
+    auto fullTurnAtMost = [&](double& sweep, double from, const char* name) {
+        if (std::abs(sweep - from) <= 360.0) return;
+        warnings.push_back(prim.origin.file + ":" + std::to_string(prim.origin.line) + ": " + kindName(prim.kind) + ": " +
+                           name + " sweeps more than a full turn: a full turn is drawn");
+        sweep = from + std::copysign(360.0, sweep - from);
+    };
+    fullTurnAtMost(q.back(), 0.0, "thetamax");
+    if (prim.kind == K::Torus) fullTurnAtMost(q[3], q[2], "phimin to phimax");
     const double tmax = rad(q.back());
     if (tmax == 0.0) degenerate("zero-area geometry (thetamax is 0)");
 
@@ -177,6 +187,7 @@ TessellationResult tessellateQuadric(const scene::Primitive& prim, const Dicing&
     dicePieces(builder, dicing, revolution(prim.kind, q), eval, weights);
     TessellationResult result;
     result.mesh = builder.finish();
+    result.warnings = std::move(warnings);
     return result;
 }
 
