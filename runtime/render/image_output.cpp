@@ -179,6 +179,20 @@ std::string outputVariableOf(const scene::Display& display) {
     return last == std::string::npos ? display.mode : display.mode.substr(last + 1);
 }
 
+scene::Camera displayCamera(const scene::Camera& frameCamera, const scene::Display& display) {
+    const scene::ChannelSettings& c = display.channel;
+    scene::Camera cam = frameCamera;
+    if (c.filter) cam.filter.name = *c.filter;
+    if (c.filterWidth) cam.filter.width = (*c.filterWidth)[0], cam.filter.height = (*c.filterWidth)[1];
+    if (c.quantize) {
+        cam.quantizeRgba.one = (*c.quantize)[0];
+        cam.quantizeRgba.min = (*c.quantize)[1];
+        cam.quantizeRgba.max = (*c.quantize)[2];
+    }
+    if (c.dither) cam.quantizeRgba.dither = *c.dither;
+    return cam;
+}
+
 bool checkDisplay(const scene::Display& display, const std::string& pathOverride, std::string& error) {
     // The RIB's place when the RIB names the file; none for the command line's -o.
     const std::string at = pathOverride.empty() ? display.origin.prefix() : std::string();

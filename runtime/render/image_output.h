@@ -19,6 +19,10 @@ namespace shadetree::render {
 // display is written as R, G, B of that value (renderer.h: OutputVariable).
 std::string outputVariableOf(const scene::Display& display);
 
+// The camera a display is filtered and quantized with: the frame's, with the DisplayChannel's
+// own filter and quantization where its mode names one that has them.
+scene::Camera displayCamera(const scene::Camera& frameCamera, const scene::Display& display);
+
 // False, with a located message, for a display with no channel to write or
 // whose file would go into a folder that is not there. `path` as for writeDisplay.
 bool checkDisplay(const scene::Display& display, const std::string& path, std::string& error);

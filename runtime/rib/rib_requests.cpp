@@ -189,7 +189,7 @@ void Reader::displayChannel(const Request& q, const std::string& spec, const std
         } else if (p.name == "quantize" && numeric && p.numbers.size() == 4) {
             // PRMan's zero, one, min, max; the RISpec's Quantize has no zero (black is 0).
             if (p.numbers[0] != 0) warn(p.origin, what + "a quantize zero other than 0 is not applied: 0 is used");
-            c.quantize = scene::Quantize{p.numbers[1], p.numbers[2], p.numbers[3], 0.5};
+            c.quantize = std::array<double, 3>{p.numbers[1], p.numbers[2], p.numbers[3]};
         } else if (p.name == "dither" && numeric && p.numbers.size() == 1) {
             c.dither = p.numbers[0];
         } else if (p.name == "exclusive") {

@@ -166,7 +166,7 @@ struct Quantize {
 struct ChannelSettings {
     std::optional<std::string> filter;
     std::optional<std::array<double, 2>> filterWidth;
-    std::optional<Quantize> quantize;  // one, min, max; dither the frame's unless "dither" is given
+    std::optional<std::array<double, 3>> quantize;  // one, min, max
     std::optional<double> dither;
 };
 

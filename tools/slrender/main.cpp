@@ -123,16 +123,6 @@ void applyOverrides(shadetree::scene::Frame& frame, const FinalImageOverrides& o
     if (o.shadingRate) overrideShadingRate(frame, *o.shadingRate);
 }
 
-// The camera as a display of a DisplayChannel with its own filter or quantization sees it.
-shadetree::scene::Camera withChannelSettings(const shadetree::scene::Camera& camera, const shadetree::scene::ChannelSettings& c) {
-    shadetree::scene::Camera cam = camera;
-    if (c.filter) cam.filter.name = *c.filter;
-    if (c.filterWidth) cam.filter.width = (*c.filterWidth)[0], cam.filter.height = (*c.filterWidth)[1];
-    if (c.quantize) cam.quantizeRgba = {c.quantize->one, c.quantize->min, c.quantize->max, cam.quantizeRgba.dither};
-    if (c.dither) cam.quantizeRgba.dither = *c.dither;
-    return cam;
-}
-
 // ShadingRate is an area in pixels: finite and above 0.
 const CLI::Validator kPositiveFinite(
     [](const std::string& text) {
@@ -273,7 +263,7 @@ int main(int argc, char** argv) {
         for (const Output& o : outputsOf(i)) {
             const std::string variable = shadetree::render::outputVariableOf(o.display);
             const shadetree::render::FrameResult* image = &r;
-            const shadetree::scene::Camera camera = withChannelSettings(frame.camera, o.display.channel);
+            const shadetree::scene::Camera camera = shadetree::render::displayCamera(frame.camera, o.display);
             if (!variable.empty()) {
                 const shadetree::scene::PixelFilter& f = camera.filter;
                 const std::string key = variable + " " + f.name + " " + std::to_string(f.width) + " " + std::to_string(f.height);
