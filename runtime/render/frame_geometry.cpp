@@ -208,10 +208,12 @@ bool FrameRenderer::buildGeometry() {
         if (!t.ok) return fail(t.error);
         const geometry::Mesh& mesh = t.mesh;
         if (mesh.triangleCount() == 0) continue;
-        // Unbounded displacement may move P anywhere: twice as far, then.
+        // An orthographic camera's depth range (fitOrthographicDepth). Unbounded displacement may
+        // move P anywhere: twice as far, then.
         const double reach = program.displacementMovesP ? std::max(double(displacementBound[i]), 0.0) : 0.0;
-        for (const glm::vec3& P : mesh.P)
-            farthestZ = std::max(farthestZ, (double(P.z) + reach) * (program.displacementMovesP && reach <= 0 ? 2 : 1));
+        if (!cam.perspective)
+            for (const glm::vec3& P : mesh.P)
+                farthestZ = std::max(farthestZ, (double(P.z) + reach) * (program.displacementMovesP && reach <= 0 ? 2 : 1));
         const SurfaceInstance& inst = instances[primitiveInstance[i]];
         const SurfaceProgram& p = programs[inst.program];
         const RecordLayout& vl = p.layout.vertex;
