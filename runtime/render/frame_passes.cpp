@@ -394,9 +394,14 @@ void FrameRenderer::recordDraws(VkCommandBuffer cmd, bool depthOnly, int layer) 
     // A peeled layer's depth pass starts from the opaque layer's depths (kept after it) and draws
     // only the transparent surfaces; the opaque layer's starts cleared.
     const bool cleared = depthOnly && layer == 0;
-    const bool counted = depthOnly && layer > 0 && state.peeledSamples.pool;
+    // What the pass counts: a peeled layer's samples, or the opaque layer's tessellated vertices.
+    const vk::DrawCounter* counter = !depthOnly ? nullptr
+                                     : layer > 0 ? &state.peeledSamples
+                                     : stats.tessellatedPrimitives ? &state.tessellatedVertices
+                                                                   : nullptr;
+    const bool counted = counter && counter->available();
     if (depthOnly && layer > 0) vk::copyBufferToDepth(cmd, *buf.opaqueDepth, fo.depth);
-    if (counted) vk::resetSampleCounter(cmd, state.peeledSamples);
+    if (counted) vk::resetDrawCounter(cmd, *counter);
     VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
     begin.renderPass = cleared ? fo.depth.clearPass : fo.depth.loadPass;
     begin.framebuffer = cleared ? fo.depth.clearFramebuffer : fo.depth.loadFramebuffer;
@@ -406,7 +411,7 @@ void FrameRenderer::recordDraws(VkCommandBuffer cmd, bool depthOnly, int layer) 
     begin.clearValueCount = 1;
     begin.pClearValues = &clear;
     vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
-    if (counted) vk::beginSampleCount(cmd, state.peeledSamples);
+    if (counted) vk::beginDrawCount(cmd, *counter);
     for (const Draw& d : draws) {
         // Transparent layers draw the transparent surfaces peeled against the layer before, over
         // the opaque surfaces' depths (so nothing behind them is peeled).
@@ -436,7 +441,7 @@ void FrameRenderer::recordDraws(VkCommandBuffer cmd, bool depthOnly, int layer) 
         // A displaced mesh's draws hold kPatchesPerDraw patches at most (buildGeometry's chunks).
         vkCmdDraw(cmd, uint32_t(3 * d.triangles), 1, 0, 0);
     }
-    if (counted) vk::endSampleCount(cmd, state.peeledSamples);
+    if (counted) vk::endDrawCount(cmd, *counter);
     vkCmdEndRenderPass(cmd);
 }
 
@@ -596,13 +601,15 @@ bool FrameRenderer::drawLayer(int layer, bool& more) {
     if (depthOnly) return submitPasses({{&stats.depthMs, "depth", depth}, {&stats.gbufferMs, "G-buffer", gbuffer}}) || fail(error);
     if (layer > 0 && state.peeledSamples.pool) {
         if (!submitPasses({{&stats.depthMs, "depth", depth}})) return fail(error);
-        more = vk::countedSamples(device, state.peeledSamples) > 0;
+        more = vk::drawCount(device, state.peeledSamples) > 0;
         if (!more) return true;
         return submitPasses({{&stats.gbufferMs, "G-buffer", gbuffer}, {&stats.sharingMs, "elect", elect}}) || fail(error);
     }
     if (!submitPasses({{&stats.depthMs, "depth", depth}, {&stats.gbufferMs, "G-buffer", gbuffer},
                        {&stats.sharingMs, "elect", elect}}))
         return fail(error);
+    if (stats.tessellatedPrimitives && state.tessellatedVertices.available())
+        stats.tessellatedVertices = std::max<int64_t>(stats.tessellatedVertices, 0) + int64_t(vk::drawCount(device, state.tessellatedVertices));
     return true;
 }
 

@@ -75,7 +75,8 @@ struct RendererState {
     std::unique_ptr<BufferPool> buffers;
     MeshCache meshes;
     vk::GpuTimer gpuTimer;  // times each submission of the passes (no pool: the device has no timestamps)
-    vk::SampleCounter peeledSamples;  // a peeled layer's depth pass: does the layer hold anything? (no pool: draw it)
+    vk::DrawCounter peeledSamples;  // a peeled layer's depth pass: does the layer hold anything? (no pool: draw it)
+    vk::DrawCounter tessellatedVertices;  // the opaque layer's depth pass: what displacement made (no pool: not counted)
 
     RendererState(const vk::Device& d, RenderOptions o) : device(d), options(std::move(o)) {
         pipelineCacheName = "pipelines-" + std::to_string(device.properties.vendorID) + "-" +
@@ -94,13 +95,15 @@ struct RendererState {
         buffers = std::make_unique<BufferPool>(device);
         std::string ignored;  // without a query pool the passes are timed by the wall clock
         vk::createGpuTimer(device, kMaxPassesPerSubmission + 1, gpuTimer, ignored);
-        vk::createSampleCounter(device, peeledSamples, ignored);
+        vk::createDrawCounter(device, vk::DrawCount::Samples, peeledSamples, ignored);
+        vk::createDrawCounter(device, vk::DrawCount::TessellatedVertices, tessellatedVertices, ignored);
     }
     ~RendererState() {
         pipelines.reset();
         buffers.reset();
         vk::destroyGpuTimer(device, gpuTimer);
-        vk::destroySampleCounter(device, peeledSamples);
+        vk::destroyDrawCounter(device, peeledSamples);
+        vk::destroyDrawCounter(device, tessellatedVertices);
         if (!pipelineCache) return;
         size_t size = 0;
         if (vkGetPipelineCacheData(device.device, pipelineCache, &size, nullptr) == VK_SUCCESS && size) {

@@ -501,29 +501,47 @@ std::string recordGeometry(const MaterialLayout& material, bool derivatives) {
 
 // Tessellation of displaced surfaces: each edge is cut into pieces of about
 // sqrt(ShadingRate) pixels (rsl_push.tessellationScale: 1 / (samples per
-// pixel * sqrt(ShadingRate))), at most 16: the CPU dices displaced surfaces
-// finely enough for that, and small patches keep each draw within what
-// lavapipe generates (docs/renderer.md). An edge's level depends on its two
-// end points only, so the triangles on both sides of it cut it alike.
-std::string rendererTessControlStage(int vertexStride) {
-    const std::string n = std::to_string(attributeVectors(vertexStride));
+// pixel * sqrt(ShadingRate))) where the surface turns away from the eye, and
+// of twice that where it faces it, at most 16: the CPU dices displaced
+// surfaces finely enough for that, and small patches keep each draw within
+// what lavapipe generates (docs/renderer.md). An edge's level depends on its
+// two end points only (their P and N), so the triangles on both sides of it
+// cut it alike.
+std::string rendererTessControlStage(const MaterialLayout& material) {
+    const std::string n = std::to_string(attributeVectors(material.vertex.stride));
+    // N of control point i (none: the finest pieces everywhere).
+    std::string normal = "vec3(0.0)";
+    if (const RecordField* f = material.vertex.find("N")) {
+        auto c = [&](int k) { return "rsl_in[i][" + std::to_string((f->offset + k) / 4) + "]." + "xyzw"[(f->offset + k) % 4]; };
+        normal = "vec3(" + c(0) + ", " + c(1) + ", " + c(2) + ")";
+    }
     return "#version 450\nlayout(vertices = 3) out;\n" + gbufferPushBlock() +
            "layout(location = 0) in vec4 rsl_in[][" + n + "];\n"
-           "layout(location = 0) out vec4 rsl_out[][" + n + "];\n" +
+           "layout(location = 0) out vec4 rsl_out[][" + n + "];\n"
+           "vec3 rsl_normalOf(int i) { return " + normal + "; }\n" +
            R"(// An edge's level from its length as if it faced the eye: foreshortened
 // edges (towards a silhouette) still get cut finely enough for what
-// displacement moves sideways.
+// displacement moves sideways. The fragment stage displaces every sample
+// exactly; what the triangles miss (the chord) lies along N, which shows on
+// screen toward the silhouette and hardly where N faces the eye: there the
+// pieces grow to two shading steps.
 vec2 rsl_toSamples(vec3 p)
 {
     vec4 c = rsl_push.cameraToClip * vec4(p, 1.0);
     return c.xy / max(c.w, 1e-6) * 0.5 * vec2(rsl_push.width, rsl_push.height);
 }
-float rsl_level(vec3 a, vec3 b)
+float rsl_facing(vec3 p, vec3 n)
+{
+    float l = length(p) * length(n);
+    return l > 0.0 ? abs(dot(p, n)) / l : 0.0;
+}
+float rsl_level(vec3 a, vec3 na, vec3 b, vec3 nb)
 {
     if (a.z <= 0.0 || b.z <= 0.0) return 16.0;  // at or behind the eye plane: clipped, a moderate level
     vec3 m = 0.5 * (a + b);
     float len = length(rsl_toSamples(m + vec3(length(a - b), 0.0, 0.0)) - rsl_toSamples(m));
-    return clamp(len * rsl_push.tessellationScale, 1.0, 16.0);
+    float steps = 1.0 + clamp((min(rsl_facing(a, na), rsl_facing(b, nb)) - 0.1) / 0.4, 0.0, 1.0);
+    return clamp(len * rsl_push.tessellationScale / steps, 1.0, 16.0);
 }
 void main()
 {
@@ -532,9 +550,10 @@ void main()
     if (gl_InvocationID == 0)
     {
         vec3 p0 = rsl_in[0][0].xyz, p1 = rsl_in[1][0].xyz, p2 = rsl_in[2][0].xyz;  // P leads the record
-        gl_TessLevelOuter[0] = rsl_level(p1, p2);
-        gl_TessLevelOuter[1] = rsl_level(p2, p0);
-        gl_TessLevelOuter[2] = rsl_level(p0, p1);
+        vec3 n0 = rsl_normalOf(0), n1 = rsl_normalOf(1), n2 = rsl_normalOf(2);
+        gl_TessLevelOuter[0] = rsl_level(p1, n1, p2, n2);
+        gl_TessLevelOuter[1] = rsl_level(p2, n2, p0, n0);
+        gl_TessLevelOuter[2] = rsl_level(p0, n0, p1, n1);
         gl_TessLevelInner[0] = max(gl_TessLevelOuter[0], max(gl_TessLevelOuter[1], gl_TessLevelOuter[2]));
     }
 }

@@ -103,7 +103,7 @@ std::string rendererGBufferStage(const sl::EmittedShader& gbuffer, const Materia
 // Where a displacement's uniform parameters start in the instance's block.
 inline uint32_t displacementUniformOffset(const sl::EmittedShader& surface) { return std::max<uint32_t>(16, surface.uniformBlockSize); }
 // The tessellation stages of displaced surfaces (displacement without derivatives).
-std::string rendererTessControlStage(int vertexStride);
+std::string rendererTessControlStage(const MaterialLayout& material);
 std::string rendererTessEvaluationStage(const sl::EmittedShader& displacement, const sl::EmittedShader& surface,
                                         const MaterialLayout& material, const StageResources& resources = {});
 // A surface's lighting pass with the scene's light shaders linked in;

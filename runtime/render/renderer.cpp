@@ -373,7 +373,7 @@ bool FrameRenderer::compileStages() {
                           "lighting stage of '" + p.shader->shader->name + "'", p.lightingSpirv, error, cache))
             return fail(error);
         if (p.displacementMovesP &&
-            (!compileStage(rendererTessControlStage(stride), sl::ShaderStage::TessControl,
+            (!compileStage(rendererTessControlStage(p.layout), sl::ShaderStage::TessControl,
                            "tessellation control stage of '" + p.displacement->shader->name + "'", p.tessControlSpirv, error, cache) ||
              !compileStage(rendererTessEvaluationStage(p.displacementTessellation, p.lighting, p.layout, resources),
                            sl::ShaderStage::TessEvaluation, "tessellation evaluation stage of '" + p.displacement->shader->name + "'",

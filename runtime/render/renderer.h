@@ -45,6 +45,7 @@ struct RenderStats {
     size_t triangles = 0;
     int tessellatedPrimitives = 0;  // true displacement: through the tessellation stages
     size_t tessellatedPatches = 0;  // their triangles before tessellation
+    int64_t tessellatedVertices = -1;  // the vertices the tessellation stages made of them (-1: not counted)
     int bumpedPrimitives = 0;       // displacement that bends N only: no tessellation
     int materials = 0, lights = 0;
     int layers = 0;  // depth layers drawn: 1 (opaque) plus the peeled transparent ones (the most of any bucket)

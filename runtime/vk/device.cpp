@@ -290,6 +290,7 @@ VkPhysicalDeviceFeatures chooseFeatures(VkPhysicalDevice physical) {
     enabled.independentBlend = supported.independentBlend;
     enabled.imageCubeArray = supported.imageCubeArray;
     enabled.fillModeNonSolid = supported.fillModeNonSolid;
+    enabled.pipelineStatisticsQuery = supported.pipelineStatisticsQuery;
     return enabled;
 }
 
@@ -572,11 +573,19 @@ std::vector<double> gpuTimerMarksMs(const Device& device, const GpuTimer& timer,
     return ms;
 }
 
-bool createSampleCounter(const Device& device, SampleCounter& counter, std::string& error) {
-    counter = SampleCounter{};
+bool createDrawCounter(const Device& device, DrawCount what, DrawCounter& counter, std::string& error) {
+    counter = DrawCounter{};
     VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
     info.queryType = VK_QUERY_TYPE_OCCLUSION;
     info.queryCount = 1;
+    if (what == DrawCount::TessellatedVertices) {
+        if (!device.enabledFeatures.pipelineStatisticsQuery || !device.enabledFeatures.tessellationShader) {
+            error = "the device has no pipeline statistics queries";
+            return false;
+        }
+        info.queryType = VK_QUERY_TYPE_PIPELINE_STATISTICS;
+        info.pipelineStatistics = VK_QUERY_PIPELINE_STATISTIC_TESSELLATION_EVALUATION_SHADER_INVOCATIONS_BIT;
+    }
     if (VkResult r = vkCreateQueryPool(device.device, &info, nullptr, &counter.pool); r != VK_SUCCESS) {
         counter.pool = VK_NULL_HANDLE;
         error = fail("vkCreateQueryPool", r);
@@ -585,21 +594,21 @@ bool createSampleCounter(const Device& device, SampleCounter& counter, std::stri
     return true;
 }
 
-void destroySampleCounter(const Device& device, SampleCounter& counter) {
+void destroyDrawCounter(const Device& device, DrawCounter& counter) {
     if (counter.pool) vkDestroyQueryPool(device.device, counter.pool, nullptr);
-    counter = SampleCounter{};
+    counter = DrawCounter{};
 }
 
-void resetSampleCounter(VkCommandBuffer cmd, const SampleCounter& counter) { vkCmdResetQueryPool(cmd, counter.pool, 0, 1); }
-void beginSampleCount(VkCommandBuffer cmd, const SampleCounter& counter) { vkCmdBeginQuery(cmd, counter.pool, 0, 0); }
-void endSampleCount(VkCommandBuffer cmd, const SampleCounter& counter) { vkCmdEndQuery(cmd, counter.pool, 0); }
+void resetDrawCounter(VkCommandBuffer cmd, const DrawCounter& counter) { vkCmdResetQueryPool(cmd, counter.pool, 0, 1); }
+void beginDrawCount(VkCommandBuffer cmd, const DrawCounter& counter) { vkCmdBeginQuery(cmd, counter.pool, 0, 0); }
+void endDrawCount(VkCommandBuffer cmd, const DrawCounter& counter) { vkCmdEndQuery(cmd, counter.pool, 0); }
 
-uint64_t countedSamples(const Device& device, const SampleCounter& counter) {
-    uint64_t samples = 0;
-    if (vkGetQueryPoolResults(device.device, counter.pool, 0, 1, sizeof samples, &samples, sizeof samples,
+uint64_t drawCount(const Device& device, const DrawCounter& counter) {
+    uint64_t count = 0;
+    if (vkGetQueryPoolResults(device.device, counter.pool, 0, 1, sizeof count, &count, sizeof count,
                               VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT) != VK_SUCCESS)
         return ~uint64_t(0);
-    return samples;
+    return count;
 }
 
 }  // namespace shadetree::vk

@@ -106,18 +106,22 @@ void markGpuTimer(VkCommandBuffer cmd, const GpuTimer& timer, uint32_t mark);  /
 // Each of the first `marks` marks' time after mark 0, in ms, once the submission has finished.
 std::vector<double> gpuTimerMarksMs(const Device& device, const GpuTimer& timer, uint32_t marks);
 
-// How many samples pass the depth test in the draws between begin and end (an occlusion
-// query): whether a peeled transparent layer holds anything.
-struct SampleCounter {
+// What the draws between begin and end produce: how many samples pass the depth test (an
+// occlusion query: whether a peeled transparent layer holds anything), or how many vertices
+// the tessellation stages make (a pipeline statistics query). Without the device's support
+// the counter has no pool (`available()`).
+enum class DrawCount { Samples, TessellatedVertices };
+struct DrawCounter {
     VkQueryPool pool = VK_NULL_HANDLE;
+    bool available() const { return pool != VK_NULL_HANDLE; }
 };
-bool createSampleCounter(const Device& device, SampleCounter& counter, std::string& error);
-void destroySampleCounter(const Device& device, SampleCounter& counter);
-void resetSampleCounter(VkCommandBuffer cmd, const SampleCounter& counter);  // outside a render pass
-void beginSampleCount(VkCommandBuffer cmd, const SampleCounter& counter);    // inside one, before the draws
-void endSampleCount(VkCommandBuffer cmd, const SampleCounter& counter);
+bool createDrawCounter(const Device& device, DrawCount what, DrawCounter& counter, std::string& error);
+void destroyDrawCounter(const Device& device, DrawCounter& counter);
+void resetDrawCounter(VkCommandBuffer cmd, const DrawCounter& counter);  // outside a render pass
+void beginDrawCount(VkCommandBuffer cmd, const DrawCounter& counter);    // inside one, before the draws
+void endDrawCount(VkCommandBuffer cmd, const DrawCounter& counter);
 // Once the submission has finished; all ones where the result cannot be read.
-uint64_t countedSamples(const Device& device, const SampleCounter& counter);
+uint64_t drawCount(const Device& device, const DrawCounter& counter);
 
 // Records a barrier after which the writes of shaders at `stage` are visible
 // to the host's reads once the submission's fence has signalled.

@@ -12,6 +12,7 @@ import argparse
 import csv
 import math
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -214,7 +215,7 @@ class RefScenes(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertNotIn("validation", r.stderr)
         # Tessellation only where P moves: ridges' sphere; bumpy's sphere and ground bend N only.
-        self.assertRegex(r.stdout, r"displacement: 1 primitives tessellated \(\d+ patches\), 2 bump only")
+        self.assertRegex(r.stdout, r"displacement: 1 primitives tessellated \(\d+ patches into \d+ vertices\), 2 bump only")
         ours = imagecompare.load_rgba(out)[:, :160, 3]
         ref = imagecompare.load_rgba(os.path.join(ARGS.shared, "refscenes", "ref", "displacement.exr"))[:, :160, 3]
         differing = int((np.abs(ours - ref) > 0.5).sum())
@@ -351,6 +352,55 @@ class Cracks(unittest.TestCase):
         self.assertEqual(cracks, 0)
         self.assertGreater(grown, 300)  # the displacement did move the surfaces
 
+
+
+class TessellationFollowsFacing(unittest.TestCase):
+    """The tessellation stages cut a displaced surface into pieces of two
+    shading steps where its N faces the eye and of one where N turns away
+    (towards a silhouette, where what the triangles miss shows on screen).
+    The same square, diced alike, once with N towards the eye and once with
+    N at a grazing 84 degrees to the line of sight (cos 0.1, given as "N"):
+    the facing one gets about a quarter of the vertices (edge levels halved);
+    with one rule for both (the length as if facing the eye) the two are the
+    same."""
+
+    RIB = """Option "searchpath" "string shader" ["shaders:&"]
+Format 200 200 1
+PixelSamples 2 2
+ShadingRate 1
+Display "square.exr" "exr" "rgba"
+Projection "perspective" "fov" [40]
+Translate 0 0 6
+WorldBegin
+  Attribute "displacementbound" "sphere" [0.1]
+  Displacement "inflate" "float Km" [0.05]
+  Surface "constant"
+  Patch "bilinear" "P" [-1 -1 0  1 -1 0  -1 1 0  1 1 0] "N" [NORMALS]
+WorldEnd
+"""
+
+    def tessellation(self, normal):
+        src = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data")
+        work = os.path.join(WORKSPACE.dir, "facing_" + "_".join(normal))
+        shutil.copytree(src, work)
+        with open(os.path.join(work, "square.rib"), "w") as f:
+            f.write(self.RIB.replace("NORMALS", "  ".join([" ".join(normal)] * 4)))
+        env = dict(os.environ, SHADETREE_VALIDATE="1")
+        r = subprocess.run([ARGS.slrender, "square.rib", "--stats"], cwd=work, env=env, capture_output=True, text=True,
+                           timeout=300)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertNotIn("validation", r.stderr)
+        m = re.search(r"displacement: 1 primitives tessellated \((\d+) patches into (\d+) vertices\)", r.stdout)
+        self.assertIsNotNone(m, r.stdout)
+        return int(m.group(1)), int(m.group(2))
+
+    def test_pieces_grow_where_the_surface_faces_the_eye(self):
+        facing_patches, facing = self.tessellation(["0", "0", "-1"])
+        grazing_patches, grazing = self.tessellation(["0", "0.995", "-0.1"])
+        print(f"\n  {facing_patches} patches into {facing} vertices facing the eye, {grazing} at a grazing N")
+        self.assertEqual(facing_patches, grazing_patches)  # diced alike
+        self.assertGreaterEqual(facing, 3 * facing_patches)  # at least every patch's corners
+        self.assertLess(facing / grazing, 0.6)
 
 if __name__ == "__main__":
     parser = argparse.ArgumentParser()

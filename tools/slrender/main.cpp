@@ -35,8 +35,9 @@ void printStats(const shadetree::render::RenderStats& s, int frame) {
     std::printf("  depth layers: %d\n", s.layers);
     std::printf("  buckets: %d of %dx%d samples\n", s.buckets, s.bucketWidth, s.bucketHeight);
     std::printf("  shading points: %zu (%zu where cells refined)\n", s.shadingPoints, s.refinedPoints);
-    std::printf("  displacement: %d primitives tessellated (%zu patches), %d bump only\n", s.tessellatedPrimitives,
-                s.tessellatedPatches, s.bumpedPrimitives);
+    std::printf("  displacement: %d primitives tessellated (%zu patches", s.tessellatedPrimitives, s.tessellatedPatches);
+    if (s.tessellatedVertices >= 0) std::printf(" into %lld vertices", static_cast<long long>(s.tessellatedVertices));
+    std::printf("), %d bump only\n", s.bumpedPrimitives);
     if (!s.screenPasses.empty()) {
         std::printf("  screen passes:");
         for (size_t k = 0; k < s.screenPasses.size(); ++k) std::printf("%s %s", k ? "," : "", s.screenPasses[k].c_str());
