@@ -36,6 +36,7 @@ add_subdirectory(compiler)
 add_subdirectory(runtime)
 add_subdirectory(tools/sl2glsl)
 add_subdirectory(tools/slrender)
+add_subdirectory(tools/slview)
 add_subdirectory(bench)
 
 if(SHADETREE_BUILD_TESTS)

@@ -25,3 +25,6 @@ add_subdirectory(io)
 
 # The deferred renderer (shadetree_render).
 add_subdirectory(render)
+
+# Presentation to a window for the viewer (shadetree_present).
+add_subdirectory(present)

@@ -19,7 +19,7 @@ PACKAGES=(
   # command line, data
   libcli11-dev nlohmann-json3-dev
   # tests
-  libgtest-dev xvfb python3 python3-venv
+  libgtest-dev xvfb xauth python3 python3-venv
   # LLVM's FileCheck, which checks the compiler cases' output (LLVM 14, as clang below)
   llvm-14-tools
   # fuzzing (libFuzzer) and sanitizer reports with symbols

@@ -99,6 +99,15 @@ const char* formatName(Driver d) {
     return "TIFF";
 }
 
+}  // namespace
+
+float exposed(float v, const scene::Camera& camera) {
+    return camera.exposureGamma == 1.0 ? float(camera.exposureGain * v)
+                                       : float(std::pow(std::max(0.0, camera.exposureGain * v), 1.0 / camera.exposureGamma));
+}
+
+namespace {
+
 // The display's pixels after Exposure and Quantize, in the sample type its
 // driver writes (the integer values themselves for 8 and 16 bits).
 io::ImageToWrite displayImage(const Image& image, const scene::Display& display, const scene::Camera& camera, Driver driver) {
@@ -122,13 +131,8 @@ io::ImageToWrite displayImage(const Image& image, const scene::Display& display,
                 v = image.rgba[p * 4 + 3];
             } else {
                 v = image.rgba[p * 4 + (ch == "R" ? 0 : ch == "G" ? 1 : 2)];
-                // Exposure: gain, then gamma (RiExposure). A filter's negative lobes may make a value
-                // negative: kept as it is at gamma 1, where no power needs it positive. An output
-                // variable is a value, not a colour: no Exposure.
-                if (!isValue)
-                    v = camera.exposureGamma == 1.0
-                            ? float(camera.exposureGain * v)
-                            : float(std::pow(std::max(0.0, camera.exposureGain * v), 1.0 / camera.exposureGamma));
+                // An output variable is a value, not a colour: no Exposure.
+                if (!isValue) v = exposed(v, camera);
             }
             if (quantize) {
                 v = std::round(float(q.one) * v + float(q.dither) * ditherAt(p * nc + c) * 2.0f);
@@ -213,7 +217,7 @@ std::string displayWarning(const scene::Display& display, const std::string& pat
     const std::string path = pathOverride.empty() ? display.name : pathOverride;
     const Driver driver = driverFor(display, path, !pathOverride.empty());
     if (driver == Driver::Framebuffer)
-        return at + "warning: Display \"" + display.name + "\" \"framebuffer\": this renderer opens no window yet; "
+        return at + "warning: Display \"" + display.name + "\" \"framebuffer\": slrender opens no window (slview shows the frame); "
                     "nothing is written for it (a \"file\" display, or -o, writes the image)";
     if (!knownType(lower(display.type)))
         return at + "warning: Display \"" + display.name + "\": no display type \"" + display.type +

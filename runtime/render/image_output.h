@@ -2,7 +2,7 @@
 // the mode's channels, Exposure, then Quantize, through the display type's
 // driver: TIFF ("file", "tiff", "zfile"; "shadow" as a shadow map), OpenEXR
 // ("exr", "openexr") or PNG ("png"), a .exr or .png name choosing its format
-// for the TIFF types. "framebuffer" writes nothing (no window yet). The file
+// for the TIFF types. "framebuffer" writes nothing (slview is the window). The file
 // is written under a temporary name and renamed, so a failure leaves no half
 // file.
 #pragma once
@@ -30,6 +30,10 @@ bool checkDisplay(const scene::Display& display, const std::string& path, std::s
 // A located warning for a display written other than it asks (a framebuffer,
 // a type this renderer does not have), else empty. `path` as for writeDisplay.
 std::string displayWarning(const scene::Display& display, const std::string& path);
+
+// A colour value after Exposure (gain, then gamma: RiExposure). A filter's negative lobes may
+// make a value negative: kept as it is at gamma 1, where no power needs it positive.
+float exposed(float v, const scene::Camera& camera);
 
 // `path` overrides display.name when not empty.
 bool writeDisplay(const Image& image, const scene::Display& display, const scene::Camera& camera,

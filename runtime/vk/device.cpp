@@ -97,7 +97,7 @@ bool selectCpuDriversWhereNoGpuCanBe() {
     return setenv(kDriverSelection, kCpuDrivers, 0) == 0;
 }
 
-bool createInstance(Device& device, std::string& error) {
+bool createInstance(Device& device, const std::optional<DeviceOptions::Presentation>& presentation, std::string& error) {
     static const bool cpuDriversSelected = selectCpuDriversWhereNoGpuCanBe();
     uint32_t loaderVersion = VK_API_VERSION_1_0;
     if (vkEnumerateInstanceVersion(&loaderVersion) != VK_SUCCESS || loaderVersion < kApiVersion) {
@@ -125,6 +125,15 @@ bool createInstance(Device& device, std::string& error) {
         device.validationLog = std::make_unique<ValidationLog>();
         debugInfo = messengerInfo(device.validationLog.get());
     }
+
+    if (presentation)
+        for (const std::string& e : presentation->instanceExtensions) {
+            if (!hasInstanceExtension(nullptr, e.c_str())) {
+                error = "the Vulkan instance lacks " + e + ", which the window system's surfaces need";
+                return false;
+            }
+            extensions.push_back(e.c_str());
+        }
 
     VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
     app.pApplicationName = "shadetree";
@@ -181,15 +190,33 @@ bool enumeratePhysicalDevices(VkInstance instance, std::vector<VkPhysicalDevice>
     return true;
 }
 
-// A family with compute, preferring one that also has graphics.
-std::optional<uint32_t> chooseQueueFamily(VkPhysicalDevice physical, bool* hasGraphics) {
+// What a window asks of a physical device: presentation from the queue's family.
+struct PresentTarget {
+    VkInstance instance = VK_NULL_HANDLE;
+    const DeviceOptions::Presentation* presentation = nullptr;  // null: headless
+};
+
+bool hasDeviceExtension(VkPhysicalDevice physical, const char* name) {
+    uint32_t count = 0;
+    if (vkEnumerateDeviceExtensionProperties(physical, nullptr, &count, nullptr) != VK_SUCCESS) return false;
+    std::vector<VkExtensionProperties> extensions(count);
+    if (vkEnumerateDeviceExtensionProperties(physical, nullptr, &count, extensions.data()) < 0) return false;
+    for (uint32_t i = 0; i < count; ++i)
+        if (std::strcmp(extensions[i].extensionName, name) == 0) return true;
+    return false;
+}
+
+// A family with compute, preferring one that also has graphics; for a window, one that can present.
+std::optional<uint32_t> chooseQueueFamily(VkPhysicalDevice physical, bool* hasGraphics, const PresentTarget& target = {}) {
     uint32_t count = 0;
     vkGetPhysicalDeviceQueueFamilyProperties(physical, &count, nullptr);
     std::vector<VkQueueFamilyProperties> families(count);
     vkGetPhysicalDeviceQueueFamilyProperties(physical, &count, families.data());
+    const bool swapchain = !target.presentation || hasDeviceExtension(physical, VK_KHR_SWAPCHAIN_EXTENSION_NAME);
     std::optional<uint32_t> computeOnly;
-    for (uint32_t i = 0; i < count; ++i) {
+    for (uint32_t i = 0; swapchain && i < count; ++i) {
         if (families[i].queueCount == 0 || !(families[i].queueFlags & VK_QUEUE_COMPUTE_BIT)) continue;
+        if (target.presentation && !target.presentation->queueCanPresent(target.instance, physical, i)) continue;
         if (families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) {
             if (hasGraphics) *hasGraphics = true;
             return i;
@@ -200,7 +227,7 @@ std::optional<uint32_t> chooseQueueFamily(VkPhysicalDevice physical, bool* hasGr
     return computeOnly;
 }
 
-PhysicalDeviceInfo describe(VkPhysicalDevice physical, uint32_t index) {
+PhysicalDeviceInfo describe(VkPhysicalDevice physical, uint32_t index, const PresentTarget& target = {}) {
     VkPhysicalDeviceProperties props;
     vkGetPhysicalDeviceProperties(physical, &props);
     PhysicalDeviceInfo info;
@@ -208,7 +235,7 @@ PhysicalDeviceInfo describe(VkPhysicalDevice physical, uint32_t index) {
     info.name = props.deviceName;
     info.type = props.deviceType;
     info.apiVersion = props.apiVersion;
-    info.usable = props.apiVersion >= kApiVersion && chooseQueueFamily(physical, nullptr).has_value();
+    info.usable = props.apiVersion >= kApiVersion && chooseQueueFamily(physical, nullptr, target).has_value();
     return info;
 }
 
@@ -236,7 +263,8 @@ bool choosePhysicalDevice(const DeviceOptions& options, Device& device, std::str
     std::vector<VkPhysicalDevice> physicals;
     if (!enumeratePhysicalDevices(device.instance, physicals, error)) return false;
     std::vector<PhysicalDeviceInfo> infos;
-    for (uint32_t i = 0; i < physicals.size(); ++i) infos.push_back(describe(physicals[i], i));
+    const PresentTarget target{device.instance, options.presentation ? &*options.presentation : nullptr};
+    for (uint32_t i = 0; i < physicals.size(); ++i) infos.push_back(describe(physicals[i], i, target));
 
     std::optional<uint32_t> chosen;
     if (options.physicalDeviceIndex) {
@@ -246,7 +274,8 @@ bool choosePhysicalDevice(const DeviceOptions& options, Device& device, std::str
             return false;
         }
         if (!infos[i].usable) {
-            error = "Vulkan device " + std::to_string(i) + " lacks Vulkan 1.2 or a compute queue:" + deviceList(infos);
+            error = "Vulkan device " + std::to_string(i) + " lacks Vulkan 1.2 or a compute queue" +
+                    (options.presentation ? std::string(" that can present to the window") : "") + ":" + deviceList(infos);
             return false;
         }
         chosen = i;
@@ -254,7 +283,8 @@ bool choosePhysicalDevice(const DeviceOptions& options, Device& device, std::str
         for (const PhysicalDeviceInfo& d : infos)
             if (d.usable && (!chosen || preference(d.type) > preference(infos[*chosen].type))) chosen = d.index;
         if (!chosen) {
-            error = "no Vulkan 1.2 device with a compute queue; the devices are:" + deviceList(infos) +
+            error = std::string("no Vulkan 1.2 device with a compute queue") +
+                    (options.presentation ? " that can present to the window" : "") + "; the devices are:" + deviceList(infos) +
                     "\n(Debian's mesa-vulkan-drivers provides lavapipe, a CPU device)";
             return false;
         }
@@ -263,7 +293,7 @@ bool choosePhysicalDevice(const DeviceOptions& options, Device& device, std::str
     device.physicalDeviceIndex = *chosen;
     vkGetPhysicalDeviceProperties(device.physicalDevice, &device.properties);
     vkGetPhysicalDeviceMemoryProperties(device.physicalDevice, &device.memoryProperties);
-    device.queueFamily = *chooseQueueFamily(device.physicalDevice, &device.queueHasGraphics);
+    device.queueFamily = *chooseQueueFamily(device.physicalDevice, &device.queueHasGraphics, target);
     {
         uint32_t count = 0;
         vkGetPhysicalDeviceQueueFamilyProperties(device.physicalDevice, &count, nullptr);
@@ -306,6 +336,11 @@ bool createLogicalDevice(Device& device, std::string& error) {
     info.queueCreateInfoCount = 1;
     info.pQueueCreateInfos = &queueInfo;
     info.pEnabledFeatures = &device.enabledFeatures;
+    const char* swapchain = VK_KHR_SWAPCHAIN_EXTENSION_NAME;
+    if (device.presentation) {
+        info.enabledExtensionCount = 1;
+        info.ppEnabledExtensionNames = &swapchain;
+    }
     if (VkResult r = vkCreateDevice(device.physicalDevice, &info, nullptr, &device.device); r != VK_SUCCESS) {
         device.device = VK_NULL_HANDLE;
         error = fail("vkCreateDevice", r);
@@ -334,7 +369,8 @@ bool validationRequestedByEnvironment() {
 bool createDevice(const DeviceOptions& options, Device& device, std::string& error) {
     destroyDevice(device);
     device.validation = options.validation.value_or(validationRequestedByEnvironment());
-    if (createInstance(device, error) && choosePhysicalDevice(options, device, error) &&
+    device.presentation = options.presentation.has_value();
+    if (createInstance(device, options.presentation, error) && choosePhysicalDevice(options, device, error) &&
         createLogicalDevice(device, error))
         return true;
     destroyDevice(device);
@@ -364,7 +400,7 @@ bool listPhysicalDevices(std::vector<PhysicalDeviceInfo>& devices, std::string& 
     devices.clear();
     Device scratch;
     scratch.validation = false;
-    if (!createInstance(scratch, error)) {
+    if (!createInstance(scratch, std::nullopt, error)) {
         destroyDevice(scratch);
         return false;
     }
@@ -428,7 +464,8 @@ void writesToShaders(VkCommandBuffer cmd, VkPipelineStageFlags from, VkPipelineS
     vkCmdPipelineBarrier(cmd, from, to, 0, 1, &barrier, 0, nullptr, 0, nullptr);
 }
 
-bool submitAndWait(const Device& device, const std::function<void(VkCommandBuffer)>& record, std::string& error) {
+bool submitAndWait(const Device& device, const std::function<void(VkCommandBuffer)>& record, std::string& error,
+                   const SubmitSync& sync) {
     if (!device.device) {
         error = "no Vulkan device";
         return false;
@@ -472,6 +509,15 @@ bool submitAndWait(const Device& device, const std::function<void(VkCommandBuffe
     VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
     submit.commandBufferCount = 1;
     submit.pCommandBuffers = &cmd;
+    if (sync.wait) {
+        submit.waitSemaphoreCount = 1;
+        submit.pWaitSemaphores = &sync.wait;
+        submit.pWaitDstStageMask = &sync.waitStage;
+    }
+    if (sync.signal) {
+        submit.signalSemaphoreCount = 1;
+        submit.pSignalSemaphores = &sync.signal;
+    }
     if (VkResult r = vkQueueSubmit(device.queue, 1, &submit, fence); r != VK_SUCCESS) {
         error = fail("vkQueueSubmit", r);
         release();

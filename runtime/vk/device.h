@@ -1,7 +1,8 @@
 // The Vulkan instance, the physical device the renderer runs on, one queue,
 // and one-shot command submission.
 //
-// Headless: no surface extensions. With SHADETREE_VALIDATE=1 in the
+// Headless unless DeviceOptions::presentation asks for a window system's
+// surface extensions (runtime/present). With SHADETREE_VALIDATE=1 in the
 // environment (or DeviceOptions::validation) the Khronos validation layer is
 // on and every message it sends is collected; the caller treats any
 // collected message as an error.
@@ -24,6 +25,14 @@ struct DeviceOptions {
     std::optional<uint32_t> physicalDeviceIndex;
     // Unset: on when the environment has SHADETREE_VALIDATE=1.
     std::optional<bool> validation;
+    // For a window: the instance extensions its surfaces need, and whether a queue family of a
+    // physical device can present to them. Only devices with VK_KHR_swapchain and such a
+    // family are chosen, and the device enables VK_KHR_swapchain.
+    struct Presentation {
+        std::vector<std::string> instanceExtensions;
+        std::function<bool(VkInstance, VkPhysicalDevice, uint32_t queueFamily)> queueCanPresent;
+    };
+    std::optional<Presentation> presentation;
 };
 
 // What the debug messenger has received. Shared with the callback, which
@@ -48,6 +57,7 @@ struct Device {
     VkQueue queue = VK_NULL_HANDLE;
     VkCommandPool commandPool = VK_NULL_HANDLE;  // for submitAndWait, on `queue`'s family
     bool validation = false;
+    bool presentation = false;  // VK_KHR_swapchain is enabled and `queue` can present
     std::unique_ptr<ValidationLog> validationLog;  // set when validation is on; stable for the callback
 };
 
@@ -56,7 +66,7 @@ struct PhysicalDeviceInfo {
     std::string name;
     VkPhysicalDeviceType type = VK_PHYSICAL_DEVICE_TYPE_OTHER;
     uint32_t apiVersion = 0;
-    bool usable = false;  // Vulkan 1.2 and a compute queue
+    bool usable = false;  // Vulkan 1.2 and a compute queue (that can present, when presentation is asked for)
 };
 
 // The environment asks for validation (SHADETREE_VALIDATE=1).
@@ -83,13 +93,22 @@ void clearValidationMessages(const Device& device);
 inline constexpr double kDefaultGpuTimeLimitSeconds = 600;
 double gpuTimeLimitSeconds();
 
+// What a submission waits for before it runs (at `waitStage`) and signals when done:
+// presentation's semaphores.
+struct SubmitSync {
+    VkSemaphore wait = VK_NULL_HANDLE;
+    VkPipelineStageFlags waitStage = VK_PIPELINE_STAGE_ALL_COMMANDS_BIT;
+    VkSemaphore signal = VK_NULL_HANDLE;
+};
+
 // Records commands into a fresh primary command buffer, submits it and waits
 // until it has finished. Work still running cannot be abandoned (the caller
 // frees what it uses on return), so when it runs past gpuTimeLimitSeconds()
 // the process ends with status 1 and a message; a hung GPU may also come back
 // from the driver as VK_ERROR_DEVICE_LOST, an error. Not for concurrent use
 // on one Device.
-bool submitAndWait(const Device& device, const std::function<void(VkCommandBuffer)>& record, std::string& error);
+bool submitAndWait(const Device& device, const std::function<void(VkCommandBuffer)>& record, std::string& error,
+                   const SubmitSync& sync = {});
 
 // The GPU's times at marks in a command buffer, from timestamp queries (a
 // pool of `marks`). Where the queue has no timestamps the timer has no pool:

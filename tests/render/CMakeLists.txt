@@ -4,8 +4,7 @@ target_link_libraries(pixel_filter_test PRIVATE shadetree_pixel_filter GTest::gt
 gtest_discover_tests(pixel_filter_test DISCOVERY_TIMEOUT 60)
 
 # The renderer against Aqsis's reference images (refscenes_test.py), with
-# FLIP from the project's .venv (tools/install_deps.sh makes it).
-set(SHADETREE_VENV_PYTHON "${PROJECT_SOURCE_DIR}/.venv/bin/python")
+# FLIP from the project's .venv.
 add_test(NAME RefScenes
   COMMAND ${SHADETREE_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/refscenes_test.py
           --slrender $<TARGET_FILE:slrender> --shared ${SHADETREE_SHARED_DIR})

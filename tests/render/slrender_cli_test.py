@@ -997,7 +997,7 @@ FrameEnd
         r = self.run_slrender("drivers.rib")
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertEqual(self.leftovers(), [])
-        # The framebuffer (no window yet) writes nothing and says so, located, before the render.
+        # The framebuffer (slrender opens no window) writes nothing and says so, located, before the render.
         self.assertFalse(os.path.exists(os.path.join(self.dir, "window")))
         self.assertRegex(r.stderr, r'drivers.rib:10: warning: Display "window" "framebuffer".*nothing is written')
         # A type this renderer does not have: located, and written as TIFF.

@@ -4,15 +4,14 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <map>
 #include <optional>
 #include <memory>
-#include <set>
 #include <string>
 
 #include "runtime/io/oiio_module.h"
 #include "runtime/render/image_output.h"
 #include "runtime/render/renderer.h"
+#include "runtime/render/scene_steps.h"
 #include "runtime/render/texture_jobs.h"
 #include "runtime/rib/rib_reader.h"
 #include "runtime/vk/device.h"
@@ -60,70 +59,6 @@ void printStats(const shadetree::render::RenderStats& s, int frame) {
         std::printf("  pass times: the wall clock around each submission (the device has no timestamps)\n");
 }
 
-// The command line's size and quality for the frames that write the final
-// images; the frames that write depth alone (shadow maps) keep the RIB's.
-struct FinalImageOverrides {
-    std::optional<int> width, height;
-    std::vector<int> pixelSamples;  // empty, or X and Y
-    std::optional<double> shadingRate;
-};
-
-// --width/--height as if they were the frame's Format request. The screen
-// window derives from the new frame aspect (RISpec 3.2: the longer side
-// spans -aspect..aspect) unless the RIB gives FrameAspectRatio or
-// ScreenWindow, so a wider image shows more of the scene to the sides. One of
-// the two alone keeps the RIB's aspect: the other side follows.
-void overrideFormat(shadetree::scene::Frame& frame, const FinalImageOverrides& o, std::vector<std::string>& warnings) {
-    shadetree::scene::Camera& cam = frame.camera;
-    const double ribAspect = double(cam.xResolution) / double(cam.yResolution);
-    const int w = o.width.value_or(std::max(1, int(std::lround(*o.height * ribAspect))));
-    const int h = o.height.value_or(std::max(1, int(std::lround(*o.width / ribAspect))));
-    cam.xResolution = w;
-    cam.yResolution = h;
-    // A framing the RIB fixed stays as it is, squeezed into an image of another aspect.
-    std::optional<double> fixedAspect = cam.frameAspectRatio;
-    if (!fixedAspect && cam.screenWindow) {
-        const auto& sw = *cam.screenWindow;
-        fixedAspect = std::abs((sw[1] - sw[0]) / (sw[3] - sw[2]));
-    }
-    const double newAspect = double(w) * cam.pixelAspectRatio / double(h);
-    if (fixedAspect && std::abs(*fixedAspect / newAspect - 1.0) > 0.01) {
-        char text[256];
-        std::snprintf(text, sizeof text,
-                      "%s--width/--height %dx%d (frame aspect %.3g) keep the RIB's %s (frame aspect %.3g): the image is "
-                      "stretched",
-                      frame.origin.prefix().c_str(), w, h, newAspect,
-                      cam.frameAspectRatio ? "FrameAspectRatio" : "ScreenWindow", *fixedAspect);
-        warnings.push_back(text);
-    }
-}
-
-// Every primitive's ShadingRate: one new Attributes per distinct old one, so
-// primitives that shared their attributes still do.
-void overrideShadingRate(shadetree::scene::Frame& frame, double rate) {
-    using shadetree::scene::Attributes;
-    std::map<const Attributes*, std::shared_ptr<const Attributes>> replaced;
-    for (shadetree::scene::Primitive& prim : frame.primitives) {
-        std::shared_ptr<const Attributes>& copy = replaced[prim.attributes.get()];
-        if (!copy) {
-            auto changed = std::make_shared<Attributes>(prim.attributes ? *prim.attributes : Attributes{});
-            changed->shadingRate = rate;
-            copy = std::move(changed);
-        }
-        prim.attributes = copy;
-    }
-}
-
-void applyOverrides(shadetree::scene::Frame& frame, const FinalImageOverrides& o, std::vector<std::string>& warnings) {
-    if (shadetree::scene::writesDepthOnly(frame)) return;
-    if (o.width || o.height) overrideFormat(frame, o, warnings);
-    if (o.pixelSamples.size() == 2) {
-        frame.camera.pixelSamplesX = o.pixelSamples[0];
-        frame.camera.pixelSamplesY = o.pixelSamples[1];
-    }
-    if (o.shadingRate) overrideShadingRate(frame, *o.shadingRate);
-}
-
 // ShadingRate is an area in pixels: finite and above 0.
 const CLI::Validator kPositiveFinite(
     [](const std::string& text) {
@@ -139,7 +74,7 @@ const CLI::Validator kPositiveFinite(
 int main(int argc, char** argv) {
     CLI::App app{"slrender: renders RenderMan RIB scenes on Vulkan"};
     std::string input, output;
-    FinalImageOverrides overrides;
+    shadetree::render::FinalImageOverrides overrides;
     std::optional<uint32_t> deviceIndex;
     bool stats = false;
     std::vector<std::string> includes;
@@ -169,51 +104,25 @@ int main(int argc, char** argv) {
     if (!rib.ok) return kExitErrors;
     std::vector<std::string> overrideWarnings;
     for (shadetree::scene::Step& step : rib.scene.steps)
-        if (step.frame) applyOverrides(*step.frame, overrides, overrideWarnings);
+        if (step.frame) shadetree::render::applyOverrides(*step.frame, overrides, overrideWarnings);
     for (const std::string& w : overrideWarnings) std::cerr << "warning: " << w << "\n";
     if (rib.scene.steps.empty()) {
         std::cerr << "slrender: error: " << input << ": nothing to render: no frame (WorldBegin ... WorldEnd) and no texture request\n";
         return kExitErrors;
     }
-
-    int lastFrame = -1;
-    for (size_t i = 0; i < rib.scene.steps.size(); ++i)
-        if (rib.scene.steps[i].frame) lastFrame = int(i);
-    // The files a frame writes: its displays, the last frame's first one going to
-    // -o when given (or an rgba display of -o when that frame has none).
-    struct Output {
-        shadetree::scene::Display display;
-        std::string path;  // overrides display.name when not empty
-    };
-    auto outputsOf = [&](size_t i) {
-        const shadetree::scene::Frame& frame = *rib.scene.steps[i].frame;
-        std::vector<Output> outputs;
-        for (size_t d = 0; d < frame.displays.size(); ++d)
-            outputs.push_back({frame.displays[d], int(i) == lastFrame && d == 0 ? output : std::string()});
-        if (frame.displays.empty() && int(i) == lastFrame && !output.empty()) {
-            shadetree::scene::Display display;
-            display.name = output;
-            display.mode = "rgba";
-            outputs.push_back({display, std::string()});
-        }
-        return outputs;
-    };
     // A file that cannot be written is an error before any frame renders, and
     // a display written other than it asks is said before too.
-    for (size_t i = 0; i < rib.scene.steps.size(); ++i)
-        if (rib.scene.steps[i].frame)
-            for (const Output& o : outputsOf(i)) {
-                if (std::string why; !shadetree::render::checkDisplay(o.display, o.path, why)) {
-                    std::cerr << "slrender: error: " << why << "\n";
-                    return kExitErrors;
-                }
-                if (std::string w = shadetree::render::displayWarning(o.display, o.path); !w.empty()) std::cerr << w << "\n";
-            }
+    std::vector<std::string> displayWarnings;
+    std::string error;
+    if (!shadetree::render::checkFrameOutputs(rib.scene, output, displayWarnings, error)) {
+        std::cerr << "slrender: error: " << error << "\n";
+        return kExitErrors;
+    }
+    for (const std::string& w : displayWarnings) std::cerr << w << "\n";
 
     shadetree::vk::DeviceOptions deviceOptions;
     deviceOptions.physicalDeviceIndex = deviceIndex;
     shadetree::vk::Device device;
-    std::string error;
     if (!shadetree::vk::createDevice(deviceOptions, device, error)) {
         std::cerr << "slrender: error: " << error << "\n";
         return kExitErrors;
@@ -230,72 +139,22 @@ int main(int argc, char** argv) {
     auto renderer = std::make_unique<shadetree::render::Renderer>(device, options);
 
     const shadetree::render::DiskCache textureCache;  // made textures, by their inputs and options
+    shadetree::render::StepReport report;
+    report.warning = [](const std::string& w) { std::cerr << w << "\n"; };
+    if (stats) {
+        report.stats = printStats;
+        report.upToDate = [](const shadetree::scene::TextureJob& job, bool restored) {
+            std::printf("%s'%s' is up to date (made from the same inputs and options%s)\n", job.origin.prefix().c_str(),
+                        job.output.c_str(), restored ? ", copied from the cache" : "");
+        };
+    }
     int status = 0;
     for (size_t i = 0; i < rib.scene.steps.size() && status == 0; ++i) {
-        const shadetree::scene::Step& step = rib.scene.steps[i];
-        if (step.textureJob) {
-            // Texture making runs in scene order: a later frame may read what it makes.
-            shadetree::render::TextureJobResult t = shadetree::render::runTextureJob(*step.textureJob, textureCache);
-            for (const std::string& w : t.warnings) std::cerr << w << "\n";
-            if (stats && t.upToDate)
-                std::printf("%s'%s' is up to date (made from the same inputs and options%s)\n",
-                            step.textureJob->origin.prefix().c_str(), step.textureJob->output.c_str(),
-                            t.restored ? ", copied from the cache" : "");
-            if (!t.ok) {
-                std::cerr << "slrender: error: " << t.error << "\n";
-                status = kExitErrors;
-            }
-            continue;
-        }
-        const shadetree::scene::Frame& frame = *step.frame;
-        shadetree::render::FrameResult r = renderer->render(frame, rib.scene.baseDir);
-        std::set<std::string> said;  // a warning about a shared thing (a shader, a texture) once
-        for (const std::string& w : r.warnings)
-            if (said.insert(w).second) std::cerr << "warning: " << w << "\n";
-        if (!r.ok) {
-            std::cerr << "slrender: error: " << r.error << "\n";
+        const auto outputs = rib.scene.steps[i].frame ? shadetree::render::frameOutputs(rib.scene, i, output)
+                                                      : std::vector<shadetree::render::FrameOutput>{};
+        if (!shadetree::render::runStep(*renderer, textureCache, rib.scene, i, outputs, report, error)) {
+            std::cerr << "slrender: error: " << error << "\n";
             status = kExitErrors;
-            break;
-        }
-        if (stats) printStats(r.stats, frame.number);
-        // A display of an output variable takes the frame rendered again with that value
-        // for the colour (once per variable and pixel filter: a DisplayChannel may have its own).
-        std::map<std::string, shadetree::render::FrameResult> variables;
-        for (const Output& o : outputsOf(i)) {
-            const std::string variable = shadetree::render::outputVariableOf(o.display);
-            const shadetree::render::FrameResult* image = &r;
-            const shadetree::scene::Camera camera = shadetree::render::displayCamera(frame.camera, o.display);
-            if (!variable.empty()) {
-                const shadetree::scene::PixelFilter& f = camera.filter;
-                const std::string key = variable + " " + f.name + " " + std::to_string(f.width) + " " + std::to_string(f.height);
-                auto it = variables.find(key);
-                if (it == variables.end()) {
-                    // A filter of the channel's own: the frame again with it (a copy only then).
-                    std::optional<shadetree::scene::Frame> filtered;
-                    if (o.display.channel.filter || o.display.channel.filterWidth) {
-                        filtered = frame;
-                        filtered->camera.filter = f;
-                    }
-                    it = variables.emplace(key, renderer->render(filtered ? *filtered : frame, rib.scene.baseDir, variable)).first;
-                    for (const std::string& w : it->second.warnings)
-                        if (said.insert(w).second) std::cerr << "warning: " << w << "\n";
-                    if (!it->second.outputVariableKnown)
-                        std::cerr << "warning: " << o.display.origin.prefix() << "the output variable '" << variable
-                                  << "' is no global and no output parameter of a surface shader of the frame: "
-                                     "its image is 0\n";
-                    if (stats && it->second.ok) printStats(it->second.stats, frame.number);
-                }
-                image = &it->second;
-                if (!image->ok) {
-                    std::cerr << "slrender: error: " << image->error << "\n";
-                    status = kExitErrors;
-                    continue;
-                }
-            }
-            if (!shadetree::render::writeDisplay(image->image, o.display, camera, o.path, error)) {
-                std::cerr << "slrender: error: " << error << "\n";
-                status = kExitErrors;
-            }
         }
     }
     // Whether a request needed OpenImageIO (making a texture, reading a format other than TIFF).

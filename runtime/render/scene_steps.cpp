@@ -1,0 +1,178 @@
+#include "scene_steps.h"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <set>
+
+#include "runtime/render/image_output.h"
+#include "runtime/render/texture_jobs.h"
+
+namespace shadetree::render {
+
+namespace {
+
+// --width/--height as if they were the frame's Format request. The screen
+// window derives from the new frame aspect (RISpec 3.2: the longer side
+// spans -aspect..aspect) unless the RIB gives FrameAspectRatio or
+// ScreenWindow, so a wider image shows more of the scene to the sides. One of
+// the two alone keeps the RIB's aspect: the other side follows.
+void overrideFormat(scene::Frame& frame, const FinalImageOverrides& o, std::vector<std::string>& warnings) {
+    scene::Camera& cam = frame.camera;
+    const double ribAspect = double(cam.xResolution) / double(cam.yResolution);
+    const int w = o.width.value_or(std::max(1, int(std::lround(*o.height * ribAspect))));
+    const int h = o.height.value_or(std::max(1, int(std::lround(*o.width / ribAspect))));
+    cam.xResolution = w;
+    cam.yResolution = h;
+    // A framing the RIB fixed stays as it is, squeezed into an image of another aspect.
+    std::optional<double> fixedAspect = cam.frameAspectRatio;
+    if (!fixedAspect && cam.screenWindow) {
+        const auto& sw = *cam.screenWindow;
+        fixedAspect = std::abs((sw[1] - sw[0]) / (sw[3] - sw[2]));
+    }
+    const double newAspect = double(w) * cam.pixelAspectRatio / double(h);
+    if (fixedAspect && std::abs(*fixedAspect / newAspect - 1.0) > 0.01) {
+        char text[256];
+        std::snprintf(text, sizeof text,
+                      "%s--width/--height %dx%d (frame aspect %.3g) keep the RIB's %s (frame aspect %.3g): the image is "
+                      "stretched",
+                      frame.origin.prefix().c_str(), w, h, newAspect,
+                      cam.frameAspectRatio ? "FrameAspectRatio" : "ScreenWindow", *fixedAspect);
+        warnings.push_back(text);
+    }
+}
+
+}  // namespace
+
+void overrideShadingRate(scene::Frame& frame, double rate) {
+    using scene::Attributes;
+    std::map<const Attributes*, std::shared_ptr<const Attributes>> replaced;
+    for (scene::Primitive& prim : frame.primitives) {
+        std::shared_ptr<const Attributes>& copy = replaced[prim.attributes.get()];
+        if (!copy) {
+            auto changed = std::make_shared<Attributes>(prim.attributes ? *prim.attributes : Attributes{});
+            changed->shadingRate = rate;
+            copy = std::move(changed);
+        }
+        prim.attributes = copy;
+    }
+}
+
+void applyOverrides(scene::Frame& frame, const FinalImageOverrides& o, std::vector<std::string>& warnings) {
+    if (scene::writesDepthOnly(frame)) return;
+    if (o.width || o.height) overrideFormat(frame, o, warnings);
+    if (o.pixelSamples.size() == 2) {
+        frame.camera.pixelSamplesX = o.pixelSamples[0];
+        frame.camera.pixelSamplesY = o.pixelSamples[1];
+    }
+    if (o.shadingRate) overrideShadingRate(frame, *o.shadingRate);
+}
+
+int lastFrameStep(const scene::Scene& scene) {
+    int last = -1;
+    for (size_t i = 0; i < scene.steps.size(); ++i)
+        if (scene.steps[i].frame) last = int(i);
+    return last;
+}
+
+std::vector<FrameOutput> frameOutputs(const scene::Scene& scene, size_t i, const std::string& output) {
+    const scene::Frame& frame = *scene.steps[i].frame;
+    const bool last = int(i) == lastFrameStep(scene);
+    std::vector<FrameOutput> outputs;
+    for (size_t d = 0; d < frame.displays.size(); ++d)
+        outputs.push_back({frame.displays[d], last && d == 0 ? output : std::string()});
+    if (frame.displays.empty() && last && !output.empty()) {
+        scene::Display display;
+        display.name = output;
+        display.mode = "rgba";
+        outputs.push_back({display, std::string()});
+    }
+    return outputs;
+}
+
+bool checkFrameOutputs(const scene::Scene& scene, const std::string& output, std::vector<std::string>& warnings,
+                       std::string& error) {
+    for (size_t i = 0; i < scene.steps.size(); ++i)
+        if (scene.steps[i].frame)
+            for (const FrameOutput& o : frameOutputs(scene, i, output)) {
+                if (!checkDisplay(o.display, o.path, error)) return false;
+                if (std::string w = displayWarning(o.display, o.path); !w.empty()) warnings.push_back(w);
+            }
+    return true;
+}
+
+namespace {
+
+bool runTextureStep(const scene::TextureJob& job, const DiskCache& textureCache, const StepReport& report, std::string& error) {
+    // Texture making runs in scene order: a later frame may read what it makes.
+    TextureJobResult t = runTextureJob(job, textureCache);
+    for (const std::string& w : t.warnings) report.warning(w);
+    if (t.upToDate && report.upToDate) report.upToDate(job, t.restored);
+    if (!t.ok) error = t.error;
+    return t.ok;
+}
+
+}  // namespace
+
+bool runStep(Renderer& renderer, const DiskCache& textureCache, const scene::Scene& scene, size_t i,
+             const std::vector<FrameOutput>& outputs, const StepReport& report, std::string& error, FrameResult* rendered) {
+    const scene::Step& step = scene.steps[i];
+    if (step.textureJob) return runTextureStep(*step.textureJob, textureCache, report, error);
+    const scene::Frame& frame = *step.frame;
+    std::set<std::string> said;  // a warning about a shared thing (a shader, a texture) once
+    auto warn = [&](const FrameResult& r) {
+        for (const std::string& w : r.warnings)
+            if (said.insert(w).second) report.warning("warning: " + w);
+    };
+    FrameResult r = renderer.render(frame, scene.baseDir);
+    warn(r);
+    if (!r.ok) {
+        error = r.error;
+        return false;
+    }
+    if (report.stats) report.stats(r.stats, frame.number);
+    // A display of an output variable takes the frame rendered again with that value
+    // for the colour (once per variable and pixel filter: a DisplayChannel may have its own).
+    std::map<std::string, FrameResult> variables;
+    bool ok = true;
+    for (const FrameOutput& o : outputs) {
+        const std::string variable = outputVariableOf(o.display);
+        const FrameResult* image = &r;
+        const scene::Camera camera = displayCamera(frame.camera, o.display);
+        if (!variable.empty()) {
+            const scene::PixelFilter& f = camera.filter;
+            const std::string key = variable + " " + f.name + " " + std::to_string(f.width) + " " + std::to_string(f.height);
+            auto it = variables.find(key);
+            if (it == variables.end()) {
+                // A filter of the channel's own: the frame again with it (a copy only then).
+                std::optional<scene::Frame> filtered;
+                if (o.display.channel.filter || o.display.channel.filterWidth) {
+                    filtered = frame;
+                    filtered->camera.filter = f;
+                }
+                it = variables.emplace(key, renderer.render(filtered ? *filtered : frame, scene.baseDir, variable)).first;
+                warn(it->second);
+                if (!it->second.outputVariableKnown)
+                    report.warning("warning: " + o.display.origin.prefix() + "the output variable '" + variable +
+                                   "' is no global and no output parameter of a surface shader of the frame: its image is 0");
+                if (report.stats && it->second.ok) report.stats(it->second.stats, frame.number);
+            }
+            image = &it->second;
+            if (!image->ok) {
+                if (ok) error = image->error;
+                ok = false;
+                continue;
+            }
+        }
+        std::string why;
+        if (!writeDisplay(image->image, o.display, camera, o.path, why)) {
+            if (ok) error = why;
+            ok = false;
+        }
+    }
+    if (rendered) *rendered = std::move(r);
+    return ok;
+}
+
+}  // namespace shadetree::render

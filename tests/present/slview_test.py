@@ -1,0 +1,141 @@
+"""slview in a virtual X server (xvfb-run) on lavapipe, with the validation
+layer on (SHADETREE_VALIDATE=1 from CTest): the first still frame is what
+slrender writes for the same scene, the camera moves as its controls say,
+frames while it moves are previews, and bad input gets a clear message."""
+import argparse
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "render"))
+import imagecompare  # noqa: E402
+
+ARGS = None
+
+# A green square at the pivot (the middle of the view, 5 ahead) and a red ball
+# nearer the eye, to the right: when the camera moves around the pivot, the ball
+# shifts on screen against it the way the camera went.
+PARALLAX_RIB = """Format 160 120 1
+PixelSamples 2 2
+Display "parallax.exr" "exr" "rgba"
+Projection "perspective" "fov" [40]
+Translate 0 0 5
+WorldBegin
+  Surface "constant"
+  AttributeBegin
+    Color [0 0.8 0]
+    Polygon "P" [-3 -3 0  3 -3 0  3 3 0  -3 3 0]
+  AttributeEnd
+  AttributeBegin
+    Color [1 0 0]
+    Translate 0.8 0 -2
+    Sphere 0.3 -0.3 0.3 360
+  AttributeEnd
+WorldEnd
+"""
+
+
+def srgb8(linear):
+    c = np.clip(linear, 0.0, 1.0)
+    e = np.where(c <= 0.0031308, 12.92 * c, 1.055 * np.power(c, 1 / 2.4) - 0.055)
+    return np.round(e * 255.0)
+
+
+class Slview(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.mkdtemp(prefix="slview_")
+        self.addCleanup(shutil.rmtree, self.dir, True)
+
+    def view(self, rib, *args, cwd=None, env=None):
+        cmd = ["xvfb-run", "-a", "-s", "-screen 0 640x480x24", ARGS.slview, rib, *args]
+        return subprocess.run(cmd, cwd=cwd or self.dir, env=env, capture_output=True, text=True, timeout=300)
+
+    def screenshot(self, rib, *args, cwd=None):
+        out = os.path.join(self.dir, f"shot{len(os.listdir(self.dir))}.png")
+        r = self.view(rib, "--screenshot", out, *args, cwd=cwd)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertNotIn("validation", r.stderr)
+        return imagecompare.load_rgba(out)[:, :, :3] * 255.0
+
+    def parallax(self, *args):
+        with open(os.path.join(self.dir, "parallax.rib"), "w") as f:
+            f.write(PARALLAX_RIB)
+        return self.screenshot("parallax.rib", *args)
+
+    def red_centroid(self, image):
+        red = (image[:, :, 0] > 128) & (image[:, :, 1] < 64)
+        self.assertGreater(red.sum(), 20, "the red ball is in view")
+        ys, xs = np.nonzero(red)
+        return xs.mean(), ys.mean()
+
+    def test_the_first_frame_is_what_slrender_writes(self):
+        # quadrics (one frame) and spot_shadow (a shadow map's frame and MakeShadow first).
+        for scene in ("quadrics", "spot_shadow"):
+            work = os.path.join(self.dir, scene)
+            shutil.copytree(os.path.join(ARGS.shared, "refscenes"), work)
+            rib = os.path.join("scenes", scene + ".rib")
+            shot = self.screenshot(rib, "--frames", "1", cwd=work)
+            r = subprocess.run([ARGS.slrender, rib, "-o", "ours.exr"], cwd=work, capture_output=True, text=True, timeout=300)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            expected = srgb8(imagecompare.load_rgba(os.path.join(work, "ours.exr"))[:, :, :3])
+            self.assertEqual(shot.shape, expected.shape)
+            # The same renderer and camera: only the 8-bit rounding of the same floats may differ.
+            worst = float(np.abs(shot - expected).max())
+            print(f"\n  {scene}: largest difference from slrender's image {worst:.0f} of 255")
+            self.assertLessEqual(worst, 1.0)
+
+    def test_orbit_moves_the_camera_around_the_pivot(self):
+        still = self.red_centroid(self.parallax("--frames", "3"))
+        # The camera goes right (yaw) or up (pitch) around the square: the nearer ball shifts left or down.
+        right = self.red_centroid(self.parallax("--frames", "3", "--orbit", "20", "0"))
+        up = self.red_centroid(self.parallax("--frames", "3", "--orbit", "0", "20"))
+        print(f"\n  red ball at {still}, after yaw {right}, after pitch {up}")
+        self.assertLess(right[0], still[0] - 5)
+        self.assertGreater(up[1], still[1] + 5)
+        # A full turn comes back to the RIB's view.
+        turned = self.parallax("--frames", "3", "--orbit", "360", "0")
+        self.assertLessEqual(float(np.abs(turned - self.parallax("--frames", "1")).max()), 1.0)
+
+    def test_frames_while_the_camera_moves_are_previews(self):
+        # The frame the camera moved in: one sample per pixel at half size, each pixel shown 2x2;
+        # the next is at the RIB's quality, whose pixels differ within such blocks at edges.
+        moving = self.parallax("--frames", "2", "--orbit", "20", "0")
+        refined = self.parallax("--frames", "3", "--orbit", "20", "0")
+        blocks = lambda im: bool((im[0::2, 0::2] == im[1::2, 1::2]).all() and (im[0::2, 0::2] == im[0::2, 1::2]).all())
+        self.assertTrue(blocks(moving))
+        self.assertFalse(blocks(refined))
+
+    def test_bad_input_gets_a_clear_message(self):
+        with open(os.path.join(self.dir, "parallax.rib"), "w") as f:
+            f.write(PARALLAX_RIB)
+        env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+        r = subprocess.run([ARGS.slview, "parallax.rib", "--frames", "1"], cwd=self.dir, env=env, capture_output=True,
+                           text=True, timeout=120)
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertIn("xvfb-run", r.stderr)
+        r = self.view("parallax.rib", "--screenshot", "x.png")
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("--screenshot needs --frames", r.stderr)
+        with open(os.path.join(self.dir, "broken.rib"), "w") as f:
+            f.write("WorldBegin\n  Sphere 1 -1\nWorldEnd\n")
+        r = self.view("broken.rib", "--frames", "1")
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertIn("broken.rib:2", r.stderr)
+        self.assertFalse(os.path.exists(os.path.join(self.dir, "x.png")))
+
+
+if __name__ == "__main__":
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--slview", required=True)
+    parser.add_argument("--slrender", required=True)
+    parser.add_argument("--shared", required=True)
+    ARGS, rest = parser.parse_known_args()
+    ARGS.slview = os.path.abspath(ARGS.slview)
+    ARGS.slrender = os.path.abspath(ARGS.slrender)
+    ARGS.shared = os.path.abspath(ARGS.shared)
+    unittest.main(argv=[sys.argv[0]] + rest, verbosity=2)

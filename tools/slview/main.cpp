@@ -1,0 +1,344 @@
+// slview: the interactive viewer. Renders a RIB scene's last frame with the
+// same Renderer as slrender into a window, and re-renders it as the camera
+// orbits, pans, dollies and flies: one sample per pixel at half the window's
+// size while it moves, the RIB's own quality once it stops.
+#include <CLI/CLI.hpp>
+
+#include <GLFW/glfw3.h>  // key codes
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "runtime/io/png_files.h"
+#include "runtime/present/orbit.h"
+#include "runtime/present/swapchain.h"
+#include "runtime/present/window.h"
+#include "runtime/render/image_output.h"
+#include "runtime/render/renderer.h"
+#include "runtime/render/scene_steps.h"
+#include "runtime/rib/rib_reader.h"
+#include "runtime/vk/device.h"
+
+namespace {
+
+using namespace shadetree;
+
+constexpr int kExitErrors = 1;
+constexpr int kExitUsage = 2;
+constexpr double kOrbitPerPixel = std::numbers::pi / 360;  // half a degree
+constexpr double kRefineAfterSeconds = 0.15;               // still this long: the RIB's quality
+
+struct ViewOptions {
+    std::string input;
+    std::optional<int> width, height;
+    std::optional<uint32_t> deviceIndex;
+    int frames = 0;  // 0: until the window closes
+    std::string screenshot;
+    std::vector<double> orbit;  // yaw and pitch in degrees, after the first frame
+    std::vector<std::string> includes;
+};
+
+// A frame as shown: its image encoded for the window, and what it cost.
+struct Shown {
+    present::Pixels8 pixels;
+    render::Image image;  // the renderer's, for the pivot and for writing
+    render::RenderStats stats;
+    double ms = 0;
+    bool preview = false;
+};
+
+class Viewer {
+public:
+    Viewer(const ViewOptions& o, const scene::Scene& s, size_t step, present::Window& w, render::Renderer& r)
+        : options_(o), scene_(s), frame_(*s.steps[step].frame), window_(w), renderer_(r) {}
+
+    bool start(const vk::Device& device, std::string& error) {
+        VkSurfaceKHR surface = VK_NULL_HANDLE;
+        if (!window_.createSurface(device.instance, surface, error)) return false;
+        int w = 0, h = 0;
+        window_.framebufferSize(w, h);
+        return swapchain_.create(device, surface, uint32_t(std::max(w, 1)), uint32_t(std::max(h, 1)), error);
+    }
+
+    // Until the window closes (or --frames are shown); false with `error` on failure.
+    bool run(std::string& error);
+
+private:
+    const ViewOptions& options_;
+    const scene::Scene& scene_;
+    const scene::Frame& frame_;
+    present::Window& window_;
+    render::Renderer& renderer_;
+    present::Swapchain swapchain_;
+    present::Navigation nav_;
+    bool navigating_ = false;  // the navigation started (from the first frame's depth)
+    Shown last_;
+    int shownFrames_ = 0;
+    int screenshots_ = 0;
+
+    bool render(bool preview, Shown& out, std::string& error);
+    bool show(const Shown& frame, present::Pixels8* readBack, std::string& error);
+    bool handle(const present::Input& in, double seconds);
+    bool writeScreenshot(const present::Pixels8& pixels, const std::string& path, std::string& error) const;
+    void setTitle();
+};
+
+// The depth at the middle of the image, else the nearest seen, else the distance to the world's origin.
+double pivotDistance(const render::Image& image, const scene::Matrix& worldToCamera) {
+    const size_t middle = size_t(image.height / 2) * image.width + image.width / 2;
+    if (middle < image.z.size() && std::isfinite(image.z[middle])) return image.z[middle];
+    float nearest = std::numeric_limits<float>::infinity();
+    for (float z : image.z) nearest = std::min(nearest, z);
+    if (std::isfinite(nearest)) return nearest;
+    const glm::dvec4 origin = glm::dvec4(0.0, 0.0, 0.0, 1.0) * worldToCamera;
+    return std::max(1e-3, glm::length(glm::dvec3(origin)));
+}
+
+bool Viewer::render(bool preview, Shown& out, std::string& error) {
+    int w = 0, h = 0;
+    window_.framebufferSize(w, h);
+    scene::Frame frame = frame_;
+    if (navigating_) frame.camera.worldToCamera = nav_.worldToCamera;
+    render::FinalImageOverrides quality;
+    quality.width = std::max(1, preview ? w / 2 : w);
+    quality.height = std::max(1, preview ? h / 2 : h);
+    if (preview) quality.pixelSamples = {1, 1};
+    std::vector<std::string> warnings;
+    render::applyOverrides(frame, quality, warnings);
+    const auto t0 = std::chrono::steady_clock::now();
+    render::FrameResult r = renderer_.render(frame, scene_.baseDir);
+    out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    for (const std::string& warning : r.warnings) std::cerr << "warning: " << warning << "\n";
+    if (!r.ok) {
+        error = r.error;
+        return false;
+    }
+    // As an 8-bit framebuffer shows it: Exposure, then sRGB encoding.
+    std::vector<float> rgba = r.image.rgba;
+    for (size_t i = 0; i < rgba.size(); ++i)
+        if (i % 4 != 3) rgba[i] = render::exposed(rgba[i], frame.camera);
+    out.pixels = present::enlarge(present::encodeSrgb8(rgba.data(), uint32_t(r.image.width), uint32_t(r.image.height)),
+                                  uint32_t(w), uint32_t(h));
+    out.image = std::move(r.image);
+    out.stats = r.stats;
+    out.preview = preview;
+    if (!navigating_) {
+        nav_ = present::startNavigation(frame_.camera.worldToCamera, pivotDistance(out.image, frame_.camera.worldToCamera));
+        navigating_ = true;
+    }
+    return true;
+}
+
+bool Viewer::show(const Shown& frame, present::Pixels8* readBack, std::string& error) {
+    for (int attempt = 0; attempt < 3; ++attempt) {
+        bool outOfDate = false;
+        if (!swapchain_.present(frame.pixels, readBack, outOfDate, error)) return false;
+        if (!outOfDate) return true;
+        int w = 0, h = 0;
+        window_.framebufferSize(w, h);
+        if (!swapchain_.recreate(uint32_t(std::max(w, 1)), uint32_t(std::max(h, 1)), error)) return false;
+    }
+    return true;  // shown at the next frame, after the resize settles
+}
+
+void Viewer::setTitle() {
+    char text[512];
+    std::snprintf(text, sizeof text, "slview %s: %.1f ms (depth %.1f, G-buffer %.1f, lighting %.1f, resolve %.1f), %gx%g samples%s",
+                  options_.input.c_str(), last_.ms, last_.stats.depthMs, last_.stats.gbufferMs, last_.stats.lightingMs,
+                  last_.stats.resolveMs, double(last_.stats.samplesX), double(last_.stats.samplesY),
+                  last_.preview ? ", moving: half size" : "");
+    window_.setTitle(text);
+}
+
+// The camera's controls; true when the view changed. Left drag orbits, middle (or shift and
+// left) drag pans, right drag and the wheel dolly; W A S D Q E fly; H goes back to the RIB's camera.
+bool Viewer::handle(const present::Input& in, double seconds) {
+    bool moved = false;
+    int w = 0, h = 0;
+    window_.framebufferSize(w, h);
+    // A pixel at the pivot's distance, in camera-space units.
+    const double fov = frame_.camera.perspective ? frame_.camera.fov * std::numbers::pi / 180 : 0.0;
+    const double perPixel = frame_.camera.perspective ? 2 * nav_.pivotDistance * std::tan(fov / 2) / std::max(1, std::min(w, h))
+                                                      : 2.0 / std::max(1, std::min(w, h));
+    for (int key : in.keysPressed) {
+        if (key == GLFW_KEY_ESCAPE) window_.requestClose();
+        if (key == GLFW_KEY_H || key == GLFW_KEY_HOME) {
+            present::goHome(nav_);
+            moved = true;
+        }
+        if (key == GLFW_KEY_P || key == GLFW_KEY_F12) {
+            const std::string path = "slview-" + std::to_string(++screenshots_) + ".png";
+            std::string error;
+            if (writeScreenshot(last_.pixels, path, error)) std::cerr << "slview: wrote " << path << "\n";
+            else std::cerr << "slview: error: " << error << "\n";
+        }
+    }
+    const bool panning = in.dragMiddleX || in.dragMiddleY || (in.shiftHeld && (in.dragLeftX || in.dragLeftY));
+    if (panning) {
+        const double dx = in.dragMiddleX + (in.shiftHeld ? in.dragLeftX : 0), dy = in.dragMiddleY + (in.shiftHeld ? in.dragLeftY : 0);
+        present::pan(nav_, -dx * perPixel, dy * perPixel);
+        moved = true;
+    } else if (in.dragLeftX || in.dragLeftY) {
+        // As if the scene were grabbed: dragging right turns its front to the right (the camera
+        // goes left), dragging down tips its top toward the eye (the camera goes up).
+        present::orbit(nav_, -in.dragLeftX * kOrbitPerPixel, in.dragLeftY * kOrbitPerPixel);
+        moved = true;
+    }
+    if (in.dragRightY || in.scroll) {
+        present::dolly(nav_, 0.1 * in.scroll - 0.005 * in.dragRightY);
+        moved = true;
+    }
+    const double step = nav_.pivotDistance * seconds;  // the pivot's distance a second
+    const double fx = (window_.held(GLFW_KEY_D) ? 1 : 0) - (window_.held(GLFW_KEY_A) ? 1 : 0);
+    const double fy = (window_.held(GLFW_KEY_E) ? 1 : 0) - (window_.held(GLFW_KEY_Q) ? 1 : 0);
+    const double fz = (window_.held(GLFW_KEY_W) ? 1 : 0) - (window_.held(GLFW_KEY_S) ? 1 : 0);
+    if (fx || fy || fz) {
+        present::fly(nav_, fx * step, fy * step, fz * step);
+        moved = true;
+    }
+    return moved;
+}
+
+bool Viewer::writeScreenshot(const present::Pixels8& pixels, const std::string& path, std::string& error) const {
+    io::ImageToWrite image;
+    image.width = int(pixels.width);
+    image.height = int(pixels.height);
+    image.channels = {"R", "G", "B"};
+    image.type = io::SampleType::UInt8;
+    image.pixels.reserve(size_t(pixels.width) * pixels.height * 3);
+    for (size_t p = 0; p < pixels.rgba.size(); p += 4)
+        for (int c = 0; c < 3; ++c) image.pixels.push_back(float(pixels.rgba[p + c]));
+    return io::writePng(path, image, error);
+}
+
+bool Viewer::run(std::string& error) {
+    auto lastMove = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+    auto lastPoll = std::chrono::steady_clock::now();
+    bool refined = false;  // the frame on screen is at the RIB's quality for the camera now
+    bool scripted = options_.orbit.size() == 2;
+    while (!window_.closeRequested()) {
+        const auto now = std::chrono::steady_clock::now();
+        const double sinceMove = std::chrono::duration<double>(now - lastMove).count();
+        const bool idle = refined && shownFrames_ > 0;
+        present::Input in = window_.poll(idle && options_.frames == 0 ? 0.05 : 0.0);
+        const double seconds = std::min(0.1, std::chrono::duration<double>(std::chrono::steady_clock::now() - lastPoll).count());
+        lastPoll = std::chrono::steady_clock::now();
+        bool moved = shownFrames_ > 0 && handle(in, seconds);
+        if (scripted && shownFrames_ == 1) {  // --orbit: after the first still frame
+            present::orbit(nav_, options_.orbit[0] * std::numbers::pi / 180, options_.orbit[1] * std::numbers::pi / 180);
+            scripted = false;
+            moved = true;
+        }
+        if (moved) {
+            lastMove = std::chrono::steady_clock::now();
+            refined = false;
+        }
+        // Counted frames refine on the frame after a move; in the window, once the camera has been
+        // still a moment (a drag's events come a few frames apart).
+        const double settle = options_.frames > 0 ? 0.0 : kRefineAfterSeconds;
+        const bool preview = moved || (!refined && sinceMove < settle && shownFrames_ > 0);
+        // Nothing changed: the window keeps its frame (shown again when frames are counted).
+        if (refined && !moved && options_.frames == 0) continue;
+        if (!(refined && !moved) && !render(preview, last_, error)) return false;
+        const bool lastFrame = options_.frames > 0 && shownFrames_ + 1 >= options_.frames;
+        present::Pixels8 readBack;
+        if (!show(last_, lastFrame && !options_.screenshot.empty() ? &readBack : nullptr, error)) return false;
+        ++shownFrames_;
+        refined = !preview;
+        setTitle();
+        if (lastFrame) {
+            if (!options_.screenshot.empty() && !writeScreenshot(readBack, options_.screenshot, error)) return false;
+            return true;
+        }
+    }
+    return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"slview: the interactive viewer of RenderMan RIB scenes on Vulkan"};
+    ViewOptions o;
+    app.add_option("scene", o.input, "the RIB file (ASCII, optionally gzip-compressed)")->required();
+    app.add_option("--width", o.width, "the window's width (default: the last frame's Format)")->check(CLI::Range(1, 16384));
+    app.add_option("--height", o.height, "the window's height")->check(CLI::Range(1, 16384));
+    app.add_option("--device", o.deviceIndex, "Vulkan device index (default: a discrete GPU, else lavapipe)");
+    app.add_option("--frames", o.frames, "show this many frames, then exit (for scripts and tests)")->check(CLI::Range(1, 1000000));
+    app.add_option("--screenshot", o.screenshot, "with --frames: write the last frame as shown to this PNG file");
+    app.add_option("--orbit", o.orbit, "orbit the camera by YAW PITCH degrees after the first frame")->expected(2);
+    app.add_option("-I", o.includes, "a folder for shaders' #include")->allow_extra_args(false);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        int code = app.exit(e);
+        return code == 0 ? 0 : kExitUsage;
+    }
+    if (!o.screenshot.empty() && o.frames == 0) {
+        std::cerr << "slview: error: --screenshot needs --frames (the frame after which it is taken)\n";
+        return kExitUsage;
+    }
+
+    rib::RibResult rib = rib::readRibFile(o.input);
+    for (const auto& m : rib.messages) std::cerr << m.str() << "\n";
+    if (!rib.ok) return kExitErrors;
+    const int viewed = render::lastFrameStep(rib.scene);
+    if (viewed < 0) {
+        std::cerr << "slview: error: " << o.input << ": nothing to show: no frame (WorldBegin ... WorldEnd)\n";
+        return kExitErrors;
+    }
+    const scene::Camera& camera = rib.scene.steps[size_t(viewed)].frame->camera;
+    const double aspect = double(camera.xResolution) / camera.yResolution;
+    const int width = o.width.value_or(o.height ? std::max(1, int(std::lround(*o.height * aspect))) : camera.xResolution);
+    const int height = o.height.value_or(std::max(1, int(std::lround(width / aspect))));
+
+    std::string error;
+    present::Window window;
+    if (!window.open(width, height, "slview " + o.input, error)) {
+        std::cerr << "slview: error: " << error << "\n";
+        return kExitErrors;
+    }
+    vk::DeviceOptions deviceOptions;
+    deviceOptions.physicalDeviceIndex = o.deviceIndex;
+    deviceOptions.presentation = window.presentation();
+    vk::Device device;
+    if (!vk::createDevice(deviceOptions, device, error)) {
+        std::cerr << "slview: error: " << error << "\n";
+        return kExitErrors;
+    }
+    render::RenderOptions renderOptions;
+    renderOptions.includeDirs = o.includes;
+    renderOptions.projectShaderDir = SHADETREE_SHADER_DIR;
+    int status = 0;
+    {
+        render::Renderer renderer(device, renderOptions);
+        // The steps before the viewed frame (textures, shadow maps) as slrender runs them.
+        const render::DiskCache textureCache;
+        render::StepReport report;
+        report.warning = [](const std::string& w) { std::cerr << w << "\n"; };
+        for (size_t i = 0; i < size_t(viewed) && status == 0; ++i) {
+            const auto outputs = rib.scene.steps[i].frame ? render::frameOutputs(rib.scene, i, "") : std::vector<render::FrameOutput>{};
+            if (!render::runStep(renderer, textureCache, rib.scene, i, outputs, report, error)) {
+                std::cerr << "slview: error: " << error << "\n";
+                status = kExitErrors;
+            }
+        }
+        Viewer viewer(o, rib.scene, size_t(viewed), window, renderer);
+        if (status == 0 && (!viewer.start(device, error) || !viewer.run(error))) {
+            std::cerr << "slview: error: " << error << "\n";
+            status = kExitErrors;
+        }
+    }
+    std::vector<std::string> messages;
+    vk::destroyDevice(device, &messages);
+    for (const std::string& m : messages) std::cerr << "slview: validation: " << m << "\n";
+    if (!messages.empty() && vk::validationRequestedByEnvironment()) status = kExitErrors;
+    return status;
+}
