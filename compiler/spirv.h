@@ -63,6 +63,18 @@ SpirvResult optimizeSpirv(std::span<const uint32_t> words);
 // part of what a cached module was made by.
 std::string spirvToolVersions();
 
+// What a module may read of the uniform block at (set, binding): the std140 offsets of the
+// block's members in order, and for each whether the module reads it (through an access chain
+// with that member's constant index). `all` where the module uses the block in a way that is
+// not followed (loads it whole, passes a pointer to it); nothing read where the module has no
+// such block. A nested struct member counts whole.
+struct UniformBlockUse {
+    std::vector<uint32_t> memberOffsets;
+    std::vector<bool> memberRead;
+    bool all = false;
+};
+UniformBlockUse uniformBlockUse(std::span<const uint32_t> words, uint32_t set, uint32_t binding);
+
 // Parses glslang's info log ("ERROR: file:line: message" lines).
 std::vector<GlslMessage> parseGlslangLog(std::string_view log);
 

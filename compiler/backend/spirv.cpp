@@ -7,6 +7,9 @@
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
 #include <glslang/SPIRV/GlslangToSpv.h>
+#include <glslang/SPIRV/spirv.hpp>
+
+#include <map>
 #include <spirv-tools/libspirv.hpp>
 #include <spirv-tools/optimizer.hpp>
 
@@ -290,6 +293,57 @@ SpirvResult compileGlslToSpirv(std::string_view glsl, ShaderStage stage, const S
     result.words = std::move(words);
     result.ok = true;
     return result;
+}
+
+UniformBlockUse uniformBlockUse(std::span<const uint32_t> words, uint32_t set, uint32_t binding) {
+    UniformBlockUse use;
+    if (words.size() < 5 || words[0] != spv::MagicNumber) {
+        use.all = true;
+        return use;
+    }
+    // Pass 1: decorations, pointer types, variables and constants.
+    std::map<uint32_t, uint32_t> setOf, bindingOf, pointee, variableType, constants;
+    std::map<uint32_t, std::map<uint32_t, uint32_t>> memberOffset;  // struct -> member -> Offset
+    for (size_t at = 5; at < words.size();) {
+        const uint32_t count = words[at] >> 16, op = words[at] & 0xffff;
+        if (count == 0 || at + count > words.size()) {
+            use.all = true;
+            return use;
+        }
+        const uint32_t* w = &words[at];
+        if (op == spv::OpDecorate && count >= 4 && w[2] == spv::DecorationDescriptorSet) setOf[w[1]] = w[3];
+        if (op == spv::OpDecorate && count >= 4 && w[2] == spv::DecorationBinding) bindingOf[w[1]] = w[3];
+        if (op == spv::OpMemberDecorate && count >= 5 && w[3] == spv::DecorationOffset) memberOffset[w[1]][w[2]] = w[4];
+        if (op == spv::OpTypePointer && count >= 4) pointee[w[1]] = w[3];
+        if (op == spv::OpVariable && count >= 4 && w[3] == spv::StorageClassUniform) variableType[w[2]] = w[1];
+        if (op == spv::OpConstant && count >= 4) constants[w[2]] = w[3];
+        at += count;
+    }
+    uint32_t block = 0, blockType = 0;
+    for (const auto& [var, type] : variableType)
+        if (setOf.count(var) && setOf[var] == set && bindingOf.count(var) && bindingOf[var] == binding) {
+            block = var;
+            blockType = pointee[type];
+        }
+    if (!block) return use;
+    for (const auto& [member, offset] : memberOffset[blockType]) use.memberOffsets.push_back(offset);
+    use.memberRead.assign(use.memberOffsets.size(), false);
+    // Pass 2: every use of the block's variable.
+    for (size_t at = 5; at < words.size();) {
+        const uint32_t count = words[at] >> 16, op = words[at] & 0xffff;
+        const uint32_t* w = &words[at];
+        at += count;
+        if (op == spv::OpDecorate || op == spv::OpName || op == spv::OpEntryPoint || op == spv::OpVariable) continue;
+        const bool chain = (op == spv::OpAccessChain || op == spv::OpInBoundsAccessChain) && count >= 5 && w[3] == block;
+        if (chain && constants.count(w[4]) && constants[w[4]] < use.memberRead.size()) {
+            use.memberRead[constants[w[4]]] = true;
+            continue;
+        }
+        for (uint32_t k = 1; k < count; ++k)
+            if (w[k] == block) use.all = true;  // a use not followed (or a literal equal to its id: the same)
+    }
+    if (use.all) use.memberRead.assign(use.memberOffsets.size(), true);
+    return use;
 }
 
 std::string spirvToolVersions() {

@@ -8,6 +8,9 @@
 
 #include "runtime/render/frame_renderer.h"
 
+#define XXH_INLINE_ALL
+#include <xxhash.h>
+
 namespace shadetree::render {
 
 namespace {
@@ -125,7 +128,11 @@ bool FrameRenderer::createBuffers() {
     const size_t gbufferBytesPerSample = size_t(gbLayout.stride()) * 4;
     buf.vertices = buffer(vertices.size() * 4, storage, vertices.data());
     buf.indices = buffer(indices.size() * 4, storage, indices.data());
-    buf.gbuffer = buffer(bucketSamples * gbufferBytesPerSample, storage, nullptr);
+    // What the depth, G-buffer and elect passes leave: the kept frame's, when it drew what this one would.
+    keptKey = keepsGBuffer() ? gbufferKey() : std::string();
+    relit = !keptKey.empty() && keptKey == state.kept.key;
+    stats.relit = relit;
+    buf.gbuffer = relit ? &state.kept.gbuffer : buffer(bucketSamples * gbufferBytesPerSample, storage, nullptr);
     buf.objects = viewedBuffer(objects);
     buf.matrices = viewedBuffer(matrices);
     if (tables.empty()) tables.push_back(-1);
@@ -137,9 +144,9 @@ bool FrameRenderer::createBuffers() {
     buf.peel = buffer(bucketSamples * 4, storage, nullptr);  // the depth of the last peeled layer
     buf.shaded = buffer(bucketSamples * 16, storage, nullptr);
     buf.refine = buffer(bucketSamples * 4, storage, nullptr);
-    buf.surface = buffer(bucketSamples * 8, storage, nullptr);  // per sample: its object and depth
+    buf.surface = relit ? &state.kept.surface : buffer(bucketSamples * 8, storage, nullptr);  // per sample: its object and depth
     buf.counts = buffer((instances.size() * 6 + 1) * 4, storage, nullptr);  // two rounds, the points' cursor
-    buf.points = buffer(bucketSamples * 4, storage, nullptr);
+    buf.points = relit ? &state.kept.points : buffer(bucketSamples * 4, storage, nullptr);
     buf.cells = buffer(cells.size() * 4, storage, cells.data());
     buf.accum = buffer(bucketSamples * 16, storage, nullptr);
     buf.opaque = buffer(bucketSamples * 16, storage, nullptr);
@@ -171,6 +178,66 @@ bool FrameRenderer::createBuffers() {
     stats.buffersMade = fo.pool.madeThisFrame();
     stats.buffersKept = fo.pool.keptThisFrame();
     return true;
+}
+
+// A frame of one bucket and one layer, with colours to shade: its G-buffer can be kept for the next.
+bool FrameRenderer::keepsGBuffer() const {
+    return plan.buckets.size() == 1 && !anyTransparent && !depthOnly && outputVariable.empty();
+}
+
+// Everything the depth, G-buffer and elect passes read: the sample grid and camera, the vertex
+// records and draws, the scene's objects, spaces and tables, each surface's uniforms and stages,
+// the textures. Lights (records, parameters, their stages) and the lighting stages are not in it.
+std::string FrameRenderer::gbufferKey() const {
+    XXH3_state_t* h = XXH3_createState();
+    XXH3_128bits_reset(h);
+    auto bytes = [&](const void* p, size_t n) { XXH3_128bits_update(h, p, n); };
+    auto value = [&](const auto& v) { bytes(&v, sizeof v); };
+    auto array = [&](const auto& v) {
+        value(v.size());
+        bytes(v.data(), v.size() * sizeof v[0]);
+    };
+    value(xres), value(yres), value(sx), value(sy), value(plan.width), value(plan.height), value(bucketSamples);
+    value(plan.buckets[0].originX), value(plan.buckets[0].originY), value(proj.cameraToClip), value(gbLayout.stride());
+    value(instances.size()), value(programs.size()), value(textures.size());
+    array(vertices), array(indices), array(objects), array(matrices), array(tables), array(cells), array(displacementBound);
+    for (const Draw& d : draws) value(d.instance), value(d.object), value(d.firstVertex), value(d.firstIndex), value(d.triangles);
+    for (const SurfaceInstance& inst : instances) {
+        for (auto [from, to] : programs[inst.program].gbufferUniformRanges) {  // what the G-buffer reads of them
+            const size_t end = std::min<size_t>(to, inst.uniforms.size()), begin = std::min<size_t>(from, end);
+            value(begin);
+            bytes(inst.uniforms.data() + begin, end - begin);
+        }
+        value(inst.program), value(inst.shaderMatrix), value(inst.tableBase), value(inst.displacementMatrix);
+        value(inst.displacementTableBase);
+    }
+    for (const SurfaceProgram& p : programs) {
+        array(p.vertexSpirv), array(p.tessControlSpirv), array(p.tessEvaluationSpirv), array(p.depthSpirv), array(p.gbufferSpirv);
+        value(p.layout.vertex.stride);
+    }
+    for (const TextureFile& t : textures) {
+        array(t.wrapS), array(t.wrapT);
+        for (const TextureLevel& level : t.levels) value(level.width), value(level.height), array(level.rgba);
+    }
+    const XXH128_hash_t digest = XXH3_128bits_digest(h);
+    XXH3_freeState(h);
+    return std::string(reinterpret_cast<const char*>(&digest), sizeof digest);
+}
+
+// After a frame that drew its G-buffer and may keep it: its G-buffer, surfaces and shading points
+// go to the renderer (out of the buffer pool) for the next frame to light again.
+void FrameRenderer::keepGBuffer() {
+    if (keptKey.empty() || relit) return;
+    RendererState::KeptGBuffer& kept = state.kept;
+    for (vk::Buffer* b : {&kept.gbuffer, &kept.surface, &kept.points}) vk::destroyBuffer(device, *b);
+    const std::pair<vk::Buffer*, vk::Buffer*> moves[] = {
+        {buf.gbuffer, &kept.gbuffer}, {buf.surface, &kept.surface}, {buf.points, &kept.points}};
+    for (auto [from, to] : moves) {
+        *to = *from;
+        *from = vk::Buffer{};  // no longer the pool's: FrameObjects hands back only buffers that are set
+    }
+    kept.key = keptKey;
+    kept.counts = electedCounts;
 }
 
 // The depth target of a bucket, and the frame's textures as sampled images.
@@ -572,7 +639,14 @@ bool FrameRenderer::renderBuckets() {
 // depth is a submission of its own, whose count of samples drawn says whether there is more to
 // peel (`more`: false, and nothing else drawn, when there is not).
 bool FrameRenderer::drawLayer(int layer, bool& more) {
-    std::memset(buf.counts->mapped, 0, (instances.size() * 6 + 1) * 4);
+    const size_t countBytes = (instances.size() * 6 + 1) * 4;
+    if (relit) {
+        // The kept frame's surfaces and shading points, as its elect left them; no refinement yet.
+        std::memcpy(buf.counts->mapped, state.kept.counts.data(), countBytes);
+        std::memset(buf.refine->mapped, 0, size_t(buf.refine->size));
+        return true;
+    }
+    std::memset(buf.counts->mapped, 0, countBytes);
     auto depth = [&](VkCommandBuffer cmd) {
         if (layer == 0 && anyTransparent) {
             // Reversed depth lies in [0, 1]: nothing is peeled yet.
@@ -608,6 +682,10 @@ bool FrameRenderer::drawLayer(int layer, bool& more) {
     if (!submitPasses({{&stats.depthMs, "depth", depth}, {&stats.gbufferMs, "G-buffer", gbuffer},
                        {&stats.sharingMs, "elect", elect}}))
         return fail(error);
+    if (!keptKey.empty()) {
+        const auto* counts = static_cast<const int32_t*>(buf.counts->mapped);
+        electedCounts.assign(counts, counts + countBytes / 4);
+    }
     if (stats.tessellatedPrimitives && state.tessellatedVertices.available())
         stats.tessellatedVertices = std::max<int64_t>(stats.tessellatedVertices, 0) + int64_t(vk::drawCount(device, state.tessellatedVertices));
     return true;

@@ -77,6 +77,14 @@ struct RendererState {
     vk::GpuTimer gpuTimer;  // times each submission of the passes (no pool: the device has no timestamps)
     vk::DrawCounter peeledSamples;  // a peeled layer's depth pass: does the layer hold anything? (no pool: draw it)
     vk::DrawCounter tessellatedVertices;  // the opaque layer's depth pass: what displacement made (no pool: not counted)
+    // The G-buffer of the last frame drawn in one bucket without transparent layers, and a key of
+    // everything its depth, G-buffer and elect passes read: a frame with the same key (a light or
+    // the lighting alone changed) lights it again instead of drawing it (docs/renderer.md, "Relighting").
+    struct KeptGBuffer {
+        std::string key;  // empty: none kept
+        vk::Buffer gbuffer, surface, points;
+        std::vector<int32_t> counts;  // the counts buffer as elect left it
+    } kept;
 
     RendererState(const vk::Device& d, RenderOptions o) : device(d), options(std::move(o)) {
         pipelineCacheName = "pipelines-" + std::to_string(device.properties.vendorID) + "-" +
@@ -104,6 +112,7 @@ struct RendererState {
         vk::destroyGpuTimer(device, gpuTimer);
         vk::destroyDrawCounter(device, peeledSamples);
         vk::destroyDrawCounter(device, tessellatedVertices);
+        for (vk::Buffer* b : {&kept.gbuffer, &kept.surface, &kept.points}) vk::destroyBuffer(device, *b);
         if (!pipelineCache) return;
         size_t size = 0;
         if (vkGetPipelineCacheData(device.device, pipelineCache, &size, nullptr) == VK_SUCCESS && size) {
@@ -161,6 +170,9 @@ struct SurfaceProgram {
     sl::EmittedShader displacementGBuffer, displacementTessellation;  // prefix "D_"
     MaterialLayout layout;
     std::vector<uint32_t> vertexSpirv, tessControlSpirv, tessEvaluationSpirv, depthSpirv, gbufferSpirv, lightingSpirv;
+    // The byte ranges of an instance's uniform block that its G-buffer and tessellation stages read:
+    // a change elsewhere in it (a parameter only the lighting reads) leaves the G-buffer as it was.
+    std::vector<std::pair<uint32_t, uint32_t>> gbufferUniformRanges;
     const vk::GraphicsPipeline* depthPipeline = nullptr;  // kept in the renderer's PipelineStore
     // The depth pass without a fragment stage, for the draws that need no test of their own there
     // (two-sided, not peeled): the rasterizer tests and writes depth early.
@@ -324,6 +336,9 @@ private:
     bool planFrameBuckets();
     // GPU (frame_passes.cpp)
     bool createBuffers();
+    std::string gbufferKey() const;
+    bool keepsGBuffer() const;
+    void keepGBuffer();
     bool createImages();
     bool createPipelines();
     bool createDescriptorSets();
@@ -415,6 +430,9 @@ private:
     std::map<SamplePass, std::pair<const vk::ComputePipeline*, size_t>> samplePipelines;  // pipeline, set
     std::deque<std::vector<uint32_t>> samplePassSpirv;
     bool pipelinesPending = false;  // the lighting and screen pipelines are being made in the background
+    std::string keptKey;  // gbufferKey() where the frame may keep its G-buffer (keepsGBuffer), else empty
+    bool relit = false;   // the G-buffer, surfaces and shading points are the kept frame's: not drawn again
+    std::vector<int32_t> electedCounts;  // the counts buffer after elect, for the next frame to relight
     GBufferPush push{};
     SamplePassPush sp{};
     const Bucket* bucket = nullptr;

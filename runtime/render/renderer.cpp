@@ -90,6 +90,7 @@ FrameResult FrameRenderer::run() {
         return result;
     stats.setupMs = msSince(setupStart) - stageMs;
     if (!renderBuckets()) return result;
+    keepGBuffer();
     result.ok = true;
     return std::move(result);
 }
@@ -351,6 +352,25 @@ ViewedBuffers FrameRenderer::buffersInViews() const {
             fits(lightRecords.size()), fits(lightParams.size())};
 }
 
+namespace {
+
+// The byte ranges of the instance uniform block (set kUniformSet, binding kUniformBinding) that any
+// of `modules` reads, each from a member's offset to the next member's (the last to the end).
+std::vector<std::pair<uint32_t, uint32_t>> uniformRangesRead(std::initializer_list<const std::vector<uint32_t>*> modules) {
+    std::vector<std::pair<uint32_t, uint32_t>> ranges;
+    for (const std::vector<uint32_t>* words : modules) {
+        if (words->empty()) continue;
+        const sl::UniformBlockUse use = sl::uniformBlockUse(*words, kUniformSet, kUniformBinding);
+        if (use.all) return {{0, UINT32_MAX}};
+        for (size_t m = 0; m < use.memberOffsets.size(); ++m)
+            if (use.memberRead[m])
+                ranges.emplace_back(use.memberOffsets[m], m + 1 < use.memberOffsets.size() ? use.memberOffsets[m + 1] : UINT32_MAX);
+    }
+    return ranges;
+}
+
+}  // namespace
+
 // Every stage's GLSL to SPIR-V (after binding: the stages declare the frame's textures and
 // read the buffers that fit in their views there).
 bool FrameRenderer::compileStages() {
@@ -380,6 +400,8 @@ bool FrameRenderer::compileStages() {
                            p.tessEvaluationSpirv, error, cache)))
             return fail(error);
     }
+
+    for (SurfaceProgram& p : programs) p.gbufferUniformRanges = uniformRangesRead({&p.gbufferSpirv, &p.tessEvaluationSpirv});
 
     for (ScreenProgram& sp : screenPrograms) {
         const bool volume = sp.shader->shader->shaderType == sl::ShaderType::Volume;

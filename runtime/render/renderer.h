@@ -48,6 +48,7 @@ struct RenderStats {
     int64_t tessellatedVertices = -1;  // the vertices the tessellation stages made of them (-1: not counted)
     int bumpedPrimitives = 0;       // displacement that bends N only: no tessellation
     int materials = 0, lights = 0;
+    bool relit = false;  // the previous frame's G-buffer lit again (only lights or lighting changed)
     int layers = 0;  // depth layers drawn: 1 (opaque) plus the peeled transparent ones (the most of any bucket)
     int buckets = 0, bucketWidth = 0, bucketHeight = 0;  // how many, and each one's sample grid
     size_t shadingPoints = 0;  // samples the lighting pass shaded (the rest share their shading)

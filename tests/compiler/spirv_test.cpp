@@ -346,5 +346,49 @@ TEST(SpirvCompile, ThreadsCompileAtOnce) {
     for (const SpirvResult& r : results) EXPECT_TRUE(r.ok) << describe(r);
 }
 
+// A fragment stage over a uniform block at set 1, binding 0 of four members (the last a struct),
+// reading what `body` reads of it.
+std::vector<uint32_t> blockReader(const std::string& body, bool optimize) {
+    const std::string glsl = "#version 450\n"
+                             "struct Nested { float x; vec4 y; };\n"
+                             "layout(std140, set = 1, binding = 0) uniform Block { float a; vec3 b; vec4 c; Nested n; } u;\n"
+                             "layout(location = 0) out vec4 color;\n"
+                             "void main() { color = " + body + "; }\n";
+    SpirvResult r = compileGlslToSpirv(glsl, ShaderStage::Fragment, {.optimize = optimize});
+    EXPECT_TRUE(r.ok) << describe(r);
+    return r.words;
+}
+
+TEST(SpirvUniformBlockUse, TheMembersReadAreThoseTheCodeReads) {
+    for (bool optimize : {false, true}) {
+        const UniformBlockUse b = uniformBlockUse(blockReader("vec4(u.b, 1.0)", optimize), 1, 0);
+        EXPECT_EQ(b.memberOffsets, (std::vector<uint32_t>{0, 16, 32, 48}));
+        EXPECT_EQ(b.memberRead, (std::vector<bool>{false, true, false, false}));
+        EXPECT_FALSE(b.all);
+        // A member of the nested struct reads the struct's member of the block.
+        EXPECT_EQ(uniformBlockUse(blockReader("u.n.y * u.a", optimize), 1, 0).memberRead,
+                  (std::vector<bool>{true, false, false, true}));
+    }
+    // Another set or binding: nothing of it is read.
+    const UniformBlockUse other = uniformBlockUse(blockReader("u.c", true), 1, 1);
+    EXPECT_TRUE(other.memberRead.empty());
+    EXPECT_FALSE(other.all);
+    // Not SPIR-V: everything may be read.
+    EXPECT_TRUE(uniformBlockUse(std::vector<uint32_t>{1, 2, 3}, 1, 0).all);
+}
+
+TEST(SpirvUniformBlockUse, AnArrayMemberReadAtARunTimeIndexIsRead) {
+    const std::string glsl = "#version 450\n"
+                             "layout(std140, set = 1, binding = 0) uniform Block { vec4 v[4]; float w; } u;\n"
+                             "layout(location = 0) flat in int k;\n"
+                             "layout(location = 0) out vec4 color;\n"
+                             "void main() { color = u.v[k]; }\n";
+    SpirvResult r = compileGlslToSpirv(glsl, ShaderStage::Fragment);
+    ASSERT_TRUE(r.ok) << describe(r);
+    const UniformBlockUse use = uniformBlockUse(r.words, 1, 0);
+    // The chain names member 0 of the block with a constant, then the element at run time.
+    EXPECT_EQ(use.memberRead, (std::vector<bool>{true, false}));
+}
+
 }  // namespace
 }  // namespace shadetree::sl

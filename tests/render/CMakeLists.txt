@@ -14,6 +14,12 @@ add_test(NAME SlrenderCli
           --slrender $<TARGET_FILE:slrender> --shared ${SHADETREE_SHARED_DIR})
 set_tests_properties(SlrenderCli PROPERTIES TIMEOUT 600)
 
+# Relighting over the kept G-buffer: frames lit again equal the same frames rendered alone.
+add_test(NAME Relight
+  COMMAND ${SHADETREE_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/relight_test.py
+          --slrender $<TARGET_FILE:slrender> --shared ${SHADETREE_SHARED_DIR})
+set_tests_properties(Relight PROPERTIES TIMEOUT 600)
+
 # Bucket planning and shading cells: CPU only.
 add_executable(buckets_test buckets_test.cpp)
 target_link_libraries(buckets_test PRIVATE shadetree_render GTest::gtest_main)
