@@ -4,6 +4,7 @@ find_package(ZLIB REQUIRED)
 add_library(shadetree_scene STATIC
   ../scene/scene.cpp
   ../scene/files.cpp
+  ../scene/parameter_edit.cpp
   rib_lexer.cpp
   rib_reader.cpp
   rib_requests.cpp

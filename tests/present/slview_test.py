@@ -110,6 +110,39 @@ class Slview(unittest.TestCase):
         self.assertTrue(blocks(moving))
         self.assertFalse(blocks(refined))
 
+    def test_a_parameter_change_relights_the_kept_g_buffer(self):
+        # --set after the first frame: a light's intensity and plastic's Kd, which only the lighting
+        # reads; the frame after is relit, and is what slrender renders with those values in the RIB.
+        work = os.path.join(self.dir, "displacement")
+        shutil.copytree(os.path.join(ARGS.shared, "refscenes"), work)
+        rib = os.path.join("scenes", "displacement.rib")
+        out = os.path.join(self.dir, "set.png")
+        r = self.view(rib, "--frames", "2", "--set", "light 2 intensity=0.4", "--set", "surface plastic Kd=0.3",
+                      "--screenshot", out, cwd=work)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertNotIn("validation", r.stderr)
+        self.assertRegex(r.stdout, r"frame 1: drawn")
+        self.assertRegex(r.stdout, r"frame 2: relit")
+        with open(os.path.join(work, rib)) as f:
+            text = f.read()
+        for old, new in (('"intensity" [0.85]', '"intensity" [0.4]'), ('"Kd" [0.75]', '"Kd" [0.3]'), ('"Kd" [0.7]', '"Kd" [0.3]')):
+            self.assertIn(old, text)
+            text = text.replace(old, new)
+        with open(os.path.join(work, "edited.rib"), "w") as f:
+            f.write(text)
+        r = subprocess.run([ARGS.slrender, "edited.rib", "-o", "edited.exr"], cwd=work, capture_output=True, text=True, timeout=300)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        expected = srgb8(imagecompare.load_rgba(os.path.join(work, "edited.exr"))[:, :, :3])
+        shot = imagecompare.load_rgba(out)[:, :, :3] * 255.0
+        self.assertLessEqual(float(np.abs(shot - expected).max()), 1.0)
+        # A --set that names nothing, or cannot be read, says so.
+        r = self.view(rib, "--frames", "2", "--set", "light 9 intensity=0.4", cwd=work)
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertIn("no light '9' (LightSource handles)", r.stderr)
+        r = self.view(rib, "--frames", "2", "--set", "light 2 intensity", cwd=work)
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("NAME=VALUE", r.stderr)
+
     def test_bad_input_gets_a_clear_message(self):
         with open(os.path.join(self.dir, "parallax.rib"), "w") as f:
             f.write(PARALLAX_RIB)

@@ -25,6 +25,7 @@
 #include "runtime/render/renderer.h"
 #include "runtime/render/scene_steps.h"
 #include "runtime/rib/rib_reader.h"
+#include "runtime/scene/parameter_edit.h"
 #include "runtime/vk/device.h"
 
 namespace {
@@ -43,6 +44,7 @@ struct ViewOptions {
     int frames = 0;  // 0: until the window closes
     std::string screenshot;
     std::vector<double> orbit;  // yaw and pitch in degrees, after the first frame
+    std::vector<scene::ParameterEdit> edits;  // --set, after the first frame
     std::vector<std::string> includes;
 };
 
@@ -60,6 +62,17 @@ public:
     Viewer(const ViewOptions& o, const scene::Scene& s, size_t step, present::Window& w, render::Renderer& r)
         : options_(o), scene_(s), frame_(*s.steps[step].frame), window_(w), renderer_(r) {}
 
+    // The parameter changes of `edits` (--set); false with `error` when one names nothing.
+    bool edit(const std::vector<scene::ParameterEdit>& edits, std::string& error) {
+        for (const scene::ParameterEdit& e : edits)
+            if (scene::applyParameterEdit(frame_, e) == 0) {
+                error = "--set: the frame has no " + std::string(e.target == scene::ParameterEdit::Target::Light ? "light '" : "shader '") +
+                        e.which + "'" + (e.target == scene::ParameterEdit::Target::Light ? " (LightSource handles)" : "");
+                return false;
+            }
+        return true;
+    }
+
     bool start(const vk::Device& device, std::string& error) {
         VkSurfaceKHR surface = VK_NULL_HANDLE;
         if (!window_.createSurface(device.instance, surface, error)) return false;
@@ -74,7 +87,7 @@ public:
 private:
     const ViewOptions& options_;
     const scene::Scene& scene_;
-    const scene::Frame& frame_;
+    scene::Frame frame_;  // the RIB's, with the parameter changes made since
     present::Window& window_;
     render::Renderer& renderer_;
     present::Swapchain swapchain_;
@@ -88,7 +101,7 @@ private:
     bool show(const Shown& frame, present::Pixels8* readBack, std::string& error);
     bool handle(const present::Input& in, double seconds);
     bool writeScreenshot(const present::Pixels8& pixels, const std::string& path, std::string& error) const;
-    void setTitle();
+    void setTitle(bool again);  // `again`: the frame shown is the one before
 };
 
 // The depth at the middle of the image, else the nearest seen, else the distance to the world's origin.
@@ -149,13 +162,17 @@ bool Viewer::show(const Shown& frame, present::Pixels8* readBack, std::string& e
     return true;  // shown at the next frame, after the resize settles
 }
 
-void Viewer::setTitle() {
+// What the last frame was: a preview while the camera moves, the kept G-buffer lit again, or drawn.
+const char* frameKind(const Shown& s) { return s.preview ? "moving: half size" : s.stats.relit ? "relit" : "drawn"; }
+
+void Viewer::setTitle(bool again) {
     char text[512];
-    std::snprintf(text, sizeof text, "slview %s: %.1f ms (depth %.1f, G-buffer %.1f, lighting %.1f, resolve %.1f), %gx%g samples%s",
+    std::snprintf(text, sizeof text, "slview %s: %.1f ms (depth %.1f, G-buffer %.1f, lighting %.1f, resolve %.1f), %dx%d samples, %s",
                   options_.input.c_str(), last_.ms, last_.stats.depthMs, last_.stats.gbufferMs, last_.stats.lightingMs,
-                  last_.stats.resolveMs, double(last_.stats.samplesX), double(last_.stats.samplesY),
-                  last_.preview ? ", moving: half size" : "");
+                  last_.stats.resolveMs, last_.stats.samplesX, last_.stats.samplesY, frameKind(last_));
     window_.setTitle(text);
+    if (options_.frames > 0 && again) std::printf("slview: frame %d: the frame before, shown again\n", shownFrames_);
+    else if (options_.frames > 0) std::printf("slview: frame %d: %s, %.1f ms\n", shownFrames_, frameKind(last_), last_.ms);
 }
 
 // The camera's controls; true when the view changed. Left drag orbits, middle (or shift and
@@ -224,6 +241,7 @@ bool Viewer::run(std::string& error) {
     auto lastPoll = std::chrono::steady_clock::now();
     bool refined = false;  // the frame on screen is at the RIB's quality for the camera now
     bool scripted = options_.orbit.size() == 2;
+    bool edited = false;
     while (!window_.closeRequested()) {
         const auto now = std::chrono::steady_clock::now();
         const double sinceMove = std::chrono::duration<double>(now - lastMove).count();
@@ -237,6 +255,11 @@ bool Viewer::run(std::string& error) {
             scripted = false;
             moved = true;
         }
+        if (!options_.edits.empty() && shownFrames_ == 1 && !edited) {  // --set: after the first frame too
+            if (!edit(options_.edits, error)) return false;
+            edited = true;
+            refined = false;
+        }
         if (moved) {
             lastMove = std::chrono::steady_clock::now();
             refined = false;
@@ -247,13 +270,14 @@ bool Viewer::run(std::string& error) {
         const bool preview = moved || (!refined && sinceMove < settle && shownFrames_ > 0);
         // Nothing changed: the window keeps its frame (shown again when frames are counted).
         if (refined && !moved && options_.frames == 0) continue;
-        if (!(refined && !moved) && !render(preview, last_, error)) return false;
+        const bool again = refined && !moved;  // counted frames: the one shown, once more
+        if (!again && !render(preview, last_, error)) return false;
         const bool lastFrame = options_.frames > 0 && shownFrames_ + 1 >= options_.frames;
         present::Pixels8 readBack;
         if (!show(last_, lastFrame && !options_.screenshot.empty() ? &readBack : nullptr, error)) return false;
         ++shownFrames_;
         refined = !preview;
-        setTitle();
+        setTitle(again);
         if (lastFrame) {
             if (!options_.screenshot.empty() && !writeScreenshot(readBack, options_.screenshot, error)) return false;
             return true;
@@ -274,12 +298,25 @@ int main(int argc, char** argv) {
     app.add_option("--frames", o.frames, "show this many frames, then exit (for scripts and tests)")->check(CLI::Range(1, 1000000));
     app.add_option("--screenshot", o.screenshot, "with --frames: write the last frame as shown to this PNG file");
     app.add_option("--orbit", o.orbit, "orbit the camera by YAW PITCH degrees after the first frame")->expected(2);
+    std::vector<std::string> sets;
+    app.add_option("--set", sets,
+                   "after the first frame, set a parameter: \"light HANDLE [TYPE] NAME=VALUE\" or "
+                   "\"surface|displacement|atmosphere SHADER [TYPE] NAME=VALUE\" (repeatable)");
     app.add_option("-I", o.includes, "a folder for shaders' #include")->allow_extra_args(false);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         int code = app.exit(e);
         return code == 0 ? 0 : kExitUsage;
+    }
+    for (const std::string& text : sets) {
+        scene::ParameterEdit e;
+        std::string why;
+        if (!scene::parseParameterEdit(text, e, why)) {
+            std::cerr << "slview: error: --set " << why << "\n";
+            return kExitUsage;
+        }
+        o.edits.push_back(std::move(e));
     }
     if (!o.screenshot.empty() && o.frames == 0) {
         std::cerr << "slview: error: --screenshot needs --frames (the frame after which it is taken)\n";
