@@ -11,7 +11,7 @@ PACKAGES=(
   # preprocessor
   libboost-wave-dev libboost-atomic-dev libboost-thread-dev libboost-chrono-dev libboost-date-time-dev
   # renderer
-  libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers libglfw3-dev libglm-dev
+  libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers libglfw3-dev libglm-dev libimgui-dev
   libtinygltf-dev libosd-dev zlib1g-dev
   # image files: the display drivers and texture reading; OpenImageIO (a module
   # loaded on first use) makes textures and reads other formats; xxHash keys made textures

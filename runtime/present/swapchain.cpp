@@ -56,6 +56,7 @@ Swapchain::~Swapchain() {
     vk::destroyBuffer(*device_, readback_);
     if (acquired_) vkDestroySemaphore(device_->device, acquired_, nullptr);
     if (drawn_) vkDestroySemaphore(device_->device, drawn_, nullptr);
+    if (renderPass_) vkDestroyRenderPass(device_->device, renderPass_, nullptr);
     if (surface_) vkDestroySurfaceKHR(device_->instance, surface_, nullptr);
 }
 
@@ -78,6 +79,10 @@ bool Swapchain::create(const vk::Device& device, VkSurfaceKHR surface, uint32_t 
 
 bool Swapchain::recreate(uint32_t width, uint32_t height, std::string& error) {
     vkDeviceWaitIdle(device_->device);
+    for (VkFramebuffer f : framebuffers_) vkDestroyFramebuffer(device_->device, f, nullptr);
+    for (VkImageView v : views_) vkDestroyImageView(device_->device, v, nullptr);
+    framebuffers_.clear();
+    views_.clear();
     VkSwapchainKHR old = swapchain_;
     swapchain_ = VK_NULL_HANDLE;
     const bool ok = build(width, height, old, error);
@@ -86,9 +91,70 @@ bool Swapchain::recreate(uint32_t width, uint32_t height, std::string& error) {
 }
 
 void Swapchain::destroyChain() {
+    for (VkFramebuffer f : framebuffers_) vkDestroyFramebuffer(device_->device, f, nullptr);
+    for (VkImageView v : views_) vkDestroyImageView(device_->device, v, nullptr);
+    framebuffers_.clear();
+    views_.clear();
     if (swapchain_) vkDestroySwapchainKHR(device_->device, swapchain_, nullptr);
     swapchain_ = VK_NULL_HANDLE;
     images_.clear();
+}
+
+// The overlay's pass: it loads the copied frame and leaves the image for the copies after it.
+bool Swapchain::createFramebuffers(std::string& error) {
+    if (!renderPass_) {
+        VkAttachmentDescription color{};
+        color.format = format_;
+        color.samples = VK_SAMPLE_COUNT_1_BIT;
+        color.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+        color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+        color.stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+        color.stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+        color.initialLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+        color.finalLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+        VkAttachmentReference ref{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+        VkSubpassDescription subpass{};
+        subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+        subpass.colorAttachmentCount = 1;
+        subpass.pColorAttachments = &ref;
+        VkRenderPassCreateInfo info{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
+        info.attachmentCount = 1;
+        info.pAttachments = &color;
+        info.subpassCount = 1;
+        info.pSubpasses = &subpass;
+        if (VkResult r = vkCreateRenderPass(device_->device, &info, nullptr, &renderPass_); r != VK_SUCCESS) {
+            renderPass_ = VK_NULL_HANDLE;
+            error = fail("vkCreateRenderPass", r);
+            return false;
+        }
+    }
+    for (VkImage image : images_) {
+        VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+        view.image = image;
+        view.viewType = VK_IMAGE_VIEW_TYPE_2D;
+        view.format = format_;
+        view.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+        views_.push_back(VK_NULL_HANDLE);
+        if (VkResult r = vkCreateImageView(device_->device, &view, nullptr, &views_.back()); r != VK_SUCCESS) {
+            views_.pop_back();
+            error = fail("vkCreateImageView", r);
+            return false;
+        }
+        VkFramebufferCreateInfo fb{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
+        fb.renderPass = renderPass_;
+        fb.attachmentCount = 1;
+        fb.pAttachments = &views_.back();
+        fb.width = extent_.width;
+        fb.height = extent_.height;
+        fb.layers = 1;
+        framebuffers_.push_back(VK_NULL_HANDLE);
+        if (VkResult r = vkCreateFramebuffer(device_->device, &fb, nullptr, &framebuffers_.back()); r != VK_SUCCESS) {
+            framebuffers_.pop_back();
+            error = fail("vkCreateFramebuffer", r);
+            return false;
+        }
+    }
+    return true;
 }
 
 bool Swapchain::build(uint32_t width, uint32_t height, VkSwapchainKHR old, std::string& error) {
@@ -104,9 +170,10 @@ bool Swapchain::build(uint32_t width, uint32_t height, VkSwapchainKHR old, std::
         error = fail("vkGetPhysicalDeviceSurfaceCapabilitiesKHR", r);
         return false;
     }
-    const VkImageUsageFlags usage = VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    const VkImageUsageFlags usage =
+        VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
     if ((caps.supportedUsageFlags & usage) != usage) {
-        error = "the window's swapchain images cannot be copied to and from";
+        error = "the window's swapchain images cannot be copied to and from and drawn into";
         return false;
     }
     VkSurfaceFormatKHR format{};
@@ -120,6 +187,7 @@ bool Swapchain::build(uint32_t width, uint32_t height, VkSwapchainKHR old, std::
     }
     VkSwapchainCreateInfoKHR info{VK_STRUCTURE_TYPE_SWAPCHAIN_CREATE_INFO_KHR};
     info.surface = surface_;
+    minImageCount_ = std::max(2u, caps.minImageCount);
     info.minImageCount = caps.maxImageCount ? std::min(caps.minImageCount + 1, caps.maxImageCount) : caps.minImageCount + 1;
     info.imageFormat = format.format;
     info.imageColorSpace = format.colorSpace;
@@ -143,7 +211,7 @@ bool Swapchain::build(uint32_t width, uint32_t height, VkSwapchainKHR old, std::
     vkGetSwapchainImagesKHR(device_->device, swapchain_, &count, nullptr);
     images_.resize(count);
     vkGetSwapchainImagesKHR(device_->device, swapchain_, &count, images_.data());
-    return ensureBuffers(error);
+    return createFramebuffers(error) && ensureBuffers(error);
 }
 
 bool Swapchain::ensureBuffers(std::string& error) {
@@ -155,7 +223,8 @@ bool Swapchain::ensureBuffers(std::string& error) {
            vk::createBuffer(*device_, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, readback_, error);
 }
 
-void Swapchain::record(VkCommandBuffer cmd, VkImage image, bool readBack) const {
+void Swapchain::record(VkCommandBuffer cmd, uint32_t index, bool readBack, const Overlay& overlay) const {
+    const VkImage image = images_[index];
     const VkPipelineStageFlags copy = VK_PIPELINE_STAGE_TRANSFER_BIT;
     imageLayout(cmd, image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 0, VK_ACCESS_TRANSFER_WRITE_BIT,
                 copy, copy);
@@ -164,21 +233,38 @@ void Swapchain::record(VkCommandBuffer cmd, VkImage image, bool readBack) const 
     region.imageExtent = {extent_.width, extent_.height, 1};
     vkCmdCopyBufferToImage(cmd, staging_.buffer, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
     VkImageLayout at = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+    VkAccessFlags written = VK_ACCESS_TRANSFER_WRITE_BIT;
+    VkPipelineStageFlags by = copy;
+    if (overlay) {
+        const VkPipelineStageFlags output = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+        imageLayout(cmd, image, at, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, written,
+                    VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT, copy, output);
+        VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+        begin.renderPass = renderPass_;
+        begin.framebuffer = framebuffers_[index];
+        begin.renderArea = {{0, 0}, extent_};
+        vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+        overlay(cmd);
+        vkCmdEndRenderPass(cmd);
+        at = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+        written = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+        by = output;
+    }
     if (readBack) {
-        imageLayout(cmd, image, at, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_ACCESS_TRANSFER_WRITE_BIT,
-                    VK_ACCESS_TRANSFER_READ_BIT, copy, copy);
+        imageLayout(cmd, image, at, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, written, VK_ACCESS_TRANSFER_READ_BIT, by, copy);
         at = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+        written = 0;
+        by = copy;
         vkCmdCopyImageToBuffer(cmd, image, at, readback_.buffer, 1, &region);
         VkMemoryBarrier host{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
         host.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
         host.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
         vkCmdPipelineBarrier(cmd, copy, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &host, 0, nullptr, 0, nullptr);
     }
-    imageLayout(cmd, image, at, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_ACCESS_TRANSFER_WRITE_BIT, 0, copy,
-                VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT);
+    imageLayout(cmd, image, at, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, written, 0, by, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT);
 }
 
-bool Swapchain::present(const Pixels8& frame, Pixels8* shown, bool& outOfDate, std::string& error) {
+bool Swapchain::present(const Pixels8& frame, Pixels8* shown, bool& outOfDate, std::string& error, const Overlay& overlay) {
     outOfDate = false;
     uint32_t index = 0;
     VkResult r = vkAcquireNextImageKHR(device_->device, swapchain_, UINT64_MAX, acquired_, VK_NULL_HANDLE, &index);
@@ -207,7 +293,7 @@ bool Swapchain::present(const Pixels8& frame, Pixels8* shown, bool& outOfDate, s
     sync.wait = acquired_;
     sync.waitStage = VK_PIPELINE_STAGE_TRANSFER_BIT;
     sync.signal = drawn_;
-    if (!vk::submitAndWait(*device_, [&](VkCommandBuffer cmd) { record(cmd, images_[index], shown != nullptr); }, error, sync))
+    if (!vk::submitAndWait(*device_, [&](VkCommandBuffer cmd) { record(cmd, index, shown != nullptr, overlay); }, error, sync))
         return false;
     if (shown) {
         shown->width = extent_.width;

@@ -6,6 +6,7 @@
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -36,15 +37,25 @@ public:
     VkFormat format() const { return format_; }
 
     // Shows `frame` (its top-left part where the window is smaller; black around it where
-    // larger); `shown`, when given, receives the image as presented. False with `error` on
-    // failure; `outOfDate` set (and nothing shown) when the surface changed: recreate, draw again.
-    bool present(const Pixels8& frame, Pixels8* shown, bool& outOfDate, std::string& error);
+    // larger), with what `overlay` records drawn over it inside renderPass() (the panel);
+    // `shown`, when given, receives the image as presented. False with `error` on failure;
+    // `outOfDate` set (and nothing shown) when the surface changed: recreate, draw again.
+    using Overlay = std::function<void(VkCommandBuffer)>;
+    bool present(const Pixels8& frame, Pixels8* shown, bool& outOfDate, std::string& error, const Overlay& overlay = {});
+    // A pass over the acquired image that keeps the frame copied into it, for the overlay.
+    VkRenderPass renderPass() const { return renderPass_; }
+    uint32_t imageCount() const { return uint32_t(images_.size()); }
+    uint32_t minImageCount() const { return minImageCount_; }
 
 private:
     const vk::Device* device_ = nullptr;
     VkSurfaceKHR surface_ = VK_NULL_HANDLE;
     VkSwapchainKHR swapchain_ = VK_NULL_HANDLE;
     std::vector<VkImage> images_;
+    std::vector<VkImageView> views_;
+    std::vector<VkFramebuffer> framebuffers_;
+    VkRenderPass renderPass_ = VK_NULL_HANDLE;
+    uint32_t minImageCount_ = 2;
     VkFormat format_ = VK_FORMAT_UNDEFINED;
     bool bgra_ = true;  // the format's byte order
     VkExtent2D extent_{};
@@ -53,7 +64,8 @@ private:
 
     bool build(uint32_t width, uint32_t height, VkSwapchainKHR old, std::string& error);
     bool ensureBuffers(std::string& error);
-    void record(VkCommandBuffer cmd, VkImage image, bool readBack) const;
+    bool createFramebuffers(std::string& error);
+    void record(VkCommandBuffer cmd, uint32_t index, bool readBack, const Overlay& overlay) const;
     void destroyChain();
 };
 

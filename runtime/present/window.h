@@ -47,6 +47,7 @@ public:
     void framebufferSize(int& width, int& height) const;
     bool held(int key) const;  // a key held down now (GLFW key code)
     void setTitle(const std::string& title);
+    GLFWwindow* handle() const { return window_; }  // for the panel's GLFW backend
 
 private:
     GLFWwindow* window_ = nullptr;

@@ -63,6 +63,58 @@ FrameResult Renderer::render(const scene::Frame& frame, const std::string& baseD
     return FrameRenderer(*state_, frame, baseDir, outputVariable).run();
 }
 
+namespace {
+
+// Relative entries resolve from the working folder (RenderMan's rule: renders run where the
+// RIB's relative names make sense), then from the RIB's folder; the project's shaders last.
+std::vector<std::string> shaderSearchPath(const scene::Frame& frame, const std::string& baseDir, const std::string& projectDir) {
+    std::vector<std::string> searchPath;
+    for (const std::string& p : frame.options.shaderPath) {
+        searchPath.push_back(p);
+        if (!std::filesystem::path(p).is_absolute()) searchPath.push_back((std::filesystem::path(baseDir) / p).string());
+    }
+    searchPath.push_back(baseDir);
+    if (!projectDir.empty()) searchPath.push_back(projectDir);
+    return searchPath;
+}
+
+scene::ValueType valueTypeOf(sl::BaseType b) {
+    switch (b) {
+        case sl::BaseType::Color: return scene::ValueType::Color;
+        case sl::BaseType::Point: return scene::ValueType::Point;
+        case sl::BaseType::Vector: return scene::ValueType::Vector;
+        case sl::BaseType::Normal: return scene::ValueType::Normal;
+        case sl::BaseType::String: return scene::ValueType::String;
+        case sl::BaseType::Matrix: return scene::ValueType::Matrix;
+        default: return scene::ValueType::Float;
+    }
+}
+
+}  // namespace
+
+bool Renderer::shaderParameters(const scene::Frame& frame, const std::string& baseDir, const std::string& name,
+                                std::vector<ShaderParameter>& parameters, std::string& error) {
+    ShaderLibrary& library = state_->library(shaderSearchPath(frame, baseDir, state_->options.projectShaderDir));
+    const CompiledShader* c = library.find(name, error);
+    if (!c) return false;
+    parameters.clear();
+    for (const sl::VarDecl& p : c->shader->params) {
+        const sl::Symbol& sym = *p.symbol;
+        ShaderParameter out;
+        out.name = sym.name;
+        out.type = valueTypeOf(sym.type.base);
+        out.arrayLength = sym.type.arrayLength;
+        out.isUniform = sym.variability == sl::Variability::Uniform;
+        out.isOutput = sym.isOutput;
+        const sl::BindValue v = sl::evaluateParameter(*c->shader, sym.name, {});
+        out.hasDefault = !v.isError();
+        out.defaultNumbers.assign(v.numbers.begin(), v.numbers.end());
+        out.defaultStrings = v.strings;
+        parameters.push_back(std::move(out));
+    }
+    return true;
+}
+
 FrameRenderer::FrameRenderer(RendererState& s, const scene::Frame& f, const std::string& dir, const std::string& aov)
     : state(s), device(s.device), frame(f), cam(f.camera), baseDir(dir), outputVariable(aov), stats(result.stats),
       fo(s.device, *s.buffers) {}
@@ -152,16 +204,7 @@ int FrameRenderer::screenProgram(const scene::ShaderInstance& si, sl::ShaderType
 // The shaders the frame uses: a program per surface (with its displacement) and an instance per
 // distinct parameter binding; the light programs; the atmosphere and imager screen programs.
 bool FrameRenderer::findShaders() {
-    std::vector<std::string> searchPath;
-    // Relative entries resolve from the working folder (RenderMan's rule: renders run where the
-    // RIB's relative names make sense), then from the RIB's folder.
-    for (const std::string& p : frame.options.shaderPath) {
-        searchPath.push_back(p);
-        if (!std::filesystem::path(p).is_absolute()) searchPath.push_back((std::filesystem::path(baseDir) / p).string());
-    }
-    searchPath.push_back(baseDir);
-    if (!state.options.projectShaderDir.empty()) searchPath.push_back(state.options.projectShaderDir);
-    library = &state.library(searchPath);
+    library = &state.library(shaderSearchPath(frame, baseDir, state.options.projectShaderDir));
     return findSurfaces() && findLights() && findScreenPrograms();
 }
 

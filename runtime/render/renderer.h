@@ -76,6 +76,18 @@ struct FrameResult {
 
 struct RendererState;
 
+// A shader's parameter as the viewer's panel shows it: its declared type and its default
+// (where the default is a constant expression; a computed one has `hasDefault` false).
+struct ShaderParameter {
+    std::string name;
+    scene::ValueType type = scene::ValueType::Float;
+    int arrayLength = -1;  // -1: not an array
+    bool isUniform = true, isOutput = false;
+    bool hasDefault = false;
+    std::vector<double> defaultNumbers;
+    std::vector<std::string> defaultStrings;
+};
+
 // Renders frames on one device, keeping what frames share: the compiled
 // shaders (per shader search path), and the SPIR-V and pipeline caches on
 // disk (written back when it is destroyed). One renders every frame of a RIB;
@@ -94,6 +106,10 @@ public:
     // times its opacity, shared, composited and filtered as the colour is. A surface
     // without it gives 0 there.
     FrameResult render(const scene::Frame& frame, const std::string& baseDir, const std::string& outputVariable = "");
+    // The parameters of shader `name` as `frame` finds it (its search path, then the project's
+    // shaders), compiled once as render() compiles it; false with `error` when it is not found.
+    bool shaderParameters(const scene::Frame& frame, const std::string& baseDir, const std::string& name,
+                          std::vector<ShaderParameter>& parameters, std::string& error);
 
 private:
     std::unique_ptr<RendererState> state_;

@@ -148,4 +148,34 @@ int applyParameterEdit(Frame& frame, const ParameterEdit& edit) {
     return changed;
 }
 
+bool switchLight(Frame& frame, const Frame& original, const std::string& handle, bool on) {
+    const Light* light = nullptr;
+    for (const Light& l : frame.lights)
+        if (l.handle == handle) light = &l;
+    if (!light) return false;
+    const size_t id = size_t(light->id);
+    // Whether a primitive's attributes have the light on (lights past lightsOn take their default).
+    auto isOn = [&](const Attributes& a) { return id < a.lightsOn.size() ? bool(a.lightsOn[id]) : light->onByDefault; };
+    std::map<std::pair<const Attributes*, bool>, std::shared_ptr<const Attributes>> replaced;
+    for (size_t i = 0; i < frame.primitives.size() && i < original.primitives.size(); ++i) {
+        Primitive& prim = frame.primitives[i];
+        if (!prim.attributes) continue;
+        const bool wanted = on && (!original.primitives[i].attributes || isOn(*original.primitives[i].attributes));
+        if (isOn(*prim.attributes) == wanted) continue;
+        std::shared_ptr<const Attributes>& copy = replaced[{prim.attributes.get(), wanted}];
+        if (!copy) {
+            auto a = std::make_shared<Attributes>(*prim.attributes);
+            if (a->lightsOn.size() <= id) {
+                const size_t had = a->lightsOn.size();
+                a->lightsOn.resize(frame.lights.size());
+                for (size_t k = had; k < a->lightsOn.size(); ++k) a->lightsOn[k] = frame.lights[k].onByDefault;
+            }
+            a->lightsOn[id] = wanted;
+            copy = std::move(a);
+        }
+        prim.attributes = copy;
+    }
+    return true;
+}
+
 }  // namespace shadetree::scene

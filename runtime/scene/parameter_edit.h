@@ -30,4 +30,9 @@ bool parseParameterEdit(const std::string& text, ParameterEdit& edit, std::strin
 // nothing in the frame is named so.
 int applyParameterEdit(Frame& frame, const ParameterEdit& edit);
 
+// Turns the light with RIB handle `handle` off on every primitive of `frame`, or back on where
+// `original` (the frame as the RIB gave it, primitives in the same order) has it on. Returns
+// false when the frame has no such light.
+bool switchLight(Frame& frame, const Frame& original, const std::string& handle, bool on);
+
 }  // namespace shadetree::scene

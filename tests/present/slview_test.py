@@ -143,6 +143,20 @@ class Slview(unittest.TestCase):
         self.assertEqual(r.returncode, 2, r.stderr)
         self.assertIn("NAME=VALUE", r.stderr)
 
+    def test_the_panel_is_drawn_over_the_frame(self):
+        # --panel with --frames: the panel (ImGui, at the top left, 340 pixels wide) over the same
+        # frame; beyond it the image is the frame's.
+        work = os.path.join(self.dir, "displacement")
+        shutil.copytree(os.path.join(ARGS.shared, "refscenes"), work)
+        rib = os.path.join("scenes", "displacement.rib")
+        plain = self.screenshot(rib, "--frames", "1", "--width", "640", cwd=work)
+        panel = self.screenshot(rib, "--frames", "1", "--width", "640", "--panel", cwd=work)
+        self.assertEqual(plain.shape, panel.shape)
+        inside = np.abs(panel[8:400, 8:340] - plain[8:400, 8:340]).max(axis=2) > 8
+        print(f"\n  the panel changed {inside.mean():.0%} of its area")
+        self.assertGreater(inside.mean(), 0.3)
+        self.assertEqual(float(np.abs(panel[:, 360:] - plain[:, 360:]).max()), 0.0)
+
     def test_bad_input_gets_a_clear_message(self):
         with open(os.path.join(self.dir, "parallax.rib"), "w") as f:
             f.write(PARALLAX_RIB)

@@ -83,5 +83,30 @@ TEST(ParameterEdit, ReachesTheNamedInstancesOnly) {
     EXPECT_EQ(applyParameterEdit(frame, parsed("light nosuch intensity=1")), 0);
 }
 
+TEST(ParameterEdit, SwitchesALightOffAndBackAsTheRibHadIt) {
+    Frame rib;
+    for (const char* handle : {"key", "fill"}) {
+        Light l;
+        l.id = int(rib.lights.size());
+        l.handle = handle;
+        rib.lights.push_back(l);
+    }
+    auto lit = std::make_shared<Attributes>();  // both lights (by default)
+    auto unlit = std::make_shared<Attributes>();
+    unlit->lightsOn = {false, true};  // the RIB's Illuminate "key" 0
+    rib.primitives.resize(2);
+    rib.primitives[0].attributes = lit;
+    rib.primitives[1].attributes = unlit;
+    Frame frame = rib;
+    ASSERT_TRUE(switchLight(frame, rib, "key", false));
+    for (const Primitive& p : frame.primitives) EXPECT_FALSE(p.attributes->lightsOn.at(0));
+    EXPECT_TRUE(frame.primitives[0].attributes->lightsOn.at(1));  // fill as it was
+    ASSERT_TRUE(switchLight(frame, rib, "key", true));
+    EXPECT_TRUE(frame.primitives[0].attributes->lightsOn.at(0));
+    EXPECT_FALSE(frame.primitives[1].attributes->lightsOn.at(0));  // off in the RIB: stays off
+    EXPECT_FALSE(switchLight(frame, rib, "nosuch", false));
+    EXPECT_TRUE(lit->lightsOn.empty());  // the RIB's attributes are left as they were
+}
+
 }  // namespace
 }  // namespace shadetree::scene

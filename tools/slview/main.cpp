@@ -19,6 +19,7 @@
 
 #include "runtime/io/png_files.h"
 #include "runtime/present/orbit.h"
+#include "runtime/present/panel.h"
 #include "runtime/present/swapchain.h"
 #include "runtime/present/window.h"
 #include "runtime/render/image_output.h"
@@ -27,6 +28,7 @@
 #include "runtime/rib/rib_reader.h"
 #include "runtime/scene/parameter_edit.h"
 #include "runtime/vk/device.h"
+#include "tools/slview/parameters_panel.h"
 
 namespace {
 
@@ -45,6 +47,7 @@ struct ViewOptions {
     std::string screenshot;
     std::vector<double> orbit;  // yaw and pitch in degrees, after the first frame
     std::vector<scene::ParameterEdit> edits;  // --set, after the first frame
+    bool panel = true;  // the parameter panel shown (F1 or Tab toggles it)
     std::vector<std::string> includes;
 };
 
@@ -60,7 +63,7 @@ struct Shown {
 class Viewer {
 public:
     Viewer(const ViewOptions& o, const scene::Scene& s, size_t step, present::Window& w, render::Renderer& r)
-        : options_(o), scene_(s), frame_(*s.steps[step].frame), window_(w), renderer_(r) {}
+        : options_(o), scene_(s), rib_(*s.steps[step].frame), frame_(rib_), window_(w), renderer_(r), panelShown_(o.panel) {}
 
     // The parameter changes of `edits` (--set); false with `error` when one names nothing.
     bool edit(const std::vector<scene::ParameterEdit>& edits, std::string& error) {
@@ -78,7 +81,11 @@ public:
         if (!window_.createSurface(device.instance, surface, error)) return false;
         int w = 0, h = 0;
         window_.framebufferSize(w, h);
-        return swapchain_.create(device, surface, uint32_t(std::max(w, 1)), uint32_t(std::max(h, 1)), error);
+        if (!swapchain_.create(device, surface, uint32_t(std::max(w, 1)), uint32_t(std::max(h, 1)), error) ||
+            !panel_.create(window_, device, swapchain_, error))
+            return false;
+        parameters_.build(renderer_, frame_, scene_.baseDir);
+        return true;
     }
 
     // Until the window closes (or --frames are shown); false with `error` on failure.
@@ -87,10 +94,14 @@ public:
 private:
     const ViewOptions& options_;
     const scene::Scene& scene_;
-    scene::Frame frame_;  // the RIB's, with the parameter changes made since
+    const scene::Frame& rib_;  // the viewed frame as the RIB gives it
+    scene::Frame frame_;       // with the parameter changes made since
     present::Window& window_;
     render::Renderer& renderer_;
     present::Swapchain swapchain_;
+    present::Panel panel_;
+    view::ParametersPanel parameters_;
+    bool panelShown_ = true;
     present::Navigation nav_;
     bool navigating_ = false;  // the navigation started (from the first frame's depth)
     Shown last_;
@@ -99,6 +110,7 @@ private:
 
     bool render(bool preview, Shown& out, std::string& error);
     bool show(const Shown& frame, present::Pixels8* readBack, std::string& error);
+    bool panelChanges();  // draws the panel; true when the user changed the frame in it
     bool handle(const present::Input& in, double seconds);
     bool writeScreenshot(const present::Pixels8& pixels, const std::string& path, std::string& error) const;
     void setTitle(bool again);  // `again`: the frame shown is the one before
@@ -153,11 +165,14 @@ bool Viewer::render(bool preview, Shown& out, std::string& error) {
 bool Viewer::show(const Shown& frame, present::Pixels8* readBack, std::string& error) {
     for (int attempt = 0; attempt < 3; ++attempt) {
         bool outOfDate = false;
-        if (!swapchain_.present(frame.pixels, readBack, outOfDate, error)) return false;
+        present::Swapchain::Overlay overlay;
+        if (panelShown_) overlay = [this](VkCommandBuffer cmd) { panel_.record(cmd); };
+        if (!swapchain_.present(frame.pixels, readBack, outOfDate, error, overlay)) return false;
         if (!outOfDate) return true;
         int w = 0, h = 0;
         window_.framebufferSize(w, h);
         if (!swapchain_.recreate(uint32_t(std::max(w, 1)), uint32_t(std::max(h, 1)), error)) return false;
+        panel_.swapchainChanged(swapchain_);
     }
     return true;  // shown at the next frame, after the resize settles
 }
@@ -185,7 +200,9 @@ bool Viewer::handle(const present::Input& in, double seconds) {
     const double fov = frame_.camera.perspective ? frame_.camera.fov * std::numbers::pi / 180 : 0.0;
     const double perPixel = frame_.camera.perspective ? 2 * nav_.pivotDistance * std::tan(fov / 2) / std::max(1, std::min(w, h))
                                                       : 2.0 / std::max(1, std::min(w, h));
+    if (panelShown_ && panel_.wantsKeyboard()) return false;  // typing into the panel
     for (int key : in.keysPressed) {
+        if (key == GLFW_KEY_F1 || key == GLFW_KEY_TAB) panelShown_ = !panelShown_;
         if (key == GLFW_KEY_ESCAPE) window_.requestClose();
         if (key == GLFW_KEY_H || key == GLFW_KEY_HOME) {
             present::goHome(nav_);
@@ -198,6 +215,7 @@ bool Viewer::handle(const present::Input& in, double seconds) {
             else std::cerr << "slview: error: " << error << "\n";
         }
     }
+    if (panelShown_ && panel_.wantsMouse()) return moved;  // dragging a slider, not the camera
     const bool panning = in.dragMiddleX || in.dragMiddleY || (in.shiftHeld && (in.dragLeftX || in.dragLeftY));
     if (panning) {
         const double dx = in.dragMiddleX + (in.shiftHeld ? in.dragLeftX : 0), dy = in.dragMiddleY + (in.shiftHeld ? in.dragLeftY : 0);
@@ -236,6 +254,17 @@ bool Viewer::writeScreenshot(const present::Pixels8& pixels, const std::string& 
     return io::writePng(path, image, error);
 }
 
+bool Viewer::panelChanges() {
+    if (!panelShown_) return false;
+    panel_.beginFrame();
+    const view::FrameReport report{frameKind(last_), last_.ms, last_.stats};
+    const view::ParametersPanel::Changes c = parameters_.draw(report);
+    for (const scene::ParameterEdit& e : c.edits) scene::applyParameterEdit(frame_, e);
+    for (const auto& [handle, on] : c.lightSwitches) scene::switchLight(frame_, rib_, handle, on);
+    if (c.home) present::goHome(nav_);
+    return !c.edits.empty() || !c.lightSwitches.empty() || c.home;
+}
+
 bool Viewer::run(std::string& error) {
     auto lastMove = std::chrono::steady_clock::now() - std::chrono::seconds(1);
     auto lastPoll = std::chrono::steady_clock::now();
@@ -249,7 +278,9 @@ bool Viewer::run(std::string& error) {
         present::Input in = window_.poll(idle && options_.frames == 0 ? 0.05 : 0.0);
         const double seconds = std::min(0.1, std::chrono::duration<double>(std::chrono::steady_clock::now() - lastPoll).count());
         lastPoll = std::chrono::steady_clock::now();
+        const bool panelShownBefore = panelShown_;
         bool moved = shownFrames_ > 0 && handle(in, seconds);
+        if (panelChanges()) refined = false;
         if (scripted && shownFrames_ == 1) {  // --orbit: after the first still frame
             present::orbit(nav_, options_.orbit[0] * std::numbers::pi / 180, options_.orbit[1] * std::numbers::pi / 180);
             scripted = false;
@@ -268,9 +299,10 @@ bool Viewer::run(std::string& error) {
         // still a moment (a drag's events come a few frames apart).
         const double settle = options_.frames > 0 ? 0.0 : kRefineAfterSeconds;
         const bool preview = moved || (!refined && sinceMove < settle && shownFrames_ > 0);
-        // Nothing changed: the window keeps its frame (shown again when frames are counted).
-        if (refined && !moved && options_.frames == 0) continue;
-        const bool again = refined && !moved;  // counted frames: the one shown, once more
+        // Nothing changed: the window keeps its frame (shown again when frames are counted, or with
+        // the panel, which draws every frame).
+        const bool again = refined && !moved;
+        if (again && options_.frames == 0 && !panelShown_ && panelShown_ == panelShownBefore) continue;
         if (!again && !render(preview, last_, error)) return false;
         const bool lastFrame = options_.frames > 0 && shownFrames_ + 1 >= options_.frames;
         present::Pixels8 readBack;
@@ -302,6 +334,9 @@ int main(int argc, char** argv) {
     app.add_option("--set", sets,
                    "after the first frame, set a parameter: \"light HANDLE [TYPE] NAME=VALUE\" or "
                    "\"surface|displacement|atmosphere SHADER [TYPE] NAME=VALUE\" (repeatable)");
+    bool panel = false, noPanel = false;
+    app.add_flag("--panel", panel, "with --frames: show the parameter panel (shown by default otherwise)");
+    app.add_flag("--no-panel", noPanel, "start without the parameter panel (F1 or Tab shows it)");
     app.add_option("-I", o.includes, "a folder for shaders' #include")->allow_extra_args(false);
     try {
         app.parse(argc, argv);
@@ -309,6 +344,7 @@ int main(int argc, char** argv) {
         int code = app.exit(e);
         return code == 0 ? 0 : kExitUsage;
     }
+    o.panel = o.frames > 0 ? panel : !noPanel;
     for (const std::string& text : sets) {
         scene::ParameterEdit e;
         std::string why;
