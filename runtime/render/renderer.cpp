@@ -92,6 +92,23 @@ scene::ValueType valueTypeOf(sl::BaseType b) {
 
 }  // namespace
 
+std::vector<ShaderEdit> Renderer::changedShaders() const {
+    std::vector<ShaderEdit> edits;
+    for (const auto& [searchPath, library] : state_->libraries)
+        for (const std::string& name : library->changed()) edits.push_back({name, library.get()});
+    return edits;
+}
+
+std::shared_ptr<ShaderAttempt> Renderer::compileShader(const ShaderEdit& edit) const {
+    return std::make_shared<ShaderAttempt>(edit.library->compileAgain(edit.name));
+}
+
+std::string Renderer::installShader(const ShaderEdit& edit, std::shared_ptr<ShaderAttempt> attempt) {
+    std::string error = attempt->shader ? std::string() : attempt->error;
+    edit.library->install(edit.name, std::move(*attempt));
+    return error;
+}
+
 bool Renderer::shaderParameters(const scene::Frame& frame, const std::string& baseDir, const std::string& name,
                                 std::vector<ShaderParameter>& parameters, std::string& error) {
     ShaderLibrary& library = state_->library(shaderSearchPath(frame, baseDir, state_->options.projectShaderDir));

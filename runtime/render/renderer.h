@@ -75,6 +75,15 @@ struct FrameResult {
 };
 
 struct RendererState;
+struct ShaderAttempt;
+class ShaderLibrary;
+
+// Live editing: a shader the renderer compiled whose files (the .sl or one it includes) changed
+// on disk since, and the library (of its frame's shader search path) that holds it.
+struct ShaderEdit {
+    std::string name;
+    ShaderLibrary* library = nullptr;
+};
 
 // A shader's parameter as the viewer's panel shows it: its declared type and its default
 // (where the default is a constant expression; a computed one has `hasDefault` false).
@@ -110,6 +119,15 @@ public:
     // shaders), compiled once as render() compiles it; false with `error` when it is not found.
     bool shaderParameters(const scene::Frame& frame, const std::string& baseDir, const std::string& name,
                           std::vector<ShaderParameter>& parameters, std::string& error);
+
+    // Live editing. changedShaders() looks at the files' times; compileShader() reads only the
+    // files, so another thread may run it while this one renders; installShader() puts a shader
+    // that compiled in place of its old self (the next render() uses it) and returns "", or
+    // returns the diagnostics of one that did not, whose old self stays in use. Either way the
+    // shader is compiled again only once its files change again.
+    std::vector<ShaderEdit> changedShaders() const;
+    std::shared_ptr<ShaderAttempt> compileShader(const ShaderEdit& edit) const;
+    std::string installShader(const ShaderEdit& edit, std::shared_ptr<ShaderAttempt> attempt);
 
 private:
     std::unique_ptr<RendererState> state_;

@@ -37,8 +37,23 @@ bool checkEmission(CompiledShader& c, const std::string& name, std::string& erro
 
 }  // namespace
 
-const CompiledShader* ShaderLibrary::find(const std::string& name, std::string& error) {
-    if (auto it = byName_.find(name); it != byName_.end()) return it->second.get();
+namespace {
+
+// When each file was last written (a file that is gone: the earliest time, so it differs).
+std::vector<FileStamp> stampsOf(const std::vector<std::string>& paths) {
+    std::vector<FileStamp> stamps;
+    for (const std::string& p : paths) {
+        std::error_code ec;
+        const fs::file_time_type t = fs::last_write_time(p, ec);
+        stamps.push_back({p, ec ? fs::file_time_type::min() : t});
+    }
+    return stamps;
+}
+
+}  // namespace
+
+ShaderAttempt ShaderLibrary::compile(const std::string& name) const {
+    ShaderAttempt a;
     std::string path;
     for (const std::string& dir : searchPath_) {
         fs::path candidate = fs::path(dir) / (name + ".sl");
@@ -49,11 +64,11 @@ const CompiledShader* ShaderLibrary::find(const std::string& name, std::string& 
         }
     }
     if (path.empty()) {
-        error = "shader '" + name + "' not found (looked for " + name + ".sl in ";
+        a.error = "shader '" + name + "' not found (looked for " + name + ".sl in ";
         for (size_t i = 0; i < searchPath_.size(); ++i)
-            error += (i ? ", '" : "'") + (searchPath_[i].empty() ? std::string(".") : searchPath_[i]) + "'";
-        error += ")";
-        return nullptr;
+            a.error += (i ? ", '" : "'") + (searchPath_[i].empty() ? std::string(".") : searchPath_[i]) + "'";
+        a.error += ")";
+        return a;
     }
     auto c = std::make_unique<CompiledShader>();
     c->path = path;
@@ -62,26 +77,65 @@ const CompiledShader* ShaderLibrary::find(const std::string& name, std::string& 
     options.preprocess.includeDirs = searchPath_;
     options.preprocess.includeDirs.insert(options.preprocess.includeDirs.end(), includeDirs_.begin(), includeDirs_.end());
     c->frontEnd = sl::compileFile(path, options);
+    std::vector<std::string> read{path};
+    if (c->frontEnd.sources)
+        for (size_t f = 0; f < c->frontEnd.sources->fileCount(); ++f) {
+            const std::string& p = c->frontEnd.sources->file(sl::FileId(f)).path;
+            if (std::find(read.begin(), read.end(), p) == read.end() && fs::is_regular_file(p)) read.push_back(p);
+        }
+    a.inputs = stampsOf(read);
     if (c->frontEnd.status != sl::FrontEndStatus::Ok) {
-        error = c->frontEnd.status == sl::FrontEndStatus::Unreadable
-                    ? "cannot read shader '" + path + "': " + c->frontEnd.readError
-                    : "shader '" + name + "' has errors:\n" + c->frontEnd.diagnostics->renderAll();
-        return nullptr;
+        a.error = c->frontEnd.status == sl::FrontEndStatus::Unreadable
+                      ? "cannot read shader '" + path + "': " + c->frontEnd.readError
+                      : "shader '" + name + "' has errors:\n" + c->frontEnd.diagnostics->renderAll();
+        return a;
     }
     for (const auto& s : c->frontEnd.unit->shaders)
         if (s->name == name) c->shader = s.get();
     if (!c->shader && !c->frontEnd.unit->shaders.empty()) c->shader = c->frontEnd.unit->shaders.front().get();
     if (!c->shader) {
-        error = "'" + path + "' defines no shader";
-        return nullptr;
+        a.error = "'" + path + "' defines no shader";
+        return a;
     }
     const sl::Diagnostics& d = *c->frontEnd.diagnostics;
     for (const sl::Diagnostic& w : d.all())
         if (w.severity == sl::Severity::Warning) c->warnings.push_back(d.formatLoc(w.loc) + ": " + w.message);
-    if (!checkEmission(*c, name, error)) return nullptr;
-    const CompiledShader* raw = c.get();
-    byName_[name] = std::move(c);
+    if (!checkEmission(*c, name, a.error)) return a;
+    a.shader = std::move(c);
+    return a;
+}
+
+const CompiledShader* ShaderLibrary::find(const std::string& name, std::string& error) {
+    if (auto it = byName_.find(name); it != byName_.end()) return it->second.get();
+    ShaderAttempt a = compile(name);
+    inputs_[name] = a.inputs;
+    if (!a.shader) {
+        error = a.error;
+        return nullptr;
+    }
+    const CompiledShader* raw = a.shader.get();
+    byName_[name] = std::move(a.shader);
     return raw;
+}
+
+std::vector<std::string> ShaderLibrary::changed() const {
+    std::vector<std::string> names;
+    for (const auto& [name, shader] : byName_) {
+        auto it = inputs_.find(name);
+        if (it == inputs_.end()) continue;
+        std::vector<std::string> paths;
+        for (const FileStamp& f : it->second) paths.push_back(f.path);
+        if (stampsOf(paths) != it->second) names.push_back(name);
+    }
+    return names;
+}
+
+void ShaderLibrary::install(const std::string& name, ShaderAttempt attempt) {
+    inputs_[name] = attempt.inputs;
+    if (!attempt.shader) return;
+    std::unique_ptr<CompiledShader>& slot = byName_[name];
+    if (slot) replaced_.push_back(std::move(slot));
+    slot = std::move(attempt.shader);
 }
 
 sl::EmittedShader emitModule(const CompiledShader& shader, sl::EmitMode mode, const std::string& prefix) {

@@ -3,6 +3,7 @@
 // modules the renderer's stages link (runtime/render/render_stages.h).
 #pragma once
 
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <string>
@@ -13,11 +14,26 @@
 
 namespace shadetree::render {
 
+// A file a compile read, and when it was last written then.
+struct FileStamp {
+    std::string path;
+    std::filesystem::file_time_type written;
+    bool operator==(const FileStamp&) const = default;
+};
+
 struct CompiledShader {
     std::string path;
     sl::FrontEndResult frontEnd;
     const sl::FunctionDecl* shader = nullptr;  // the file's shader (the first one named like the file, else the first)
     std::vector<std::string> warnings;         // the compiler's: "file:line:col: message", one each
+};
+
+// One compile of NAME.sl: the shader, or the error (with the compiler's diagnostics), and the
+// files it read (the .sl and what it includes), to tell when to compile it again.
+struct ShaderAttempt {
+    std::unique_ptr<CompiledShader> shader;
+    std::string error;
+    std::vector<FileStamp> inputs;
 };
 
 class ShaderLibrary {
@@ -31,9 +47,22 @@ public:
 
     const std::vector<std::string>& searchPath() const { return searchPath_; }
 
+    // Live editing (the viewer): the shaders found so far whose files changed on disk since
+    // their last compile; compileAgain() reads only the files (another thread may run it while
+    // this one renders); install() puts a shader that compiled in place of the one before it
+    // (kept alive: frames may still point to it) and remembers a failed attempt's files, so
+    // that only a later change tries again.
+    std::vector<std::string> changed() const;
+    ShaderAttempt compileAgain(const std::string& name) const { return compile(name); }
+    void install(const std::string& name, ShaderAttempt attempt);
+
 private:
     std::vector<std::string> searchPath_, includeDirs_;
     std::map<std::string, std::unique_ptr<CompiledShader>> byName_;
+    std::map<std::string, std::vector<FileStamp>> inputs_;  // of each name's last attempt
+    std::vector<std::unique_ptr<CompiledShader>> replaced_;
+
+    ShaderAttempt compile(const std::string& name) const;
 };
 
 // The shader's module for one stage kind, with a prefix (light modules are "L<k>_").

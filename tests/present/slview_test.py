@@ -157,6 +157,47 @@ class Slview(unittest.TestCase):
         self.assertGreater(inside.mean(), 0.3)
         self.assertEqual(float(np.abs(panel[:, 360:] - plain[:, 360:]).max()), 0.0)
 
+    def edit_while_viewing(self, work, rib, shader, text, frames=40):
+        """Starts slview, waits for its first frame, writes `text` over `shader`, and lets it run to
+        the end of its counted frames (each frame with nothing new waits 50 ms for events)."""
+        out = os.path.join(self.dir, f"live{len(os.listdir(self.dir))}.png")
+        cmd = ["xvfb-run", "-a", "-s", "-screen 0 640x480x24", ARGS.slview, rib, "--frames", str(frames), "--screenshot", out]
+        p = subprocess.Popen(cmd, cwd=work, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        lines = []
+        for line in p.stdout:
+            lines.append(line)
+            if line.startswith("slview: frame 1:"):
+                with open(os.path.join(work, shader), "w") as f:
+                    f.write(text)
+                break
+        rest, stderr = p.communicate(timeout=300)
+        self.assertEqual(p.returncode, 0, stderr)
+        self.assertNotIn("validation", stderr)
+        return "".join(lines) + rest, stderr, imagecompare.load_rgba(out)[:, :, :3] * 255.0
+
+    def test_an_edited_shader_is_compiled_again_and_shown(self):
+        work = os.path.join(self.dir, "quadrics")
+        shutil.copytree(os.path.join(ARGS.shared, "refscenes"), work)
+        rib = os.path.join("scenes", "quadrics.rib")
+        shader = os.path.join("shaders", "showst.sl")
+        with open(os.path.join(work, shader)) as f:
+            original = f.read()
+        # showst without its checker: the colour from s and t alone.
+        plain = original.replace("float shade = 1 - odd * (1 - checkdark);", "float shade = 1;")
+        self.assertNotEqual(plain, original)
+        stdout, stderr, shot = self.edit_while_viewing(work, rib, shader, plain)
+        self.assertIn("reloaded shader 'showst'", stderr)
+        r = subprocess.run([ARGS.slrender, rib, "-o", "edited.exr"], cwd=work, capture_output=True, text=True, timeout=300)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        expected = srgb8(imagecompare.load_rgba(os.path.join(work, "edited.exr"))[:, :, :3])
+        self.assertLessEqual(float(np.abs(shot - expected).max()), 1.0)
+        # An edit that no longer compiles: its diagnostics (file:line:col), and the last good one keeps running.
+        broken = plain.replace("float facing", "flot facing")
+        stdout, stderr, shot = self.edit_while_viewing(work, rib, shader, broken)
+        self.assertIn("shader 'showst' no longer compiles; the last good one stays", stderr)
+        self.assertRegex(stderr, r"showst\.sl:\d+:\d+:")
+        self.assertLessEqual(float(np.abs(shot - expected).max()), 1.0)
+
     def test_bad_input_gets_a_clear_message(self):
         with open(os.path.join(self.dir, "parallax.rib"), "w") as f:
             f.write(PARALLAX_RIB)

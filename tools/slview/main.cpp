@@ -10,7 +10,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <future>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <numbers>
 #include <optional>
@@ -103,6 +105,11 @@ private:
     view::ParametersPanel parameters_;
     bool panelShown_ = true;
     present::Navigation nav_;
+    // Live editing: shaders being compiled again on another thread, and the diagnostics of those
+    // that no longer compile (the last good one keeps running), by name.
+    std::future<std::vector<std::pair<render::ShaderEdit, std::shared_ptr<render::ShaderAttempt>>>> compiling_;
+    std::chrono::steady_clock::time_point lastLook_{};
+    std::map<std::string, std::string> shaderProblems_;
     bool navigating_ = false;  // the navigation started (from the first frame's depth)
     Shown last_;
     int shownFrames_ = 0;
@@ -111,6 +118,7 @@ private:
     bool render(bool preview, Shown& out, std::string& error);
     bool show(const Shown& frame, present::Pixels8* readBack, std::string& error);
     bool panelChanges();  // draws the panel; true when the user changed the frame in it
+    bool reloadShaders(bool wait);  // live editing; true when a shader was put in place
     bool handle(const present::Input& in, double seconds);
     bool writeScreenshot(const present::Pixels8& pixels, const std::string& path, std::string& error) const;
     void setTitle(bool again);  // `again`: the frame shown is the one before
@@ -185,9 +193,16 @@ void Viewer::setTitle(bool again) {
     std::snprintf(text, sizeof text, "slview %s: %.1f ms (depth %.1f, G-buffer %.1f, lighting %.1f, resolve %.1f), %dx%d samples, %s",
                   options_.input.c_str(), last_.ms, last_.stats.depthMs, last_.stats.gbufferMs, last_.stats.lightingMs,
                   last_.stats.resolveMs, last_.stats.samplesX, last_.stats.samplesY, frameKind(last_));
-    window_.setTitle(text);
+    std::string title = text;
+    if (!shaderProblems_.empty()) {  // the first one's first lines: the shader, then its first diagnostic
+        std::string first = shaderProblems_.begin()->second.substr(0, 200);
+        std::replace(first.begin(), first.end(), '\n', ' ');
+        title += "; " + first;
+    }
+    window_.setTitle(title);
     if (options_.frames > 0 && again) std::printf("slview: frame %d: the frame before, shown again\n", shownFrames_);
     else if (options_.frames > 0) std::printf("slview: frame %d: %s, %.1f ms\n", shownFrames_, frameKind(last_), last_.ms);
+    std::fflush(stdout);
 }
 
 // The camera's controls; true when the view changed. Left drag orbits, middle (or shift and
@@ -254,10 +269,44 @@ bool Viewer::writeScreenshot(const present::Pixels8& pixels, const std::string& 
     return io::writePng(path, image, error);
 }
 
+// Looks for changed shader files a few times a second and compiles them again on another thread
+// (`wait`: at once, on this one, as counted frames do); puts in place those that compile.
+bool Viewer::reloadShaders(bool wait) {
+    using Compiled = std::vector<std::pair<render::ShaderEdit, std::shared_ptr<render::ShaderAttempt>>>;
+    const auto now = std::chrono::steady_clock::now();
+    if (!compiling_.valid() && (wait || now - lastLook_ > std::chrono::milliseconds(300))) {
+        lastLook_ = now;
+        std::vector<render::ShaderEdit> edits = renderer_.changedShaders();
+        if (edits.empty()) return false;
+        compiling_ = std::async(std::launch::async, [this, edits] {
+            Compiled done;
+            for (const render::ShaderEdit& e : edits) done.emplace_back(e, renderer_.compileShader(e));
+            return done;
+        });
+    }
+    if (!compiling_.valid()) return false;
+    if (!wait && compiling_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return false;
+    bool installed = false;
+    for (auto& [edit, attempt] : compiling_.get()) {
+        const std::string problem = renderer_.installShader(edit, attempt);
+        if (problem.empty()) {
+            std::cerr << "slview: reloaded shader '" << edit.name << "'\n";
+            shaderProblems_.erase(edit.name);
+            installed = true;
+        } else {
+            std::cerr << "slview: shader '" << edit.name << "' no longer compiles; the last good one stays:\n" << problem << "\n";
+            shaderProblems_[edit.name] = problem;
+        }
+    }
+    if (installed) parameters_.build(renderer_, frame_, scene_.baseDir);  // the values set stay in frame_
+    return installed;
+}
+
 bool Viewer::panelChanges() {
     if (!panelShown_) return false;
     panel_.beginFrame();
-    const view::FrameReport report{frameKind(last_), last_.ms, last_.stats};
+    view::FrameReport report{frameKind(last_), last_.ms, last_.stats, {}};
+    for (const auto& [name, problem] : shaderProblems_) report.problems.push_back(problem);
     const view::ParametersPanel::Changes c = parameters_.draw(report);
     for (const scene::ParameterEdit& e : c.edits) scene::applyParameterEdit(frame_, e);
     for (const auto& [handle, on] : c.lightSwitches) scene::switchLight(frame_, rib_, handle, on);
@@ -275,12 +324,13 @@ bool Viewer::run(std::string& error) {
         const auto now = std::chrono::steady_clock::now();
         const double sinceMove = std::chrono::duration<double>(now - lastMove).count();
         const bool idle = refined && shownFrames_ > 0;
-        present::Input in = window_.poll(idle && options_.frames == 0 ? 0.05 : 0.0);
+        present::Input in = window_.poll(idle ? 0.05 : 0.0);
         const double seconds = std::min(0.1, std::chrono::duration<double>(std::chrono::steady_clock::now() - lastPoll).count());
         lastPoll = std::chrono::steady_clock::now();
         const bool panelShownBefore = panelShown_;
         bool moved = shownFrames_ > 0 && handle(in, seconds);
         if (panelChanges()) refined = false;
+        if (shownFrames_ > 0 && reloadShaders(options_.frames > 0)) refined = false;
         if (scripted && shownFrames_ == 1) {  // --orbit: after the first still frame
             present::orbit(nav_, options_.orbit[0] * std::numbers::pi / 180, options_.orbit[1] * std::numbers::pi / 180);
             scripted = false;

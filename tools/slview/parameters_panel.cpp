@@ -92,6 +92,8 @@ ParametersPanel::Changes ParametersPanel::draw(const FrameReport& report) {
     ImGui::Text("%s in %.1f ms, %dx%d samples", report.kind.c_str(), report.ms, report.stats.samplesX, report.stats.samplesY);
     ImGui::Text("depth %.1f  G-buffer %.1f  lighting %.1f  resolve %.1f ms", report.stats.depthMs, report.stats.gbufferMs,
                 report.stats.lightingMs, report.stats.resolveMs);
+    for (const std::string& problem : report.problems)  // a shader edited into errors: the last good one runs
+        ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", problem.c_str());
     if (ImGui::Button("RIB camera (H)")) changes.home = true;
     for (Shader& s : shaders_) {
         ImGui::PushID(s.title.c_str());

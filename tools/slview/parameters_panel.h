@@ -18,6 +18,7 @@ struct FrameReport {
     std::string kind;  // "drawn", "relit", "moving: half size"
     double ms = 0;
     render::RenderStats stats;
+    std::vector<std::string> problems;  // shaders that no longer compile: their diagnostics
 };
 
 class ParametersPanel {
