@@ -160,6 +160,7 @@ FrameResult FrameRenderer::run() {
     stats.setupMs = msSince(setupStart) - stageMs;
     if (!renderBuckets()) return result;
     keepGBuffer();
+    stats.frameMs = msSince(start);
     result.ok = true;
     return std::move(result);
 }

@@ -32,6 +32,7 @@ struct RenderStats {
     // submission); submitMs: what submitting and waiting added to them.
     bool gpuTimestamps = false;
     double submitMs = 0;
+    double frameMs = 0;  // the whole of render(), wall clock
     // Each pass's own time (the groups above, split: elect, scatter, contrast, ...), in the order they first ran.
     std::vector<std::pair<std::string, double>> passMs;
     int gbufferFloatsPerSample = 0;

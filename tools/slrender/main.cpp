@@ -54,6 +54,7 @@ void printStats(const shadetree::render::RenderStats& s, int frame) {
     std::printf("  passes (ms):");
     for (size_t k = 0; k < s.passMs.size(); ++k) std::printf("%s %s %.1f", k ? "," : "", s.passMs[k].first.c_str(), s.passMs[k].second);
     std::printf("%s\n", s.passMs.empty() ? " none" : "");
+    std::printf("  frame: %.1f ms (the renderer's whole work for it)\n", s.frameMs);
     if (s.gpuTimestamps)
         std::printf("  pass times: GPU timestamps; submitting and waiting took %.1f ms more\n", s.submitMs);
     else

@@ -48,6 +48,7 @@ struct ViewOptions {
     int frames = 0;  // 0: until the window closes
     std::string screenshot;
     std::vector<double> orbit;  // yaw and pitch in degrees, after the first frame
+    double spin = 0;            // degrees of yaw every frame after the first (a scripted orbit)
     std::vector<scene::ParameterEdit> edits;  // --set, after the first frame
     bool panel = true;  // the parameter panel shown (F1 or Tab toggles it)
     std::vector<std::string> includes;
@@ -110,6 +111,8 @@ private:
     std::future<std::vector<std::pair<render::ShaderEdit, std::shared_ptr<render::ShaderAttempt>>>> compiling_;
     std::chrono::steady_clock::time_point lastLook_{};
     std::map<std::string, std::string> shaderProblems_;
+    bool reloaded_ = false;  // a shader was put in place since the last frame shown
+    std::chrono::steady_clock::time_point lastShown_{};
     bool navigating_ = false;  // the navigation started (from the first frame's depth)
     Shown last_;
     int shownFrames_ = 0;
@@ -200,8 +203,15 @@ void Viewer::setTitle(bool again) {
         title += "; " + first;
     }
     window_.setTitle(title);
+    // Counted frames say what each was, and the time since the frame before was shown.
+    const auto now = std::chrono::steady_clock::now();
+    const double since = shownFrames_ > 1 ? std::chrono::duration<double, std::milli>(now - lastShown_).count() : 0.0;
+    lastShown_ = now;
     if (options_.frames > 0 && again) std::printf("slview: frame %d: the frame before, shown again\n", shownFrames_);
-    else if (options_.frames > 0) std::printf("slview: frame %d: %s, %.1f ms\n", shownFrames_, frameKind(last_), last_.ms);
+    else if (options_.frames > 0)
+        std::printf("slview: frame %d: %s, %.1f ms (%.1f ms after the frame before)%s\n", shownFrames_, frameKind(last_), last_.ms,
+                    since, reloaded_ ? ", with the shaders reloaded" : "");
+    reloaded_ = false;
     std::fflush(stdout);
 }
 
@@ -274,7 +284,7 @@ bool Viewer::writeScreenshot(const present::Pixels8& pixels, const std::string& 
 bool Viewer::reloadShaders(bool wait) {
     using Compiled = std::vector<std::pair<render::ShaderEdit, std::shared_ptr<render::ShaderAttempt>>>;
     const auto now = std::chrono::steady_clock::now();
-    if (!compiling_.valid() && (wait || now - lastLook_ > std::chrono::milliseconds(300))) {
+    if (!compiling_.valid() && (wait || now - lastLook_ > std::chrono::milliseconds(150))) {
         lastLook_ = now;
         std::vector<render::ShaderEdit> edits = renderer_.changedShaders();
         if (edits.empty()) return false;
@@ -330,7 +340,14 @@ bool Viewer::run(std::string& error) {
         const bool panelShownBefore = panelShown_;
         bool moved = shownFrames_ > 0 && handle(in, seconds);
         if (panelChanges()) refined = false;
-        if (shownFrames_ > 0 && reloadShaders(options_.frames > 0)) refined = false;
+        if (shownFrames_ > 0 && reloadShaders(options_.frames > 0)) {
+            refined = false;
+            reloaded_ = true;
+        }
+        if (options_.spin != 0 && shownFrames_ > 0) {  // --spin: the camera keeps turning
+            present::orbit(nav_, options_.spin * std::numbers::pi / 180, 0.0);
+            moved = true;
+        }
         if (scripted && shownFrames_ == 1) {  // --orbit: after the first still frame
             present::orbit(nav_, options_.orbit[0] * std::numbers::pi / 180, options_.orbit[1] * std::numbers::pi / 180);
             scripted = false;
@@ -380,6 +397,7 @@ int main(int argc, char** argv) {
     app.add_option("--frames", o.frames, "show this many frames, then exit (for scripts and tests)")->check(CLI::Range(1, 1000000));
     app.add_option("--screenshot", o.screenshot, "with --frames: write the last frame as shown to this PNG file");
     app.add_option("--orbit", o.orbit, "orbit the camera by YAW PITCH degrees after the first frame")->expected(2);
+    app.add_option("--spin", o.spin, "orbit the camera by this many degrees of yaw every frame after the first (benchmarks)");
     std::vector<std::string> sets;
     app.add_option("--set", sets,
                    "after the first frame, set a parameter: \"light HANDLE [TYPE] NAME=VALUE\" or "

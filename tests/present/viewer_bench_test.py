@@ -1,0 +1,58 @@
+"""bench/viewer_bench: the RIB it makes to time relighting (run through
+slrender: the last frame is relit, the one before is not), and its reading of
+slview's frame lines. Times are not checked."""
+import argparse
+import importlib.machinery
+import importlib.util
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+ARGS = None
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+loader = importlib.machinery.SourceFileLoader("viewer_bench", os.path.join(ROOT, "bench", "viewer_bench"))
+spec = importlib.util.spec_from_loader("viewer_bench", loader)
+bench = importlib.util.module_from_spec(spec)
+loader.exec_module(bench)
+
+
+class ViewerBench(unittest.TestCase):
+    def test_the_relight_rib_relights_its_last_frame(self):
+        work = tempfile.mkdtemp(prefix="viewer_bench_test_")
+        self.addCleanup(shutil.rmtree, work, True)
+        rs = os.path.join(work, "rs")
+        shutil.copytree(os.path.join(ARGS.shared, "refscenes"), rs)
+        args = argparse.Namespace(slrender=ARGS.slrender)
+        for scene in ("spot_shadow", "quadrics"):
+            with open(os.path.join(rs, "scenes", scene + ".rib")) as f:
+                text = f.read()
+            head, body = bench.final_frame(text)
+            self.assertIn("WorldBegin", body)
+            self.assertNotIn("FrameEnd", body)
+            if scene == "spot_shadow":
+                self.assertIn("MakeShadow", head)  # the shadow map's frame stays before
+        full, relit = bench.relight_run(args, rs, "spot_shadow")
+        self.assertGreater(full, 0)
+        self.assertGreater(relit, 0)
+        with self.assertRaises(RuntimeError):  # quadrics has no light: said, not timed
+            bench.relight_run(args, rs, "quadrics")
+
+    def test_frame_lines(self):
+        out = ("slview: frame 1: drawn, 80.5 ms (0.0 ms after the frame before)\n"
+               "slview: frame 2: moving: half size, 12.0 ms (15.5 ms after the frame before)\n"
+               "slview: frame 3: relit, 9.0 ms (11.0 ms after the frame before), with the shaders reloaded\n")
+        self.assertEqual(bench.frame_lines(out), [(1, "drawn", 80.5, 0.0), (2, "moving: half size", 12.0, 15.5),
+                                                  (3, "relit", 9.0, 11.0)])
+
+
+if __name__ == "__main__":
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--slrender", required=True)
+    parser.add_argument("--shared", required=True)
+    ARGS, rest = parser.parse_known_args()
+    ARGS.slrender = os.path.abspath(ARGS.slrender)
+    ARGS.shared = os.path.abspath(ARGS.shared)
+    unittest.main(argv=[sys.argv[0]] + rest, verbosity=2)
