@@ -325,13 +325,14 @@ bool Swapchain::present(const Pixels8& frame, Pixels8* shown, bool& outOfDate, s
     return true;
 }
 
-Pixels8 encodeSrgb8(const float* rgba, uint32_t width, uint32_t height) {
+Pixels8 encode8(const float* rgba, uint32_t width, uint32_t height, bool srgb) {
     Pixels8 p;
     p.width = width;
     p.height = height;
     p.rgba.resize(size_t(width) * height * 4);
     for (size_t i = 0; i < size_t(width) * height; ++i) {
-        for (int c = 0; c < 3; ++c) p.rgba[i * 4 + c] = srgbByte(rgba[i * 4 + c]);  // premultiplied: over black
+        for (int c = 0; c < 3; ++c)  // premultiplied: over black
+            p.rgba[i * 4 + c] = srgb ? srgbByte(rgba[i * 4 + c]) : uint8_t(std::lround(std::clamp(rgba[i * 4 + c], 0.0f, 1.0f) * 255.0f));
         p.rgba[i * 4 + 3] = uint8_t(std::lround(std::clamp(rgba[i * 4 + 3], 0.0f, 1.0f) * 255.0f));
     }
     return p;

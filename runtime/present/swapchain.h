@@ -70,8 +70,9 @@ private:
 };
 
 // Linear, premultiplied RGBA floats (the renderer's image) to 8-bit sRGB-encoded bytes over
-// black, as an 8-bit framebuffer display shows them.
-Pixels8 encodeSrgb8(const float* rgba, uint32_t width, uint32_t height);
+// black, as an 8-bit framebuffer display shows them; `srgb` false: the values as they are
+// (a G-buffer channel, data rather than colour), clamped to [0, 1].
+Pixels8 encode8(const float* rgba, uint32_t width, uint32_t height, bool srgb = true);
 // `image` scaled up by whole pixels (nearest) to `width`x`height`: a preview frame rendered at a
 // fraction of the window's size.
 Pixels8 enlarge(const Pixels8& image, uint32_t width, uint32_t height);

@@ -2,7 +2,6 @@
 layer on (SHADETREE_VALIDATE=1 from CTest): the first still frame is what
 slrender writes for the same scene, the camera moves as its controls say,
 frames while it moves are previews, and bad input gets a clear message."""
-import argparse
 import os
 import shutil
 import subprocess
@@ -14,6 +13,9 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "render"))
 import imagecompare  # noqa: E402
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+import tool_tests  # noqa: E402
 
 ARGS = None
 
@@ -198,6 +200,25 @@ class Slview(unittest.TestCase):
         self.assertRegex(stderr, r"showst\.sl:\d+:\d+:")
         self.assertLessEqual(float(np.abs(shot - expected).max()), 1.0)
 
+    def test_a_g_buffer_channel_is_shown_as_slrender_writes_it(self):
+        # --channel N: the frame's normals (through the renderer's output variables), a normal's
+        # [-1, 1] shown as [0, 1], against slrender's "N" display of the same frame.
+        work = os.path.join(self.dir, "quadrics")
+        shutil.copytree(os.path.join(ARGS.shared, "refscenes"), work)
+        rib = os.path.join("scenes", "quadrics.rib")
+        shot = self.screenshot(rib, "--frames", "1", "--channel", "N", cwd=work)
+        with open(os.path.join(work, rib)) as f:
+            text = f.read()
+        text = text.replace('Display "quadrics.exr" "exr" "rgba"', 'Display "normals.exr" "exr" "N"')
+        with open(os.path.join(work, "normals.rib"), "w") as f:
+            f.write(text)
+        r = subprocess.run([ARGS.slrender, "normals.rib"], cwd=work, capture_output=True, text=True, timeout=300)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        normals = imagecompare.load_rgba(os.path.join(work, "normals.exr"))[:, :, :3]
+        expected = np.round(np.clip(normals * 0.5 + 0.5, 0.0, 1.0) * 255.0)
+        self.assertGreater(float(np.abs(normals).max()), 0.5)  # there are normals to see
+        self.assertLessEqual(float(np.abs(shot - expected).max()), 1.0)
+
     def test_bad_input_gets_a_clear_message(self):
         with open(os.path.join(self.dir, "parallax.rib"), "w") as f:
             f.write(PARALLAX_RIB)
@@ -218,12 +239,4 @@ class Slview(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--slview", required=True)
-    parser.add_argument("--slrender", required=True)
-    parser.add_argument("--shared", required=True)
-    ARGS, rest = parser.parse_known_args()
-    ARGS.slview = os.path.abspath(ARGS.slview)
-    ARGS.slrender = os.path.abspath(ARGS.slrender)
-    ARGS.shared = os.path.abspath(ARGS.shared)
-    unittest.main(argv=[sys.argv[0]] + rest, verbosity=2)
+    tool_tests.run(sys.modules[__name__], ['slview', 'slrender'])

@@ -11,6 +11,9 @@ import sys
 import tempfile
 import unittest
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+import tool_tests  # noqa: E402
+
 ARGS = None
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 loader = importlib.machinery.SourceFileLoader("viewer_bench", os.path.join(ROOT, "bench", "viewer_bench"))
@@ -49,10 +52,4 @@ class ViewerBench(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--slrender", required=True)
-    parser.add_argument("--shared", required=True)
-    ARGS, rest = parser.parse_known_args()
-    ARGS.slrender = os.path.abspath(ARGS.slrender)
-    ARGS.shared = os.path.abspath(ARGS.shared)
-    unittest.main(argv=[sys.argv[0]] + rest, verbosity=2)
+    tool_tests.run(sys.modules[__name__], ['slrender'])

@@ -5,7 +5,6 @@ changed) lights the kept G-buffer again. Each such frame must equal, to the
 bit, the same frame rendered on its own; a change the G-buffer sees must draw
 it again. Frames are those of a RIB with several FrameBegin blocks, rendered
 by one slrender process (one Renderer), with the validation layer on."""
-import argparse
 import os
 import re
 import shutil
@@ -18,6 +17,9 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import imagecompare  # noqa: E402
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+import tool_tests  # noqa: E402
 
 ARGS = None
 
@@ -90,10 +92,4 @@ class Relight(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--slrender", required=True)
-    parser.add_argument("--shared", required=True)
-    ARGS, rest = parser.parse_known_args()
-    ARGS.slrender = os.path.abspath(ARGS.slrender)
-    ARGS.shared = os.path.abspath(ARGS.shared)
-    unittest.main(argv=[sys.argv[0]] + rest, verbosity=2)
+    tool_tests.run(sys.modules[__name__], ['slrender'])

@@ -51,6 +51,7 @@ struct ViewOptions {
     double spin = 0;            // degrees of yaw every frame after the first (a scripted orbit)
     std::vector<scene::ParameterEdit> edits;  // --set, after the first frame
     bool panel = true;  // the parameter panel shown (F1 or Tab toggles it)
+    std::string channel;  // --channel: a G-buffer channel shown instead of the colour
     std::vector<std::string> includes;
 };
 
@@ -66,7 +67,8 @@ struct Shown {
 class Viewer {
 public:
     Viewer(const ViewOptions& o, const scene::Scene& s, size_t step, present::Window& w, render::Renderer& r)
-        : options_(o), scene_(s), rib_(*s.steps[step].frame), frame_(rib_), window_(w), renderer_(r), panelShown_(o.panel) {}
+        : options_(o), scene_(s), rib_(*s.steps[step].frame), frame_(rib_), window_(w), renderer_(r), panelShown_(o.panel),
+          channel_(o.channel) {}
 
     // The parameter changes of `edits` (--set); false with `error` when one names nothing.
     bool edit(const std::vector<scene::ParameterEdit>& edits, std::string& error) {
@@ -112,6 +114,7 @@ private:
     std::chrono::steady_clock::time_point lastLook_{};
     std::map<std::string, std::string> shaderProblems_;
     bool reloaded_ = false;  // a shader was put in place since the last frame shown
+    std::string channel_;    // a G-buffer channel shown instead of the colour (empty: the colour)
     std::chrono::steady_clock::time_point lastShown_{};
     bool navigating_ = false;  // the navigation started (from the first frame's depth)
     Shown last_;
@@ -150,18 +153,20 @@ bool Viewer::render(bool preview, Shown& out, std::string& error) {
     std::vector<std::string> warnings;
     render::applyOverrides(frame, quality, warnings);
     const auto t0 = std::chrono::steady_clock::now();
-    render::FrameResult r = renderer_.render(frame, scene_.baseDir);
+    render::FrameResult r = renderer_.render(frame, scene_.baseDir, channel_);
     out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     for (const std::string& warning : r.warnings) std::cerr << "warning: " << warning << "\n";
     if (!r.ok) {
         error = r.error;
         return false;
     }
-    // As an 8-bit framebuffer shows it: Exposure, then sRGB encoding.
+    // As an 8-bit framebuffer shows it: Exposure, then sRGB encoding. A G-buffer channel is
+    // data: its values as they are, a normal's from [-1, 1].
     std::vector<float> rgba = r.image.rgba;
+    const bool normal = channel_ == "N" || channel_ == "Ng";
     for (size_t i = 0; i < rgba.size(); ++i)
-        if (i % 4 != 3) rgba[i] = render::exposed(rgba[i], frame.camera);
-    out.pixels = present::enlarge(present::encodeSrgb8(rgba.data(), uint32_t(r.image.width), uint32_t(r.image.height)),
+        if (i % 4 != 3) rgba[i] = channel_.empty() ? render::exposed(rgba[i], frame.camera) : normal ? rgba[i] * 0.5f + 0.5f : rgba[i];
+    out.pixels = present::enlarge(present::encode8(rgba.data(), uint32_t(r.image.width), uint32_t(r.image.height), channel_.empty()),
                                   uint32_t(w), uint32_t(h));
     out.image = std::move(r.image);
     out.stats = r.stats;
@@ -315,13 +320,15 @@ bool Viewer::reloadShaders(bool wait) {
 bool Viewer::panelChanges() {
     if (!panelShown_) return false;
     panel_.beginFrame();
-    view::FrameReport report{frameKind(last_), last_.ms, last_.stats, {}};
+    view::FrameReport report{frameKind(last_), last_.ms, last_.stats, {}, channel_};
     for (const auto& [name, problem] : shaderProblems_) report.problems.push_back(problem);
     const view::ParametersPanel::Changes c = parameters_.draw(report);
     for (const scene::ParameterEdit& e : c.edits) scene::applyParameterEdit(frame_, e);
     for (const auto& [handle, on] : c.lightSwitches) scene::switchLight(frame_, rib_, handle, on);
     if (c.home) present::goHome(nav_);
-    return !c.edits.empty() || !c.lightSwitches.empty() || c.home;
+    const bool channelChanged = c.channel && *c.channel != channel_;
+    if (c.channel) channel_ = *c.channel;
+    return !c.edits.empty() || !c.lightSwitches.empty() || c.home || channelChanged;
 }
 
 bool Viewer::run(std::string& error) {
@@ -397,6 +404,7 @@ int main(int argc, char** argv) {
     app.add_option("--frames", o.frames, "show this many frames, then exit (for scripts and tests)")->check(CLI::Range(1, 1000000));
     app.add_option("--screenshot", o.screenshot, "with --frames: write the last frame as shown to this PNG file");
     app.add_option("--orbit", o.orbit, "orbit the camera by YAW PITCH degrees after the first frame")->expected(2);
+    app.add_option("--channel", o.channel, "show a G-buffer channel (P, N, Cs, s, ...: --stats lists them) instead of the colour");
     app.add_option("--spin", o.spin, "orbit the camera by this many degrees of yaw every frame after the first (benchmarks)");
     std::vector<std::string> sets;
     app.add_option("--set", sets,

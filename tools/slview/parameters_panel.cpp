@@ -95,6 +95,14 @@ ParametersPanel::Changes ParametersPanel::draw(const FrameReport& report) {
     for (const std::string& problem : report.problems)  // a shader edited into errors: the last good one runs
         ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", problem.c_str());
     if (ImGui::Button("RIB camera (H)")) changes.home = true;
+    // The G-buffer's channels one by one (rendered as output variables: each shading point's value).
+    if (ImGui::BeginCombo("show", report.channel.empty() ? "colour" : report.channel.c_str())) {
+        if (ImGui::Selectable("colour", report.channel.empty())) changes.channel = "";
+        for (const std::string& f : report.stats.gbufferFields)
+            if (f != "object" && f.find(' ') == std::string::npos && ImGui::Selectable(f.c_str(), f == report.channel))
+                changes.channel = f;
+        ImGui::EndCombo();
+    }
     for (Shader& s : shaders_) {
         ImGui::PushID(s.title.c_str());
         if (ImGui::CollapsingHeader(s.title.c_str(), s.target == scene::ParameterEdit::Target::Light ? ImGuiTreeNodeFlags_DefaultOpen : 0)) {

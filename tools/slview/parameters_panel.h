@@ -4,6 +4,7 @@
 // shader's default; lights on and off; what the last frame cost.
 #pragma once
 
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -19,6 +20,7 @@ struct FrameReport {
     double ms = 0;
     render::RenderStats stats;
     std::vector<std::string> problems;  // shaders that no longer compile: their diagnostics
+    std::string channel;                // the G-buffer channel shown (empty: the colour)
 };
 
 class ParametersPanel {
@@ -31,6 +33,7 @@ public:
         std::vector<scene::ParameterEdit> edits;
         std::vector<std::pair<std::string, bool>> lightSwitches;  // handle, on
         bool home = false;  // back to the RIB's camera
+        std::optional<std::string> channel;  // a G-buffer channel to show ("": the colour)
     };
     Changes draw(const FrameReport& report);
 
