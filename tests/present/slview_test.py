@@ -62,7 +62,7 @@ class Slview(unittest.TestCase):
         r = self.view(rib, "--screenshot", out, *args, cwd=cwd)
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertNotIn("validation", r.stderr)
-        return imagecompare.load_rgba(out)[:, :, :3] * 255.0
+        return np.round(imagecompare.load_rgba(out)[:, :, :3] * 255.0)
 
     def parallax(self, *args):
         with open(os.path.join(self.dir, "parallax.rib"), "w") as f:
@@ -135,7 +135,7 @@ class Slview(unittest.TestCase):
         r = subprocess.run([ARGS.slrender, "edited.rib", "-o", "edited.exr"], cwd=work, capture_output=True, text=True, timeout=300)
         self.assertEqual(r.returncode, 0, r.stderr)
         expected = srgb8(imagecompare.load_rgba(os.path.join(work, "edited.exr"))[:, :, :3])
-        shot = imagecompare.load_rgba(out)[:, :, :3] * 255.0
+        shot = np.round(imagecompare.load_rgba(out)[:, :, :3] * 255.0)
         self.assertLessEqual(float(np.abs(shot - expected).max()), 1.0)
         # A --set that names nothing, or cannot be read, says so.
         r = self.view(rib, "--frames", "2", "--set", "light 9 intensity=0.4", cwd=work)
@@ -159,23 +159,27 @@ class Slview(unittest.TestCase):
         self.assertGreater(inside.mean(), 0.3)
         self.assertEqual(float(np.abs(panel[:, 360:] - plain[:, 360:]).max()), 0.0)
 
-    def edit_while_viewing(self, work, rib, shader, text, frames=40):
-        """Starts slview, waits for its first frame, writes `text` over `shader`, and lets it run to
-        the end of its counted frames (each frame with nothing new waits 50 ms for events)."""
+    def edit_while_viewing(self, work, rib, shader, texts, *args, frames=60):
+        """Starts slview; after its first frame writes texts[0] over `shader`, and each next text
+        once a frame says the edit before it was taken (reloaded, or reported as not compiling);
+        then lets it run to the end of its counted frames (a frame with nothing new waits 50 ms)."""
         out = os.path.join(self.dir, f"live{len(os.listdir(self.dir))}.png")
-        cmd = ["xvfb-run", "-a", "-s", "-screen 0 640x480x24", ARGS.slview, rib, "--frames", str(frames), "--screenshot", out]
+        cmd = ["xvfb-run", "-a", "-s", "-screen 0 640x480x24", ARGS.slview, rib, "--frames", str(frames), "--screenshot", out,
+               *args]
         p = subprocess.Popen(cmd, cwd=work, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-        lines = []
+        lines, pending = [], list(texts)
         for line in p.stdout:
             lines.append(line)
-            if line.startswith("slview: frame 1:"):
+            taken = "with the shaders reloaded" in line or "a shader edit did not compile" in line
+            if pending and (line.startswith("slview: frame 1:") or (taken and len(pending) < len(texts))):
                 with open(os.path.join(work, shader), "w") as f:
-                    f.write(text)
+                    f.write(pending.pop(0))
+            if not pending and taken and sum("reloaded" in l or "did not compile" in l for l in lines) == len(texts):
                 break
         rest, stderr = p.communicate(timeout=300)
         self.assertEqual(p.returncode, 0, stderr)
         self.assertNotIn("validation", stderr)
-        return "".join(lines) + rest, stderr, imagecompare.load_rgba(out)[:, :, :3] * 255.0
+        return "".join(lines) + rest, stderr, np.round(imagecompare.load_rgba(out)[:, :, :3] * 255.0)
 
     def test_an_edited_shader_is_compiled_again_and_shown(self):
         work = os.path.join(self.dir, "quadrics")
@@ -184,20 +188,31 @@ class Slview(unittest.TestCase):
         shader = os.path.join("shaders", "showst.sl")
         with open(os.path.join(work, shader)) as f:
             original = f.read()
-        # showst without its checker: the colour from s and t alone.
-        plain = original.replace("float shade = 1 - odd * (1 - checkdark);", "float shade = 1;")
-        self.assertNotEqual(plain, original)
-        stdout, stderr, shot = self.edit_while_viewing(work, rib, shader, plain)
-        self.assertIn("reloaded shader 'showst'", stderr)
-        r = subprocess.run([ARGS.slrender, rib, "-o", "edited.exr"], cwd=work, capture_output=True, text=True, timeout=300)
-        self.assertEqual(r.returncode, 0, r.stderr)
-        expected = srgb8(imagecompare.load_rgba(os.path.join(work, "edited.exr"))[:, :, :3])
-        self.assertLessEqual(float(np.abs(shot - expected).max()), 1.0)
-        # An edit that no longer compiles: its diagnostics (file:line:col), and the last good one keeps running.
-        broken = plain.replace("float facing", "flot facing")
-        stdout, stderr, shot = self.edit_while_viewing(work, rib, shader, broken)
+        # A value set by the user (--set, the panel's path): checks half as dark as the RIB's.
+        user = ("--set", "surface showst checkdark=0.8")
+        # showst without its facing-ratio term, then a typo in it, then the typo fixed.
+        flat = original.replace("(0.25 + 0.75 * facing)", "1")
+        self.assertNotEqual(flat, original)
+        broken = flat.replace("float facing", "flot facing")
+        stdout, stderr, shot = self.edit_while_viewing(work, rib, shader, [flat, broken, flat], *user)
+        self.assertEqual(stderr.count("reloaded shader 'showst'"), 2, stderr)
+        # The typo: its place (file:line:col), frames still coming, the last good shader shown.
         self.assertIn("shader 'showst' no longer compiles; the last good one stays", stderr)
         self.assertRegex(stderr, r"showst\.sl:\d+:\d+:")
+        self.assertRegex(stdout, r"did not compile\n(.*\n)*slview: frame \d+:")
+        # The end: the fixed shader with the user's value, as slrender renders them.
+        with open(os.path.join(work, rib)) as f:
+            text = f.read()
+        # Every instance of showst takes it: the one without a value and the one with checkdark 1.
+        for old in ('Surface "showst"\n', '"float checkdark" [1]'):
+            self.assertIn(old, text)
+        text = text.replace('Surface "showst"\n', 'Surface "showst" "float checkdark" [0.8]\n')
+        with open(os.path.join(work, "expected.rib"), "w") as f:
+            f.write(text.replace('"float checkdark" [1]', '"float checkdark" [0.8]'))
+        r = subprocess.run([ARGS.slrender, "expected.rib", "-o", "expected.exr"], cwd=work, capture_output=True, text=True,
+                           timeout=300)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        expected = srgb8(imagecompare.load_rgba(os.path.join(work, "expected.exr"))[:, :, :3])
         self.assertLessEqual(float(np.abs(shot - expected).max()), 1.0)
 
     def test_a_g_buffer_channel_is_shown_as_slrender_writes_it(self):

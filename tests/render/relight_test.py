@@ -40,8 +40,13 @@ class Relight(unittest.TestCase):
                            timeout=300)
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertNotIn("validation", r.stderr)
-        # Which frames were relit, in order.
+        # Which frames were relit, in order. A relit frame made no pipeline (nothing compiled) and
+        # drew nothing: its depth and G-buffer passes took no time.
         frames = re.split(r"^frame \d+:", r.stdout, flags=re.M)[1:]
+        for f in frames:
+            if "relit:" in f:
+                self.assertRegex(f, r"pipelines: .*\(0 made")
+                self.assertRegex(f, r"depth 0\.0, G-buffer 0\.0,")
         return ["relit:" in f for f in frames]
 
     def frames(self, scene, edits):

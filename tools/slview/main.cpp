@@ -113,7 +113,8 @@ private:
     std::future<std::vector<std::pair<render::ShaderEdit, std::shared_ptr<render::ShaderAttempt>>>> compiling_;
     std::chrono::steady_clock::time_point lastLook_{};
     std::map<std::string, std::string> shaderProblems_;
-    bool reloaded_ = false;  // a shader was put in place since the last frame shown
+    bool reloaded_ = false;       // a shader was put in place since the last frame shown
+    bool reloadFailed_ = false;   // a changed shader did not compile since then
     std::string channel_;    // a G-buffer channel shown instead of the colour (empty: the colour)
     std::chrono::steady_clock::time_point lastShown_{};
     bool navigating_ = false;  // the navigation started (from the first frame's depth)
@@ -212,11 +213,12 @@ void Viewer::setTitle(bool again) {
     const auto now = std::chrono::steady_clock::now();
     const double since = shownFrames_ > 1 ? std::chrono::duration<double, std::milli>(now - lastShown_).count() : 0.0;
     lastShown_ = now;
-    if (options_.frames > 0 && again) std::printf("slview: frame %d: the frame before, shown again\n", shownFrames_);
+    const char* reload = reloaded_ ? ", with the shaders reloaded" : reloadFailed_ ? ", a shader edit did not compile" : "";
+    if (options_.frames > 0 && again) std::printf("slview: frame %d: the frame before, shown again%s\n", shownFrames_, reload);
     else if (options_.frames > 0)
         std::printf("slview: frame %d: %s, %.1f ms (%.1f ms after the frame before)%s\n", shownFrames_, frameKind(last_), last_.ms,
-                    since, reloaded_ ? ", with the shaders reloaded" : "");
-    reloaded_ = false;
+                    since, reload);
+    reloaded_ = reloadFailed_ = false;
     std::fflush(stdout);
 }
 
@@ -311,6 +313,7 @@ bool Viewer::reloadShaders(bool wait) {
         } else {
             std::cerr << "slview: shader '" << edit.name << "' no longer compiles; the last good one stays:\n" << problem << "\n";
             shaderProblems_[edit.name] = problem;
+            reloadFailed_ = true;
         }
     }
     if (installed) parameters_.build(renderer_, frame_, scene_.baseDir);  // the values set stay in frame_
