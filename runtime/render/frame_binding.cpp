@@ -264,7 +264,6 @@ void FrameRenderer::textureRow(int base, const sl::StringTable& strings,
         const std::string& name = named.first;
         auto it = textureSlot.find(name);
         if (it == textureSlot.end()) {
-            TextureFile file;
             std::string why;
             int slot = -1;
             // As given (from the working folder), then along Option "searchpath" "string texture",
@@ -283,9 +282,10 @@ void FrameRenderer::textureRow(int base, const sl::StringTable& strings,
                         break;
                     }
             }
-            if (readTextureFile(path, file, why)) {
+            if (const RendererState::ReadTexture* read = state.texture(path, why)) {
                 slot = int(textures.size());
-                textures.push_back(std::move(file));
+                textures.push_back(read->file);
+                textureReads.push_back(read->id);
             } else if (shadowIds.count(id)) {
                 result.warnings.push_back(named.second + "shadow map '" + name + "' of shader '" + shaderName +
                                           "' cannot be read (" + why + "); its shadow() lookups are lit");
@@ -298,7 +298,7 @@ void FrameRenderer::textureRow(int base, const sl::StringTable& strings,
         if (id >= 0 && id < int(strings.size())) tables[row + id] = it->second;
         // shadow() of a texture that is no shadow map, or records no camera: lit (the stage's shadow row says -1).
         if (shadowIds.count(id) && it->second >= 0 && shadowChecked.insert({name, shaderName}).second) {
-            const TextureFile& t = textures[size_t(it->second)];
+            const TextureFile& t = *textures[size_t(it->second)];
             if (!t.shadow)
                 result.warnings.push_back(named.second + "'" + name + "', which shader '" + shaderName +
                                           "' looks up with shadow(), is not a shadow map (MakeShadow makes them); "
@@ -440,7 +440,8 @@ void FrameRenderer::bindShadowsAndObjects() {
     // The shadow row (docs/renderer.md): per texture slot, the index of its current -> shadow-screen
     // matrix (the next one: current -> shadow camera), -1 for a texture that is no usable shadow map.
     tables[kShadowRowEntry] = int(tables.size());
-    for (const TextureFile& t : textures) {
+    for (const std::shared_ptr<const TextureFile>& file : textures) {
+        const TextureFile& t = *file;
         if (!t.shadow || !t.worldToCamera || !t.worldToScreen) {
             tables.push_back(-1);
             continue;

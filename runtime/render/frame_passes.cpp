@@ -215,10 +215,7 @@ std::string FrameRenderer::gbufferKey() const {
         array(p.vertexSpirv), array(p.tessControlSpirv), array(p.tessEvaluationSpirv), array(p.depthSpirv), array(p.gbufferSpirv);
         value(p.layout.vertex.stride);
     }
-    for (const TextureFile& t : textures) {
-        array(t.wrapS), array(t.wrapT);
-        for (const TextureLevel& level : t.levels) value(level.width), value(level.height), array(level.rgba);
-    }
+    array(textureReads);  // each file as read (a changed file is read again, with a new id)
     const XXH128_hash_t digest = XXH3_128bits_digest(h);
     XXH3_freeState(h);
     return std::string(reinterpret_cast<const char*>(&digest), sizeof digest);
@@ -244,7 +241,8 @@ void FrameRenderer::keepGBuffer() {
 bool FrameRenderer::createImages() {
     if (!vk::createDepthTarget(device, uint32_t(plan.width), uint32_t(plan.height), fo.depth, error)) return fail(error);
     fo.images.reserve(textures.size());
-    for (const TextureFile& t : textures) {
+    for (const std::shared_ptr<const TextureFile>& file : textures) {
+        const TextureFile& t = *file;
         std::vector<vk::ImageLevel> levels;
         for (const TextureLevel& l : t.levels) levels.push_back({uint32_t(l.width), uint32_t(l.height), l.rgba.data()});
         fo.images.emplace_back();

@@ -15,12 +15,14 @@
 
 #include <chrono>
 #include <deque>
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <memory>
 #include <optional>
 #include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "compiler/bindtime.h"
@@ -71,6 +73,18 @@ struct RendererState {
     std::vector<char> pipelineCacheRead;  // what the disk cache held: written back only if it changed
     std::map<std::vector<std::string>, std::unique_ptr<ShaderLibrary>> libraries;  // by search path
     std::set<const CompiledShader*> shadersWarned;  // whose compiler warnings were said
+    // Texture files read, by path, read again only when the file changes (its time or size): a
+    // frame again (the viewer's) reads none. `id` tells a frame's key one read from another.
+    struct ReadTexture {
+        std::filesystem::file_time_type written;
+        uintmax_t size = 0;
+        uint64_t id = 0;
+        std::shared_ptr<const TextureFile> file;
+    };
+    std::map<std::string, ReadTexture> textureFiles;
+    uint64_t texturesRead = 0;
+    // The modules emitted of each compiled shader, by mode and prefix: emitted once per shader.
+    std::map<std::tuple<const CompiledShader*, sl::EmitMode, std::string>, sl::EmittedShader> modules;
     std::unique_ptr<PipelineStore> pipelines;
     std::unique_ptr<BufferPool> buffers;
     MeshCache meshes;
@@ -123,6 +137,24 @@ struct RendererState {
             }
         }
         vkDestroyPipelineCache(device.device, pipelineCache, nullptr);
+    }
+    const sl::EmittedShader& module(const CompiledShader& shader, sl::EmitMode mode, const std::string& prefix = "") {
+        auto [it, made] = modules.try_emplace({&shader, mode, prefix});
+        if (made) it->second = emitModule(shader, mode, prefix);
+        return it->second;
+    }
+    // The texture file at `path`, from textureFiles when it has not changed; null with `error`.
+    const ReadTexture* texture(const std::string& path, std::string& error) {
+        std::error_code ec;
+        const std::filesystem::file_time_type written = std::filesystem::last_write_time(path, ec);
+        const uintmax_t size = ec ? 0 : std::filesystem::file_size(path, ec);
+        auto it = textureFiles.find(path);
+        if (!ec && it != textureFiles.end() && it->second.written == written && it->second.size == size) return &it->second;
+        auto file = std::make_shared<TextureFile>();
+        if (!readTextureFile(path, *file, error)) return nullptr;
+        ReadTexture& r = textureFiles[path];
+        r = {written, size, ++texturesRead, std::move(file)};
+        return &r;
     }
     ShaderLibrary& library(const std::vector<std::string>& searchPath) {
         std::unique_ptr<ShaderLibrary>& l = libraries[searchPath];
@@ -399,7 +431,8 @@ private:
     std::vector<float> matrices;
     std::map<std::string, int> namedSpace;
     std::vector<int> tables;
-    std::vector<TextureFile> textures;
+    std::vector<std::shared_ptr<const TextureFile>> textures;
+    std::vector<uint64_t> textureReads;  // each one's RendererState::ReadTexture::id
     std::map<std::string, int> textureSlot;  // by name; -1: unreadable
     std::set<std::pair<std::string, std::string>> shadowChecked;  // (map, shader), warned about once
     std::set<std::string> shadowStats;

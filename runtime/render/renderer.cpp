@@ -213,7 +213,7 @@ int FrameRenderer::screenProgram(const scene::ShaderInstance& si, sl::ShaderType
     if (auto it = screenProgramByName.find(si.name); it != screenProgramByName.end()) return it->second;
     ScreenProgram sp;
     sp.shader = c;
-    sp.module = emitModule(*c, sl::EmitMode::NoDerivatives);
+    sp.module = state.module(*c, sl::EmitMode::NoDerivatives);
     screenProgramByName[si.name] = int(screenPrograms.size());
     screenPrograms.push_back(std::move(sp));
     return int(screenPrograms.size()) - 1;
@@ -314,7 +314,7 @@ bool FrameRenderer::findLights() {
                             " different light shaders in one frame are not supported");
             LightProgram lp;
             lp.shader = c;
-            lp.module = emitModule(*c, sl::EmitMode::NoDerivatives, "L" + std::to_string(lightPrograms.size()) + "_");
+            lp.module = state.module(*c, sl::EmitMode::NoDerivatives, "L" + std::to_string(lightPrograms.size()) + "_");
             lp.strings = sl::StringTable(lp.module.strings);
             lightProgramByName[name] = int(lightPrograms.size());
             lightPrograms.push_back(std::move(lp));
@@ -375,11 +375,11 @@ void FrameRenderer::layOutGBuffer() {
     std::vector<std::string> gbufferGlobals;
     int maxExtras = 0;
     for (SurfaceProgram& p : programs) {
-        p.gbuffer = emitModule(*p.shader, sl::EmitMode::Derivatives);
-        p.lighting = emitModule(*p.shader, sl::EmitMode::NoDerivatives);
+        p.gbuffer = state.module(*p.shader, sl::EmitMode::Derivatives);
+        p.lighting = state.module(*p.shader, sl::EmitMode::NoDerivatives);
         if (p.displacement) {
-            p.displacementGBuffer = emitModule(*p.displacement, sl::EmitMode::Derivatives, "D_");
-            p.displacementTessellation = emitModule(*p.displacement, sl::EmitMode::NoDerivatives, "D_");
+            p.displacementGBuffer = state.module(*p.displacement, sl::EmitMode::Derivatives, "D_");
+            p.displacementTessellation = state.module(*p.displacement, sl::EmitMode::NoDerivatives, "D_");
         }
         p.layout = materialLayout(p.gbuffer, p.lighting, p.displacement ? &p.displacementGBuffer : nullptr,
                                   storedOutputGlobal());

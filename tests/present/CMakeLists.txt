@@ -9,8 +9,8 @@ add_test(NAME Slview
           --slview $<TARGET_FILE:slview> --slrender $<TARGET_FILE:slrender> --shared ${SHADETREE_SHARED_DIR})
 set_tests_properties(Slview PROPERTIES TIMEOUT 600 ENVIRONMENT "SHADETREE_VALIDATE=1")
 
-# bench/viewer_bench: the RIB it times relighting with, and its reading of slview's lines.
+# bench/viewer_bench: its relighting run and its reading of slview's lines.
 add_test(NAME ViewerBench
   COMMAND ${SHADETREE_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/viewer_bench_test.py
-          --slrender $<TARGET_FILE:slrender> --shared ${SHADETREE_SHARED_DIR})
+          --slview $<TARGET_FILE:slview> --shared ${SHADETREE_SHARED_DIR})
 set_tests_properties(ViewerBench PROPERTIES TIMEOUT 600)

@@ -1,6 +1,6 @@
-"""bench/viewer_bench: the RIB it makes to time relighting (run through
-slrender: the last frame is relit, the one before is not), and its reading of
-slview's frame lines. Times are not checked."""
+"""bench/viewer_bench: its relighting run (in slview under xvfb-run: frame 3
+drawn, frame 4 relit) and its reading of slview's frame lines. Times are not
+checked."""
 import argparse
 import importlib.machinery
 import importlib.util
@@ -23,21 +23,15 @@ loader.exec_module(bench)
 
 
 class ViewerBench(unittest.TestCase):
-    def test_the_relight_rib_relights_its_last_frame(self):
+    def test_the_relight_run_relights_its_last_frame(self):
         work = tempfile.mkdtemp(prefix="viewer_bench_test_")
         self.addCleanup(shutil.rmtree, work, True)
         rs = os.path.join(work, "rs")
         shutil.copytree(os.path.join(ARGS.shared, "refscenes"), rs)
-        args = argparse.Namespace(slrender=ARGS.slrender)
-        for scene in ("spot_shadow", "quadrics"):
-            with open(os.path.join(rs, "scenes", scene + ".rib")) as f:
-                text = f.read()
-            head, body = bench.final_frame(text)
-            self.assertIn("WorldBegin", body)
-            self.assertNotIn("FrameEnd", body)
-            if scene == "spot_shadow":
-                self.assertIn("MakeShadow", head)  # the shadow map's frame stays before
-        full, relit = bench.relight_run(args, rs, "spot_shadow")
+        args = argparse.Namespace(slview=ARGS.slview)
+        with open(os.path.join(rs, "scenes", "spot_shadow.rib")) as f:
+            self.assertEqual(bench.first_light(f.read()), ("2", 75.0))  # the shadowed spot, not the ambient light
+        full, relit = bench.relight_run(args, rs, "spot_shadow")  # raises unless frame 3 drawn, frame 4 relit
         self.assertGreater(full, 0)
         self.assertGreater(relit, 0)
         with self.assertRaises(RuntimeError):  # quadrics has no light: said, not timed
@@ -52,4 +46,4 @@ class ViewerBench(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    tool_tests.run(sys.modules[__name__], ['slrender'])
+    tool_tests.run(sys.modules[__name__], ['slview'])

@@ -49,7 +49,8 @@ struct ViewOptions {
     std::string screenshot;
     std::vector<double> orbit;  // yaw and pitch in degrees, after the first frame
     double spin = 0;            // degrees of yaw every frame after the first (a scripted orbit)
-    std::vector<scene::ParameterEdit> edits;  // --set, after the first frame
+    std::vector<scene::ParameterEdit> edits;  // --set, after frame setAt
+    int setAt = 1;
     bool panel = true;  // the parameter panel shown (F1 or Tab toggles it)
     std::string channel;  // --channel: a G-buffer channel shown instead of the colour
     std::vector<std::string> includes;
@@ -363,7 +364,7 @@ bool Viewer::run(std::string& error) {
             scripted = false;
             moved = true;
         }
-        if (!options_.edits.empty() && shownFrames_ == 1 && !edited) {  // --set: after the first frame too
+        if (!options_.edits.empty() && shownFrames_ == options_.setAt && !edited) {  // --set: after frame --set-at
             if (!edit(options_.edits, error)) return false;
             edited = true;
             refined = false;
@@ -416,6 +417,7 @@ int main(int argc, char** argv) {
     bool panel = false, noPanel = false;
     app.add_flag("--panel", panel, "with --frames: show the parameter panel (shown by default otherwise)");
     app.add_flag("--no-panel", noPanel, "start without the parameter panel (F1 or Tab shows it)");
+    app.add_option("--set-at", o.setAt, "the frame after which --set's changes are made (default 1)")->check(CLI::PositiveNumber);
     app.add_option("-I", o.includes, "a folder for shaders' #include")->allow_extra_args(false);
     try {
         app.parse(argc, argv);
