@@ -201,7 +201,11 @@ std::string FrameRenderer::gbufferKey() const {
     value(plan.buckets[0].originX), value(plan.buckets[0].originY), value(proj.cameraToClip), value(gbLayout.stride());
     value(instances.size()), value(programs.size()), value(textures.size());
     array(vertices), array(indices), array(objects), array(matrices), array(tables), array(cells), array(displacementBound);
-    for (const Draw& d : draws) value(d.instance), value(d.object), value(d.firstVertex), value(d.firstIndex), value(d.triangles);
+    for (const Draw& d : draws) {
+        const scene::Attributes* attr = frame.primitives[d.object].attributes.get();
+        value(d.instance), value(d.object), value(d.firstVertex), value(d.firstIndex), value(d.triangles);
+        value(attr && !attr->twoSided);  // the depth test's sidedness (the draw's push constants)
+    }
     for (const SurfaceInstance& inst : instances) {
         for (auto [from, to] : programs[inst.program].gbufferUniformRanges) {  // what the G-buffer reads of them
             const size_t end = std::min<size_t>(to, inst.uniforms.size()), begin = std::min<size_t>(from, end);

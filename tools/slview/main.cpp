@@ -412,7 +412,7 @@ int main(int argc, char** argv) {
     app.add_option("--spin", o.spin, "orbit the camera by this many degrees of yaw every frame after the first (benchmarks)");
     std::vector<std::string> sets;
     app.add_option("--set", sets,
-                   "after the first frame, set a parameter: \"light HANDLE [TYPE] NAME=VALUE\" or "
+                   "after frame --set-at, set a parameter: \"light HANDLE [TYPE] NAME=VALUE\" or "
                    "\"surface|displacement|atmosphere SHADER [TYPE] NAME=VALUE\" (repeatable)");
     bool panel = false, noPanel = false;
     app.add_flag("--panel", panel, "with --frames: show the parameter panel (shown by default otherwise)");
