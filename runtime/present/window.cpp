@@ -107,6 +107,17 @@ bool Window::held(int key) const { return glfwGetKey(window_, key) == GLFW_PRESS
 
 void Window::setTitle(const std::string& title) { glfwSetWindowTitle(window_, title.c_str()); }
 
+void Window::resize(int width, int height) {
+    glfwSetWindowSize(window_, width, height);
+    // The window system answers asynchronously: wait (a moment at most) until the framebuffer has the size.
+    for (int k = 0; k < 100; ++k) {
+        int w = 0, h = 0;
+        glfwGetFramebufferSize(window_, &w, &h);
+        if (w == width && h == height) return;
+        glfwWaitEventsTimeout(0.01);
+    }
+}
+
 void Window::onKey(GLFWwindow* w, int key, int, int action, int) {
     if (action == GLFW_PRESS) static_cast<Window*>(glfwGetWindowUserPointer(w))->pending_.keysPressed.push_back(key);
 }

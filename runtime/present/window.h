@@ -47,6 +47,7 @@ public:
     void framebufferSize(int& width, int& height) const;
     bool held(int key) const;  // a key held down now (GLFW key code)
     void setTitle(const std::string& title);
+    void resize(int width, int height);  // as the user would (scripts and tests)
     GLFWwindow* handle() const { return window_; }  // for the panel's GLFW backend
 
 private:

@@ -103,6 +103,20 @@ class Slview(unittest.TestCase):
         turned = self.parallax("--frames", "3", "--orbit", "360", "0")
         self.assertLessEqual(float(np.abs(turned - self.parallax("--frames", "1")).max()), 1.0)
 
+    def test_a_resized_window_shows_the_frame_at_its_new_size(self):
+        # --resize after the first frame: the swapchain is made again, and the frame after is
+        # rendered at the window's new size, as slrender renders --width/--height.
+        work = os.path.join(self.dir, "quadrics")
+        shutil.copytree(os.path.join(ARGS.shared, "refscenes"), work)
+        rib = os.path.join("scenes", "quadrics.rib")
+        shot = self.screenshot(rib, "--frames", "3", "--resize", "400", "300", cwd=work)
+        self.assertEqual(shot.shape, (300, 400, 3))
+        r = subprocess.run([ARGS.slrender, rib, "--width", "400", "--height", "300", "-o", "resized.exr"], cwd=work,
+                           capture_output=True, text=True, timeout=300)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        expected = srgb8(imagecompare.load_rgba(os.path.join(work, "resized.exr"))[:, :, :3])
+        self.assertLessEqual(float(np.abs(shot - expected).max()), 1.0)
+
     def test_frames_while_the_camera_moves_are_previews(self):
         # The frame the camera moved in: one sample per pixel at half size, each pixel shown 2x2;
         # the next is at the RIB's quality, whose pixels differ within such blocks at edges.

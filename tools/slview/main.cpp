@@ -49,6 +49,7 @@ struct ViewOptions {
     std::string screenshot;
     std::vector<double> orbit;  // yaw and pitch in degrees, after the first frame
     double spin = 0;            // degrees of yaw every frame after the first (a scripted orbit)
+    std::vector<int> resize;    // the window's new size after the first frame
     std::vector<scene::ParameterEdit> edits;  // --set, after frame setAt
     int setAt = 1;
     bool panel = true;  // the parameter panel shown (F1 or Tab toggles it)
@@ -181,6 +182,13 @@ bool Viewer::render(bool preview, Shown& out, std::string& error) {
 }
 
 bool Viewer::show(const Shown& frame, present::Pixels8* readBack, std::string& error) {
+    // A window resized: a swapchain of its new size (not every window system says so on present).
+    int fw = 0, fh = 0;
+    window_.framebufferSize(fw, fh);
+    if (fw > 0 && fh > 0 && (uint32_t(fw) != swapchain_.extent().width || uint32_t(fh) != swapchain_.extent().height)) {
+        if (!swapchain_.recreate(uint32_t(fw), uint32_t(fh), error)) return false;
+        panel_.swapchainChanged(swapchain_);
+    }
     for (int attempt = 0; attempt < 3; ++attempt) {
         bool outOfDate = false;
         present::Swapchain::Overlay overlay;
@@ -340,7 +348,7 @@ bool Viewer::run(std::string& error) {
     auto lastPoll = std::chrono::steady_clock::now();
     bool refined = false;  // the frame on screen is at the RIB's quality for the camera now
     bool scripted = options_.orbit.size() == 2;
-    bool edited = false;
+    bool edited = false, resized = false;
     while (!window_.closeRequested()) {
         const auto now = std::chrono::steady_clock::now();
         const double sinceMove = std::chrono::duration<double>(now - lastMove).count();
@@ -358,6 +366,11 @@ bool Viewer::run(std::string& error) {
         if (options_.spin != 0 && shownFrames_ > 0) {  // --spin: the camera keeps turning
             present::orbit(nav_, options_.spin * std::numbers::pi / 180, 0.0);
             moved = true;
+        }
+        if (options_.resize.size() == 2 && shownFrames_ == 1 && !resized) {  // --resize: after the first frame
+            window_.resize(options_.resize[0], options_.resize[1]);
+            resized = true;
+            refined = false;
         }
         if (scripted && shownFrames_ == 1) {  // --orbit: after the first still frame
             present::orbit(nav_, options_.orbit[0] * std::numbers::pi / 180, options_.orbit[1] * std::numbers::pi / 180);
@@ -408,6 +421,9 @@ int main(int argc, char** argv) {
     app.add_option("--frames", o.frames, "show this many frames, then exit (for scripts and tests)")->check(CLI::Range(1, 1000000));
     app.add_option("--screenshot", o.screenshot, "with --frames: write the last frame as shown to this PNG file");
     app.add_option("--orbit", o.orbit, "orbit the camera by YAW PITCH degrees after the first frame")->expected(2);
+    app.add_option("--resize", o.resize, "resize the window to W H after the first frame (scripts and tests)")
+        ->expected(2)
+        ->check(CLI::Range(1, 16384));
     app.add_option("--channel", o.channel, "show a G-buffer channel (P, N, Cs, s, ...: --stats lists them) instead of the colour");
     app.add_option("--spin", o.spin, "orbit the camera by this many degrees of yaw every frame after the first (benchmarks)");
     std::vector<std::string> sets;
