@@ -191,11 +191,12 @@ bool FrameRenderer::buildGeometry() {
         // A displaced primitive is diced by length (geometry::Dicing says why); the
         // tessellation stages cut its triangles to micropolygons of the shading rate.
         dicing.displaced = programs[instances[primitiveInstance[i]].program].displacementMovesP;
-        meshes[i] = state.meshes.tessellate(prim, dicing);
+        meshes[i] = state.meshes.tessellate(prim, dicing, hints.preview);
     });
     stats.meshesKept = state.meshes.keptThisFrame();
+    stats.meshesMoved = state.meshes.movedThisFrame();
     stats.meshesCulled = int(std::count(meshes.begin(), meshes.end(), nothing));
-    stats.meshesMade = int(frame.primitives.size()) - stats.meshesKept - stats.meshesCulled;
+    stats.meshesMade = int(frame.primitives.size()) - stats.meshesKept - stats.meshesMoved - stats.meshesCulled;
     double farthestZ = 0;
     for (size_t i = 0; i < frame.primitives.size(); ++i) {
         const scene::Primitive& prim = frame.primitives[i];

@@ -324,7 +324,7 @@ struct FrameBuffers {
 class FrameRenderer {
 public:
     FrameRenderer(RendererState& state, const scene::Frame& frame, const std::string& baseDir,
-                  const std::string& outputVariable);
+                  const std::string& outputVariable, const FrameHints& hints = {});
     FrameResult run();
     ~FrameRenderer();  // waits for the pipelines still being made for it
 
@@ -400,6 +400,7 @@ private:
     const scene::Camera& cam;
     const std::string& baseDir;
     const std::string outputVariable;  // Renderer::render's: empty for the colour
+    const FrameHints hints;
     FrameResult result;
     RenderStats& stats;
     std::string error;

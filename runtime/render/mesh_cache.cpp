@@ -3,6 +3,7 @@
 #define XXH_INLINE_ALL
 #include <xxhash.h>
 
+#include <cmath>
 #include <string_view>
 #include <vector>
 
@@ -44,7 +45,8 @@ private:
     XXH3_state_t state_;
 };
 
-std::string primitiveKey(const scene::Primitive& p, const geometry::Dicing& d) {
+// The primitive alone, or with the camera that dices it too.
+std::string primitiveKey(const scene::Primitive& p, const geometry::Dicing& d, bool withCamera = true) {
     Hasher h;
     h.add(int(p.kind));
     h.add(p.quadric);
@@ -74,8 +76,10 @@ std::string primitiveKey(const scene::Primitive& p, const geometry::Dicing& d) {
     h.add(p.objectToWorld);
     h.add(p.attributes && p.attributes->reverseOrientation);
     h.add(std::string_view(p.origin.prefix()));
-    h.add(d.objectToCamera);
-    h.add(d.cameraToRaster);
+    if (withCamera) {
+        h.add(d.objectToCamera);
+        h.add(d.cameraToRaster);
+    }
     h.add(d.maxChordError);
     h.add(d.maxSlideError);
     h.add(d.displaced);
@@ -86,30 +90,119 @@ std::string primitiveKey(const scene::Primitive& p, const geometry::Dicing& d) {
     return h.key();
 }
 
+// The mesh's bounding sphere (in the space it was made in).
+void boundOf(const geometry::Mesh& mesh, glm::dvec3& centre, double& radius) {
+    if (mesh.P.empty()) return;
+    glm::dvec3 lo(mesh.P[0]), hi(mesh.P[0]);
+    for (const glm::vec3& p : mesh.P) {
+        lo = glm::min(lo, glm::dvec3(p));
+        hi = glm::max(hi, glm::dvec3(p));
+    }
+    centre = 0.5 * (lo + hi);
+    radius = 0.5 * glm::length(hi - lo);
+}
+
+// How large a sphere looks in raster space (pixels across its radius); 0 where it reaches the eye plane.
+double rasterSize(const scene::Matrix& cameraToRaster, const glm::dvec3& centre, double radius, bool perspective) {
+    if (perspective && centre.z - radius <= 0) return 0;
+    auto project = [&](const glm::dvec3& p) {
+        const glm::dvec4 r = glm::dvec4(p, 1.0) * cameraToRaster;
+        return glm::dvec2(r) / (r.w != 0 ? r.w : 1.0);
+    };
+    const glm::dvec3 nearer = perspective ? centre - glm::dvec3(0, 0, radius) : centre;
+    return glm::length(project(nearer + glm::dvec3(radius, 0, 0)) - project(nearer));
+}
+
+// `mesh` carried by a rigid move from its camera's space into another's (row vectors: p * delta).
+geometry::TessellationResult moveMesh(const geometry::TessellationResult& from, const scene::Matrix& delta) {
+    geometry::TessellationResult to = from;
+    const glm::dmat3 rotation(delta);
+    auto point = [&](glm::vec3& p) { p = glm::vec3(glm::dvec4(glm::dvec3(p), 1.0) * delta); };
+    auto vector = [&](glm::vec3& v) { v = glm::vec3(glm::dvec3(v) * rotation); };  // normals too: the move is rigid
+    geometry::Mesh& m = to.mesh;
+    for (glm::vec3& p : m.P) point(p);
+    for (std::vector<glm::vec3>* vs : {&m.N, &m.Ng, &m.dPdu, &m.dPdv})
+        for (glm::vec3& v : *vs) vector(v);
+    for (geometry::MeshVariable& var : m.variables) {
+        const bool isPoint = var.type == scene::ValueType::Point, isVector = var.type == scene::ValueType::Vector ||
+                                                                               var.type == scene::ValueType::Normal;
+        if (var.type == scene::ValueType::HPoint && var.components == 4)
+            for (size_t k = 0; k + 4 <= var.values.size(); k += 4) {
+                const glm::dvec4 h = glm::dvec4(var.values[k], var.values[k + 1], var.values[k + 2], var.values[k + 3]) * delta;
+                for (int c = 0; c < 4; ++c) var.values[k + c] = float(h[c]);
+            }
+        if ((!isPoint && !isVector) || var.components != 3) continue;
+        for (size_t k = 0; k + 3 <= var.values.size(); k += 3) {
+            glm::vec3 v(var.values[k], var.values[k + 1], var.values[k + 2]);
+            isPoint ? point(v) : vector(v);
+            for (int c = 0; c < 3; ++c) var.values[k + c] = v[c];
+        }
+    }
+    return to;
+}
+
+// Whether `from`, diced for its camera, serves `dicing`'s camera after a rigid move (see the header).
+bool servesMovedCamera(const geometry::Dicing& from, const glm::dvec3& centre, double radius, const geometry::Dicing& dicing,
+                       scene::Matrix& delta) {
+    delta = glm::inverse(from.objectToCamera) * dicing.objectToCamera;
+    const glm::dmat3 r(delta);
+    const glm::dmat3 shouldBeOne = glm::transpose(r) * r;
+    for (int c = 0; c < 3; ++c)
+        for (int k = 0; k < 3; ++k)
+            if (std::abs(shouldBeOne[c][k] - (c == k ? 1.0 : 0.0)) > 1e-6) return false;  // not rigid
+    if (glm::determinant(r) <= 0) return false;
+    // Row vectors: w is p times the matrix's last column, whose z entry is the perspective divide's.
+    const bool perspective = dicing.cameraToRaster[3][2] != 0 || from.cameraToRaster[3][2] != 0;
+    const double before = rasterSize(from.cameraToRaster, centre, radius, perspective);
+    const double now = rasterSize(dicing.cameraToRaster, glm::dvec3(glm::dvec4(centre, 1.0) * delta), radius, perspective);
+    return before > 0 && now > 0 && now <= 1.25 * before && now >= 0.25 * before;
+}
+
 }  // namespace
 
 void MeshCache::beginFrame() {
     std::lock_guard<std::mutex> lock(mutex_);
     ++frame_;
-    kept_ = 0;
+    kept_ = moved_ = 0;
     for (auto it = entries_.begin(); it != entries_.end();)
         it = it->second.lastFrame + kFramesKept < frame_ ? entries_.erase(it) : std::next(it);
+    for (auto it = latestByShape_.begin(); it != latestByShape_.end();)
+        it = entries_.count(it->second) ? std::next(it) : latestByShape_.erase(it);
 }
 
-MeshCache::Mesh MeshCache::tessellate(const scene::Primitive& primitive, const geometry::Dicing& dicing) {
+MeshCache::Mesh MeshCache::tessellate(const scene::Primitive& primitive, const geometry::Dicing& dicing, bool moved) {
     const std::string key = primitiveKey(primitive, dicing);
+    const std::string shape = primitiveKey(primitive, dicing, false);
+    Entry source;
     {
         std::lock_guard<std::mutex> lock(mutex_);
         auto it = entries_.find(key);
-        if (it != entries_.end()) {
+        if (it != entries_.end() && (moved || !it->second.derived)) {
             if (it->second.lastFrame != frame_) ++kept_;
             it->second.lastFrame = frame_;
             return it->second.mesh;
         }
+        if (moved)
+            if (auto latest = latestByShape_.find(shape); latest != latestByShape_.end())
+                if (auto e = entries_.find(latest->second); e != entries_.end() && e->second.mesh->ok) {
+                    e->second.lastFrame = frame_;  // a source stays while previews carry it
+                    source = e->second;
+                }
+    }
+    scene::Matrix delta(1.0);
+    if (source.mesh && servesMovedCamera(source.dicing, source.centre, source.radius, dicing, delta)) {
+        Mesh mesh = std::make_shared<const geometry::TessellationResult>(moveMesh(*source.mesh, delta));
+        std::lock_guard<std::mutex> lock(mutex_);
+        entries_[key] = {mesh, frame_, dicing, true, {}, 0};
+        ++moved_;
+        return mesh;
     }
     Mesh mesh = std::make_shared<const geometry::TessellationResult>(geometry::tessellate(primitive, dicing));
+    Entry e{mesh, frame_, dicing, false, {}, 0};
+    boundOf(mesh->mesh, e.centre, e.radius);
     std::lock_guard<std::mutex> lock(mutex_);
-    entries_[key] = {mesh, frame_};
+    entries_[key] = e;
+    latestByShape_[shape] = key;
     return mesh;
 }
 

@@ -59,8 +59,9 @@ Renderer::Renderer(const vk::Device& device, RenderOptions options)
     : state_(std::make_unique<RendererState>(device, std::move(options))) {}
 Renderer::~Renderer() = default;
 
-FrameResult Renderer::render(const scene::Frame& frame, const std::string& baseDir, const std::string& outputVariable) {
-    return FrameRenderer(*state_, frame, baseDir, outputVariable).run();
+FrameResult Renderer::render(const scene::Frame& frame, const std::string& baseDir, const std::string& outputVariable,
+                             const FrameHints& hints) {
+    return FrameRenderer(*state_, frame, baseDir, outputVariable, hints).run();
 }
 
 namespace {
@@ -132,8 +133,9 @@ bool Renderer::shaderParameters(const scene::Frame& frame, const std::string& ba
     return true;
 }
 
-FrameRenderer::FrameRenderer(RendererState& s, const scene::Frame& f, const std::string& dir, const std::string& aov)
-    : state(s), device(s.device), frame(f), cam(f.camera), baseDir(dir), outputVariable(aov), stats(result.stats),
+FrameRenderer::FrameRenderer(RendererState& s, const scene::Frame& f, const std::string& dir, const std::string& aov,
+                             const FrameHints& h)
+    : state(s), device(s.device), frame(f), cam(f.camera), baseDir(dir), outputVariable(aov), hints(h), stats(result.stats),
       fo(s.device, *s.buffers) {}
 
 FrameRenderer::~FrameRenderer() {

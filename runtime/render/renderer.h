@@ -41,6 +41,7 @@ struct RenderStats {
     int pipelinesMade = 0;  // distinct pipelines made for this frame
     int pipelinesKept = 0;  // and those kept from earlier frames
     int meshesMade = 0, meshesKept = 0, meshesCulled = 0;  // culled: out of sight, not diced
+    int meshesMoved = 0;  // a preview's meshes of an earlier camera, carried into this one's space
     int buffersMade = 0, buffersKept = 0;  // GPU buffers made for this frame, and kept from the previous one  // primitives tessellated for this frame, and taken from earlier frames
     int samplesX = 0, samplesY = 0;          // the sample grid
     size_t triangles = 0;
@@ -73,6 +74,12 @@ struct FrameResult {
     Image image;                        // before exposure and quantization
     bool outputVariableKnown = true;    // render()'s output variable is a global or some surface's output
     RenderStats stats;
+};
+
+// What the caller knows of a frame beyond the scene: the viewer's moving previews may take
+// meshes diced for an earlier camera (MeshCache::tessellate says when).
+struct FrameHints {
+    bool preview = false;
 };
 
 struct RendererState;
@@ -115,7 +122,8 @@ public:
     // image holds that value where it would hold the colour: each shading point's value
     // times its opacity, shared, composited and filtered as the colour is. A surface
     // without it gives 0 there.
-    FrameResult render(const scene::Frame& frame, const std::string& baseDir, const std::string& outputVariable = "");
+    FrameResult render(const scene::Frame& frame, const std::string& baseDir, const std::string& outputVariable = "",
+                       const FrameHints& hints = {});
     // The parameters of shader `name` as `frame` finds it (its search path, then the project's
     // shaders), compiled once as render() compiles it; false with `error` when it is not found.
     bool shaderParameters(const scene::Frame& frame, const std::string& baseDir, const std::string& name,

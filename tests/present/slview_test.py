@@ -1,4 +1,4 @@
-"""slview in a virtual X server (xvfb-run) on lavapipe, with the validation
+"""slview in a virtual X server (Xvfb) on lavapipe, with the validation
 layer on (SHADETREE_VALIDATE=1 from CTest): the first still frame is what
 slrender writes for the same scene, the camera moves as its controls say,
 frames while it moves are previews, and bad input gets a clear message."""
@@ -18,6 +18,16 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 import tool_tests  # noqa: E402
 
 ARGS = None
+DISPLAY = None  # the module's X server (setUpModule)
+
+
+def setUpModule():
+    global DISPLAY
+    DISPLAY = tool_tests.VirtualDisplay()
+
+
+def tearDownModule():
+    DISPLAY.close()
 
 # A green square at the pivot (the middle of the view, 5 ahead) and a red ball
 # nearer the eye, to the right: when the camera moves around the pivot, the ball
@@ -54,8 +64,8 @@ class Slview(unittest.TestCase):
         self.addCleanup(shutil.rmtree, self.dir, True)
 
     def view(self, rib, *args, cwd=None, env=None):
-        cmd = ["xvfb-run", "-a", "-s", "-screen 0 640x480x24", ARGS.slview, rib, *args]
-        return subprocess.run(cmd, cwd=cwd or self.dir, env=env, capture_output=True, text=True, timeout=300)
+        cmd = [ARGS.slview, rib, *args]
+        return subprocess.run(cmd, cwd=cwd or self.dir, env=env or DISPLAY.env, capture_output=True, text=True, timeout=300)
 
     def screenshot(self, rib, *args, cwd=None):
         out = os.path.join(self.dir, f"shot{len(os.listdir(self.dir))}.png")
@@ -125,6 +135,11 @@ class Slview(unittest.TestCase):
         blocks = lambda im: bool((im[0::2, 0::2] == im[1::2, 1::2]).all() and (im[0::2, 0::2] == im[0::2, 1::2]).all())
         self.assertTrue(blocks(moving))
         self.assertFalse(blocks(refined))
+        # The moving frame carries the first frame's meshes into its camera; the still one dices anew.
+        r = self.view("parallax.rib", "--frames", "3", "--orbit", "20", "0")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertRegex(r.stdout, r"frame 2: moving: half size, .*meshes 0 diced, 0 kept, 2 moved")
+        self.assertRegex(r.stdout, r"frame 3: drawn, .*meshes 2 diced, 0 kept, 0 moved")
 
     def test_a_parameter_change_relights_the_kept_g_buffer(self):
         # --set after the first frame: a light's intensity and plastic's Kd, which only the lighting
@@ -178,9 +193,8 @@ class Slview(unittest.TestCase):
         once a frame says the edit before it was taken (reloaded, or reported as not compiling);
         then lets it run to the end of its counted frames (a frame with nothing new waits 50 ms)."""
         out = os.path.join(self.dir, f"live{len(os.listdir(self.dir))}.png")
-        cmd = ["xvfb-run", "-a", "-s", "-screen 0 640x480x24", ARGS.slview, rib, "--frames", str(frames), "--screenshot", out,
-               *args]
-        p = subprocess.Popen(cmd, cwd=work, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        cmd = [ARGS.slview, rib, "--frames", str(frames), "--screenshot", out, *args]
+        p = subprocess.Popen(cmd, cwd=work, env=DISPLAY.env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         lines, pending = [], list(texts)
         for line in p.stdout:
             lines.append(line)

@@ -1,4 +1,4 @@
-"""bench/viewer_bench: its relighting run (in slview under xvfb-run: frame 3
+"""bench/viewer_bench: its relighting run (in slview under Xvfb: frame 3
 drawn, frame 4 relit) and its reading of slview's frame lines. Times are not
 checked."""
 import argparse
@@ -28,7 +28,9 @@ class ViewerBench(unittest.TestCase):
         self.addCleanup(shutil.rmtree, work, True)
         rs = os.path.join(work, "rs")
         shutil.copytree(os.path.join(ARGS.shared, "refscenes"), rs)
-        args = argparse.Namespace(slview=ARGS.slview)
+        server, env = bench.start_display()
+        self.addCleanup(server.terminate)
+        args = argparse.Namespace(slview=ARGS.slview, env=env)
         with open(os.path.join(rs, "scenes", "spot_shadow.rib")) as f:
             self.assertEqual(bench.first_light(f.read()), ("2", 75.0))  # the shadowed spot, not the ambient light
         full, relit = bench.relight_run(args, rs, "spot_shadow")  # raises unless frame 3 drawn, frame 4 relit

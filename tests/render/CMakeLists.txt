@@ -25,6 +25,11 @@ add_executable(buckets_test buckets_test.cpp)
 target_link_libraries(buckets_test PRIVATE shadetree_render GTest::gtest_main)
 gtest_discover_tests(buckets_test DISCOVERY_TIMEOUT 60)
 
+# The mesh cache's meshes carried across camera moves: CPU only.
+add_executable(mesh_cache_test mesh_cache_test.cpp)
+target_link_libraries(mesh_cache_test PRIVATE shadetree_render GTest::gtest_main)
+gtest_discover_tests(mesh_cache_test DISCOVERY_TIMEOUT 60)
+
 # The disk cache's SPIR-V entries: CPU only.
 add_executable(disk_cache_test disk_cache_test.cpp)
 target_link_libraries(disk_cache_test PRIVATE shadetree_render GTest::gtest_main)

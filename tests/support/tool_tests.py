@@ -3,6 +3,7 @@
 to unittest."""
 import argparse
 import os
+import subprocess
 import sys
 import unittest
 
@@ -20,3 +21,25 @@ def run(module, programs, shared=True):
         setattr(args, name, os.path.abspath(getattr(args, name)))
     module.ARGS = args
     unittest.main(module=module, argv=[sys.argv[0]] + rest, verbosity=2)
+
+
+class VirtualDisplay:
+    """An X server (Xvfb) of the tests' own, on a display it picks free (-displayfd): one for a
+    whole test module, where xvfb-run per command would start one each time (and at times fails
+    with status 5 cleaning its temporary folder up when several run at once)."""
+
+    def __init__(self, screen="1024x768x24"):
+        read, write = os.pipe()
+        self.server = subprocess.Popen(["Xvfb", "-displayfd", str(write), "-screen", "0", screen, "-nolisten", "tcp"],
+                                       pass_fds=(write,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        os.close(write)
+        with os.fdopen(read) as f:
+            number = f.readline().strip()
+        if not number:
+            self.server.kill()
+            raise RuntimeError("Xvfb did not start")
+        self.env = dict(os.environ, DISPLAY=":" + number)
+
+    def close(self):
+        self.server.terminate()
+        self.server.wait(timeout=30)

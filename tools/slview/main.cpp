@@ -156,7 +156,7 @@ bool Viewer::render(bool preview, Shown& out, std::string& error) {
     std::vector<std::string> warnings;
     render::applyOverrides(frame, quality, warnings);
     const auto t0 = std::chrono::steady_clock::now();
-    render::FrameResult r = renderer_.render(frame, scene_.baseDir, channel_);
+    render::FrameResult r = renderer_.render(frame, scene_.baseDir, channel_, render::FrameHints{preview});
     out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     for (const std::string& warning : r.warnings) std::cerr << "warning: " << warning << "\n";
     if (!r.ok) {
@@ -225,8 +225,9 @@ void Viewer::setTitle(bool again) {
     const char* reload = reloaded_ ? ", with the shaders reloaded" : reloadFailed_ ? ", a shader edit did not compile" : "";
     if (options_.frames > 0 && again) std::printf("slview: frame %d: the frame before, shown again%s\n", shownFrames_, reload);
     else if (options_.frames > 0)
-        std::printf("slview: frame %d: %s, %.1f ms (%.1f ms after the frame before)%s\n", shownFrames_, frameKind(last_), last_.ms,
-                    since, reload);
+        std::printf("slview: frame %d: %s, %.1f ms (%.1f ms after the frame before), meshes %d diced, %d kept, %d moved%s\n",
+                    shownFrames_, frameKind(last_), last_.ms, since, last_.stats.meshesMade, last_.stats.meshesKept,
+                    last_.stats.meshesMoved, reload);
     reloaded_ = reloadFailed_ = false;
     std::fflush(stdout);
 }

@@ -1,0 +1,85 @@
+// The renderer's mesh cache: a moving preview takes a mesh diced for an
+// earlier camera, carried into the new camera's space, only where the move is
+// rigid and the primitive's size on screen changed little; other frames dice.
+#include "runtime/render/mesh_cache.h"
+
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace shadetree::render {
+namespace {
+
+// Row-vector matrices (p * M): the transposes of glm's column-vector ones.
+scene::Matrix translation(glm::dvec3 t) { return glm::transpose(glm::translate(glm::dmat4(1.0), t)); }
+scene::Matrix turn(double radians) { return glm::transpose(glm::rotate(glm::dmat4(1.0), radians, glm::dvec3(0, 1, 0))); }
+
+// A 320x240 perspective raster, focal length 400 pixels.
+scene::Matrix perspective() {
+    scene::Matrix c(0.0);
+    c[0] = glm::dvec4(400, 0, 160, 0);
+    c[1] = glm::dvec4(0, -400, 120, 0);
+    c[3] = glm::dvec4(0, 0, 1, 0);
+    return c;
+}
+
+scene::Primitive sphere() {
+    scene::Primitive p;
+    p.kind = scene::PrimitiveKind::Sphere;
+    p.quadric = {1, -1, 1, 360};
+    p.attributes = std::make_shared<scene::Attributes>();
+    p.origin = {"test.rib", 3};
+    return p;
+}
+
+geometry::Dicing seenFrom(const scene::Matrix& objectToCamera) {
+    geometry::Dicing d;
+    d.objectToCamera = objectToCamera;
+    d.cameraToRaster = perspective();
+    return d;
+}
+
+TEST(MeshCache, APreviewCarriesTheMeshOfAnEarlierCameraWhereItServes) {
+    MeshCache cache;
+    const scene::Primitive prim = sphere();
+    const glm::dvec3 centre(0, 0, 5);
+    cache.beginFrame();
+    const MeshCache::Mesh diced = cache.tessellate(prim, seenFrom(translation(centre)), true);
+    ASSERT_TRUE(diced->ok);
+    // The camera orbits the sphere by 30 degrees: the same size on screen, a rigid move.
+    cache.beginFrame();
+    const MeshCache::Mesh moved = cache.tessellate(prim, seenFrom(turn(0.5236) * translation(centre)), true);
+    EXPECT_EQ(cache.movedThisFrame(), 1);
+    ASSERT_EQ(moved->mesh.P.size(), diced->mesh.P.size());
+    // In the new camera's space every vertex still lies on the sphere, its normal outward.
+    for (size_t k = 0; k < moved->mesh.P.size(); ++k) {
+        const glm::dvec3 offset = glm::dvec3(moved->mesh.P[k]) - centre;
+        EXPECT_NEAR(glm::length(offset), 1.0, 1e-5);
+        EXPECT_GT(glm::dot(glm::normalize(offset), glm::normalize(glm::dvec3(moved->mesh.N[k]))), 0.999);
+    }
+    // ... and it is not where the unmoved mesh was: the vertices turned with the view.
+    double shift = 0;
+    for (size_t k = 0; k < moved->mesh.P.size(); ++k) shift = std::max(shift, double(glm::length(moved->mesh.P[k] - diced->mesh.P[k])));
+    EXPECT_GT(shift, 0.5);
+    // A frame that is not a preview dices for its own camera.
+    cache.beginFrame();
+    const MeshCache::Mesh fresh = cache.tessellate(prim, seenFrom(turn(0.5236) * translation(centre)), false);
+    EXPECT_EQ(cache.movedThisFrame(), 0);
+    EXPECT_NE(fresh, moved);
+}
+
+TEST(MeshCache, APreviewDicesAgainWhereThePrimitiveGrewOnScreen) {
+    MeshCache cache;
+    const scene::Primitive prim = sphere();
+    cache.beginFrame();
+    cache.tessellate(prim, seenFrom(translation({0, 0, 5})), true);
+    cache.beginFrame();
+    cache.tessellate(prim, seenFrom(translation({0, 0, 2.5})), true);  // twice as near: twice as large
+    EXPECT_EQ(cache.movedThisFrame(), 0);
+    cache.beginFrame();
+    cache.tessellate(prim, seenFrom(translation({0.3, 0, 3.0})), true);  // a little farther, to the side
+    EXPECT_EQ(cache.movedThisFrame(), 1);
+}
+
+}  // namespace
+}  // namespace shadetree::render
