@@ -13,6 +13,7 @@
 
 #include "runtime/geometry/internal.h"
 #include "runtime/geometry/mesh.h"
+#include "tests/support/raster_camera.h"
 
 using namespace shadetree;
 using geometry::Dicing;
@@ -40,13 +41,7 @@ scene::Matrix scale(dvec3 s) {
 }
 
 // A 320x240 perspective raster, focal length 400 pixels.
-scene::Matrix perspective() {
-    scene::Matrix c(0.0);
-    c[0] = glm::dvec4(400, 0, 160, 0);
-    c[1] = glm::dvec4(0, -400, 120, 0);
-    c[3] = glm::dvec4(0, 0, 1, 0);
-    return c;
-}
+scene::Matrix perspective() { return test::perspectiveRaster320x240(); }
 
 Dicing dicingAt(dvec3 where) {
     Dicing d;

@@ -7,6 +7,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "tests/support/raster_camera.h"
+
 namespace shadetree::render {
 namespace {
 
@@ -14,14 +16,6 @@ namespace {
 scene::Matrix translation(glm::dvec3 t) { return glm::transpose(glm::translate(glm::dmat4(1.0), t)); }
 scene::Matrix turn(double radians) { return glm::transpose(glm::rotate(glm::dmat4(1.0), radians, glm::dvec3(0, 1, 0))); }
 
-// A 320x240 perspective raster, focal length 400 pixels.
-scene::Matrix perspective() {
-    scene::Matrix c(0.0);
-    c[0] = glm::dvec4(400, 0, 160, 0);
-    c[1] = glm::dvec4(0, -400, 120, 0);
-    c[3] = glm::dvec4(0, 0, 1, 0);
-    return c;
-}
 
 scene::Primitive sphere() {
     scene::Primitive p;
@@ -35,7 +29,7 @@ scene::Primitive sphere() {
 geometry::Dicing seenFrom(const scene::Matrix& objectToCamera) {
     geometry::Dicing d;
     d.objectToCamera = objectToCamera;
-    d.cameraToRaster = perspective();
+    d.cameraToRaster = test::perspectiveRaster320x240();
     return d;
 }
 
