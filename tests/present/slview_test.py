@@ -278,6 +278,10 @@ class Slview(unittest.TestCase):
         r = self.view("broken.rib", "--frames", "1")
         self.assertEqual(r.returncode, 1, r.stderr)
         self.assertIn("broken.rib:2", r.stderr)
+        # A channel the frame does not have: said, and the frame still shows (as 0).
+        r = self.view("parallax.rib", "--frames", "1", "--channel", "nosuch")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("'nosuch' is no global and no output parameter", r.stderr)
         self.assertFalse(os.path.exists(os.path.join(self.dir, "x.png")))
 
 

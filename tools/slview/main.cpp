@@ -118,6 +118,7 @@ private:
     bool reloaded_ = false;       // a shader was put in place since the last frame shown
     bool reloadFailed_ = false;   // a changed shader did not compile since then
     std::string channel_;    // a G-buffer channel shown instead of the colour (empty: the colour)
+    std::string channelWarned_;
     std::chrono::steady_clock::time_point lastShown_{};
     bool navigating_ = false;  // the navigation started (from the first frame's depth)
     Shown last_;
@@ -162,6 +163,11 @@ bool Viewer::render(bool preview, Shown& out, std::string& error) {
     if (!r.ok) {
         error = r.error;
         return false;
+    }
+    if (!r.outputVariableKnown && channelWarned_ != channel_) {  // once per channel asked for
+        std::cerr << "slview: warning: '" << channel_ << "' is no global and no output parameter of a surface shader of "
+                  << "the frame: it shows as 0 (the panel's list has the frame's G-buffer channels)\n";
+        channelWarned_ = channel_;
     }
     // As an 8-bit framebuffer shows it: Exposure, then sRGB encoding. A G-buffer channel is
     // data: its values as they are, a normal's from [-1, 1].
