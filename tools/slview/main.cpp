@@ -365,7 +365,6 @@ bool Viewer::run(std::string& error) {
         lastPoll = std::chrono::steady_clock::now();
         const bool panelShownBefore = panelShown_;
         bool moved = shownFrames_ > 0 && handle(in, seconds);
-        if (panelChanges()) refined = false;
         if (shownFrames_ > 0 && reloadShaders(options_.frames > 0)) {
             refined = false;
             reloaded_ = true;
@@ -402,11 +401,13 @@ bool Viewer::run(std::string& error) {
         const bool again = refined && !moved;
         if (again && options_.frames == 0 && !panelShown_ && panelShown_ == panelShownBefore) continue;
         if (!again && !render(preview, last_, error)) return false;
+        // The panel, drawn over the frame it describes; what the user changed in it makes the next frame.
+        const bool changed = panelChanges();
         const bool lastFrame = options_.frames > 0 && shownFrames_ + 1 >= options_.frames;
         present::Pixels8 readBack;
         if (!show(last_, lastFrame && !options_.screenshot.empty() ? &readBack : nullptr, error)) return false;
         ++shownFrames_;
-        refined = !preview;
+        refined = !preview && !changed;
         setTitle(again);
         if (lastFrame) {
             if (!options_.screenshot.empty() && !writeScreenshot(readBack, options_.screenshot, error)) return false;
