@@ -14,7 +14,7 @@ namespace {
 // A field added to Primitive or Dicing must join the key below (a stale mesh
 // would be drawn otherwise); these sizes say when one was.
 static_assert(sizeof(scene::Primitive) == 728, "scene::Primitive changed: make primitiveKey hash its new fields");
-static_assert(sizeof(geometry::Dicing) == 304, "geometry::Dicing changed: make primitiveKey hash its new fields");
+static_assert(sizeof(geometry::Dicing) == 304, "geometry::Dicing changed: make primitiveKey (or cameraKey) hash its new fields");
 
 class Hasher {
 public:
@@ -45,8 +45,8 @@ private:
     XXH3_state_t state_;
 };
 
-// The primitive alone, or with the camera that dices it too.
-std::string primitiveKey(const scene::Primitive& p, const geometry::Dicing& d, bool withCamera = true) {
+// The primitive and how it is diced, but for the camera (cameraKey adds that).
+std::string primitiveKey(const scene::Primitive& p, const geometry::Dicing& d) {
     Hasher h;
     h.add(int(p.kind));
     h.add(p.quadric);
@@ -76,10 +76,6 @@ std::string primitiveKey(const scene::Primitive& p, const geometry::Dicing& d, b
     h.add(p.objectToWorld);
     h.add(p.attributes && p.attributes->reverseOrientation);
     h.add(std::string_view(p.origin.prefix()));
-    if (withCamera) {
-        h.add(d.objectToCamera);
-        h.add(d.cameraToRaster);
-    }
     h.add(d.maxChordError);
     h.add(d.maxSlideError);
     h.add(d.displaced);
@@ -87,6 +83,15 @@ std::string primitiveKey(const scene::Primitive& p, const geometry::Dicing& d, b
     h.add(d.pixelsPerEdge);
     h.add(d.minSegments);
     h.add(d.maxSegments);
+    return h.key();
+}
+
+// primitiveKey's with the camera that dices it.
+std::string cameraKey(const std::string& shape, const geometry::Dicing& d) {
+    Hasher h;
+    h.add(std::string_view(shape));
+    h.add(d.objectToCamera);
+    h.add(d.cameraToRaster);
     return h.key();
 }
 
@@ -124,8 +129,8 @@ geometry::TessellationResult moveMesh(const geometry::TessellationResult& from, 
     for (std::vector<glm::vec3>* vs : {&m.N, &m.Ng, &m.dPdu, &m.dPdv})
         for (glm::vec3& v : *vs) vector(v);
     for (geometry::MeshVariable& var : m.variables) {
-        const bool isPoint = var.type == scene::ValueType::Point, isVector = var.type == scene::ValueType::Vector ||
-                                                                               var.type == scene::ValueType::Normal;
+        const bool isPoint = var.type == scene::ValueType::Point;
+        const bool isVector = var.type == scene::ValueType::Vector || var.type == scene::ValueType::Normal;
         if (var.type == scene::ValueType::HPoint && var.components == 4)
             for (size_t k = 0; k + 4 <= var.values.size(); k += 4) {
                 const glm::dvec4 h = glm::dvec4(var.values[k], var.values[k + 1], var.values[k + 2], var.values[k + 3]) * delta;
@@ -171,8 +176,8 @@ void MeshCache::beginFrame() {
 }
 
 MeshCache::Mesh MeshCache::tessellate(const scene::Primitive& primitive, const geometry::Dicing& dicing, bool moved) {
-    const std::string key = primitiveKey(primitive, dicing);
-    const std::string shape = primitiveKey(primitive, dicing, false);
+    const std::string shape = primitiveKey(primitive, dicing);  // the primitive's data hashed once
+    const std::string key = cameraKey(shape, dicing);
     Entry source;
     {
         std::lock_guard<std::mutex> lock(mutex_);

@@ -35,10 +35,6 @@ bool checkEmission(CompiledShader& c, const std::string& name, std::string& erro
     return true;
 }
 
-}  // namespace
-
-namespace {
-
 // When each file was last written (a file that is gone: the earliest time, so it differs).
 std::vector<FileStamp> stampsOf(const std::vector<std::string>& paths) {
     std::vector<FileStamp> stamps;

@@ -9,10 +9,8 @@
 #include <string>
 
 #include "runtime/io/oiio_module.h"
-#include "runtime/render/image_output.h"
 #include "runtime/render/renderer.h"
 #include "runtime/render/scene_steps.h"
-#include "runtime/render/texture_jobs.h"
 #include "runtime/rib/rib_reader.h"
 #include "runtime/vk/device.h"
 
