@@ -23,6 +23,7 @@ add_library(shadetree_render STATIC
   buffer_pool.cpp
   render_stages.cpp
   scene_steps.cpp
+  shadow_sources.cpp
 )
 target_include_directories(shadetree_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shadetree_render PUBLIC shadetree_pixel_filter shadetree_runtime shadetree_scene shadetree_geometry shadetree_compiler

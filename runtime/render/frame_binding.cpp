@@ -1,5 +1,6 @@
 #include <cstring>
 #include <filesystem>
+#include <string_view>
 
 #include "runtime/render/frame_renderer.h"
 
@@ -286,6 +287,7 @@ void FrameRenderer::textureRow(int base, const sl::StringTable& strings,
                 slot = int(textures.size());
                 textures.push_back(read->file);
                 textureReads.push_back(read->id);
+                gbufferTextures.push_back(false);
             } else if (shadowIds.count(id)) {
                 result.warnings.push_back(named.second + "shadow map '" + name + "' of shader '" + shaderName +
                                           "' cannot be read (" + why + "); its shadow() lookups are lit");
@@ -296,6 +298,9 @@ void FrameRenderer::textureRow(int base, const sl::StringTable& strings,
             it = textureSlot.emplace(name, slot).first;
         }
         if (id >= 0 && id < int(strings.size())) tables[row + id] = it->second;
+        const bool light = std::string_view(shaderKind) == "light";
+        if (it->second >= 0 && !light) gbufferTextures[size_t(it->second)] = true;
+        if (shadowIds.count(id) && !light) gbufferShadows = true;
         // shadow() of a texture that is no shadow map, or records no camera: lit (the stage's shadow row says -1).
         if (shadowIds.count(id) && it->second >= 0 && shadowChecked.insert({name, shaderName}).second) {
             const TextureFile& t = *textures[size_t(it->second)];
@@ -437,6 +442,8 @@ void FrameRenderer::bindScreenPasses() {
 // The shadow row (once every texture is read), then per object its Illuminate row and atmosphere instance.
 void FrameRenderer::bindShadowsAndObjects() {
     textureCount = int(textures.size());
+    lightingTablesBegin = tables.size();
+    lightingMatricesBegin = matrices.size();
     // The shadow row (docs/renderer.md): per texture slot, the index of its current -> shadow-screen
     // matrix (the next one: current -> shadow camera), -1 for a texture that is no usable shadow map.
     tables[kShadowRowEntry] = int(tables.size());

@@ -187,7 +187,8 @@ bool FrameRenderer::keepsGBuffer() const {
 
 // Everything the depth, G-buffer and elect passes read: the sample grid and camera, the vertex
 // records and draws, the scene's objects, spaces and tables, each surface's uniforms and stages,
-// the textures. Lights (records, parameters, their stages) and the lighting stages are not in it.
+// the textures. Lights (records, parameters, their stages, which objects each lights, their shadow
+// maps) and the lighting stages are not in it.
 std::string FrameRenderer::gbufferKey() const {
     XXH3_state_t* h = XXH3_createState();
     XXH3_128bits_reset(h);
@@ -200,7 +201,13 @@ std::string FrameRenderer::gbufferKey() const {
     value(xres), value(yres), value(sx), value(sy), value(plan.width), value(plan.height), value(bucketSamples);
     value(plan.buckets[0].originX), value(plan.buckets[0].originY), value(proj.cameraToClip), value(gbLayout.stride());
     value(instances.size()), value(programs.size()), value(textures.size());
-    array(vertices), array(indices), array(objects), array(matrices), array(tables), array(cells), array(displacementBound);
+    array(vertices), array(indices), array(objects), array(cells), array(displacementBound);
+    // The tables and matrices but those only the lighting and screen passes read (a light switched,
+    // a shadow map made again), unless a shader of the G-buffer stage may look up a shadow.
+    const size_t tableCount = gbufferShadows ? tables.size() : std::min(tables.size(), lightingTablesBegin);
+    const size_t matrixCount = gbufferShadows ? matrices.size() : std::min(matrices.size(), lightingMatricesBegin);
+    value(tableCount), bytes(tables.data(), tableCount * sizeof tables[0]);
+    value(matrixCount), bytes(matrices.data(), matrixCount * sizeof matrices[0]);
     for (const Draw& d : draws) {
         const scene::Attributes* attr = frame.primitives[d.object].attributes.get();
         value(d.instance), value(d.object), value(d.firstVertex), value(d.firstIndex), value(d.triangles);
@@ -219,7 +226,8 @@ std::string FrameRenderer::gbufferKey() const {
         array(p.vertexSpirv), array(p.tessControlSpirv), array(p.tessEvaluationSpirv), array(p.depthSpirv), array(p.gbufferSpirv);
         value(p.layout.vertex.stride);
     }
-    array(textureReads);  // each file as read (a changed file is read again, with a new id)
+    for (size_t slot = 0; slot < textureReads.size(); ++slot)  // each file as read (a changed one has a new id)
+        if (gbufferTextures[slot]) value(textureReads[slot]);
     const XXH128_hash_t digest = XXH3_128bits_digest(h);
     XXH3_freeState(h);
     return std::string(reinterpret_cast<const char*>(&digest), sizeof digest);

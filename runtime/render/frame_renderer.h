@@ -433,7 +433,12 @@ private:
     std::map<std::string, int> namedSpace;
     std::vector<int> tables;
     std::vector<std::shared_ptr<const TextureFile>> textures;
-    std::vector<uint64_t> textureReads;  // each one's RendererState::ReadTexture::id
+    std::vector<uint64_t> textureReads;  // per slot: its RendererState::ReadTexture::id
+    std::vector<bool> gbufferTextures;   // per slot: read by a shader other than a light (gbufferKey)
+    bool gbufferShadows = false;          // a shader other than a light makes shadow() lookups
+    // Where the tables and matrices that only the lighting and screen passes read start (the
+    // shadow row and its matrices, Illuminate, ambient and atmosphere rows): not in gbufferKey.
+    size_t lightingTablesBegin = 0, lightingMatricesBegin = 0;
     std::map<std::string, int> textureSlot;  // by name; -1: unreadable
     std::set<std::pair<std::string, std::string>> shadowChecked;  // (map, shader), warned about once
     std::set<std::string> shadowStats;

@@ -440,7 +440,7 @@ bool FrameRenderer::compileStages() {
     const DiskCache& cache = state.cache;
     const auto compileStart = Clock::now();
     viewed = buffersInViews();
-    const StageResources resources{textureCount, viewed, objectLightBase >= 0, outputVariable, defaultsUsed};
+    const StageResources resources{textureCount, viewed, objectLightBase >= 0 || hints.lightSwitches, outputVariable, defaultsUsed};
     for (SurfaceProgram& p : programs) {
         const int stride = p.layout.vertex.stride;
         if (!compileStage(rendererVertexStage(stride), sl::ShaderStage::Vertex,

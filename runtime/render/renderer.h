@@ -80,6 +80,9 @@ struct FrameResult {
 // meshes diced for an earlier camera (MeshCache::tessellate says when).
 struct FrameHints {
     bool preview = false;
+    // Lights may be switched off between frames (the viewer): the lighting stages test Illuminate
+    // even where every light is on, so that a switch relights with the stages it has.
+    bool lightSwitches = false;
 };
 
 struct RendererState;

@@ -119,13 +119,17 @@ bool runStep(Renderer& renderer, const DiskCache& textureCache, const scene::Sce
              const std::vector<FrameOutput>& outputs, const StepReport& report, std::string& error, FrameResult* rendered) {
     const scene::Step& step = scene.steps[i];
     if (step.textureJob) return runTextureStep(*step.textureJob, textureCache, report, error);
-    const scene::Frame& frame = *step.frame;
+    return runFrame(renderer, scene.baseDir, *step.frame, outputs, report, error, rendered);
+}
+
+bool runFrame(Renderer& renderer, const std::string& baseDir, const scene::Frame& frame,
+              const std::vector<FrameOutput>& outputs, const StepReport& report, std::string& error, FrameResult* rendered) {
     std::set<std::string> said;  // a warning about a shared thing (a shader, a texture) once
     auto warn = [&](const FrameResult& r) {
         for (const std::string& w : r.warnings)
             if (said.insert(w).second) report.warning("warning: " + w);
     };
-    FrameResult r = renderer.render(frame, scene.baseDir);
+    FrameResult r = renderer.render(frame, baseDir);
     warn(r);
     if (!r.ok) {
         error = r.error;
@@ -151,7 +155,7 @@ bool runStep(Renderer& renderer, const DiskCache& textureCache, const scene::Sce
                     filtered = frame;
                     filtered->camera.filter = f;
                 }
-                it = variables.emplace(key, renderer.render(filtered ? *filtered : frame, scene.baseDir, variable)).first;
+                it = variables.emplace(key, renderer.render(filtered ? *filtered : frame, baseDir, variable)).first;
                 warn(it->second);
                 if (!it->second.outputVariableKnown)
                     report.warning("warning: " + o.display.origin.prefix() + "the output variable '" + variable +

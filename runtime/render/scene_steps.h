@@ -54,5 +54,9 @@ struct StepReport {
 bool runStep(Renderer& renderer, const DiskCache& textureCache, const scene::Scene& scene, size_t i,
              const std::vector<FrameOutput>& outputs, const StepReport& report, std::string& error,
              FrameResult* rendered = nullptr);
+// A frame step's frame, or a changed copy of it (the viewer's), rendered and written as runStep does.
+bool runFrame(Renderer& renderer, const std::string& baseDir, const scene::Frame& frame,
+              const std::vector<FrameOutput>& outputs, const StepReport& report, std::string& error,
+              FrameResult* rendered = nullptr);
 
 }  // namespace shadetree::render

@@ -54,7 +54,7 @@ bool parseParameterEdit(const std::string& text, ParameterEdit& edit, std::strin
     std::string target, assignment;
     edit = ParameterEdit{};
     if (!(in >> target >> edit.which >> assignment)) {
-        error = "'" + text + "': expected TARGET WHICH [TYPE] NAME=VALUE (e.g. \"light 2 intensity=0.5\")";
+        error = "'" + text + "': expected TARGET WHICH [TYPE] NAME=VALUE (e.g. \"light 2 intensity=0.5\") or light WHICH on|off";
         return false;
     }
     static const std::map<std::string, ParameterEdit::Target> targets = {
@@ -66,6 +66,10 @@ bool parseParameterEdit(const std::string& text, ParameterEdit& edit, std::strin
         return false;
     }
     edit.target = t->second;
+    if (edit.target == ParameterEdit::Target::Light && (assignment == "on" || assignment == "off")) {
+        edit.lightOn = assignment == "on";
+        return true;
+    }
     if (assignment.find('=') == std::string::npos) {  // a type first
         edit.type = typeNamed(assignment);
         if (!edit.type) {

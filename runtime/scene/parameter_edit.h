@@ -19,10 +19,12 @@ struct ParameterEdit {
     std::string name;
     std::vector<double> numbers;
     std::vector<std::string> strings;  // a string parameter's value
+    std::optional<bool> lightOn;       // "light 3 off": the light switched (no parameter named)
 };
 
 // Parses "light 2 intensity=0.5", "surface plastic Kd=0.3", "light key color lightcolor=1 0.9 0.8",
-// "surface paintedplastic texturename=grid.tex". False with `error` saying what is wrong.
+// "surface paintedplastic texturename=grid.tex", "light 3 off", "light 3 on". False with `error`
+// saying what is wrong.
 bool parseParameterEdit(const std::string& text, ParameterEdit& edit, std::string& error);
 
 // Sets the parameter on every instance the edit names (the others keep theirs: instances are

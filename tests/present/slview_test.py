@@ -174,6 +174,51 @@ class Slview(unittest.TestCase):
         self.assertEqual(r.returncode, 2, r.stderr)
         self.assertIn("NAME=VALUE", r.stderr)
 
+    def spot_shadow_edited(self, edits, *args):
+        """spot_shadow viewed with `args` (--set ...), and slrender's image of the RIB with each
+        (old, new) of `edits` made in its text: both as 8-bit sRGB, and slview's output."""
+        work = os.path.join(self.dir, "spot_shadow")
+        shutil.copytree(os.path.join(ARGS.shared, "refscenes"), work)
+        rib = os.path.join("scenes", "spot_shadow.rib")
+        out = os.path.join(self.dir, "edited.png")
+        r = self.view(rib, "--frames", "2", *args, "--screenshot", out, cwd=work)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertNotIn("validation", r.stderr)
+        with open(os.path.join(work, rib)) as f:
+            text = f.read()
+        for old, new in edits:
+            self.assertEqual(text.count(old), 1, old)
+            text = text.replace(old, new)
+        with open(os.path.join(work, "edited.rib"), "w") as f:
+            f.write(text)
+        s = subprocess.run([ARGS.slrender, "edited.rib", "-o", "edited.exr"], cwd=work, capture_output=True, text=True, timeout=300)
+        self.assertEqual(s.returncode, 0, s.stderr)
+        expected = srgb8(imagecompare.load_rgba(os.path.join(work, "edited.exr"))[:, :, :3])
+        unedited = self.screenshot(rib, "--frames", "1", cwd=work)
+        return np.round(imagecompare.load_rgba(out)[:, :, :3] * 255.0), expected, unedited, r.stdout
+
+    def test_a_moved_shadowed_light_makes_its_shadow_map_again(self):
+        # The shadowed spot moved by (1, 0, 1.5), from and to: its shadow map's frame is rendered
+        # again with its camera moved alike (a RIB does so with a Translate before the camera's
+        # transform), then MakeShadow, then the kept G-buffer is lit again.
+        shot, expected, unmoved, stdout = self.spot_shadow_edited(
+            [('"from" [-6 6 1.5] "to" [0.3 0.3 0.3]', '"from" [-5 6 3] "to" [1.3 0.3 1.8]'),
+             ("8.60119 1]\n", "8.60119 1]\n  Translate -1 0 -1.5\n")],
+            "--set", "light 2 from=-5 6 3", "--set", "light 2 to=1.3 0.3 1.8")
+        self.assertRegex(stdout, r"frame 2: relit after shadow map spot.shad was made again")
+        # Moved shadows: many pixels change; all as slrender renders the edited RIB.
+        self.assertGreater(int((np.abs(shot - unmoved) > 8).any(axis=2).sum()), 2000)
+        self.assertLessEqual(float(np.abs(shot - expected).max()), 1.0)
+
+    def test_a_light_switched_off_is_relit(self):
+        # "light 3 off" (the panel's checkbox calls the same switch): the blue spot's light is gone,
+        # as Illuminate 3 0 in the RIB makes it, and the G-buffer is kept.
+        shot, expected, unswitched, stdout = self.spot_shadow_edited(
+            [('"beamdistribution" [1]\n', '"beamdistribution" [1]\n    Illuminate 3 0\n')], "--set", "light 3 off")
+        self.assertRegex(stdout, r"frame 2: relit,")
+        self.assertGreater(int((np.abs(shot - unswitched) > 8).any(axis=2).sum()), 1000)
+        self.assertLessEqual(float(np.abs(shot - expected).max()), 1.0)
+
     def test_the_panel_is_drawn_over_the_frame(self):
         # --panel with --frames: the panel (ImGui, at the top left, 340 pixels wide) over the same
         # frame; beyond it the image is the frame's.

@@ -62,3 +62,7 @@ foreach(name render_stages_test stage_abi_test)
     SHADETREE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()
+
+add_executable(shadow_sources_test shadow_sources_test.cpp)
+target_link_libraries(shadow_sources_test PRIVATE shadetree_render GTest::gtest_main)
+gtest_discover_tests(shadow_sources_test DISCOVERY_TIMEOUT 60)

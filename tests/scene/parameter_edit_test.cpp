@@ -34,6 +34,11 @@ TEST(ParameterEdit, ParsesTargetsTypesAndValues) {
     e = parsed("surface paintedplastic texturename=grid.tex");
     EXPECT_EQ(e.strings, std::vector<std::string>{"grid.tex"});
     EXPECT_EQ(parsed("displacement bumpy Km=0.2").target, ParameterEdit::Target::Displacement);
+    e = parsed("light 3 off");
+    EXPECT_EQ(e.lightOn, false);
+    EXPECT_TRUE(e.name.empty());
+    EXPECT_EQ(parsed("light fill on").lightOn, true);
+    EXPECT_FALSE(parsed("light 2 intensity=0.5").lightOn);
 }
 
 TEST(ParameterEdit, SaysWhatIsWrong) {
@@ -44,6 +49,7 @@ TEST(ParameterEdit, SaysWhatIsWrong) {
     EXPECT_NE(refused("light 2 color lightcolor=1").find("3"), std::string::npos);
     EXPECT_NE(refused("light 2 from=0 x 1").find("'x' is not a number"), std::string::npos);
     EXPECT_NE(refused("light 2 intensity=").find("needs a name and a value"), std::string::npos);
+    EXPECT_NE(refused("surface plastic off").find("not NAME=VALUE nor a type"), std::string::npos);  // lights only
 }
 
 TEST(ParameterEdit, ReachesTheNamedInstancesOnly) {

@@ -27,6 +27,7 @@
 #include "runtime/render/image_output.h"
 #include "runtime/render/renderer.h"
 #include "runtime/render/scene_steps.h"
+#include "runtime/render/shadow_sources.h"
 #include "runtime/rib/rib_reader.h"
 #include "runtime/scene/parameter_edit.h"
 #include "runtime/vk/device.h"
@@ -64,18 +65,20 @@ struct Shown {
     render::RenderStats stats;
     double ms = 0;
     bool preview = false;
+    std::vector<std::string> shadowMapsMade;  // those made again before it (a shadowed light moved)
 };
 
 class Viewer {
 public:
-    Viewer(const ViewOptions& o, const scene::Scene& s, size_t step, present::Window& w, render::Renderer& r)
-        : options_(o), scene_(s), rib_(*s.steps[step].frame), frame_(rib_), window_(w), renderer_(r), panelShown_(o.panel),
-          channel_(o.channel) {}
+    Viewer(const ViewOptions& o, const scene::Scene& s, size_t step, present::Window& w, render::Renderer& r,
+           const render::DiskCache& textureCache)
+        : options_(o), scene_(s), step_(step), rib_(*s.steps[step].frame), frame_(rib_), window_(w), renderer_(r),
+          textureCache_(textureCache), panelShown_(o.panel), channel_(o.channel) {}
 
     // The parameter changes of `edits` (--set); false with `error` when one names nothing.
     bool edit(const std::vector<scene::ParameterEdit>& edits, std::string& error) {
         for (const scene::ParameterEdit& e : edits)
-            if (scene::applyParameterEdit(frame_, e) == 0) {
+            if (e.lightOn ? !scene::switchLight(frame_, rib_, e.which, *e.lightOn) : scene::applyParameterEdit(frame_, e) == 0) {
                 error = "--set: the frame has no " + std::string(e.target == scene::ParameterEdit::Target::Light ? "light '" : "shader '") +
                         e.which + "'" + (e.target == scene::ParameterEdit::Target::Light ? " (LightSource handles)" : "");
                 return false;
@@ -92,6 +95,7 @@ public:
             !panel_.create(window_, device, swapchain_, error))
             return false;
         parameters_.build(renderer_, frame_, scene_.baseDir);
+        findShadowSources();
         return true;
     }
 
@@ -101,10 +105,20 @@ public:
 private:
     const ViewOptions& options_;
     const scene::Scene& scene_;
+    size_t step_;              // the viewed frame's step
     const scene::Frame& rib_;  // the viewed frame as the RIB gives it
     scene::Frame frame_;       // with the parameter changes made since
     present::Window& window_;
     render::Renderer& renderer_;
+    const render::DiskCache& textureCache_;
+    // The shadow maps of the frame's lights that earlier steps make, and where each one's light
+    // stood when it was last made: moving the light makes it again.
+    struct FollowedShadow {
+        render::ShadowSource source;
+        std::vector<render::ShaderParameter> parameters;  // the light shader's
+        render::LightAim rib, made;
+    };
+    std::vector<FollowedShadow> shadows_;
     present::Swapchain swapchain_;
     present::Panel panel_;
     view::ParametersPanel parameters_;
@@ -126,6 +140,8 @@ private:
     int screenshots_ = 0;
 
     bool render(bool preview, Shown& out, std::string& error);
+    void findShadowSources();
+    bool followShadows(std::vector<std::string>& made, std::string& error);  // makes again those whose light moved
     bool show(const Shown& frame, present::Pixels8* readBack, std::string& error);
     bool panelChanges();  // draws the panel; true when the user changed the frame in it
     bool reloadShaders(bool wait);  // live editing; true when a shader was put in place
@@ -145,7 +161,53 @@ double pivotDistance(const render::Image& image, const scene::Matrix& worldToCam
     return std::max(1e-3, glm::length(glm::dvec3(origin)));
 }
 
+const scene::Light* lightNamed(const scene::Frame& frame, const std::string& handle) {
+    for (const scene::Light& l : frame.lights)
+        if (l.handle == handle) return &l;
+    return nullptr;
+}
+
+void Viewer::findShadowSources() {
+    for (const render::ShadowSource& source : render::shadowSources(scene_, step_)) {
+        const scene::Light* light = lightNamed(rib_, source.light);
+        FollowedShadow f{source, {}, {}, {}};
+        std::string error;
+        if (!light || !renderer_.shaderParameters(rib_, scene_.baseDir, light->shader.name, f.parameters, error)) continue;
+        const std::optional<render::LightAim> aim = render::lightAim(*light, f.parameters);
+        if (!aim) {
+            std::cerr << "slview: warning: light " << source.light << " (" << light->shader.name << ") has no point 'from' "
+                      << "and 'to': its shadow map '" << source.map << "' stays as the RIB made it when it moves\n";
+            continue;
+        }
+        f.rib = f.made = *aim;
+        shadows_.push_back(std::move(f));
+    }
+}
+
+// Each shadow map whose light now stands or looks elsewhere: its depth frame rendered again with
+// the camera moved as the light moved (its projection as the RIB gives it), then its MakeShadow.
+bool Viewer::followShadows(std::vector<std::string>& made, std::string& error) {
+    render::StepReport report;
+    report.warning = [](const std::string& w) { std::cerr << w << "\n"; };
+    for (FollowedShadow& f : shadows_) {
+        const scene::Light* light = lightNamed(frame_, f.source.light);
+        const std::optional<render::LightAim> now = light ? render::lightAim(*light, f.parameters) : std::nullopt;
+        if (!now || *now == f.made) continue;
+        scene::Frame depth = *scene_.steps[f.source.depthStep].frame;
+        depth.camera.worldToCamera = render::followLight(depth.camera.worldToCamera, f.rib, *now);
+        if (!render::runFrame(renderer_, scene_.baseDir, depth, render::frameOutputs(scene_, f.source.depthStep, ""), report, error) ||
+            !render::runStep(renderer_, textureCache_, scene_, f.source.shadowStep, {}, report, error))
+            return false;
+        f.made = *now;
+        made.push_back(f.source.map);
+    }
+    return true;
+}
+
 bool Viewer::render(bool preview, Shown& out, std::string& error) {
+    const auto t0 = std::chrono::steady_clock::now();
+    out.shadowMapsMade.clear();
+    if (!followShadows(out.shadowMapsMade, error)) return false;
     int w = 0, h = 0;
     window_.framebufferSize(w, h);
     scene::Frame frame = frame_;
@@ -156,8 +218,7 @@ bool Viewer::render(bool preview, Shown& out, std::string& error) {
     if (preview) quality.pixelSamples = {1, 1};
     std::vector<std::string> warnings;
     render::applyOverrides(frame, quality, warnings);
-    const auto t0 = std::chrono::steady_clock::now();
-    render::FrameResult r = renderer_.render(frame, scene_.baseDir, channel_, render::FrameHints{preview});
+    render::FrameResult r = renderer_.render(frame, scene_.baseDir, channel_, render::FrameHints{preview, true});
     out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     for (const std::string& warning : r.warnings) std::cerr << "warning: " << warning << "\n";
     if (!r.ok) {
@@ -210,13 +271,20 @@ bool Viewer::show(const Shown& frame, present::Pixels8* readBack, std::string& e
 }
 
 // What the last frame was: a preview while the camera moves, the kept G-buffer lit again, or drawn.
-const char* frameKind(const Shown& s) { return s.preview ? "moving: half size" : s.stats.relit ? "relit" : "drawn"; }
+// And the shadow maps made again before it.
+std::string frameKind(const Shown& s) {
+    std::string kind = s.preview ? "moving: half size" : s.stats.relit ? "relit" : "drawn";
+    for (size_t i = 0; i < s.shadowMapsMade.size(); ++i)
+        kind += (i ? ", " : " after shadow map ") + s.shadowMapsMade[i];
+    if (!s.shadowMapsMade.empty()) kind += s.shadowMapsMade.size() > 1 ? " were made again" : " was made again";
+    return kind;
+}
 
 void Viewer::setTitle(bool again) {
     char text[512];
     std::snprintf(text, sizeof text, "slview %s: %.1f ms (depth %.1f, G-buffer %.1f, lighting %.1f, resolve %.1f), %dx%d samples, %s",
                   options_.input.c_str(), last_.ms, last_.stats.depthMs, last_.stats.gbufferMs, last_.stats.lightingMs,
-                  last_.stats.resolveMs, last_.stats.samplesX, last_.stats.samplesY, frameKind(last_));
+                  last_.stats.resolveMs, last_.stats.samplesX, last_.stats.samplesY, frameKind(last_).c_str());
     std::string title = text;
     if (!shaderProblems_.empty()) {  // the first one's first lines: the shader, then its first diagnostic
         std::string first = shaderProblems_.begin()->second.substr(0, 200);
@@ -232,7 +300,7 @@ void Viewer::setTitle(bool again) {
     if (options_.frames > 0 && again) std::printf("slview: frame %d: the frame before, shown again%s\n", shownFrames_, reload);
     else if (options_.frames > 0)
         std::printf("slview: frame %d: %s, %.1f ms (%.1f ms after the frame before), meshes %d diced, %d kept, %d moved%s\n",
-                    shownFrames_, frameKind(last_), last_.ms, since, last_.stats.meshesMade, last_.stats.meshesKept,
+                    shownFrames_, frameKind(last_).c_str(), last_.ms, since, last_.stats.meshesMade, last_.stats.meshesKept,
                     last_.stats.meshesMoved, reload);
     reloaded_ = reloadFailed_ = false;
     std::fflush(stdout);
@@ -437,7 +505,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> sets;
     app.add_option("--set", sets,
                    "after frame --set-at, set a parameter: \"light HANDLE [TYPE] NAME=VALUE\" or "
-                   "\"surface|displacement|atmosphere SHADER [TYPE] NAME=VALUE\" (repeatable)");
+                   "\"surface|displacement|atmosphere SHADER [TYPE] NAME=VALUE\", \"light HANDLE on|off\" (repeatable)");
     bool panel = false, noPanel = false;
     app.add_flag("--panel", panel, "with --frames: show the parameter panel (shown by default otherwise)");
     app.add_flag("--no-panel", noPanel, "start without the parameter panel (F1 or Tab shows it)");
@@ -508,7 +576,7 @@ int main(int argc, char** argv) {
                 status = kExitErrors;
             }
         }
-        Viewer viewer(o, rib.scene, size_t(viewed), window, renderer);
+        Viewer viewer(o, rib.scene, size_t(viewed), window, renderer, textureCache);
         if (status == 0 && (!viewer.start(device, error) || !viewer.run(error))) {
             std::cerr << "slview: error: " << error << "\n";
             status = kExitErrors;
