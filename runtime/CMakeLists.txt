@@ -17,6 +17,9 @@ target_compile_options(shadetree_runtime PRIVATE -Wno-missing-field-initializers
 # The scene graph and the RIB reader (shadetree_scene).
 add_subdirectory(rib)
 
+# glTF models into the scene, and the scene files the tools open (shadetree_gltf).
+add_subdirectory(gltf)
+
 # Tessellation of the scene's primitives (shadetree_geometry).
 add_subdirectory(geometry)
 

@@ -23,6 +23,7 @@ struct MakeTextureRequest {
     std::string wrapModes;            // "s,t"
     double fov = 90.0;                // cube faces
     std::string description;          // the made file's ImageDescription
+    bool fromSRGB = false;            // sRGB-encoded colours in, linear out (16 bits a channel)
 };
 
 // The module's entry points. Both sides are built together, so C++ types
@@ -33,7 +34,7 @@ struct OiioModule {
     bool (*makeTexture)(const MakeTextureRequest& request, std::string& error);
 };
 
-constexpr int kOiioModuleAbiVersion = 1;
+constexpr int kOiioModuleAbiVersion = 2;
 
 // The loaded module, or null with a message naming the file(s) tried.
 const OiioModule* oiioModule(std::string& error);

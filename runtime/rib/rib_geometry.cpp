@@ -257,6 +257,17 @@ bool Reader::geometryRequest(const Request& q) {
             if (i < 0 || i >= nv) fail(io, "SubdivisionMesh: vertex index " + std::to_string(i) + " out of range");
         p.loopsPerFace.assign(p.verticesPerLoop.size(), 1);
         checkVariables(*this, p.variables, Counts{int64_t(p.verticesPerLoop.size()), nv, nv, corners}, n);
+    } else if (n == "Geometry") {
+        requireWorld("Geometry");
+        scene::GeometryRequest g;
+        g.type = a.string("the geometry type");
+        g.params = a.params(ParamUse::Lenient);
+        g.objectToWorld = gs_.ctm;
+        g.attributes = attrsSnapshot();
+        g.origin = o;
+        if (objectBeingDefined_) warn(o, "Geometry \"" + g.type + "\" inside ObjectBegin is not supported: ignored");
+        else world_->geometryRequests.push_back(std::move(g));
+        return true;
     } else {
         return false;
     }

@@ -151,7 +151,7 @@ void Reader::dispatch(const Request& q) {
         "Shutter", "DepthOfField", "ClippingPlane", "ColorSamples", "RelativeDetail", "Detail", "DetailRange",
         "Bound", "GeometricApproximation", "TextureCoordinates", "Matte", "SolidBegin", "SolidEnd",
         "MotionBegin", "MotionEnd", "Deformation", "MakeBump", "ErrorHandler", "Curves", "Points", "NuPatch",
-        "TrimCurve", "Blobby", "Procedural", "Geometry", "Resource", "ResourceBegin", "ResourceEnd",
+        "TrimCurve", "Blobby", "Procedural", "Resource", "ResourceBegin", "ResourceEnd",
         "ArchiveBegin", "ArchiveEnd", "IfBegin", "IfEnd", "Else", "ElseIf", "Camera", "System", "Shader",
         "ScopedCoordinateSystem", "PixelVariance"};
     if (ignored.count(n)) {

@@ -209,6 +209,16 @@ struct Options {
     std::map<std::string, Value> user;     // other Option values by "class:name"
 };
 
+// Geometry "type" [params]: RIB's hook for implementation-specific geometry, as the RIB gives it,
+// for a loader to replace with primitives (runtime/gltf: type "gltf").
+struct GeometryRequest {
+    std::string type;
+    std::vector<Value> params;
+    Matrix objectToWorld{1.0};
+    std::shared_ptr<const Attributes> attributes;
+    Origin origin;
+};
+
 // One image (or set of images, one per Display) to render.
 struct Frame {
     int number = 0;
@@ -218,6 +228,7 @@ struct Frame {
     std::shared_ptr<const ShaderInstance> imager;
     std::vector<Light> lights;
     std::vector<Primitive> primitives;
+    std::vector<GeometryRequest> geometryRequests;  // not drawn until a loader replaces them
     std::map<std::string, Matrix> coordinateSystems;  // CoordinateSystem name -> its space to world
     Origin origin;
 };
@@ -237,6 +248,7 @@ struct TextureJob {
     std::string sWrap = "black", tWrap = "black";
     PixelFilter filter;
     double fov = 90.0;  // cube faces
+    bool fromSRGB = false;  // the input's colours are sRGB-encoded (glTF's base colour, emissive): made linear
     std::vector<Value> params;
     Origin origin;
 };

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "runtime/gltf/scene_files.h"
 #include "runtime/io/oiio_module.h"
 #include "runtime/render/renderer.h"
 #include "runtime/render/scene_steps.h"
@@ -78,7 +79,7 @@ int main(int argc, char** argv) {
     std::optional<uint32_t> deviceIndex;
     bool stats = false;
     std::vector<std::string> includes;
-    app.add_option("scene", input, "the RIB file (ASCII, optionally gzip-compressed)")->required();
+    app.add_option("scene", input, "the RIB file (ASCII, optionally gzip-compressed), or a glTF 2.0 model (.gltf, .glb)")->required();
     app.add_option("-o", output, "write the last frame's first display to this file instead");
     app.add_option("--width", overrides.width, "final images' width (overrides Format; alone, the height follows)")
         ->check(CLI::Range(1, 16384));
@@ -99,7 +100,7 @@ int main(int argc, char** argv) {
         return code == 0 ? 0 : kExitUsage;
     }
 
-    shadetree::rib::RibResult rib = shadetree::rib::readRibFile(input);
+    shadetree::rib::RibResult rib = shadetree::gltf::readSceneFile(input);
     for (const auto& m : rib.messages) std::cerr << m.str() << "\n";
     if (!rib.ok) return kExitErrors;
     std::vector<std::string> overrideWarnings;

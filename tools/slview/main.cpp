@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "runtime/gltf/scene_files.h"
 #include "runtime/io/png_files.h"
 #include "runtime/present/orbit.h"
 #include "runtime/present/panel.h"
@@ -490,7 +491,7 @@ bool Viewer::run(std::string& error) {
 int main(int argc, char** argv) {
     CLI::App app{"slview: the interactive viewer of RenderMan RIB scenes on Vulkan"};
     ViewOptions o;
-    app.add_option("scene", o.input, "the RIB file (ASCII, optionally gzip-compressed)")->required();
+    app.add_option("scene", o.input, "the RIB file (ASCII, optionally gzip-compressed), or a glTF 2.0 model (.gltf, .glb)")->required();
     app.add_option("--width", o.width, "the window's width (default: the last frame's Format)")->check(CLI::Range(1, 16384));
     app.add_option("--height", o.height, "the window's height")->check(CLI::Range(1, 16384));
     app.add_option("--device", o.deviceIndex, "Vulkan device index (default: a discrete GPU, else lavapipe)");
@@ -532,7 +533,7 @@ int main(int argc, char** argv) {
         return kExitUsage;
     }
 
-    rib::RibResult rib = rib::readRibFile(o.input);
+    rib::RibResult rib = gltf::readSceneFile(o.input);
     for (const auto& m : rib.messages) std::cerr << m.str() << "\n";
     if (!rib.ok) return kExitErrors;
     const int viewed = render::lastFrameStep(rib.scene);

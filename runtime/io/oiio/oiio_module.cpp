@@ -104,6 +104,12 @@ bool makeTexture(const MakeTextureRequest& request, std::string& error) {
     config.attribute("maketx:highlightcomp", 0);
     config.attribute("wrapmodes", request.wrapModes);
     if (!request.description.empty()) config.attribute("ImageDescription", request.description);
+    if (request.fromSRGB) {
+        // Linear values need more than 8 bits where sRGB's darks were fine-grained.
+        config.attribute("maketx:incolorspace", "sRGB");
+        config.attribute("maketx:outcolorspace", "linear");
+        config.set_format(OIIO::TypeDesc::UINT16);
+    }
     OIIO::ImageBufAlgo::MakeTextureMode mode = OIIO::ImageBufAlgo::MakeTxTexture;
     if (request.mode == Mode::LatLongEnvironment || request.mode == Mode::CubeFaces) mode = OIIO::ImageBufAlgo::MakeTxEnvLatl;
     if (request.mode == Mode::Shadow) mode = OIIO::ImageBufAlgo::MakeTxShadow;
