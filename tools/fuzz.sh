@@ -11,7 +11,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${FUZZ_SECONDS:-60}"
 source tools/sanitizer_build.sh
-cmake --build build-asan --target fuzz_compiler fuzz_rib
+cmake --build build-asan --target fuzz_compiler fuzz_rib fuzz_gltf
 
 seed() {  # seed TARGET FOLDER... : the corpus starts from these files and what was found
   local target="$1"; shift
@@ -23,7 +23,7 @@ seed() {  # seed TARGET FOLDER... : the corpus starts from these files and what 
   echo "$corpus"
 }
 status=0
-mkdir -p tests/fuzz/regressions/compiler tests/fuzz/regressions/rib  # where found inputs go
+mkdir -p tests/fuzz/regressions/compiler tests/fuzz/regressions/rib tests/fuzz/regressions/gltf  # where found inputs go
 run() {  # run TARGET CORPUS
   local target="$1" corpus="$2"
   echo "fuzz: $target for $seconds s from $(ls "$corpus" | wc -l) seeds"
@@ -39,4 +39,5 @@ run() {  # run TARGET CORPUS
 }
 run compiler "$(seed compiler shaders "$shared/refscenes/shaders" tests/compiler/corpus)"
 run rib "$(seed rib assets tests/render/data "$shared/refscenes/scenes")"
+run gltf "$(seed gltf assets)"
 exit $status

@@ -2,6 +2,8 @@
 
 #include <tiny_gltf.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -97,6 +99,8 @@ private:
     void warn(const std::string& where, const std::string& what) { out_.warnings.push_back(path_ + ": " + where + ": " + what); }
 
     bool load();
+    bool checkContainer();
+    bool checkFiles();
     bool visit(int node, const glm::dmat4& parent, int depth, std::set<int>& path);
     bool readAccessor(int index, const std::string& where, std::vector<double>& values, int& components);
     bool readIndices(const tinygltf::Primitive& p, size_t vertexCount, const std::string& where, std::vector<int>& triangles);
@@ -119,13 +123,16 @@ bool Reader::load() {
     char magic[4] = {};
     in.read(magic, 4);
     const bool binary = in.gcount() == 4 && std::string(magic, 4) == "glTF";
+    if (binary ? !checkContainer() : !checkFiles()) return false;
     const bool ok = binary ? loader.LoadBinaryFromFile(&m_, &err, &warn, path_) : loader.LoadASCIIFromFile(&m_, &err, &warn, path_);
     // tinygltf's messages name the file's parts in its own words; ours say where in the JSON.
     for (std::string line; !warn.empty();) {
         const size_t nl = warn.find('\n');
         line = warn.substr(0, nl);
         warn = nl == std::string::npos ? "" : warn.substr(nl + 1);
-        if (!line.empty()) out_.warnings.push_back(path_ + ": " + line);
+        // An image it could not find is said by texture(), with the material that wanted it.
+        if (line.empty() || line.rfind("File not found", 0) == 0 || line.rfind("Failed to load external 'uri' for image", 0) == 0) continue;
+        out_.warnings.push_back(path_ + ": " + line);
     }
     if (!ok) {
         while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
@@ -146,6 +153,47 @@ bool Reader::load() {
         if (v.byteOffset > size || v.byteLength > size - v.byteOffset)
             return fail(where, "bytes " + std::to_string(v.byteOffset) + " to " + std::to_string(v.byteOffset + v.byteLength) +
                                    " lie outside buffers[" + std::to_string(v.buffer) + "] (" + std::to_string(size) + " bytes)");
+    }
+    return true;
+}
+
+// A GLB's header and chunk lengths against the file's size, so that a cut file says so.
+bool Reader::checkContainer() {
+    std::ifstream in(path_, std::ios::binary | std::ios::ate);
+    const uint64_t size = uint64_t(in.tellg());
+    in.seekg(0);
+    uint32_t header[5] = {};
+    in.read(reinterpret_cast<char*>(header), sizeof header);
+    if (size < 20 || !in) return fail("the GLB container", "truncated: " + std::to_string(size) + " bytes hold no header and JSON chunk");
+    if (header[1] != 2) return fail("the GLB container", "version " + std::to_string(header[1]) + " (glTF 2.0 GLBs are version 2)");
+    if (header[2] > size)
+        return fail("the GLB container", "truncated: its header gives " + std::to_string(header[2]) + " bytes, the file has " +
+                                             std::to_string(size));
+    for (uint64_t at = 12; at + 8 <= header[2];) {
+        uint32_t chunk[2] = {};
+        in.seekg(std::streamoff(at));
+        in.read(reinterpret_cast<char*>(chunk), sizeof chunk);
+        if (at + 8 + chunk[0] > header[2])
+            return fail("the GLB container", "truncated: the chunk at byte " + std::to_string(at) + " runs past the file's " +
+                                                 std::to_string(header[2]) + " bytes");
+        at += 8 + chunk[0];
+    }
+    return true;
+}
+
+// A .gltf's buffers are files next to it: one missing is said with its place in the JSON
+// (the loader's own message names the file alone).
+bool Reader::checkFiles() {
+    std::ifstream in(path_);
+    const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+    if (j.is_discarded() || !j.is_object() || !j.contains("buffers") || !j["buffers"].is_array()) return true;  // the loader says
+    for (size_t i = 0; i < j["buffers"].size(); ++i) {
+        const nlohmann::json& b = j["buffers"][i];
+        if (!b.is_object() || !b.contains("uri") || !b["uri"].is_string()) continue;
+        const std::string uri = b["uri"].get<std::string>();
+        std::error_code ec;
+        if (uri.rfind("data:", 0) != 0 && !fs::is_regular_file(fs::path(dir_) / uri, ec))
+            return fail("buffers[" + std::to_string(i) + "]", "'" + uri + "' cannot be read: no such file");
     }
     return true;
 }

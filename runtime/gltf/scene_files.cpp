@@ -82,8 +82,16 @@ void numberLights(scene::Frame& frame) {
     }
 }
 
-void addWarnings(rib::RibResult& r, const Model& model, const scene::Origin& origin) {
-    for (const std::string& w : model.warnings) addMessage(r, rib::RibMessage::Warning, origin, w);
+// A model's message ("file: where: what") as the RIB reader gives its own: placed at the RIB's
+// request that read the model, or, for a model on its own, at the model's file.
+void addModelMessage(rib::RibResult& r, rib::RibMessage::Severity severity, const scene::Origin& request,
+                     const std::string& model, const std::string& text) {
+    if (!request.file.empty() || text.rfind(model + ": ", 0) != 0) return addMessage(r, severity, request, text);
+    addMessage(r, severity, {model, 0}, text.substr(model.size() + 2));
+}
+
+void addWarnings(rib::RibResult& r, const Model& model, const scene::Origin& request, const std::string& file) {
+    for (const std::string& w : model.warnings) addModelMessage(r, rib::RibMessage::Warning, request, file, w);
 }
 
 rib::RibResult readModelScene(const std::string& path, const std::string& textureFolder) {
@@ -95,11 +103,11 @@ rib::RibResult readModelScene(const std::string& path, const std::string& textur
     Placement placement;
     placement.textureFolder = textureFolder;
     if (!readModel(path, placement, model, error)) {
-        addWarnings(r, model, {});
-        addMessage(r, rib::RibMessage::Error, {}, error);
+        addWarnings(r, model, {}, path);
+        addModelMessage(r, rib::RibMessage::Error, {}, path, error);
         return r;
     }
-    addWarnings(r, model, {});
+    addWarnings(r, model, {}, path);
     scene::Frame frame;
     frame.number = 1;
     frame.origin = {path, 0};
@@ -112,8 +120,8 @@ rib::RibResult readModelScene(const std::string& path, const std::string& textur
     frame.displays.push_back(display);
     frame.lights = model.lights;
     if (frame.lights.empty()) {
-        addMessage(r, rib::RibMessage::Warning, {}, path + ": the model has no lights (KHR_lights_punctual): a default distant "
-                                                      "light of 3 lux from over the camera's left shoulder lights it");
+        addMessage(r, rib::RibMessage::Warning, {path, 0}, "the model has no lights (KHR_lights_punctual): a default distant "
+                                                           "light of 3 lux from over the camera's left shoulder lights it");
         frame.lights.push_back(defaultLight(frame.camera));
     }
     numberLights(frame);
@@ -148,7 +156,7 @@ void placeModels(rib::RibResult& r, const std::string& textureFolder) {
                 Model model;
                 std::string error;
                 const bool ok = readModel(file, placement, model, error);
-                addWarnings(r, model, g.origin);
+                addWarnings(r, model, g.origin, file);
                 if (!ok) {
                     addMessage(r, rib::RibMessage::Error, g.origin, error);
                     r.ok = false;

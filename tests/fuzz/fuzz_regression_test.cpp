@@ -61,6 +61,29 @@ TEST(FuzzRegressions, RibInputs) {
     }
 }
 
+// The models in assets/ and each cut short and with bytes changed, as the fuzzer starts from them.
+TEST(FuzzRegressions, GltfInputs) {
+    std::vector<fs::path> files = filesIn({kSource / "tests/fuzz/regressions/gltf"}, "");
+    std::vector<fs::path> seeds = filesIn({kSource / "assets"}, ".glb");
+    ASSERT_GE(seeds.size(), 1u);
+    for (const fs::path& f : files) {
+        SCOPED_TRACE(f.string());
+        std::vector<uint8_t> bytes = bytesOf(f);
+        shadetree::fuzz::gltfInput(bytes.data(), bytes.size());
+    }
+    for (const fs::path& f : seeds) {
+        SCOPED_TRACE(f.string());
+        const std::vector<uint8_t> bytes = bytesOf(f);
+        shadetree::fuzz::gltfInput(bytes.data(), bytes.size());
+        for (size_t cut = 0; cut < bytes.size(); cut += 97) shadetree::fuzz::gltfInput(bytes.data(), cut);
+        for (size_t at = 0; at < bytes.size(); at += 61) {
+            std::vector<uint8_t> changed = bytes;
+            changed[at] ^= 0x5a;
+            shadetree::fuzz::gltfInput(changed.data(), changed.size());
+        }
+    }
+}
+
 // More values than spline() takes fails the compile (the checker's error, once the back end's),
 // and is no bug of the compiler's.
 TEST(FuzzRegressions, ASplineLongerThanThePreludeHoldsIsNotABrokenProperty) {

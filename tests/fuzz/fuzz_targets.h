@@ -18,4 +18,8 @@ void compilerInput(const uint8_t* data, size_t size);
 // An error must name the RIB and a line.
 void ribInput(const uint8_t* data, size_t size);
 
+// A glTF model (a .glb when it starts with the GLB magic, else .gltf JSON) through the model
+// reader, then the tessellation of its meshes. An error must name the file and a place in it.
+void gltfInput(const uint8_t* data, size_t size);
+
 }  // namespace shadetree::fuzz

@@ -13,6 +13,8 @@ Columns (tab-separated; # starts a comment line):
              @repeat:N:TEXT      TEXT N times
              @copy:PATH          a copy of PATH ({shared}, {source} expand)
              @folder             a folder of that name instead of a file (unreadable as a file)
+             @gltf-bad:NAME      the broken model NAME of assets/make_gltf.py (write_bad_models),
+                                 with the files it names beside it
            and inside text, {repeat:N:TEXT} stands for TEXT N times
   extra    more files: NAME=CONTENT||NAME=CONTENT (same content forms), or "-"
   args     the command line after the tool ({file} is the input)
@@ -39,6 +41,9 @@ import sys
 import tempfile
 import unittest
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "assets"))
+import make_gltf  # noqa: E402
+
 ARGS = None
 TABLE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "bad_inputs.tsv")
 SOURCE = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -57,6 +62,17 @@ def expand(text):
 def make(path, content):
     if content == "@folder":
         os.makedirs(path)
+        return
+    if content.startswith("@gltf-bad:"):
+        made = tempfile.mkdtemp(prefix="bad_gltf_")
+        try:
+            source, _ = make_gltf.write_bad_models(made)[content.split(":", 1)[1]]
+            stem = os.path.splitext(os.path.basename(source))[0]
+            for f in os.listdir(os.path.dirname(source)):
+                if os.path.splitext(f)[0] == stem:
+                    shutil.copy(os.path.join(os.path.dirname(source), f), os.path.join(os.path.dirname(path), f))
+        finally:
+            shutil.rmtree(made, ignore_errors=True)
         return
     if content == "@empty":
         data = b""

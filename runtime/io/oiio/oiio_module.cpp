@@ -1,5 +1,6 @@
 // libshadetree_oiio.so: the project's uses of OpenImageIO behind the
 // narrow interface of runtime/io/oiio_module.h.
+#include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 
@@ -94,6 +95,25 @@ bool cubeFacesToLatLong(const MakeTextureRequest& request, OIIO::ImageBuf& latlo
     return true;
 }
 
+// The image with its colour channels decoded from sRGB (IEC 61966-2-1's curve; alpha, the fourth
+// channel, as it is). By hand: OpenImageIO's colour conversions need an OpenColorIO config,
+// which a plain install does not have.
+bool linearFromSRGB(const std::string& path, OIIO::ImageBuf& out, std::string& error) {
+    OIIO::ImageBuf in(path);
+    if (!in.read(0, 0, true, OIIO::TypeDesc::FLOAT)) {
+        error = "cannot read '" + path + "': " + in.geterror();
+        return false;
+    }
+    out.copy(in, OIIO::TypeDesc::FLOAT);
+    const int colours = std::min(3, out.nchannels());
+    for (OIIO::ImageBuf::Iterator<float> p(out); !p.done(); ++p)
+        for (int c = 0; c < colours; ++c) {
+            const float v = p[c];
+            p[c] = v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
+        }
+    return true;
+}
+
 bool makeTexture(const MakeTextureRequest& request, std::string& error) {
     using Mode = MakeTextureRequest::Mode;
     OIIO::ImageBuf cube;
@@ -104,19 +124,18 @@ bool makeTexture(const MakeTextureRequest& request, std::string& error) {
     config.attribute("maketx:highlightcomp", 0);
     config.attribute("wrapmodes", request.wrapModes);
     if (!request.description.empty()) config.attribute("ImageDescription", request.description);
+    OIIO::ImageBuf linear;
     if (request.fromSRGB) {
-        // Linear values need more than 8 bits where sRGB's darks were fine-grained.
-        config.attribute("maketx:incolorspace", "sRGB");
-        config.attribute("maketx:outcolorspace", "linear");
-        config.set_format(OIIO::TypeDesc::UINT16);
+        if (!linearFromSRGB(request.inputs.at(0), linear, error)) return false;
+        config.set_format(OIIO::TypeDesc::UINT16);  // linear darks need more than 8 bits
     }
     OIIO::ImageBufAlgo::MakeTextureMode mode = OIIO::ImageBufAlgo::MakeTxTexture;
     if (request.mode == Mode::LatLongEnvironment || request.mode == Mode::CubeFaces) mode = OIIO::ImageBufAlgo::MakeTxEnvLatl;
     if (request.mode == Mode::Shadow) mode = OIIO::ImageBufAlgo::MakeTxShadow;
     std::ostringstream log;
-    const bool ok = request.mode == Mode::CubeFaces
-                        ? OIIO::ImageBufAlgo::make_texture(mode, cube, request.output, config, &log)
-                        : OIIO::ImageBufAlgo::make_texture(mode, request.inputs.at(0), request.output, config, &log);
+    const bool ok = request.mode == Mode::CubeFaces ? OIIO::ImageBufAlgo::make_texture(mode, cube, request.output, config, &log)
+                    : request.fromSRGB ? OIIO::ImageBufAlgo::make_texture(mode, linear, request.output, config, &log)
+                                       : OIIO::ImageBufAlgo::make_texture(mode, request.inputs.at(0), request.output, config, &log);
     if (ok) return true;
     error = OIIO::geterror();
     if (error.empty()) error = log.str();
