@@ -475,7 +475,9 @@ std::shared_ptr<const scene::Attributes> Reader::materialAttributes(int material
     if (!a->surface) {
         auto shader = std::make_shared<scene::ShaderInstance>();
         shader->kind = scene::ShaderKind::Surface;
-        shader->name = "gltf_pbr";
+        // Only MASK and BLEND may make their own transparency (gltf_pbr.sl says why there are two).
+        const bool opaque = !known || (m_.materials[size_t(material)].alphaMode != "MASK" && m_.materials[size_t(material)].alphaMode != "BLEND");
+        shader->name = opaque ? "gltf_pbr_opaque" : "gltf_pbr";
         shader->params = materialValues(known ? material : -1, true);
         shader->origin = {path_, 0};
         a->surface = shader;
@@ -589,6 +591,7 @@ std::string Reader::texture(int index, int texCoord, bool srgb, const std::strin
         job.sWrap = job.tWrap = "periodic";  // glTF's default sampler repeats
     }
     job.fromSRGB = srgb;
+    job.toRGBA = true;
     job.output = (fs::path(folder) / (key + (srgb ? "-linear-" : "-") + job.sWrap + "-" + job.tWrap + ".tex")).string();
     job.origin = {path_, 0};
     out_.textureJobs.push_back(job);

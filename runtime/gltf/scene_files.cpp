@@ -112,6 +112,7 @@ rib::RibResult readModelScene(const std::string& path, const std::string& textur
     frame.number = 1;
     frame.origin = {path, 0};
     setCamera(frame.camera, model.camera ? *model.camera : framingCamera(model));
+    frame.camera.quantizeRgba = {0, 0, 0, 0};  // linear floats, as glTF's photometric values are
     scene::Display display;
     display.name = fs::path(path).stem().string() + ".exr";
     display.type = "exr";

@@ -24,6 +24,7 @@ struct MakeTextureRequest {
     double fov = 90.0;                // cube faces
     std::string description;          // the made file's ImageDescription
     bool fromSRGB = false;            // sRGB-encoded colours in, linear out (16 bits a channel)
+    bool toRGBA = false;              // one, two (grey, alpha) or three channels in, RGBA out (alpha 1)
 };
 
 // The module's entry points. Both sides are built together, so C++ types

@@ -43,6 +43,7 @@ io::MakeTextureRequest requestFor(const scene::TextureJob& job) {
     request.filter = job.filter.name;
     request.fov = job.fov;
     request.fromSRGB = job.fromSRGB;
+    request.toRGBA = job.toRGBA;
     std::string wrapS = wrapName(job.sWrap), wrapT = wrapName(job.tWrap);
     if (job.kind == Kind::LatLongEnvironment || job.kind == Kind::CubeFaceEnvironment) {
         request.mode = job.kind == Kind::CubeFaceEnvironment ? Mode::CubeFaces : Mode::LatLongEnvironment;
@@ -77,7 +78,8 @@ bool hashFile(XXH3_state_t* state, const std::string& path) {
 std::string requestKey(const scene::TextureJob& job, const io::MakeTextureRequest& request) {
     std::ostringstream options;
     options << "v1 " << int(request.mode) << ' ' << request.filter << ' ' << job.filter.width << ' ' << job.filter.height
-            << ' ' << request.wrapModes << ' ' << request.fov << ' ' << request.inputs.size() << (request.fromSRGB ? " srgb" : "");
+            << ' ' << request.wrapModes << ' ' << request.fov << ' ' << request.inputs.size() << (request.fromSRGB ? " srgb" : "")
+            << (request.toRGBA ? " rgba" : "");
     for (const scene::Value& v : job.params) {
         options << " \"" << v.name << "\"";
         for (double d : v.numbers) options << ' ' << d;

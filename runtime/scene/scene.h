@@ -249,6 +249,7 @@ struct TextureJob {
     PixelFilter filter;
     double fov = 90.0;  // cube faces
     bool fromSRGB = false;  // the input's colours are sRGB-encoded (glTF's base colour, emissive): made linear
+    bool toRGBA = false;    // grey or RGB input made RGBA, alpha 1 (glTF reads colour and alpha from any image)
     std::vector<Value> params;
     Origin origin;
 };

@@ -95,16 +95,30 @@ bool cubeFacesToLatLong(const MakeTextureRequest& request, OIIO::ImageBuf& latlo
     return true;
 }
 
-// The image with its colour channels decoded from sRGB (IEC 61966-2-1's curve; alpha, the fourth
-// channel, as it is). By hand: OpenImageIO's colour conversions need an OpenColorIO config,
-// which a plain install does not have.
-bool linearFromSRGB(const std::string& path, OIIO::ImageBuf& out, std::string& error) {
+// The request's image made RGBA (grey to all three colours, alpha 1 where it has none) and its
+// colours decoded from sRGB (IEC 61966-2-1's curve; alpha as it is), as it asks. The decoding
+// is by hand: OpenImageIO's colour conversions need an OpenColorIO config, which a plain
+// install does not have.
+bool preparedImage(const MakeTextureRequest& request, OIIO::ImageBuf& out, std::string& error) {
+    const std::string& path = request.inputs.at(0);
     OIIO::ImageBuf in(path);
     if (!in.read(0, 0, true, OIIO::TypeDesc::FLOAT)) {
         error = "cannot read '" + path + "': " + in.geterror();
         return false;
     }
-    out.copy(in, OIIO::TypeDesc::FLOAT);
+    const int n = in.nchannels();
+    if (request.toRGBA && n < 4) {
+        const bool grey = n <= 2;  // grey, or grey and alpha
+        const int order[4] = {0, grey ? 0 : 1, grey ? 0 : 2, n == 2 ? 1 : -1};  // -1: values[3]
+        const float values[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+        if (!OIIO::ImageBufAlgo::channels(out, in, 4, order, values)) {
+            error = "cannot make '" + path + "' RGBA: " + out.geterror();
+            return false;
+        }
+    } else {
+        out.copy(in, OIIO::TypeDesc::FLOAT);
+    }
+    if (!request.fromSRGB) return true;
     const int colours = std::min(3, out.nchannels());
     for (OIIO::ImageBuf::Iterator<float> p(out); !p.done(); ++p)
         for (int c = 0; c < colours; ++c) {
@@ -124,17 +138,16 @@ bool makeTexture(const MakeTextureRequest& request, std::string& error) {
     config.attribute("maketx:highlightcomp", 0);
     config.attribute("wrapmodes", request.wrapModes);
     if (!request.description.empty()) config.attribute("ImageDescription", request.description);
-    OIIO::ImageBuf linear;
-    if (request.fromSRGB) {
-        if (!linearFromSRGB(request.inputs.at(0), linear, error)) return false;
-        config.set_format(OIIO::TypeDesc::UINT16);  // linear darks need more than 8 bits
-    }
+    OIIO::ImageBuf prepared;
+    const bool prepare = request.fromSRGB || request.toRGBA;
+    if (prepare && !preparedImage(request, prepared, error)) return false;
+    if (request.fromSRGB) config.set_format(OIIO::TypeDesc::UINT16);  // linear darks need more than 8 bits
     OIIO::ImageBufAlgo::MakeTextureMode mode = OIIO::ImageBufAlgo::MakeTxTexture;
     if (request.mode == Mode::LatLongEnvironment || request.mode == Mode::CubeFaces) mode = OIIO::ImageBufAlgo::MakeTxEnvLatl;
     if (request.mode == Mode::Shadow) mode = OIIO::ImageBufAlgo::MakeTxShadow;
     std::ostringstream log;
     const bool ok = request.mode == Mode::CubeFaces ? OIIO::ImageBufAlgo::make_texture(mode, cube, request.output, config, &log)
-                    : request.fromSRGB ? OIIO::ImageBufAlgo::make_texture(mode, linear, request.output, config, &log)
+                    : prepare ? OIIO::ImageBufAlgo::make_texture(mode, prepared, request.output, config, &log)
                                        : OIIO::ImageBufAlgo::make_texture(mode, request.inputs.at(0), request.output, config, &log);
     if (ok) return true;
     error = OIIO::geterror();

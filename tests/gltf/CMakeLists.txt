@@ -1,0 +1,5 @@
+# glTF models through slrender (gltf_test.py), the models written by assets/make_gltf.py.
+add_test(NAME Gltf
+  COMMAND ${SHADETREE_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/gltf_test.py
+          --slrender $<TARGET_FILE:slrender> --shared ${SHADETREE_SHARED_DIR})
+set_tests_properties(Gltf PROPERTIES TIMEOUT 600)
