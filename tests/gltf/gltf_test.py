@@ -256,6 +256,14 @@ WorldEnd
             print(f"\n  {node}: at ({x:.0f}, {y:.0f}) {seen}, its colour {colours[node]}")
             self.assertEqual(int(np.argmax(seen)), int(np.argmax(colours[node])), node)
             self.assertGreater(seen.max(), 0.02, node)
+        # The strip, the fan and the unindexed tetrahedron: each drawn, in its material's hue.
+        rgb = image[..., :3]
+        hue = rgb / np.maximum(rgb.sum(axis=-1, keepdims=True), 1e-6)
+        for name in ("strip", "fan", "tetrahedron"):
+            want = colours[name] / colours[name].sum()
+            count = int(((np.abs(hue - want).max(axis=-1) < 0.03) & (rgb.sum(axis=-1) > 0.05)).sum())
+            print(f"  {name}: {count} pixels of its hue")
+            self.assertGreater(count, 300, name)
 
     def test_alpha_mask_blend_and_sides(self):
         def only(names):
