@@ -49,6 +49,9 @@ TEST(Robustness, TruncatedShadersGetALocatedError) {
         std::string text = read(file);
         size_t shaderStart = text.find('{');
         size_t lastBrace = text.rfind('}');
+        // A shader made by including another with macros set (gltf_pbr_opaque.sl): its body is
+        // the included file's, which is cut on its own.
+        if (shaderStart == std::string::npos && text.find("#include") != std::string::npos) continue;
         ASSERT_NE(shaderStart, std::string::npos) << file;
         // Any cut between the first '{' and the last '}' leaves a block open.
         for (size_t cut = shaderStart + 1; cut < lastBrace; cut += 3) {
