@@ -45,8 +45,8 @@ else
 fi
 
 # The image-comparison tests use FLIP from PyPI (flip-evaluator) with numpy,
-# in a virtual environment of the project's own (.venv, ignored by git),
-# made with Debian's Python.
+# and bench/speed_accuracy charts with matplotlib, in a virtual environment of
+# the project's own (.venv, ignored by git), made with Debian's Python.
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 VENV="$ROOT/.venv"
 if ! "$VENV/bin/python" -c "import flip_evaluator, numpy" 2>/dev/null; then
@@ -54,4 +54,8 @@ if ! "$VENV/bin/python" -c "import flip_evaluator, numpy" 2>/dev/null; then
   rm -rf "$VENV"
   /usr/bin/python3 -m venv "$VENV"
   "$VENV/bin/pip" install -q --disable-pip-version-check "flip-evaluator==1.7" "numpy<3"
+fi
+if ! "$VENV/bin/python" -c "import matplotlib" 2>/dev/null; then
+  echo "install_deps: adding matplotlib to $VENV"
+  "$VENV/bin/pip" install -q --disable-pip-version-check "matplotlib<3.12"
 fi

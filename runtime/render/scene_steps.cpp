@@ -67,6 +67,45 @@ void applyOverrides(scene::Frame& frame, const FinalImageOverrides& o, std::vect
         frame.camera.pixelSamplesY = o.pixelSamples[1];
     }
     if (o.shadingRate) overrideShadingRate(frame, *o.shadingRate);
+    if (o.bucketSize.size() == 2) {
+        scene::Value v;
+        v.name = "bucketsize";
+        v.type = scene::ValueType::Integer;
+        v.arraySize = 2;
+        v.numbers = {double(o.bucketSize[0]), double(o.bucketSize[1])};
+        frame.options.user["limits:bucketsize"] = v;
+    }
+}
+
+namespace {
+
+struct Preset {
+    const char* name;
+    int pixelSamples;
+    double shadingRate;
+};
+// bench/results/speed_accuracy/speed_accuracy.md: the fastest settings at three error levels.
+constexpr Preset kPresets[] = {{"draft", 1, 4.0}, {"preview", 2, 1.0}, {"final", 4, 0.5}};
+
+}  // namespace
+
+bool qualityPreset(const std::string& name, FinalImageOverrides& o) {
+    for (const Preset& p : kPresets)
+        if (name == p.name) {
+            o.pixelSamples = {p.pixelSamples, p.pixelSamples};
+            o.shadingRate = p.shadingRate;
+            return true;
+        }
+    return false;
+}
+
+const std::vector<std::string>& qualityPresetNames() {
+    static const std::vector<std::string> names = [] {
+        std::vector<std::string> n;
+        for (const Preset& p : kPresets) n.push_back(p.name);
+        return n;
+    }();
+    return names;
 }
 
 int lastFrameStep(const scene::Scene& scene) {

@@ -22,7 +22,14 @@ struct FinalImageOverrides {
     std::optional<int> width, height;
     std::vector<int> pixelSamples;  // empty, or X and Y
     std::optional<double> shadingRate;
+    std::vector<int> bucketSize;    // empty, or the buckets' pixels across and down (Option "limits" "bucketsize")
 };
+
+// The quality presets (slrender --quality), chosen from bench/speed_accuracy's chart
+// (docs/speed_accuracy.md says why each is where it is): PixelSamples and ShadingRate that
+// replace the RIB's. False for a name that is none of them.
+bool qualityPreset(const std::string& name, FinalImageOverrides& o);
+const std::vector<std::string>& qualityPresetNames();
 void applyOverrides(scene::Frame& frame, const FinalImageOverrides& o, std::vector<std::string>& warnings);
 // Every primitive's ShadingRate: one new Attributes per distinct old one, so
 // primitives that shared their attributes still do.

@@ -19,6 +19,11 @@ add_test(NAME Relight
   COMMAND ${SHADETREE_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/relight_test.py
           --slrender $<TARGET_FILE:slrender> --shared ${SHADETREE_SHARED_DIR})
 set_tests_properties(Relight PROPERTIES TIMEOUT 600)
+# bench/speed_accuracy on one scene (speed_accuracy_test.py): its outputs, no times checked.
+add_test(NAME SpeedAccuracyBench
+  COMMAND ${SHADETREE_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/speed_accuracy_test.py
+          --slrender $<TARGET_FILE:slrender> --shared ${SHADETREE_SHARED_DIR})
+set_tests_properties(SpeedAccuracyBench PROPERTIES TIMEOUT 600)
 # shaders/gltf_pbr.sl against glTF's metallic-roughness BRDF (gltf_pbr_test.py).
 add_test(NAME GltfPbr
   COMMAND ${SHADETREE_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/gltf_pbr_test.py

@@ -90,6 +90,12 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(1, 16));
     app.add_option("--shading-rate", overrides.shadingRate, "every primitive's ShadingRate in the final images")
         ->check(kPositiveFinite);
+    app.add_option("--bucket-size", overrides.bucketSize, "the buckets' pixels across and down (overrides Option \"limits\" \"bucketsize\")")
+        ->expected(2)
+        ->check(CLI::Range(1, 16384));
+    std::string quality;
+    app.add_option("--quality", quality, "a preset of PixelSamples and ShadingRate for the final images (docs/speed_accuracy.md)")
+        ->check(CLI::IsMember(shadetree::render::qualityPresetNames()));
     app.add_option("--device", deviceIndex, "Vulkan device index (default: a discrete GPU, else lavapipe)");
     app.add_flag("--stats", stats, "print pass times, G-buffer bytes per sample and pipeline counts");
     app.add_option("-I", includes, "a folder for shaders' #include")->allow_extra_args(false);
@@ -100,6 +106,13 @@ int main(int argc, char** argv) {
         return code == 0 ? 0 : kExitUsage;
     }
 
+    // A preset stands where --pixel-samples and --shading-rate do not.
+    if (!quality.empty()) {
+        shadetree::render::FinalImageOverrides preset;
+        shadetree::render::qualityPreset(quality, preset);
+        if (overrides.pixelSamples.empty()) overrides.pixelSamples = preset.pixelSamples;
+        if (!overrides.shadingRate) overrides.shadingRate = preset.shadingRate;
+    }
     shadetree::rib::RibResult rib = shadetree::gltf::readSceneFile(input);
     for (const auto& m : rib.messages) std::cerr << m.str() << "\n";
     if (!rib.ok) return kExitErrors;
