@@ -154,16 +154,8 @@ class Slview(unittest.TestCase):
         self.assertNotIn("validation", r.stderr)
         self.assertRegex(r.stdout, r"frame 1: drawn")
         self.assertRegex(r.stdout, r"frame 2: relit")
-        with open(os.path.join(work, rib)) as f:
-            text = f.read()
-        for old, new in (('"intensity" [0.85]', '"intensity" [0.4]'), ('"Kd" [0.75]', '"Kd" [0.3]'), ('"Kd" [0.7]', '"Kd" [0.3]')):
-            self.assertIn(old, text)
-            text = text.replace(old, new)
-        with open(os.path.join(work, "edited.rib"), "w") as f:
-            f.write(text)
-        r = subprocess.run([ARGS.slrender, "edited.rib", "-o", "edited.exr"], cwd=work, capture_output=True, text=True, timeout=300)
-        self.assertEqual(r.returncode, 0, r.stderr)
-        expected = srgb8(imagecompare.load_rgba(os.path.join(work, "edited.exr"))[:, :, :3])
+        expected = self.slrender_edited(work, rib, (('"intensity" [0.85]', '"intensity" [0.4]'), ('"Kd" [0.75]', '"Kd" [0.3]'),
+                                                    ('"Kd" [0.7]', '"Kd" [0.3]')))
         shot = np.round(imagecompare.load_rgba(out)[:, :, :3] * 255.0)
         self.assertLessEqual(float(np.abs(shot - expected).max()), 1.0)
         # A --set that names nothing, or cannot be read, says so.
@@ -173,6 +165,20 @@ class Slview(unittest.TestCase):
         r = self.view(rib, "--frames", "2", "--set", "light 2 intensity", cwd=work)
         self.assertEqual(r.returncode, 2, r.stderr)
         self.assertIn("NAME=VALUE", r.stderr)
+
+    def slrender_edited(self, work, rib, edits):
+        """slrender's image, as 8-bit sRGB, of `rib` (in `work`) with each (old, new) of `edits` made
+        in its text (every old there)."""
+        with open(os.path.join(work, rib)) as f:
+            text = f.read()
+        for old, new in edits:
+            self.assertIn(old, text)
+            text = text.replace(old, new)
+        with open(os.path.join(work, "edited.rib"), "w") as f:
+            f.write(text)
+        r = subprocess.run([ARGS.slrender, "edited.rib", "-o", "edited.exr"], cwd=work, capture_output=True, text=True, timeout=300)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        return srgb8(imagecompare.load_rgba(os.path.join(work, "edited.exr"))[:, :, :3])
 
     def spot_shadow_edited(self, edits, *args):
         """spot_shadow viewed with `args` (--set ...), and slrender's image of the RIB with each
@@ -184,16 +190,7 @@ class Slview(unittest.TestCase):
         r = self.view(rib, "--frames", "2", *args, "--screenshot", out, cwd=work)
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertNotIn("validation", r.stderr)
-        with open(os.path.join(work, rib)) as f:
-            text = f.read()
-        for old, new in edits:
-            self.assertEqual(text.count(old), 1, old)
-            text = text.replace(old, new)
-        with open(os.path.join(work, "edited.rib"), "w") as f:
-            f.write(text)
-        s = subprocess.run([ARGS.slrender, "edited.rib", "-o", "edited.exr"], cwd=work, capture_output=True, text=True, timeout=300)
-        self.assertEqual(s.returncode, 0, s.stderr)
-        expected = srgb8(imagecompare.load_rgba(os.path.join(work, "edited.exr"))[:, :, :3])
+        expected = self.slrender_edited(work, rib, edits)
         unedited = self.screenshot(rib, "--frames", "1", cwd=work)
         return np.round(imagecompare.load_rgba(out)[:, :, :3] * 255.0), expected, unedited, r.stdout
 
