@@ -107,7 +107,8 @@ private:
     bool addPrimitive(const tinygltf::Primitive& p, const glm::dmat4& world, const std::string& where);
     std::shared_ptr<const scene::Attributes> materialAttributes(int material);
     std::vector<Value> materialValues(int material, bool forShader);
-    std::string texture(const tinygltf::TextureInfo& info, bool srgb, const std::string& where);
+    void addTangentFrame(scene::Primitive& prim, const std::vector<double>& P, const std::vector<double>& N,
+                         const std::vector<double>& uv, std::vector<double> tangent, int set, const std::string& where);
     std::string texture(int index, int texCoord, bool srgb, const std::string& where);
     void addLight(int index, const glm::dmat4& world);
     void setCamera();
@@ -421,29 +422,10 @@ bool Reader::addPrimitive(const tinygltf::Primitive& p, const glm::dmat4& world,
         prim.variables.push_back(variable("Cs", ValueType::Color, StorageClass::Vertex, rgb));
         if (cc == 4) prim.variables.push_back(variable("vertexAlpha", ValueType::Float, StorageClass::Vertex, alpha));
     }
-    // The tangent frame a normal map needs: the file's, else made from the texture coordinates.
     const tinygltf::Material* material = p.material >= 0 && size_t(p.material) < m_.materials.size() ? &m_.materials[size_t(p.material)] : nullptr;
     if (material && material->normalTexture.index >= 0) {
-        const std::vector<double>& uv = material->normalTexture.texCoord == 1 ? uv1 : uv0;
-        if (!hasN || uv.empty()) {
-            warn(where, "its material's normal map needs NORMAL and TEXCOORD_" + std::to_string(material->normalTexture.texCoord) +
-                            ": drawn without it");
-        } else {
-            if (!hasTangent) {
-                tangent = generateTangents(P, N, uv, triangles);
-                warn(where, "no TANGENT: tangents made from TEXCOORD_" + std::to_string(material->normalTexture.texCoord) +
-                                " (angle-weighted per vertex, not MikkTSpace: docs/gltf.md)");
-            }
-            std::vector<double> T(n * 3), B(n * 3);
-            for (size_t i = 0; i < n; ++i) {
-                const Vec3 t(tangent[4 * i], tangent[4 * i + 1], tangent[4 * i + 2]), normal(N[3 * i], N[3 * i + 1], N[3 * i + 2]);
-                // glTF's bitangent, formed here in its right-handed space: the renderer's may be mirrored.
-                const Vec3 b = glm::cross(normal, t) * (tangent[4 * i + 3] < 0 ? -1.0 : 1.0);
-                for (int k = 0; k < 3; ++k) T[3 * i + size_t(k)] = t[k], B[3 * i + size_t(k)] = b[k];
-            }
-            prim.variables.push_back(variable("gltfTangent", ValueType::Vector, StorageClass::Vertex, T));
-            prim.variables.push_back(variable("gltfBitangent", ValueType::Vector, StorageClass::Vertex, B));
-        }
+        const int set = material->normalTexture.texCoord;
+        addTangentFrame(prim, P, N, set == 1 ? uv1 : uv0, tangent, set, where);
     }
     prim.objectToWorld = glm::transpose(world) * gltfToRenderMan() * placement_.modelToWorld;
     prim.attributes = materialAttributes(p.material);
@@ -459,6 +441,31 @@ bool Reader::addPrimitive(const tinygltf::Primitive& p, const glm::dmat4& world,
     }
     out_.primitives.push_back(std::move(prim));
     return true;
+}
+
+// The tangent frame a normal map needs, as vertex vectors: the file's TANGENT (`tangent`, 4 a
+// vertex), else one made from texture coordinate set `set`.
+void Reader::addTangentFrame(scene::Primitive& prim, const std::vector<double>& P, const std::vector<double>& N,
+                             const std::vector<double>& uv, std::vector<double> tangent, int set, const std::string& where) {
+    if (N.empty() || uv.empty()) {
+        warn(where, "its material's normal map needs NORMAL and TEXCOORD_" + std::to_string(set) + ": drawn without it");
+        return;
+    }
+    if (tangent.empty()) {
+        tangent = generateTangents(P, N, uv, prim.vertexIndices);
+        warn(where, "no TANGENT: tangents made from TEXCOORD_" + std::to_string(set) +
+                        " (angle-weighted per vertex, not MikkTSpace: docs/gltf.md)");
+    }
+    const size_t n = P.size() / 3;
+    std::vector<double> T(n * 3), B(n * 3);
+    for (size_t i = 0; i < n; ++i) {
+        const Vec3 t(tangent[4 * i], tangent[4 * i + 1], tangent[4 * i + 2]), normal(N[3 * i], N[3 * i + 1], N[3 * i + 2]);
+        // glTF's bitangent, formed here in its right-handed space: the renderer's may be mirrored.
+        const Vec3 b = glm::cross(normal, t) * (tangent[4 * i + 3] < 0 ? -1.0 : 1.0);
+        for (int k = 0; k < 3; ++k) T[3 * i + size_t(k)] = t[k], B[3 * i + size_t(k)] = b[k];
+    }
+    prim.variables.push_back(variable("gltfTangent", ValueType::Vector, StorageClass::Vertex, T));
+    prim.variables.push_back(variable("gltfBitangent", ValueType::Vector, StorageClass::Vertex, B));
 }
 
 // A material's attributes: the placing RIB's, its sidedness, and an instance of gltf_pbr with its
