@@ -84,8 +84,10 @@ struct Preset {
     int pixelSamples;
     double shadingRate;
 };
-// bench/results/speed_accuracy/speed_accuracy.md: the fastest settings at three error levels.
-constexpr Preset kPresets[] = {{"draft", 1, 4.0}, {"preview", 2, 1.0}, {"final", 4, 0.5}};
+// From bench/results/speed_accuracy (docs/speed_accuracy.md): over the refscenes, draft is the
+// fastest point (0.72 of preview's time, 1.55 times the least error a scene reaches), preview the
+// knee of the front (1.10 times it), final the only setting at the least error on every scene.
+constexpr Preset kPresets[] = {{"draft", 1, 4.0}, {"preview", 2, 1.0}, {"final", 8, 0.25}};
 
 }  // namespace
 
