@@ -19,6 +19,11 @@ add_test(NAME Relight
   COMMAND ${SHADETREE_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/relight_test.py
           --slrender $<TARGET_FILE:slrender> --shared ${SHADETREE_SHARED_DIR})
 set_tests_properties(Relight PROPERTIES TIMEOUT 600)
+# Where methods stop holding (stability_test.py, docs/stability.md).
+add_test(NAME Stability
+  COMMAND ${SHADETREE_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/stability_test.py
+          --slrender $<TARGET_FILE:slrender> --shared ${SHADETREE_SHARED_DIR})
+set_tests_properties(Stability PROPERTIES TIMEOUT 600)
 # bench/speed_accuracy on one scene (speed_accuracy_test.py): its outputs, no times checked.
 add_test(NAME SpeedAccuracyBench
   COMMAND ${SHADETREE_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/speed_accuracy_test.py
