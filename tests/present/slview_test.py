@@ -101,6 +101,18 @@ class Slview(unittest.TestCase):
             print(f"\n  {scene}: largest difference from slrender's image {worst:.0f} of 255")
             self.assertLessEqual(worst, 1.0)
 
+    def test_a_quality_preset_renders_as_slrender_does(self):
+        # --quality final (8x8 samples at 0.25) for the still frames, as slrender --quality final.
+        work = os.path.join(self.dir, "quadrics")
+        shutil.copytree(os.path.join(ARGS.shared, "refscenes"), work)
+        rib = os.path.join("scenes", "quadrics.rib")
+        shot = self.screenshot(rib, "--frames", "1", "--quality", "final", cwd=work)
+        r = subprocess.run([ARGS.slrender, rib, "--quality", "final", "-o", "final.exr"], cwd=work, capture_output=True, text=True,
+                           timeout=300)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertLessEqual(float(np.abs(shot - srgb8(imagecompare.load_rgba(os.path.join(work, "final.exr"))[:, :, :3])).max()), 1.0)
+        self.assertGreater(float(np.abs(shot - self.screenshot(rib, "--frames", "1", cwd=work)).max()), 8.0)  # not the RIB's 2x2
+
     def test_orbit_moves_the_camera_around_the_pivot(self):
         still = self.red_centroid(self.parallax("--frames", "3"))
         # The camera goes right (yaw) or up (pitch) around the square: the nearer ball shifts left or down.

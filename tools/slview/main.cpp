@@ -56,6 +56,7 @@ struct ViewOptions {
     int setAt = 1;
     bool panel = true;  // the parameter panel shown (F1 or Tab toggles it)
     std::string channel;  // --channel: a G-buffer channel shown instead of the colour
+    std::string quality;  // --quality: the still frames' preset (empty: the RIB's quality)
     std::vector<std::string> includes;
 };
 
@@ -216,6 +217,7 @@ bool Viewer::render(bool preview, Shown& out, std::string& error) {
     render::FinalImageOverrides quality;
     quality.width = std::max(1, preview ? w / 2 : w);
     quality.height = std::max(1, preview ? h / 2 : h);
+    if (!preview && !options_.quality.empty()) render::qualityPreset(options_.quality, quality);
     if (preview) quality.pixelSamples = {1, 1};
     std::vector<std::string> warnings;
     render::applyOverrides(frame, quality, warnings);
@@ -502,6 +504,8 @@ int main(int argc, char** argv) {
         ->expected(2)
         ->check(CLI::Range(1, 16384));
     app.add_option("--channel", o.channel, "show a G-buffer channel (P, N, Cs, s, ...: --stats lists them) instead of the colour");
+    app.add_option("--quality", o.quality, "the still frames' PixelSamples and ShadingRate from a preset (docs/speed_accuracy.md)")
+        ->check(CLI::IsMember(render::qualityPresetNames()));
     app.add_option("--spin", o.spin, "orbit the camera by this many degrees of yaw every frame after the first (benchmarks)");
     std::vector<std::string> sets;
     app.add_option("--set", sets,
