@@ -32,6 +32,11 @@ def metrics(test_path, ref_path):
     ref = load_rgba(ref_path)[:, :, :3]
     if test.shape != ref.shape:
         raise ValueError(f"{test_path} is {test.shape[1]}x{test.shape[0]}, {ref_path} is {ref.shape[1]}x{ref.shape[0]}")
+    return rgb_metrics(test, ref)
+
+
+def rgb_metrics(test, ref):
+    """metrics() of two linear RGB arrays already loaded."""
     t, r = srgb(test), srgb(ref)
     _, mean_flip, _ = flip.evaluate(r.astype(np.float32), t.astype(np.float32), "LDR")
     mse = float(np.mean((t - r) ** 2))

@@ -6,8 +6,6 @@ the numbers are there and the failures are recorded).
 """
 import argparse
 import csv
-import importlib.machinery
-import importlib.util
 import os
 import shutil
 import subprocess
@@ -20,15 +18,10 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 SCRIPT = os.path.join(ROOT, "bench", "render_bench")
 
 
-def load_bench():
-    loader = importlib.machinery.SourceFileLoader("render_bench", SCRIPT)
-    spec = importlib.util.spec_from_loader("render_bench", loader)
-    module = importlib.util.module_from_spec(spec)
-    loader.exec_module(module)
-    return module
+sys.path.insert(0, os.path.join(ROOT, "bench"))
+import bench_common  # noqa: E402
 
-
-bench = load_bench()
+bench = bench_common.load_render_bench()
 
 TWO_FRAMES = """Option "searchpath" "string shader" ["shaders:&"]
 FrameBegin 1
