@@ -319,6 +319,13 @@ struct FrameBuffers {
     vk::Buffer* opaqueDepth = nullptr;  // the opaque layer's depth image, restored for each peeled layer
 };
 
+// The first number of the frame's user option `name` (renderer.h's kOption names), when it has one.
+inline std::optional<double> frameOption(const scene::Frame& frame, const char* name) {
+    auto it = frame.options.user.find(name);
+    if (it == frame.options.user.end() || it->second.numbers.empty()) return std::nullopt;
+    return it->second.numbers[0];
+}
+
 // Renders one frame: run() calls the phases in order, each of which may fail
 // (with result.error set) and stop the frame.
 class FrameRenderer {

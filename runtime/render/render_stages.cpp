@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "compiler/frontend/globals.h"
 #include "compiler/stage_assembly.h"
 
 namespace shadetree::render {
@@ -148,8 +149,10 @@ vec2 rsl_clipping() { return rsl_matrix(RSL_MATRIX_FRAME_CONSTANTS)[0].xy; }
 // Slots are selected by a switch, so no dynamic indexing of the sampler
 // array is needed. (s, t) = (0, 0) is the top-left texel, the first row the
 // image files hold and the renderer uploads first.
-std::string textureHooks(int textureCount) {
-    std::string s = R"(int rsl_textureSlot(int name)
+// `shadowSamples` > 0: every shadow() lookup's "samples" (kOptionShadowSamples), else its own.
+std::string textureHooks(int textureCount, int shadowSamples) {
+    std::string s = "#define RSL_SHADOW_SAMPLES(o) " + (shadowSamples > 0 ? std::to_string(shadowSamples) + ".0" : std::string("o.samples")) + "\n";
+    s += R"(int rsl_textureSlot(int name)
 {
     int row = rsl_table(rsl_spaceRow - 1);
     return row < 0 || name < 0 ? -1 : rsl_table(row + name);
@@ -262,7 +265,7 @@ float rsl_shadowSample(int name, vec3 P, vec3 dPdx, vec3 dPdy, rsl_textureOption
     float cxy = recon * (ex.x * ex.y + ey.x * ey.y);
     // Its axes: the Cholesky factor L (C = L L^T) maps the unit gaussian onto it.
     float l00 = sqrt(cxx), l10 = cxy / l00, l11 = sqrt(max(cyy - l10 * l10, 1e-6));
-    int n = clamp(int(sqrt(max(o.samples, 1.0)) + 0.5), 1, 16);
+    int n = clamp(int(sqrt(max(RSL_SHADOW_SAMPLES(o), 1.0)) + 0.5), 1, 16);
     vec2 centre = c.xy * res;
     float shadowed = 0.0, total = 0.0;
     for (int j = 0; j < n; ++j)
@@ -319,7 +322,7 @@ std::string modulesWithoutLights(const std::vector<const EmittedShader*>& module
     s += kSceneSpaceHooks;
     s += kNoLights;
     if (std::any_of(modules.begin(), modules.end(), [](const EmittedShader* m) { return hasPrelude(*m, BuiltinFamily::Texture); }))
-        s += textureHooks(resources.textureCount);
+        s += textureHooks(resources.textureCount, resources.shadowSamples);
     s += messageDefaults(messageHooks(modules));
     return s;
 }
@@ -342,6 +345,13 @@ std::vector<std::string> gbufferGlobals(const EmittedShader& lighting) {
 }
 
 bool storableGlobal(const std::string& g) { return !g.empty() && globalComponents(g) > 0 && !derivedOrLightLoop(g); }
+
+int everyGlobalFloats() {
+    int n = 1;  // the object
+    for (const GlobalInfo& g : globalTable())
+        if ((g.readableIn & shaderBit(ShaderType::Surface)) && storableGlobal(std::string(g.name))) n += components(g.type);
+    return n;
+}
 
 MaterialLayout materialLayout(const EmittedShader& gbuffer, const EmittedShader& lighting, const EmittedShader* displacement,
                               const std::string& alsoGlobal) {
@@ -376,13 +386,55 @@ MaterialLayout materialLayout(const EmittedShader& gbuffer, const EmittedShader&
     return m;
 }
 
-GBufferLayout gbufferLayout(const std::vector<std::string>& globals, int maxExtraFloats) {
+namespace {
+
+// Globals a G-buffer of 16-bit floats holds in halves: directions (their length is not kept:
+// see gbufferWrite) and colours. Not P, whose depth and position need every bit, nor s, t,
+// u, v and the derivatives, which address texels and measure footprints.
+bool halfableGlobal(const std::string& g) { return g == "N" || g == "Ng" || g == "Cs" || g == "Os"; }
+
+}  // namespace
+
+bool GBufferLayout::isHalf(const std::string& global) const {
+    return std::find(halves.begin(), halves.end(), global) != halves.end();
+}
+
+GBufferLayout gbufferLayout(const std::vector<std::string>& globals, int maxExtraFloats, int precision) {
     GBufferLayout l;
     l.common.add("object", 1);  // the material is the object's (its cells row): not stored
-    for (const std::string& g : globals) l.common.add(g, globalComponents(g));
+    for (const std::string& g : globals) {
+        const bool half = precision == 16 && halfableGlobal(g) && globalComponents(g) == 3;
+        if (half) l.halves.push_back(g);
+        l.common.add(g, half ? 2 : globalComponents(g));
+    }
     l.extraOffset = l.common.stride;
     l.extraFloats = maxExtraFloats;
     return l;
+}
+
+// A half field's two words are the bits of packHalf2x16 (x, y) and (z, 0), stored as floats:
+// the G-buffer's words are only loaded and stored, never computed with, so their bits survive.
+std::string gbufferRead(const GBufferLayout& layout, const RecordField& f, const std::string& fetch, const std::string& base) {
+    const bool array = !fetch.empty() && fetch.back() == '[';
+    const std::string buf = array ? fetch.substr(0, fetch.size() - 1) : fetch;
+    if (!layout.isHalf(f.name))
+        return readFloats(buf, base, f.offset, f.components, BaseType::Float, array ? ReadBy::Index : ReadBy::Call);
+    auto word = [&](int k) {
+        const std::string at = base + " + " + std::to_string(f.offset + k);
+        return "floatBitsToUint(" + buf + (array ? "[" + at + "]" : "(" + at + ")") + ")";
+    };
+    return "vec3(unpackHalf2x16(" + word(0) + "), unpackHalf2x16(" + word(1) + ").x)";
+}
+
+std::string gbufferWrite(const GBufferLayout& layout, const RecordField& f, const std::string& base, const std::string& value) {
+    if (!layout.isHalf(f.name)) return writeFloats("rsl_gbuffer", base, f.offset, f.components, value);
+    // A direction is stored at unit length (a normal's length is any size, past a half's range);
+    // a colour clamped to the half's range.
+    const std::string v = f.name == "N" || f.name == "Ng" ? "rsl_unitOrZero(" + value + ")"
+                                                          : "clamp(" + value + ", vec3(-65504.0), vec3(65504.0))";
+    const std::string at = "    rsl_gbuffer[" + base + " + ";
+    return "    { vec3 rsl_h = " + v + ";\n" + at + std::to_string(f.offset) + "] = uintBitsToFloat(packHalf2x16(rsl_h.xy));\n" + at +
+           std::to_string(f.offset + 1) + "] = uintBitsToFloat(packHalf2x16(vec2(rsl_h.z, 0.0))); }\n";
 }
 
 namespace {
@@ -608,6 +660,9 @@ std::string rendererGBufferStage(const EmittedShader& m, const MaterialLayout& m
                                            : std::vector<const EmittedShader*>{&m},
                               resources);
     s += uniformBlock(m, displacement);
+    if (layout.isHalf("N") || layout.isHalf("Ng"))  // gbufferWrite's directions, scaled first so no length overflows
+        s += "vec3 rsl_unitOrZero(vec3 v)\n{\n    float m = max(max(abs(v.x), abs(v.y)), abs(v.z));\n"
+             "    return m > 0.0 ? normalize(v / m) : vec3(0.0);\n}\n";
     s += "void main()\n{\n";
     s += kOneSidedTest;
     s += recordGeometry(material, true);
@@ -664,8 +719,8 @@ std::string rendererGBufferStage(const EmittedShader& m, const MaterialLayout& m
         if (f.name == "object") continue;
         std::string value;
         if (std::find(m.globals.begin(), m.globals.end(), f.name) != m.globals.end()) value = "before." + f.name;
-        else value = globalValue(f.name, f.components);
-        s += writeFloats("rsl_gbuffer", "base", f.offset, f.components, value);
+        else value = globalValue(f.name, globalComponents(f.name));
+        s += gbufferWrite(layout, f, "base", value);
     }
     for (const RecordField& f : material.extras.fields) {
         const int at = layout.extraOffset + f.offset;
@@ -760,8 +815,7 @@ std::string outputValue(const EmittedShader& m, const GBufferLayout& layout, con
     if (std::find(m.globals.begin(), m.globals.end(), name) != m.globals.end())
         return asColor("g." + name, globalComponents(name));
     if (const RecordField* f = layout.common.find(name))
-        return asColor(readFloats("rsl_gbufferAt", "base", f->offset, f->components, BaseType::Float, ReadBy::Call),
-                       f->components);
+        return asColor(gbufferRead(layout, *f, "rsl_gbufferAt", "base"), globalComponents(name));
     for (const ParamMember& pm : m.params)
         if (pm.rslName == name && pm.isOutput && !pm.type.isArray() && pm.type.base != BaseType::String &&
             components(pm.type.base) <= 3)
@@ -818,7 +872,7 @@ std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& 
          "        int i = rsl_table(rsl_push.ambientLightBase + k);\n        vec3 L, Cl, Ol;\n"
          "        if (rsl_runAmbientLight(i, rsl_lightKind(i), Ps, Ns, L, Cl, Ol)) sum += Cl;\n    }\n    return sum;\n}\n";
     if (std::any_of(modules.begin(), modules.end(), [](const EmittedShader* x) { return hasPrelude(*x, BuiltinFamily::Texture); }))
-        s += textureHooks(resources.textureCount);
+        s += textureHooks(resources.textureCount, resources.shadowSamples);
     // lightsource("name", v): the current light's output parameter of that name and type.
     for (const MessageHook& h : hooks) {
         if (h.function != sl::BuiltinId::lightsource) continue;
@@ -843,8 +897,7 @@ std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& 
     for (const std::string& g : m.globals) {
         const int c = globalComponents(g);
         std::string value = c == 3 ? "vec3(0.0)" : "0.0";
-        if (const RecordField* f = layout.common.find(g))
-            value = readFloats("rsl_gbufferAt", "base", f->offset, c, BaseType::Float, ReadBy::Call);
+        if (const RecordField* f = layout.common.find(g)) value = gbufferRead(layout, *f, "rsl_gbufferAt", "base");
         if (g == "ncomps") value = "3.0";
         if (g == "Oi") value = "vec3(1.0)";  // as Aqsis starts a shading point: Ci black, Oi opaque
         s += "    g." + g + " = " + value + ";\n";
@@ -911,7 +964,7 @@ std::string rendererVolumeStage(const EmittedShader& m, const GBufferLayout& lay
     s += pushConstantBlockGlsl(kVolumePushMembers);
     s += screenPassCommon(m, resources);
     const RecordField* P = layout.common.find("P");
-    const std::string at = P ? readFloats("rsl_gbuffer", "base", P->offset, 3, BaseType::Float) : "vec3(0.0)";
+    const std::string at = P ? gbufferRead(layout, *P, "rsl_gbuffer[", "base") : "vec3(0.0)";
     s += "void main()\n{\n    int i = int(gl_GlobalInvocationID.x);\n    if (i >= rsl_push.count) return;\n";
     s += "    int base = i * " + std::to_string(layout.stride()) + ";\n";
     // Samples with no surface keep their colour: the atmosphere lies between the eye and a surface.

@@ -37,13 +37,23 @@ struct RecordLayout {
 };
 
 // The G-buffer: `common` (material and object ids, then globals) and a
-// per-material tail of `extraFloats` floats at `extraOffset`.
+// per-material tail of `extraFloats` floats at `extraOffset`. In `halves`,
+// the globals held as 16-bit floats, two to a word (a vec3 in two words).
 struct GBufferLayout {
     RecordLayout common;
     int extraOffset = 0;
     int extraFloats = 0;
+    std::vector<std::string> halves;
     int stride() const { return extraOffset + extraFloats; }
+    bool isHalf(const std::string& global) const;
 };
+// Common field `f`'s value (a GLSL expression of its global's type) from the words `fetch`
+// reads ("rsl_gbufferAt", a function, or "rsl_gbuffer[", an array) at `base` plus its offset,
+// and the statements that write `value` to rsl_gbuffer there.
+std::string gbufferRead(const GBufferLayout& layout, const sl::RecordField& f, const std::string& fetch,
+                        const std::string& base);
+std::string gbufferWrite(const GBufferLayout& layout, const sl::RecordField& f, const std::string& base,
+                         const std::string& value);
 
 struct MaterialLayout {
     RecordLayout vertex;  // what meshes with this material carry per vertex
@@ -60,7 +70,12 @@ MaterialLayout materialLayout(const sl::EmittedShader& gbuffer, const sl::Emitte
 // Whether the G-buffer can hold global `g` for every surface (P, N, s, Cs, du, ...; not
 // the outputs, the light loop's or those derived from P).
 bool storableGlobal(const std::string& g);
-GBufferLayout gbufferLayout(const std::vector<std::string>& globals, int maxExtraFloats);
+// The floats per sample of a G-buffer that held every global a surface may read and the
+// G-buffer can store, at 32 bits (what "only what the shaders read" is measured against).
+int everyGlobalFloats();
+// `precision` 16: the globals whose values 16-bit floats hold well enough (N and Ng, as
+// directions; Cs and Os) take half the words; 32 (or anything else): every field is a float.
+GBufferLayout gbufferLayout(const std::vector<std::string>& globals, int maxExtraFloats, int precision = 32);
 
 // The packed float layout of a module's parameters in the light-parameter
 // buffer: every member of its Params struct in order, strings as their id.
@@ -86,6 +101,7 @@ struct StageResources {
     // Per module prefix: the rsl_defaults bits its instances set; the code of the other computed
     // defaults is left out of the stage. A module not named here keeps all of it.
     std::map<std::string, uint32_t> defaultsUsed;
+    int shadowSamples = 0;  // > 0: every shadow() lookup's "samples" (kOptionShadowSamples)
 };
 
 // The vertex stage of the depth pre-pass and the G-buffer pass for meshes

@@ -399,9 +399,11 @@ void FrameRenderer::layOutGBuffer() {
             std::find(gbufferGlobals.begin(), gbufferGlobals.end(), "N") == gbufferGlobals.end())
             gbufferGlobals.push_back("N");
     result.outputVariableKnown = outputVariableKnown();
-    gbLayout = gbufferLayout(gbufferGlobals, maxExtras);
+    gbLayout = gbufferLayout(gbufferGlobals, maxExtras, int(frameOption(frame, kOptionGBufferPrecision).value_or(32)));
     stats.gbufferFloatsPerSample = gbLayout.stride();
-    for (const sl::RecordField& f : gbLayout.common.fields) stats.gbufferFields.push_back(f.name);
+    stats.everyGlobalFloatsPerSample = everyGlobalFloats();
+    for (const sl::RecordField& f : gbLayout.common.fields)
+        stats.gbufferFields.push_back(f.name + (gbLayout.isHalf(f.name) ? " (16-bit)" : ""));
     if (maxExtras) stats.gbufferFields.push_back("per-material (" + std::to_string(maxExtras) + " floats)");
     stats.materials = int(instances.size());
     stats.lights = int(frame.lights.size());
@@ -440,7 +442,8 @@ bool FrameRenderer::compileStages() {
     const DiskCache& cache = state.cache;
     const auto compileStart = Clock::now();
     viewed = buffersInViews();
-    const StageResources resources{textureCount, viewed, objectLightBase >= 0 || hints.lightSwitches, outputVariable, defaultsUsed};
+    const StageResources resources{textureCount, viewed, objectLightBase >= 0 || hints.lightSwitches, outputVariable, defaultsUsed,
+                                   int(frameOption(frame, kOptionShadowSamples).value_or(0))};
     for (SurfaceProgram& p : programs) {
         const int stride = p.layout.vertex.stride;
         if (!compileStage(rendererVertexStage(stride), sl::ShaderStage::Vertex,

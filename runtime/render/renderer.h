@@ -19,6 +19,16 @@
 
 namespace shadetree::render {
 
+// The renderer's own knobs a frame carries as RIB options (Option "shadetree" "int shadowsamples" [4],
+// or slrender's flags, scene_steps.h): the user options' names, "category:name" as the RIB reader
+// stores them. Each one absent: the renderer's default.
+inline constexpr const char* kOptionShadowSamples = "shadetree:shadowsamples";  // every shadow() lookup's "samples"
+inline constexpr const char* kOptionTessellationError = "shadetree:tessellationerror";  // pixels (geometry::Dicing)
+inline constexpr const char* kOptionGBufferPrecision = "shadetree:gbufferprecision";  // 32, or 16 where a field allows
+// 1: undisplaced surfaces diced as Reyes dices, into micropolygons of the shading rate, not by
+// geometric error (a comparison of what the error rule saves).
+inline constexpr const char* kOptionUniformDice = "shadetree:uniformdice";
+
 struct RenderOptions {
     std::vector<std::string> includeDirs;   // -I for shaders' #include
     std::string projectShaderDir;           // the project's shaders/, searched after the scene's path
@@ -36,6 +46,7 @@ struct RenderStats {
     // Each pass's own time (the groups above, split: elect, scatter, contrast, ...), in the order they first ran.
     std::vector<std::pair<std::string, double>> passMs;
     int gbufferFloatsPerSample = 0;
+    int everyGlobalFloatsPerSample = 0;  // a G-buffer of every storable global (render_stages.h)
     std::vector<std::string> gbufferFields;  // what the G-buffer holds
     int graphicsPipelines = 0, computePipelines = 0;
     int pipelinesMade = 0;  // distinct pipelines made for this frame

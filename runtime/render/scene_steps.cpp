@@ -43,6 +43,22 @@ void overrideFormat(scene::Frame& frame, const FinalImageOverrides& o, std::vect
     }
 }
 
+void setUserOption(scene::Frame& frame, const char* name, scene::ValueType type, double number) {
+    scene::Value v;
+    v.name = std::string(name).substr(std::string(name).find(':') + 1);
+    v.type = type;
+    v.numbers = {number};
+    frame.options.user[name] = v;
+}
+
+// A shadow map's frame of `size` pixels on its longer side, its aspect kept.
+void overrideShadowMapSize(scene::Frame& frame, int size) {
+    scene::Camera& cam = frame.camera;
+    const double longer = std::max(cam.xResolution, cam.yResolution);
+    cam.xResolution = std::max(1, int(std::lround(cam.xResolution * size / longer)));
+    cam.yResolution = std::max(1, int(std::lround(cam.yResolution * size / longer)));
+}
+
 }  // namespace
 
 void overrideShadingRate(scene::Frame& frame, double rate) {
@@ -60,7 +76,14 @@ void overrideShadingRate(scene::Frame& frame, double rate) {
 }
 
 void applyOverrides(scene::Frame& frame, const FinalImageOverrides& o, std::vector<std::string>& warnings) {
-    if (scene::writesDepthOnly(frame)) return;
+    if (scene::writesDepthOnly(frame)) {
+        if (o.shadowMapSize) overrideShadowMapSize(frame, *o.shadowMapSize);
+        return;
+    }
+    if (o.shadowSamples) setUserOption(frame, kOptionShadowSamples, scene::ValueType::Integer, *o.shadowSamples);
+    if (o.tessellationError) setUserOption(frame, kOptionTessellationError, scene::ValueType::Float, *o.tessellationError);
+    if (o.gbufferPrecision) setUserOption(frame, kOptionGBufferPrecision, scene::ValueType::Integer, *o.gbufferPrecision);
+    if (o.uniformDice) setUserOption(frame, kOptionUniformDice, scene::ValueType::Integer, 1);
     if (o.width || o.height) overrideFormat(frame, o, warnings);
     if (o.pixelSamples.size() == 2) {
         frame.camera.pixelSamplesX = o.pixelSamples[0];

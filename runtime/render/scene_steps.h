@@ -23,6 +23,13 @@ struct FinalImageOverrides {
     std::vector<int> pixelSamples;  // empty, or X and Y
     std::optional<double> shadingRate;
     std::vector<int> bucketSize;    // empty, or the buckets' pixels across and down (Option "limits" "bucketsize")
+    // The renderer's knobs (renderer.h's kOption names), for the final images' frames.
+    std::optional<int> shadowSamples;         // every shadow() lookup's "samples"
+    std::optional<double> tessellationError;  // pixels between the mesh and the surface
+    std::optional<int> gbufferPrecision;      // 32, or 16 where a field allows
+    bool uniformDice = false;                 // micropolygons of the shading rate, not geometric error
+    // The shadow maps' frames (those writing depth alone): the longer side in pixels.
+    std::optional<int> shadowMapSize;
 };
 
 // The quality presets (slrender --quality), chosen from bench/speed_accuracy's chart

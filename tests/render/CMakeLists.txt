@@ -24,6 +24,12 @@ add_test(NAME Stability
   COMMAND ${SHADETREE_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/stability_test.py
           --slrender $<TARGET_FILE:slrender> --shared ${SHADETREE_SHARED_DIR})
 set_tests_properties(Stability PROPERTIES TIMEOUT 600)
+# slrender's knobs of the speed/accuracy ladder (render_options_test.py): G-buffer precision,
+# shadow-map size and samples, tessellation error.
+add_test(NAME RenderOptions
+  COMMAND ${SHADETREE_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/render_options_test.py
+          --slrender $<TARGET_FILE:slrender> --shared ${SHADETREE_SHARED_DIR})
+set_tests_properties(RenderOptions PROPERTIES TIMEOUT 600)
 # bench/speed_accuracy on one scene (speed_accuracy_test.py): its outputs, no times checked.
 add_test(NAME SpeedAccuracyBench
   COMMAND ${SHADETREE_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/speed_accuracy_test.py

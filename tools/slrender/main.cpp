@@ -25,6 +25,7 @@ void printStats(const shadetree::render::RenderStats& s, int frame) {
                 s.lights, s.triangles, s.samplesX, s.samplesY);
     std::printf("  G-buffer: %d bytes per sample:", s.gbufferFloatsPerSample * 4);
     for (const std::string& f : s.gbufferFields) std::printf(" %s", f.c_str());
+    std::printf("\n  G-buffer of every global: %d bytes per sample", s.everyGlobalFloatsPerSample * 4);
     std::printf("\n  pipelines: %d graphics, %d compute (%d made, %d kept from earlier frames)\n", s.graphicsPipelines,
                 s.computePipelines, s.pipelinesMade, s.pipelinesKept);
     std::printf("  meshes: %d tessellated, %d kept from earlier frames, %d out of sight\n", s.meshesMade, s.meshesKept,
@@ -93,6 +94,19 @@ int main(int argc, char** argv) {
     app.add_option("--bucket-size", overrides.bucketSize, "the buckets' pixels across and down (overrides Option \"limits\" \"bucketsize\")")
         ->expected(2)
         ->check(CLI::Range(1, 16384));
+    app.add_option("--shadow-map-size", overrides.shadowMapSize,
+                   "the shadow maps' frames (those writing depth alone): the longer side in pixels, the aspect kept")
+        ->check(CLI::Range(1, 16384));
+    app.add_option("--shadow-samples", overrides.shadowSamples, "every shadow() lookup's \"samples\" (the shaders' own otherwise)")
+        ->check(CLI::Range(1, 256));
+    app.add_option("--tessellation-error", overrides.tessellationError,
+                   "pixels the mesh of an undisplaced surface may lie from it (default 0.2)")
+        ->check(kPositiveFinite);
+    app.add_option("--gbuffer-precision", overrides.gbufferPrecision,
+                   "32, or 16: normals and colours as 16-bit floats in the G-buffer (default 32)")
+        ->check(CLI::IsMember({16, 32}));
+    app.add_flag("--uniform-dice", overrides.uniformDice,
+                 "dice undisplaced surfaces into micropolygons of the shading rate, as Reyes does, not by geometric error");
     std::string quality;
     app.add_option("--quality", quality, "a preset of PixelSamples and ShadingRate for the final images (docs/speed_accuracy.md)")
         ->check(CLI::IsMember(shadetree::render::qualityPresetNames()));
