@@ -151,7 +151,8 @@ std::string ribFor(const Setup& s, const std::vector<PointLight>& lights) {
                       " point lights.\n";
     char line[512];
     std::snprintf(line, sizeof line,
-                  "Display \"lightloop.exr\" \"exr\" \"rgba\"\nFormat %d %d 1\nPixelSamples %d %d\nShadingRate %g\n"
+                  // Quantize 0: the colours as computed, above 1 too (a few lights light the plane brighter than 1).
+                  "Display \"lightloop.exr\" \"exr\" \"rgba\"\nQuantize \"rgba\" 0 0 0 0\nFormat %d %d 1\nPixelSamples %d %d\nShadingRate %g\n"
                   "Projection \"perspective\" \"fov\" [%g]\nWorldBegin\n",
                   s.width, s.height, s.samples, s.samples, perSampleShadingRate(s), kFov);
     rib += line;
