@@ -17,8 +17,11 @@ Projection makeProjection(const scene::Camera& cam, int xres, int yres) {
         l = -1, r = 1, b = -1 / frameAspect, t = 1 / frameAspect;
     }
     p.screenWindow[0] = l, p.screenWindow[1] = r, p.screenWindow[2] = b, p.screenWindow[3] = t;
-    // Depth precision: a near plane of RI_EPSILON would leave none; 1e-4 camera units is closer than any scene here.
-    p.nearClip = std::max(cam.nearClip, 1e-4);
+    // A perspective depth is near / z in a float (reversed, the far plane at infinity): its relative
+    // precision is the float's at any near plane, which only has to keep near / z above the
+    // smallest normal float out to the far plane (1e-10 reaches 1e28). An orthographic depth is
+    // linear from near to far, so its near plane hardly matters; it keeps a floor as small.
+    p.nearClip = std::max(cam.nearClip, 1e-10);
     p.farClip = cam.farClip;
     const double n = p.nearClip, f = p.farClip;
 
