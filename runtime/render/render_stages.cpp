@@ -286,6 +286,13 @@ float rsl_shadowSample(int name, vec3 P, vec3 dPdx, vec3 dPdy, rsl_textureOption
     return s;
 }
 
+// What the shading passes write of a colour: NaN as 0 and the infinities as float's largest, so
+// that the passes after (sharing, compositing, the filter) have finite colours to sum; a
+// shader's exp(100) or log(0) shows as the brightest or darkest value a pixel holds.
+constexpr const char* kFiniteColor =
+    "vec4 rsl_finiteColor(vec4 c)\n{\n    vec4 largest = vec4(uintBitsToFloat(0x7f7fffffu));\n"
+    "    return mix(clamp(c, -largest, largest), vec4(0.0), isnan(c));\n}\n";
+
 // Passes without lights: the G-buffer pass (docs/abi.md) and the screen passes.
 constexpr const char* kNoLights = R"(int rsl_lightCount() { return 0; }
 bool rsl_evalLight(int light, vec3 Ps, vec3 Ns, out vec3 L, out vec3 Cl, out vec3 Ol) { L = Cl = Ol = vec3(0.0); return false; }
@@ -890,6 +897,7 @@ std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& 
     }
     s += messageDefaults(hooks, sl::BuiltinId::lightsource);
     s += uniformBlock(m);
+    s += kFiniteColor;
     s += "void main()\n{\n    int i = int(gl_GlobalInvocationID.x);\n    if (i >= rsl_push.count) return;\n";
     s += "    int pixel = int(texelFetch(rsl_listTexels, rsl_push.listOffset + i).x);\n";
     s += "    int base = pixel * " + std::to_string(layout.stride()) + ";\n";
@@ -926,7 +934,7 @@ std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& 
     s += std::string("    vec3 Oi = ") + (hasOi ? "g.Oi" : "vec3(1.0)") + ";\n";
     if (!resources.outputVariable.empty() && resources.outputVariable != "Ci")
         s += "    Ci = " + outputValue(m, layout, resources.outputVariable) + " * Oi;  // the output variable's\n";
-    s += "    rsl_color[pixel] = vec4(Ci, (Oi.x + Oi.y + Oi.z) / 3.0);\n}\n";
+    s += "    rsl_color[pixel] = rsl_finiteColor(vec4(Ci, (Oi.x + Oi.y + Oi.z) / 3.0));\n}\n";
     return s;
 }
 
@@ -935,7 +943,7 @@ namespace {
 // The declarations every screen pass shares: the scene buffers and spaces,
 // the module's hooks with no lights, its uniform block.
 std::string screenPassCommon(const EmittedShader& m, const StageResources& resources) {
-    return sceneBuffers(resources.viewed) + modulesWithoutLights({&m}, resources) + uniformBlock(m);
+    return sceneBuffers(resources.viewed) + modulesWithoutLights({&m}, resources) + uniformBlock(m) + kFiniteColor;
 }
 
 std::string setGlobals(const EmittedShader& m, const std::vector<std::pair<std::string, std::string>>& values) {
@@ -975,8 +983,8 @@ std::string rendererVolumeStage(const EmittedShader& m, const GBufferLayout& lay
     s += "    vec4 c = rsl_color[i];\n    vec3 surfaceP = " + at + ";\n";
     s += setGlobals(m, {{"P", "surfaceP"}, {"I", "surfaceP"}, {"Ci", "c.rgb"}, {"Oi", "vec3(c.a)"}});
     s += "    " + m.prefix + "shade(g, p);\n";
-    s += std::string("    rsl_color[i] = vec4(") + (readsGlobal(m, "Ci") ? "g.Ci" : "c.rgb") + ", " +
-         (readsGlobal(m, "Oi") ? "(g.Oi.x + g.Oi.y + g.Oi.z) / 3.0" : "c.a") + ");\n}\n";
+    s += std::string("    rsl_color[i] = rsl_finiteColor(vec4(") + (readsGlobal(m, "Ci") ? "g.Ci" : "c.rgb") + ", " +
+         (readsGlobal(m, "Oi") ? "(g.Oi.x + g.Oi.y + g.Oi.z) / 3.0" : "c.a") + "));\n}\n";
     return s;
 }
 
@@ -998,8 +1006,8 @@ std::string rendererImagerStage(const EmittedShader& m, const StageResources& re
     s += "    " + m.prefix + "shade(g, p);\n";
     // An imager's pixels are opaque unless it sets alpha itself, as in BMRT, 3Delight and Aqsis: what
     // it paints over the background shows.
-    s += std::string("    rsl_pixels[i] = vec4(") + (readsGlobal(m, "Ci") ? "g.Ci" : "c.rgb") + ", " +
-         (m.writesAlpha ? "g.alpha" : "1.0") + ");\n}\n";
+    s += std::string("    rsl_pixels[i] = rsl_finiteColor(vec4(") + (readsGlobal(m, "Ci") ? "g.Ci" : "c.rgb") + ", " +
+         (m.writesAlpha ? "g.alpha" : "1.0") + "));\n}\n";
     return s;
 }
 

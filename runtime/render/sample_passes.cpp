@@ -356,8 +356,12 @@ void main()
     if (p.x >= push.pixelsWide || p.y >= push.pixelsHigh) return;
     ivec2 pixel = p + ivec2(push.pixelX0, push.pixelY0);
     int tableWidth = push.samplesX + 2 * push.reachX;
-    vec4 sum = vec4(0.0);
+    // The weights are normalised before they weigh the colours, so that a weighted sum of colours
+    // near float's largest stays finite (a convex sum is no larger than its largest term).
     float weightSum = 0.0;
+    for (int k = 0; k < (kDepthOnly ? 0 : tableSize()); ++k) weightSum += texelFetch(weightTexels, k).x;
+    float scale = weightSum > 0.0 ? 1.0 / weightSum : 0.0;
+    vec4 sum = vec4(0.0);
     for (int dj = -push.reachY; dj < push.samplesY + push.reachY; ++dj) {
         int gj = pixel.y * push.samplesY + dj;
         for (int di = -push.reachX; di < push.samplesX + push.reachX; ++di) {
@@ -365,8 +369,7 @@ void main()
             float w = texelFetch(weightTexels, (dj + push.reachY) * tableWidth + di + push.reachX).x;
             if (w == 0.0 || kDepthOnly) continue;
             int s = (gj - push.originY) * push.width + gi - push.originX;
-            sum += w * layered(s);
-            weightSum += w;
+            sum += (w * scale) * layered(s);
         }
     }
     float z = 1.0 / 0.0;
@@ -376,7 +379,7 @@ void main()
             z = min(z, nearestDepth(s));
         }
     int o = p.y * push.pixelsWide + p.x;
-    pixels[o] = weightSum > 0.0 ? sum / weightSum : vec4(0.0);
+    pixels[o] = finiteColor(sum);
     pixelZ[o] = z;
 }
 )";
@@ -396,6 +399,9 @@ float nearestDepth(int s)
     return surface.x < 0 ? 1.0 / 0.0 : intBitsToFloat(surface.y);
 }
 int tableSize() { return (push.samplesX + 2 * push.reachX) * (push.samplesY + 2 * push.reachY); }
+// A filter's negative lobes can still carry a sum of colours near float's largest past it: the
+// largest float then, as the shading passes give for an infinite colour (render_stages.h).
+vec4 finiteColor(vec4 c) { return clamp(c, vec4(-uintBitsToFloat(0x7f7fffffu)), vec4(uintBitsToFloat(0x7f7fffffu))); }
 )";
 
 // Rows: one invocation per sample row of the bucket and output pixel column: the pixel's taps
@@ -412,11 +418,13 @@ void main()
     int table = tableSize();
     vec4 sum = vec4(0.0);
     float weightSum = 0.0, z = 1.0 / 0.0;
+    // The row's sum of normalised weights times colours (kResolve says why), and the weights' sum.
+    for (int t = 0; t < (kDepthOnly ? 0 : taps); ++t) weightSum += weights[table + t];
+    float scale = weightSum > 0.0 ? 1.0 / weightSum : 0.0;
     if (!kDepthOnly)
         for (int t = 0; t < taps; ++t) {
             float w = weights[table + t];
-            sum += w * layered(s0 + t);
-            weightSum += w;
+            if (w != 0.0) sum += (w * scale) * layered(s0 + t);
         }
     if (kDepth)
         for (int t = push.reachX; t < push.reachX + push.samplesX; ++t) z = min(z, nearestDepth(s0 + t));
@@ -432,21 +440,24 @@ void main()
     if (p.x >= push.pixelsWide || p.y >= push.pixelsHigh) return;
     int pixelRow = p.y + push.pixelY0;
     int down = tableSize() + push.samplesX + 2 * push.reachX;
-    vec4 sum = vec4(0.0);
+    // Each row holds its normalised sum: weighed by its weight times its weights' sum, normalised.
     float weightSum = 0.0, z = 1.0 / 0.0;
+    for (int dj = -push.reachY; dj < (kDepthOnly ? -push.reachY : push.samplesY + push.reachY); ++dj) {
+        int r = (pixelRow * push.samplesY + dj - push.originY) * push.pixelsWide + p.x;
+        weightSum += texelFetch(weightTexels, down + dj + push.reachY).x * texelFetch(rowExtraTexels, r).x;
+    }
+    float scale = weightSum > 0.0 ? 1.0 / weightSum : 0.0;
+    vec4 sum = vec4(0.0);
     for (int dj = -push.reachY; dj < push.samplesY + push.reachY; ++dj) {
         int gj = pixelRow * push.samplesY + dj;
         int r = (gj - push.originY) * push.pixelsWide + p.x;
         float w = texelFetch(weightTexels, down + dj + push.reachY).x;
         vec2 extras = texelFetch(rowExtraTexels, r).xy;
-        if (!kDepthOnly) {
-            sum += w * texelFetch(rowTexels, r);
-            weightSum += w * extras.x;
-        }
+        if (!kDepthOnly && w != 0.0) sum += (w * extras.x * scale) * texelFetch(rowTexels, r);
         if (kDepth && dj >= 0 && dj < push.samplesY) z = min(z, extras.y);
     }
     int o = p.y * push.pixelsWide + p.x;
-    pixels[o] = weightSum > 0.0 ? sum / weightSum : vec4(0.0);
+    pixels[o] = finiteColor(sum);
     pixelZ[o] = z;
 }
 )";

@@ -56,3 +56,19 @@ def grain(path, cx, cy, radius):
     ys, xs = np.mgrid[1:h - 1, 1:w - 1]
     inside = (xs - cx) ** 2 + (ys - cy) ** 2 <= radius * radius
     return float(np.mean(residual[inside]))
+
+
+def load_rgba_many(paths):
+    """load_rgba() of each path, their alphas taken out by one oiiotool process: a process per
+    image costs about 0.2 s, more than many small renders."""
+    with tempfile.TemporaryDirectory() as tmp:
+        command = ["oiiotool"]
+        for i, path in enumerate(paths):
+            command += [path, "--ch", "A,A,A", "-o", os.path.join(tmp, f"alpha{i}.exr")]
+        subprocess.run(command, check=True, capture_output=True)
+        images = []
+        for i, path in enumerate(paths):
+            rgb = np.asarray(flip.load(path), dtype=np.float64)
+            alpha = np.asarray(flip.load(os.path.join(tmp, f"alpha{i}.exr")), dtype=np.float64)[:, :, :1]
+            images.append(np.concatenate([rgb, alpha], axis=2))
+    return images
