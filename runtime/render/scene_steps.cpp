@@ -106,11 +106,13 @@ struct Preset {
     const char* name;
     int pixelSamples;
     double shadingRate;
+    double tessellationError;  // pixels (kOptionTessellationError)
 };
-// From bench/results/speed_accuracy (docs/speed_accuracy.md): over the refscenes, draft is the
-// fastest point (0.72 of preview's time, 1.55 times the least error a scene reaches), preview the
-// knee of the front (1.10 times it), final the only setting at the least error on every scene.
-constexpr Preset kPresets[] = {{"draft", 1, 4.0}, {"preview", 2, 1.0}, {"final", 8, 0.25}};
+// From bench/results/speed_accuracy (docs/speed_accuracy.md), over the refscenes but patterns,
+// time against 2x2 at rate 1 and error against the least a scene reaches: draft is the fastest
+// point (0.74, 1.96); preview the knee of the front (1.17, 1.07: the finer chord error buys more
+// than any sample count); final the least error on the median scene (3.10, 1.00).
+constexpr Preset kPresets[] = {{"draft", 1, 4.0, 0.2}, {"preview", 2, 1.0, 0.05}, {"final", 8, 0.25, 0.05}};
 
 }  // namespace
 
@@ -119,6 +121,7 @@ bool qualityPreset(const std::string& name, FinalImageOverrides& o) {
         if (name == p.name) {
             o.pixelSamples = {p.pixelSamples, p.pixelSamples};
             o.shadingRate = p.shadingRate;
+            o.tessellationError = p.tessellationError;
             return true;
         }
     return false;

@@ -33,8 +33,8 @@ struct FinalImageOverrides {
 };
 
 // The quality presets (slrender --quality), chosen from bench/speed_accuracy's chart
-// (docs/speed_accuracy.md says why each is where it is): PixelSamples and ShadingRate that
-// replace the RIB's. False for a name that is none of them.
+// (docs/speed_accuracy.md says why each is where it is): PixelSamples, ShadingRate and the
+// tessellation error that replace the RIB's. False for a name that is none of them.
 bool qualityPreset(const std::string& name, FinalImageOverrides& o);
 const std::vector<std::string>& qualityPresetNames();
 void applyOverrides(scene::Frame& frame, const FinalImageOverrides& o, std::vector<std::string>& warnings);

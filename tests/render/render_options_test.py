@@ -121,6 +121,18 @@ class RenderOptions(unittest.TestCase):
         # of a pixel at most) and in the interpolation of P.
         self.assertLess(float(np.abs(image - self.plain)[..., :3].mean()), 2e-3)
 
+    def test_quality_presets_are_their_flags(self):
+        # docs/speed_accuracy.md: preview is 2x2 at rate 1 with a chord error of 0.05 pixels; a
+        # flag given beside a preset wins over the preset's value.
+        quadrics = os.path.join("scenes", "quadrics.rib")
+        preset, _ = self.render(["--quality", "preview"], quadrics)
+        flags, _ = self.render(["--pixel-samples", "2", "2", "--shading-rate", "1", "--tessellation-error", "0.05"], quadrics)
+        np.testing.assert_array_equal(preset, flags)
+        coarser, _ = self.render(["--quality", "preview", "--tessellation-error", "0.2"], quadrics)
+        rib_own, _ = self.render([], quadrics)  # quadrics.rib is 2x2 at rate 1 itself
+        np.testing.assert_array_equal(coarser, rib_own)
+        self.assertGreater(float(np.abs(preset - rib_own).max()), 0.0)
+
     def test_bad_values_are_usage_errors(self):
         for flags in (["--gbuffer-precision", "8"], ["--tessellation-error", "0"], ["--shadow-samples", "0"],
                       ["--shadow-map-size", "0"]):

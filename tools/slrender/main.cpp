@@ -108,7 +108,7 @@ int main(int argc, char** argv) {
     app.add_flag("--uniform-dice", overrides.uniformDice,
                  "dice undisplaced surfaces into micropolygons of the shading rate, as Reyes does, not by geometric error");
     std::string quality;
-    app.add_option("--quality", quality, "a preset of PixelSamples and ShadingRate for the final images (docs/speed_accuracy.md)")
+    app.add_option("--quality", quality, "a preset of PixelSamples, ShadingRate and tessellation error for the final images (docs/speed_accuracy.md)")
         ->check(CLI::IsMember(shadetree::render::qualityPresetNames()));
     app.add_option("--device", deviceIndex, "Vulkan device index (default: a discrete GPU, else lavapipe)");
     app.add_flag("--stats", stats, "print pass times, G-buffer bytes per sample and pipeline counts");
@@ -126,6 +126,7 @@ int main(int argc, char** argv) {
         shadetree::render::qualityPreset(quality, preset);
         if (overrides.pixelSamples.empty()) overrides.pixelSamples = preset.pixelSamples;
         if (!overrides.shadingRate) overrides.shadingRate = preset.shadingRate;
+        if (!overrides.tessellationError) overrides.tessellationError = preset.tessellationError;
     }
     shadetree::rib::RibResult rib = shadetree::gltf::readSceneFile(input);
     for (const auto& m : rib.messages) std::cerr << m.str() << "\n";

@@ -504,7 +504,7 @@ int main(int argc, char** argv) {
         ->expected(2)
         ->check(CLI::Range(1, 16384));
     app.add_option("--channel", o.channel, "show a G-buffer channel (P, N, Cs, s, ...: --stats lists them) instead of the colour");
-    app.add_option("--quality", o.quality, "the still frames' PixelSamples and ShadingRate from a preset (docs/speed_accuracy.md)")
+    app.add_option("--quality", o.quality, "the still frames' PixelSamples, ShadingRate and tessellation error from a preset (docs/speed_accuracy.md)")
         ->check(CLI::IsMember(render::qualityPresetNames()));
     app.add_option("--spin", o.spin, "orbit the camera by this many degrees of yaw every frame after the first (benchmarks)");
     std::vector<std::string> sets;
