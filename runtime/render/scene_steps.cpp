@@ -109,9 +109,9 @@ struct Preset {
     double tessellationError;  // pixels (kOptionTessellationError)
 };
 // From bench/results/speed_accuracy (docs/speed_accuracy.md), over the refscenes but patterns,
-// time against 2x2 at rate 1 and error against the least a scene reaches: draft is the fastest
-// point (0.74, 1.96); preview the knee of the front (1.17, 1.07: the finer chord error buys more
-// than any sample count); final the least error on the median scene (3.10, 1.00).
+// the median time against 2x2 at rate 1 and error against the least a scene reaches: draft is
+// the fastest point (0.73, 2.08); preview the knee of the front (1.12, 1.11: the finer chord
+// error buys more than any sample count); final the least error on the median scene (3.35, 1.00).
 constexpr Preset kPresets[] = {{"draft", 1, 4.0, 0.2}, {"preview", 2, 1.0, 0.05}, {"final", 8, 0.25, 0.05}};
 
 }  // namespace
