@@ -181,8 +181,6 @@ bool FrameRenderer::buildGeometry() {
     // The tessellation error tolerance (kOptionTessellationError): the chord error, and the slide
     // error in the default's proportion to it.
     const geometry::Dicing defaults;
-    const double chordError = std::max(1e-3, frameOption(frame, kOptionTessellationError).value_or(defaults.maxChordError));
-    const bool uniformDice = frameOption(frame, kOptionUniformDice).value_or(0) != 0;
     forEachOnEveryCore(frame.primitives.size(), [&](size_t i) {
         if (outOfSight(i)) {
             meshes[i] = nothing;
@@ -193,12 +191,12 @@ bool FrameRenderer::buildGeometry() {
         dicing.objectToCamera = prim.objectToWorld * worldToCamera;
         dicing.cameraToRaster = proj.cameraToRaster;
         dicing.shadingRate = prim.attributes ? prim.attributes->shadingRate : 1.0;
-        dicing.maxChordError = chordError;
-        dicing.maxSlideError = chordError * (defaults.maxSlideError / defaults.maxChordError);
+        dicing.maxChordError = knobs.chordError;
+        dicing.maxSlideError = knobs.chordError * (defaults.maxSlideError / defaults.maxChordError);
         // A displaced primitive is diced by length (geometry::Dicing says why); the
         // tessellation stages cut its triangles to micropolygons of the shading rate.
         dicing.displaced = programs[instances[primitiveInstance[i]].program].displacementMovesP;
-        if (uniformDice && !dicing.displaced) {  // by length, into edges of sqrt(ShadingRate) pixels
+        if (knobs.uniformDice && !dicing.displaced) {  // by length, into edges of sqrt(ShadingRate) pixels
             dicing.displaced = true;
             dicing.pixelsPerEdge = 1.0;
         }

@@ -319,12 +319,15 @@ struct FrameBuffers {
     vk::Buffer* opaqueDepth = nullptr;  // the opaque layer's depth image, restored for each peeled layer
 };
 
-// The first number of the frame's user option `name` (renderer.h's kOption names), when it has one.
-inline std::optional<double> frameOption(const scene::Frame& frame, const char* name) {
-    auto it = frame.options.user.find(name);
-    if (it == frame.options.user.end() || it->second.numbers.empty()) return std::nullopt;
-    return it->second.numbers[0];
-}
+// The renderer's knobs of a frame (renderer.h's kOption names), their defaults where the frame
+// has none, a value out of range a warning and the default.
+struct FrameKnobs {
+    int shadowSamples = 0;  // 0: each shadow() lookup's own
+    double chordError = geometry::Dicing{}.maxChordError;
+    bool uniformDice = false;
+    int gbufferPrecision = 32;
+};
+FrameKnobs frameKnobs(const scene::Frame& frame, std::vector<std::string>& warnings);
 
 // Renders one frame: run() calls the phases in order, each of which may fail
 // (with result.error set) and stop the frame.
@@ -432,6 +435,7 @@ private:
     std::vector<int> objectAtmosphere;
     std::optional<ScreenInstance> imager;
     std::vector<ScreenInstance*> screenInstances;  // the atmospheres, then the imager
+    FrameKnobs knobs;  // the frame's options of the renderer's own
     GBufferLayout gbLayout;
 
     // Bound: matrices and tables (stage_abi.h), textures, light records and parameters.

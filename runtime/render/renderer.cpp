@@ -149,8 +149,31 @@ bool FrameRenderer::fail(std::string e) {
     return false;
 }
 
+FrameKnobs frameKnobs(const scene::Frame& frame, std::vector<std::string>& warnings) {
+    FrameKnobs k;
+    // The option's number when it is one and `valid` holds, else a warning and the default.
+    auto number = [&](const char* name, auto valid, double fallback, const char* what) {
+        auto it = frame.options.user.find(name);
+        if (it == frame.options.user.end()) return fallback;
+        const scene::Value& v = it->second;
+        if (v.numbers.size() == 1 && std::isfinite(v.numbers[0]) && valid(v.numbers[0])) return v.numbers[0];
+        char text[256];
+        std::snprintf(text, sizeof text, "Option \"shadetree\" \"%s\" must be %s; the default (%g) is used",
+                      std::strchr(name, ':') + 1, what, fallback);
+        warnings.push_back((v.origin.file.empty() ? frame.origin : v.origin).prefix() + text);
+        return fallback;
+    };
+    k.shadowSamples = int(number(kOptionShadowSamples, [](double x) { return x >= 1 && x <= 256 && x == std::floor(x); }, 0,
+                                 "a whole number from 1 to 256"));
+    k.chordError = number(kOptionTessellationError, [](double x) { return x > 0; }, k.chordError, "above 0 pixels");
+    k.uniformDice = number(kOptionUniformDice, [](double x) { return x == 0 || x == 1; }, 0, "0 or 1") != 0;
+    k.gbufferPrecision = int(number(kOptionGBufferPrecision, [](double x) { return x == 16 || x == 32; }, 32, "16 or 32"));
+    return k;
+}
+
 FrameResult FrameRenderer::run() {
     start = Clock::now();
+    knobs = frameKnobs(frame, result.warnings);
     if (!planSampleGrid() || !findShaders()) return result;
     layOutGBuffer();
     setupStart = Clock::now();
@@ -399,7 +422,7 @@ void FrameRenderer::layOutGBuffer() {
             std::find(gbufferGlobals.begin(), gbufferGlobals.end(), "N") == gbufferGlobals.end())
             gbufferGlobals.push_back("N");
     result.outputVariableKnown = outputVariableKnown();
-    gbLayout = gbufferLayout(gbufferGlobals, maxExtras, int(frameOption(frame, kOptionGBufferPrecision).value_or(32)));
+    gbLayout = gbufferLayout(gbufferGlobals, maxExtras, knobs.gbufferPrecision);
     stats.gbufferFloatsPerSample = gbLayout.stride();
     stats.everyGlobalFloatsPerSample = everyGlobalFloats();
     for (const sl::RecordField& f : gbLayout.common.fields)
@@ -443,7 +466,7 @@ bool FrameRenderer::compileStages() {
     const auto compileStart = Clock::now();
     viewed = buffersInViews();
     const StageResources resources{textureCount, viewed, objectLightBase >= 0 || hints.lightSwitches, outputVariable, defaultsUsed,
-                                   int(frameOption(frame, kOptionShadowSamples).value_or(0))};
+                                   knobs.shadowSamples};
     for (SurfaceProgram& p : programs) {
         const int stride = p.layout.vertex.stride;
         if (!compileStage(rendererVertexStage(stride), sl::ShaderStage::Vertex,
