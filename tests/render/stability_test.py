@@ -3,8 +3,9 @@ that assert no NaN or infinity in any pixel, the error bounded where the
 method should hold, and how it fails past the point where it stops: camera
 distance, roughness, normalize(0), screen-space derivatives toward grazing and
 at a silhouette, displacement frequency against the shading rate, dicing near
-the eye, shadow-map bias and resolution, noise at large arguments, refract past
-total internal reflection, and pow, exp, log and sqrt at their edges.
+the eye, sphere poles and a degenerate patch, shared shading at edges,
+shadow-map bias and resolution, noise at large arguments, refract past total
+internal reflection, and pow, exp, log and sqrt at their edges.
 
 Each sweep is a function of a Renderer that returns its figures (the swept
 values and what was measured), so bench/stability_charts draws the same
@@ -666,6 +667,131 @@ def math_edges_sweep(renderer):
     return results
 
 
+# ---- Sphere poles and degenerate patches ----------------------------------------------------
+
+NORMAL_SHADER = """surface shownormal() {
+    Oi = 1;
+    normal n = normalize(N);
+    Ci = color(xcomp(n), ycomp(n), zcomp(n));
+}
+"""
+POLE_SIZE, POLE_DISTANCE = 64, 5.0
+POLE_FOVS = [20, 2, 0.2, 0.02, 0.002, 2e-4, 2e-5, 2e-6]  # ever nearer the pole, which faces the eye
+POLE_HOLDS = 1.0  # degrees: N within this of the sphere's own at every pixel measured, at every zoom
+POLE_INCIDENCE = 75  # degrees between eye ray and normal: the pixels measured
+
+
+def angle_degrees(a, b):
+    """The angle between unit vectors a and b (arrays of them), in degrees."""
+    return np.degrees(np.arccos(np.clip((a * b).sum(axis=-1), -1, 1)))
+
+
+def pole_frame(fov):
+    return (exact_pixels(POLE_SIZE, POLE_SIZE) + f'  Projection "perspective" "fov" [{fov!r}]\n  WorldBegin\n'
+            f'    Translate 0 0 {POLE_DISTANCE}\n    Surface "shownormal"\n    Sphere 1 -1 1 360\n  WorldEnd\n')
+
+
+DEGENERATE_FRAME = (exact_pixels(POLE_SIZE, POLE_SIZE) + '  Projection "perspective" "fov" [40]\n  WorldBegin\n'
+                    '    Translate 0 0 5\n    Rotate 30 1 0 0\n    Surface "shownormal"\n'
+                    # Its top edge collapsed to a point: dPdu = 0 along it.
+                    '    Patch "bilinear" "P" [0 1.5 0  0 1.5 0  -1.5 -1.5 0  1.5 -1.5 0]\n  WorldEnd\n')
+
+
+def pole_sweep(renderer):
+    """A unit sphere whose pole faces the eye, zoomed from a 20-degree view of it to one of
+    0.002 degrees at the pole: the largest angle between the rendered N and the sphere's own at
+    a pixel's centre (below POLE_INCIDENCE; the pole's pixels are the centre's), and the same for a bilinear patch with
+    an edge collapsed to a point (dPdu = 0 along it) against its plane's normal."""
+    renderer.shader("shownormal", NORMAL_SHADER)
+    images = renderer.frames([pole_frame(f) for f in POLE_FOVS] + [DEGENERATE_FRAME], "pole")
+    centre = np.array([0, 0, POLE_DISTANCE])
+    worst, at_pole, lengths = [], [], []
+    for fov, image in zip(POLE_FOVS, images):
+        rays, _, _ = pixel_rays(POLE_SIZE, POLE_SIZE, fov)
+        unit = rays / np.linalg.norm(rays, axis=-1)[..., None]
+        b = unit @ centre
+        disc = b * b - (centre @ centre - 1)
+        hits = disc > 0
+        t = b - np.sqrt(np.where(hits, disc, 0))
+        normal = unit * t[..., None] - centre
+        # Away from the outline, where a pixel's centre meets the mesh's chords rather than the sphere.
+        covered = hits & (image[..., 3] == 1) & (angle_degrees(-unit, normal) < POLE_INCIDENCE)
+        n = image[..., :3]
+        error = angle_degrees(n, normal)
+        worst.append(float(error[covered].max()))
+        at_pole.append(float(error[POLE_SIZE // 2 - 1:POLE_SIZE // 2 + 1, POLE_SIZE // 2 - 1:POLE_SIZE // 2 + 1].max()))
+        lengths.append(float(np.abs(np.linalg.norm(n[covered], axis=-1) - 1).max()))
+    patch = images[-1]
+    a = math.radians(30)
+    plane = np.array([0, -math.sin(a), math.cos(a)])  # the patch's z axis turned 30 degrees about x
+    covered = patch[..., 3] == 1
+    flat = angle_degrees(patch[..., :3][covered], plane)
+    flipped = angle_degrees(patch[..., :3][covered], -plane)
+    degenerate = float(np.minimum(flat, flipped).max())  # either side: which way N faces is the patch's own
+    return {"fov": POLE_FOVS, "worst": worst, "at_pole": at_pole, "length_error": lengths, "degenerate_error": degenerate,
+            "degenerate_pixels": int(covered.sum()), "holds": POLE_HOLDS, "finite": finite(images)}
+
+
+# ---- Shared shading at edges -------------------------------------------------------------------
+
+SHARING_SIZE = (96, 72)
+SHARING_RATES = [1 / 16, 0.25, 1, 4, 16]  # 1/16: every one of the 4x4 samples shaded on its own
+SHARING_HOLDS = 1  # the coarsest rate at which the edges stay within 0.05 of every sample shaded
+SHARING_WORLD = """  WorldBegin
+    LightSource "distantlight" 1 "intensity" [1] "from" [0 0 0] "to" [1 -1 1]
+    LightSource "ambientlight" 2 "intensity" [0.1]
+    Surface {floor}
+    Color [0.5 0.5 0.5]
+    Polygon "P" [-6 -1 -2  -6 -1 8  6 -1 8  6 -1 -2]
+    Color [0.9 0.3 0.2]
+    Surface {left}
+    AttributeBegin
+      Translate -0.5 0 1
+      Sphere 1 -1 1 360
+    AttributeEnd
+    Color [0.2 0.4 0.9]
+    Surface {right}
+    AttributeBegin
+      Translate 0.7 0.2 2
+      Sphere 1 -1 1 360
+    AttributeEnd
+  WorldEnd
+"""
+
+
+def sharing_frame(rate, surfaces):
+    w, h = SHARING_SIZE
+    return (f'  Format {w} {h} 1\n  PixelSamples 4 4\n  PixelFilter "box" 1 1\n  ShadingRate {rate!r}\n'
+            '  Projection "perspective" "fov" [45]\n  Translate 0 0 4\n' + SHARING_WORLD.format(**surfaces))
+
+
+def sharing_sweep(renderer):
+    """Two plastic spheres, one before the other, on a matte floor, 4x4 samples: each shading
+    rate's image against every sample shaded on its own (rate 1/16), the largest difference
+    over the pixels where two surfaces (or a surface and the background) meet, and over the
+    rest. Which pixels hold an edge comes from the same scene with a constant colour per
+    surface: a pixel of a mixed colour holds one."""
+    lit = {"floor": '"matte"', "left": '"plastic"', "right": '"plastic" "roughness" [0.05]'}
+    ids = {"floor": '"constant"', "left": '"constant"', "right": '"constant"'}
+    bodies = [sharing_frame(rate, lit) for rate in SHARING_RATES] + [sharing_frame(1 / 16, ids)]
+    images = renderer.frames(bodies, "sharing")
+    flat = images[-1]
+    colours = np.array([[0.5, 0.5, 0.5], [0.9, 0.3, 0.2], [0.2, 0.4, 0.9]])
+    pure = np.zeros(flat.shape[:2], bool)
+    for c in colours:
+        pure |= (np.abs(flat[..., :3] - c).max(axis=-1) < 1e-5) & (flat[..., 3] > 1 - 1e-5)
+    pure |= flat[..., 3] < 1e-6  # the background alone
+    edges = ~pure
+    reference = images[0]
+    edge_error, interior_error = [], []
+    for image in images[:-1]:
+        difference = np.abs(image - reference)[..., :3].max(axis=-1)
+        edge_error.append(float(difference[edges].max()))
+        interior_error.append(float(difference[~edges].max()))
+    return {"rates": SHARING_RATES, "edge_error": edge_error, "interior_error": interior_error,
+            "edge_pixels": int(edges.sum()), "finite": finite(images)}
+
+
 # ---- The tests ---------------------------------------------------------------------------------
 
 
@@ -781,6 +907,31 @@ class Stability(unittest.TestCase):
                 self.assertLessEqual(error, bound, distance)
                 self.assertEqual(holes, 0, distance)
         self.assertGreater(d["outline_error"][-1], bound)  # the outline shrinks past the limit
+
+    def test_sphere_pole_and_degenerate_patch(self):
+        d = self.sweep(pole_sweep)
+        self.assertTrue(d["finite"])
+        for fov, worst, pole, length in zip(d["fov"], d["worst"], d["at_pole"], d["length_error"]):
+            print(f"\n  fov {fov:g}: N within {worst:.4f} degrees of the sphere's, {pole:.4f} at the pole, "
+                  f"|N| - 1 within {length:.1e}")
+            self.assertLessEqual(worst, POLE_HOLDS, fov)
+            self.assertLessEqual(pole, 0.01, fov)  # the pole's limit normal, not a zero or a wrong one
+            self.assertLessEqual(length, 1e-6, fov)
+        print(f"\n  patch with an edge collapsed ({d['degenerate_pixels']} pixels): N within "
+              f"{d['degenerate_error']:.4f} degrees of its plane's")
+        self.assertGreater(d["degenerate_pixels"], 1000)
+        self.assertLessEqual(d["degenerate_error"], 0.1)
+
+    def test_shared_shading_at_edges(self):
+        d = self.sweep(sharing_sweep)
+        self.assertTrue(d["finite"])
+        self.assertGreater(d["edge_pixels"], 100)
+        for rate, edge, inside in zip(d["rates"], d["edge_error"], d["interior_error"]):
+            print(f"\n  rate {rate:g}: edges within {edge:.4f} of every sample shaded, the rest within {inside:.4f}")
+            if rate <= SHARING_HOLDS:
+                self.assertLessEqual(edge, 0.05, rate)  # the edges' samples get shading points of their own
+            else:
+                self.assertGreater(edge, max(inside, 0.1), rate)  # coarser: edges fail first
 
     def test_shadow_bias(self):
         d = self.sweep(shadow_sweep)
