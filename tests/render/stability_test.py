@@ -5,7 +5,7 @@ distance, roughness, normalize(0), screen-space derivatives toward grazing and
 at a silhouette, displacement frequency against the shading rate, dicing near
 the eye, sphere poles and a degenerate patch, shared shading at edges,
 shadow-map bias and resolution, noise at large arguments, refract past total
-internal reflection, and pow, exp, log and sqrt at their edges.
+internal reflection, pow, exp, log and sqrt at their edges, and tile borders.
 
 Each sweep is a function of a Renderer that returns its figures (the swept
 values and what was measured), so bench/stability_charts draws the same
@@ -792,6 +792,41 @@ def sharing_sweep(renderer):
             "edge_pixels": int(edges.sum()), "finite": finite(images)}
 
 
+# ---- Tile borders ------------------------------------------------------------------------------
+
+TILE_SIZE = (128, 96)
+TILE_BUCKETS = [128, 64, 32, 16, 8, 4]  # pixels a side; 128 x 96 is the whole image, one bucket
+TILE_ROUNDING = 1e-4  # float rounding of the same shading, as tests/render/buckets_sharing_test.py
+
+
+def tile_frame(bucket):
+    """Plastic and matte spheres centred on the corners of a 32-pixel grid (at 5 units, where the
+    view is 4 by 3 units: 32 pixels a unit), so every border of buckets of 64 pixels and less
+    crosses some, under a gaussian filter that reaches across them."""
+    w, h = TILE_SIZE
+    fov = math.degrees(2 * math.atan(1.5 / 5))
+    spheres = "".join(f'    AttributeBegin\n      Translate {x} {y} 5\n'
+                      f'      Surface "{"plastic" if (x + y) % 2 else "matte"}"\n      Sphere 0.35 -0.35 0.35 360\n'
+                      '    AttributeEnd\n' for x in (-1, 0, 1) for y in (-0.5, 0.5))
+    return (f'  Format {w} {h} 1\n  PixelSamples 2 2\n  PixelFilter "gaussian" 3 3\n'
+            f'  Option "limits" "bucketsize" [{bucket} {bucket}]\n  Projection "perspective" "fov" [{fov!r}]\n'
+            '  WorldBegin\n    LightSource "distantlight" 1 "intensity" [1] "from" [0 0 0] "to" [1 -1 1]\n'
+            '    LightSource "ambientlight" 2 "intensity" [0.1]\n' + spheres + '  WorldEnd\n')
+
+
+def tile_sweep(renderer):
+    """The same frame in buckets of 64 down to 4 pixels against one bucket: the fraction of
+    pixels that differ by more than float rounding, and the largest difference."""
+    images = renderer.frames([tile_frame(b) for b in TILE_BUCKETS], "tiles")
+    whole = images[0]
+    differing, worst = [], []
+    for image in images[1:]:
+        difference = np.abs(image - whole).max(axis=-1)
+        differing.append(float((difference > TILE_ROUNDING).mean()))
+        worst.append(float(difference.max()))
+    return {"buckets": TILE_BUCKETS[1:], "differing": differing, "worst": worst, "finite": finite(images)}
+
+
 # ---- The tests ---------------------------------------------------------------------------------
 
 
@@ -932,6 +967,16 @@ class Stability(unittest.TestCase):
                 self.assertLessEqual(edge, 0.05, rate)  # the edges' samples get shading points of their own
             else:
                 self.assertGreater(edge, max(inside, 0.1), rate)  # coarser: edges fail first
+
+    def test_tile_borders(self):
+        d = self.sweep(tile_sweep)
+        self.assertTrue(d["finite"])
+        for bucket, differing, worst in zip(d["buckets"], d["differing"], d["worst"]):
+            print(f"\n  buckets of {bucket} pixels: {differing:.4f} of the pixels differ by more than "
+                  f"{TILE_ROUNDING:g}, the largest difference {worst:.1e}")
+            # Spheres on every border, a filter across them: the one-bucket image to float rounding.
+            self.assertEqual(differing, 0.0, bucket)
+            self.assertLessEqual(worst, 1e-5, bucket)
 
     def test_shadow_bias(self):
         d = self.sweep(shadow_sweep)
