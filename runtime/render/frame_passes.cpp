@@ -153,18 +153,16 @@ bool FrameRenderer::createBuffers() {
     buf.nearestZ = buffer(bucketSamples * 4, storage, nullptr);
     buf.opaqueDepth = buffer(anyTransparent ? bucketSamples * 4 : 16,
                              VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, nullptr);
-    std::vector<float> weights = filterTable.weights;  // the table, then its factors (sample_passes.h)
-    weights.insert(weights.end(), filterTable.across.begin(), filterTable.across.end());
-    weights.insert(weights.end(), filterTable.down.begin(), filterTable.down.end());
+    const std::vector<float> weights = resolveWeights(filterTable);
     buf.weights = buffer(weights.size() * 4, storage, weights.data());
     buf.rows = buffer(size_t(plan.height) * bucketPixelColumns * 16, storage, nullptr);
-    buf.rowExtras = buffer(size_t(plan.height) * bucketPixelColumns * 8, storage, nullptr);
+    buf.rowDepths = buffer(size_t(plan.height) * bucketPixelColumns * 4, storage, nullptr);
     buf.pixels = buffer(bucketPixels * 16, storage, nullptr);  // a bucket's filtered pixels
     buf.pixelZ = buffer(bucketPixels * 4, storage, nullptr);
     for (vk::Buffer* b : {buf.vertices, buf.indices, buf.gbuffer, buf.objects, buf.matrices, buf.tables, buf.lights,
                           buf.lightParams, buf.color, buf.lists, buf.peel, buf.shaded, buf.refine,
                           buf.surface, buf.counts, buf.cells, buf.accum, buf.opaque, buf.nearestZ, buf.weights, buf.rows,
-                          buf.rowExtras, buf.pixels, buf.pixelZ, buf.points, buf.opaqueDepth})
+                          buf.rowDepths, buf.pixels, buf.pixelZ, buf.points, buf.opaqueDepth})
         if (!b) return fail(error);
     for (SurfaceInstance& inst : instances) {
         vk::Buffer* u = buffer(inst.uniforms.size(), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, inst.uniforms.data());
@@ -391,7 +389,7 @@ bool FrameRenderer::createDescriptorSets() {
     sampleBindings[kBindRefine] = buf.refine;
     sampleBindings[kBindSurface] = buf.surface;
     sampleBindings[kBindRows] = buf.rows;
-    sampleBindings[kBindRowExtras] = buf.rowExtras;
+    sampleBindings[kBindRowDepths] = buf.rowDepths;
     sampleBindings[kBindPoints] = buf.points;
     const std::vector<vk::TexelView> sampleTexels = texelViews(kSampleTexelViews, sampleBindings);
     for (auto& [pass, pipeAndSet] : samplePipelines) {

@@ -314,7 +314,7 @@ struct FrameBuffers {
     // Per bucket sample (sample_passes.h names each).
     vk::Buffer *color = nullptr, *lists = nullptr, *peel = nullptr, *shaded = nullptr,
                *refine = nullptr, *surface = nullptr, *counts = nullptr, *cells = nullptr, *accum = nullptr,
-               *opaque = nullptr, *nearestZ = nullptr, *weights = nullptr, *rows = nullptr, *rowExtras = nullptr,
+               *opaque = nullptr, *nearestZ = nullptr, *weights = nullptr, *rows = nullptr, *rowDepths = nullptr,
                *pixels = nullptr, *pixelZ = nullptr, *points = nullptr;
     vk::Buffer* opaqueDepth = nullptr;  // the opaque layer's depth image, restored for each peeled layer
 };

@@ -182,4 +182,14 @@ FilterTable makeFilterTable(const scene::PixelFilter& f, int samplesX, int sampl
     return t;
 }
 
+std::vector<float> resolveWeights(const FilterTable& table) {
+    std::vector<float> out;
+    for (const std::vector<float>* part : {&table.weights, &table.across, &table.down}) {
+        double sum = 0.0;
+        for (float w : *part) sum += w;
+        for (float w : *part) out.push_back(sum > 0.0 ? float(w / sum) : 0.0f);
+    }
+    return out;
+}
+
 }  // namespace shadetree::render

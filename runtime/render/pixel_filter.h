@@ -56,4 +56,10 @@ struct FilterTable {
 // `where`: the request that chose the filter, to locate the warning.
 FilterTable makeFilterTable(const scene::PixelFilter& f, int samplesX, int samplesY, const scene::Origin& where = {});
 
+// What the resolve passes read (sample_passes.h, kBindWeights): the table, then its across and
+// down factors, each divided by its sum, so that the passes weigh colours by weights that sum to
+// 1 and divide nothing (a sum of colours near float's largest then stays finite). A part whose
+// weights do not sum above 0 is zeros: its pixels are 0.
+std::vector<float> resolveWeights(const FilterTable& table);
+
 }  // namespace shadetree::render

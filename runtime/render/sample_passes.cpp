@@ -37,7 +37,7 @@ std::string header(int localX, int localY, SamplePassVariant variant) {
     buffer(kBindRefine, "int", "refine");
     buffer(kBindSurface, "ivec2", "surface");
     buffer(kBindRows, "vec4", "rows");
-    buffer(kBindRowExtras, "vec2", "rowExtras");
+    buffer(kBindRowDepths, "float", "rowDepths");
     buffer(kBindPoints, "int", "points");
     for (int v = 0; v < kSampleTexelViewCount; ++v) s += texelViewGlsl(kSampleBindingCount + v, kSampleTexelViews[v]);
     s += pushConstantBlockGlsl(kSamplePassPushMembers, "push");
@@ -356,11 +356,8 @@ void main()
     if (p.x >= push.pixelsWide || p.y >= push.pixelsHigh) return;
     ivec2 pixel = p + ivec2(push.pixelX0, push.pixelY0);
     int tableWidth = push.samplesX + 2 * push.reachX;
-    // The weights are normalised before they weigh the colours, so that a weighted sum of colours
-    // near float's largest stays finite (a convex sum is no larger than its largest term).
-    float weightSum = 0.0;
-    for (int k = 0; k < (kDepthOnly ? 0 : tableSize()); ++k) weightSum += texelFetch(weightTexels, k).x;
-    float scale = weightSum > 0.0 ? 1.0 / weightSum : 0.0;
+    // The weights come normalised (resolveWeights, pixel_filter.h): a sum of colours near float's
+    // largest stays finite, as no larger than its largest term.
     vec4 sum = vec4(0.0);
     for (int dj = -push.reachY; dj < push.samplesY + push.reachY; ++dj) {
         int gj = pixel.y * push.samplesY + dj;
@@ -369,7 +366,7 @@ void main()
             float w = texelFetch(weightTexels, (dj + push.reachY) * tableWidth + di + push.reachX).x;
             if (w == 0.0 || kDepthOnly) continue;
             int s = (gj - push.originY) * push.width + gi - push.originX;
-            sum += (w * scale) * layered(s);
+            sum += w * layered(s);
         }
     }
     float z = 1.0 / 0.0;
@@ -417,19 +414,13 @@ void main()
     int s0 = p.y * push.width + (p.x + push.pixelX0) * push.samplesX - push.reachX - push.originX;  // first tap
     int table = tableSize();
     vec4 sum = vec4(0.0);
-    float weightSum = 0.0, z = 1.0 / 0.0;
-    // The row's sum of normalised weights times colours (kResolve says why), and the weights' sum.
-    for (int t = 0; t < (kDepthOnly ? 0 : taps); ++t) weightSum += weights[table + t];
-    float scale = weightSum > 0.0 ? 1.0 / weightSum : 0.0;
+    float z = 1.0 / 0.0;
     if (!kDepthOnly)
-        for (int t = 0; t < taps; ++t) {
-            float w = weights[table + t];
-            if (w != 0.0) sum += (w * scale) * layered(s0 + t);
-        }
+        for (int t = 0; t < taps; ++t) sum += weights[table + t] * layered(s0 + t);
     if (kDepth)
         for (int t = push.reachX; t < push.reachX + push.samplesX; ++t) z = min(z, nearestDepth(s0 + t));
     rows[p.y * push.pixelsWide + p.x] = sum;
-    rowExtras[p.y * push.pixelsWide + p.x] = vec2(weightSum, z);
+    rowDepths[p.y * push.pixelsWide + p.x] = z;
 }
 )";
 
@@ -440,21 +431,14 @@ void main()
     if (p.x >= push.pixelsWide || p.y >= push.pixelsHigh) return;
     int pixelRow = p.y + push.pixelY0;
     int down = tableSize() + push.samplesX + 2 * push.reachX;
-    // Each row holds its normalised sum: weighed by its weight times its weights' sum, normalised.
-    float weightSum = 0.0, z = 1.0 / 0.0;
-    for (int dj = -push.reachY; dj < (kDepthOnly ? -push.reachY : push.samplesY + push.reachY); ++dj) {
-        int r = (pixelRow * push.samplesY + dj - push.originY) * push.pixelsWide + p.x;
-        weightSum += texelFetch(weightTexels, down + dj + push.reachY).x * texelFetch(rowExtraTexels, r).x;
-    }
-    float scale = weightSum > 0.0 ? 1.0 / weightSum : 0.0;
     vec4 sum = vec4(0.0);
+    float z = 1.0 / 0.0;
     for (int dj = -push.reachY; dj < push.samplesY + push.reachY; ++dj) {
         int gj = pixelRow * push.samplesY + dj;
         int r = (gj - push.originY) * push.pixelsWide + p.x;
         float w = texelFetch(weightTexels, down + dj + push.reachY).x;
-        vec2 extras = texelFetch(rowExtraTexels, r).xy;
-        if (!kDepthOnly && w != 0.0) sum += (w * extras.x * scale) * texelFetch(rowTexels, r);
-        if (kDepth && dj >= 0 && dj < push.samplesY) z = min(z, extras.y);
+        if (!kDepthOnly) sum += w * texelFetch(rowTexels, r);
+        if (kDepth && dj >= 0 && dj < push.samplesY) z = min(z, texelFetch(rowDepthTexels, r).x);
     }
     int o = p.y * push.pixelsWide + p.x;
     pixels[o] = finiteColor(sum);

@@ -51,7 +51,7 @@ enum SampleBinding : int {
     kBindAccum = 4,      // vec4 per sample: the transparent layers composited so far
     kBindOpaque = 5,     // vec4 per sample: the opaque layer
     kBindNearestZ = 6,   // float per sample: the nearest surface's camera-space z
-    kBindWeights = 7,    // float: the pixel filter table (pixel_filter.h), then its across and down factors
+    kBindWeights = 7,    // float: the pixel filter table, then its across and down factors, each normalised (resolveWeights)
     kBindPixels = 8,     // vec4 per output pixel of the bucket
     kBindPixelZ = 9,     // float per output pixel of the bucket
     kBindShaded = 10,    // vec4 per sample: every sample's colour after the spread
@@ -59,7 +59,7 @@ enum SampleBinding : int {
     kBindSurface = 12,   // ivec2 per sample: its object (-1 where no surface) and the bits of its camera-space
                          // depth (the G-buffer pass's kGBufferBindSurface)
     kBindRows = 13,      // vec4 per sample row and output pixel column: the rows pass's sums
-    kBindRowExtras = 14, // vec2 for each of them: the weights' sum, the nearest depth of the pixel's own samples
+    kBindRowDepths = 14, // float for each of them: the nearest depth of the pixel's own samples in the row
     // int per shading point, as elect and refine find them: the cells' representatives, then the
     // refinement's points (what the scatters put into the lists, without a pass over every sample)
     kBindPoints = 15,
@@ -74,7 +74,7 @@ constexpr TexelViewRow kSampleTexelViews[] = {
     {kBindOpaque, 4, 'f', "opaqueTexels"},     {kBindNearestZ, 1, 'f', "nearestZTexels"},
     {kBindWeights, 1, 'f', "weightTexels"},    {kBindShaded, 4, 'f', "shadedTexels"},
     {kBindSurface, 2, 'i', "surfaceTexels"},   {kBindRows, 4, 'f', "rowTexels"},
-    {kBindRowExtras, 2, 'f', "rowExtraTexels"}, {kBindPoints, 1, 'i', "pointTexels"},
+    {kBindRowDepths, 1, 'f', "rowDepthTexels"}, {kBindPoints, 1, 'i', "pointTexels"},
 };
 constexpr int kSampleTexelViewCount = int(std::size(kSampleTexelViews));
 

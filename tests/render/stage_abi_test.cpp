@@ -155,7 +155,7 @@ const Pass kImagerPass{"imager", kImagerBindings, kScreenBindingCount, kSceneVie
                        sizeof(ImagerPush)};
 constexpr int kSampleBindings[] = {kBindColor,   kBindCounts, kBindLists,  kBindCells,  kBindAccum,     kBindOpaque,
                                    kBindNearestZ, kBindWeights, kBindPixels, kBindPixelZ, kBindShaded,    kBindRefine,
-                                   kBindSurface, kBindRows,    kBindRowExtras, kBindPoints};
+                                   kBindSurface, kBindRows,    kBindRowDepths, kBindPoints};
 const Pass kSamplePass{"sample",          kSampleBindings,       kSampleBindingCount, 0, kSampleTexelViewCount,
                        kSampleTexelViews, kSamplePassPushMembers, sizeof(SamplePassPush)};
 const Pass* const kPasses[] = {&kGBufferPass, &kLightingPass, &kAtmospherePass, &kImagerPass, &kSamplePass};
