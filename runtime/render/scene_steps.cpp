@@ -43,11 +43,13 @@ void overrideFormat(scene::Frame& frame, const FinalImageOverrides& o, std::vect
     }
 }
 
-void setUserOption(scene::Frame& frame, const char* name, scene::ValueType type, double number) {
+// The frame's user option `name` ("category:name", as the RIB reader stores Option requests).
+void setUserOption(scene::Frame& frame, const char* name, scene::ValueType type, std::vector<double> numbers) {
     scene::Value v;
     v.name = std::string(name).substr(std::string(name).find(':') + 1);
     v.type = type;
-    v.numbers = {number};
+    v.arraySize = int(numbers.size());
+    v.numbers = std::move(numbers);
     frame.options.user[name] = v;
 }
 
@@ -80,24 +82,19 @@ void applyOverrides(scene::Frame& frame, const FinalImageOverrides& o, std::vect
         if (o.shadowMapSize) overrideShadowMapSize(frame, *o.shadowMapSize);
         return;
     }
-    if (o.shadowSamples) setUserOption(frame, kOptionShadowSamples, scene::ValueType::Integer, *o.shadowSamples);
-    if (o.tessellationError) setUserOption(frame, kOptionTessellationError, scene::ValueType::Float, *o.tessellationError);
-    if (o.gbufferPrecision) setUserOption(frame, kOptionGBufferPrecision, scene::ValueType::Integer, *o.gbufferPrecision);
-    if (o.uniformDice) setUserOption(frame, kOptionUniformDice, scene::ValueType::Integer, 1);
+    if (o.shadowSamples) setUserOption(frame, kOptionShadowSamples, scene::ValueType::Integer, {double(*o.shadowSamples)});
+    if (o.tessellationError) setUserOption(frame, kOptionTessellationError, scene::ValueType::Float, {*o.tessellationError});
+    if (o.gbufferPrecision) setUserOption(frame, kOptionGBufferPrecision, scene::ValueType::Integer, {double(*o.gbufferPrecision)});
+    if (o.uniformDice) setUserOption(frame, kOptionUniformDice, scene::ValueType::Integer, {1.0});
     if (o.width || o.height) overrideFormat(frame, o, warnings);
     if (o.pixelSamples.size() == 2) {
         frame.camera.pixelSamplesX = o.pixelSamples[0];
         frame.camera.pixelSamplesY = o.pixelSamples[1];
     }
     if (o.shadingRate) overrideShadingRate(frame, *o.shadingRate);
-    if (o.bucketSize.size() == 2) {
-        scene::Value v;
-        v.name = "bucketsize";
-        v.type = scene::ValueType::Integer;
-        v.arraySize = 2;
-        v.numbers = {double(o.bucketSize[0]), double(o.bucketSize[1])};
-        frame.options.user["limits:bucketsize"] = v;
-    }
+    if (o.bucketSize.size() == 2)
+        setUserOption(frame, "limits:bucketsize", scene::ValueType::Integer,
+                      {double(o.bucketSize[0]), double(o.bucketSize[1])});
 }
 
 namespace {

@@ -3,43 +3,31 @@ add_executable(pixel_filter_test pixel_filter_test.cpp)
 target_link_libraries(pixel_filter_test PRIVATE shadetree_pixel_filter GTest::gtest_main)
 gtest_discover_tests(pixel_filter_test DISCOVERY_TIMEOUT 60)
 
+# A Python test of slrender (`script` run with --slrender and --shared), with `timeout` and any
+# further test properties.
+function(add_slrender_script_test name script timeout)
+  add_test(NAME ${name}
+    COMMAND ${SHADETREE_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${script}
+            --slrender $<TARGET_FILE:slrender> --shared ${SHADETREE_SHARED_DIR})
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} ${ARGN})
+endfunction()
+
 # The renderer against Aqsis's reference images (refscenes_test.py), with
 # FLIP from the project's .venv.
-add_test(NAME RefScenes
-  COMMAND ${SHADETREE_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/refscenes_test.py
-          --slrender $<TARGET_FILE:slrender> --shared ${SHADETREE_SHARED_DIR})
-set_tests_properties(RefScenes PROPERTIES TIMEOUT 900 ENVIRONMENT "SHADETREE_VALIDATE=1")
-add_test(NAME SlrenderCli
-  COMMAND ${SHADETREE_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/slrender_cli_test.py
-          --slrender $<TARGET_FILE:slrender> --shared ${SHADETREE_SHARED_DIR})
-set_tests_properties(SlrenderCli PROPERTIES TIMEOUT 600)
+add_slrender_script_test(RefScenes refscenes_test.py 900 ENVIRONMENT "SHADETREE_VALIDATE=1")
+add_slrender_script_test(SlrenderCli slrender_cli_test.py 600)
 
 # Relighting over the kept G-buffer: frames lit again equal the same frames rendered alone.
-add_test(NAME Relight
-  COMMAND ${SHADETREE_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/relight_test.py
-          --slrender $<TARGET_FILE:slrender> --shared ${SHADETREE_SHARED_DIR})
-set_tests_properties(Relight PROPERTIES TIMEOUT 600)
+add_slrender_script_test(Relight relight_test.py 600)
 # Where methods stop holding (stability_test.py, docs/stability.md).
-add_test(NAME Stability
-  COMMAND ${SHADETREE_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/stability_test.py
-          --slrender $<TARGET_FILE:slrender> --shared ${SHADETREE_SHARED_DIR})
-set_tests_properties(Stability PROPERTIES TIMEOUT 600)
+add_slrender_script_test(Stability stability_test.py 600)
 # slrender's knobs of the speed/accuracy ladder (render_options_test.py): G-buffer precision,
-# shadow-map size and samples, tessellation error.
-add_test(NAME RenderOptions
-  COMMAND ${SHADETREE_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/render_options_test.py
-          --slrender $<TARGET_FILE:slrender> --shared ${SHADETREE_SHARED_DIR})
-set_tests_properties(RenderOptions PROPERTIES TIMEOUT 600)
+# shadow-map size and samples, tessellation error and uniform dice, the presets.
+add_slrender_script_test(RenderOptions render_options_test.py 600)
 # bench/speed_accuracy on one scene (speed_accuracy_test.py): its outputs, no times checked.
-add_test(NAME SpeedAccuracyBench
-  COMMAND ${SHADETREE_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/speed_accuracy_test.py
-          --slrender $<TARGET_FILE:slrender> --shared ${SHADETREE_SHARED_DIR})
-set_tests_properties(SpeedAccuracyBench PROPERTIES TIMEOUT 600)
+add_slrender_script_test(SpeedAccuracyBench speed_accuracy_test.py 600)
 # shaders/gltf_pbr.sl against glTF's metallic-roughness BRDF (gltf_pbr_test.py).
-add_test(NAME GltfPbr
-  COMMAND ${SHADETREE_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/gltf_pbr_test.py
-          --slrender $<TARGET_FILE:slrender> --shared ${SHADETREE_SHARED_DIR})
-set_tests_properties(GltfPbr PROPERTIES TIMEOUT 600 ENVIRONMENT "SHADETREE_VALIDATE=1")
+add_slrender_script_test(GltfPbr gltf_pbr_test.py 600 ENVIRONMENT "SHADETREE_VALIDATE=1")
 
 # Bucket planning and shading cells: CPU only.
 add_executable(buckets_test buckets_test.cpp)
@@ -57,16 +45,10 @@ target_link_libraries(disk_cache_test PRIVATE shadetree_render GTest::gtest_main
 gtest_discover_tests(disk_cache_test DISCOVERY_TIMEOUT 60)
 
 # Buckets against one bucket, shading sharing (docs/renderer.md).
-add_test(NAME BucketsAndSharing
-  COMMAND ${SHADETREE_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/buckets_sharing_test.py
-          --slrender $<TARGET_FILE:slrender> --shared ${SHADETREE_SHARED_DIR})
-set_tests_properties(BucketsAndSharing PROPERTIES TIMEOUT 600)
+add_slrender_script_test(BucketsAndSharing buckets_sharing_test.py 600)
 
 # bench/render_bench: its parsing and one small run (times are not checked).
-add_test(NAME RenderBench
-  COMMAND ${SHADETREE_VENV_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/render_bench_test.py
-          --slrender $<TARGET_FILE:slrender> --shared ${SHADETREE_SHARED_DIR})
-set_tests_properties(RenderBench PROPERTIES TIMEOUT 600)
+add_slrender_script_test(RenderBench render_bench_test.py 600)
 
 # Every pixel filter through the resolve pass, against its formula in double precision.
 add_test(NAME PixelFilterResolve
