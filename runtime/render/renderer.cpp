@@ -93,10 +93,14 @@ scene::ValueType valueTypeOf(sl::BaseType b) {
 
 }  // namespace
 
-std::vector<ShaderEdit> Renderer::changedShaders() const {
+std::vector<ShaderEdit> Renderer::changedShaders(bool& saving) {
     std::vector<ShaderEdit> edits;
-    for (const auto& [searchPath, library] : state_->libraries)
-        for (const std::string& name : library->changed()) edits.push_back({name, library.get()});
+    saving = false;
+    for (const auto& [searchPath, library] : state_->libraries) {
+        const ShaderLibrary::Changes changes = library->changed();
+        for (const std::string& name : changes.names) edits.push_back({name, library.get()});
+        saving = saving || changes.saving;
+    }
     return edits;
 }
 

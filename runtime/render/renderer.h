@@ -143,12 +143,13 @@ public:
     bool shaderParameters(const scene::Frame& frame, const std::string& baseDir, const std::string& name,
                           std::vector<ShaderParameter>& parameters, std::string& error);
 
-    // Live editing. changedShaders() looks at the files' times; compileShader() reads only the
+    // Live editing. changedShaders() looks at the files' times and sizes (`saving`: a change is
+    // too recent to be read yet, ShaderLibrary::changed); compileShader() reads only the
     // files, so another thread may run it while this one renders; installShader() puts a shader
     // that compiled in place of its old self (the next render() uses it) and returns "", or
     // returns the diagnostics of one that did not, whose old self stays in use. Either way the
     // shader is compiled again only once its files change again.
-    std::vector<ShaderEdit> changedShaders() const;
+    std::vector<ShaderEdit> changedShaders(bool& saving);
     std::shared_ptr<ShaderAttempt> compileShader(const ShaderEdit& edit) const;
     std::string installShader(const ShaderEdit& edit, std::shared_ptr<ShaderAttempt> attempt);
 

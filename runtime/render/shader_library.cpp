@@ -35,13 +35,14 @@ bool checkEmission(CompiledShader& c, const std::string& name, std::string& erro
     return true;
 }
 
-// When each file was last written (a file that is gone: the earliest time, so it differs).
+// When each file was last written and its size (a file that is gone: the earliest time, so it differs).
 std::vector<FileStamp> stampsOf(const std::vector<std::string>& paths) {
     std::vector<FileStamp> stamps;
     for (const std::string& p : paths) {
         std::error_code ec;
         const fs::file_time_type t = fs::last_write_time(p, ec);
-        stamps.push_back({p, ec ? fs::file_time_type::min() : t});
+        const uintmax_t size = ec ? 0 : fs::file_size(p, ec);
+        stamps.push_back({p, ec ? fs::file_time_type::min() : t, ec ? 0 : size});
     }
     return stamps;
 }
@@ -68,6 +69,9 @@ ShaderAttempt ShaderLibrary::compile(const std::string& name) const {
     }
     auto c = std::make_unique<CompiledShader>();
     c->path = path;
+    // The shader's own stamp is taken before it is read: a save that lands while it is read
+    // then differs from the stamp and is compiled again (one taken after would hide it).
+    const FileStamp before = stampsOf({path}).front();
     sl::FrontEndOptions options;
     // #include resolves from the shader's folder (the preprocessor's own rule), the search path and -I.
     options.preprocess.includeDirs = searchPath_;
@@ -80,6 +84,7 @@ ShaderAttempt ShaderLibrary::compile(const std::string& name) const {
             if (std::find(read.begin(), read.end(), p) == read.end() && fs::is_regular_file(p)) read.push_back(p);
         }
     a.inputs = stampsOf(read);
+    a.inputs.front() = before;
     if (c->frontEnd.status != sl::FrontEndStatus::Ok) {
         a.error = c->frontEnd.status == sl::FrontEndStatus::Unreadable
                       ? "cannot read shader '" + path + "': " + c->frontEnd.readError
@@ -114,20 +119,34 @@ const CompiledShader* ShaderLibrary::find(const std::string& name, std::string& 
     return raw;
 }
 
-std::vector<std::string> ShaderLibrary::changed() const {
-    std::vector<std::string> names;
+ShaderLibrary::Changes ShaderLibrary::changed(std::chrono::milliseconds settle) {
+    Changes changes;
+    const auto now = std::chrono::steady_clock::now();
     for (const auto& [name, shader] : byName_) {
         auto it = inputs_.find(name);
         if (it == inputs_.end()) continue;
-        std::vector<std::string> paths;
-        for (const FileStamp& f : it->second) paths.push_back(f.path);
-        if (stampsOf(paths) != it->second) names.push_back(name);
+        std::vector<FileStamp> stamps;
+        {
+            std::vector<std::string> paths;
+            for (const FileStamp& f : it->second) paths.push_back(f.path);
+            stamps = stampsOf(paths);
+        }
+        if (stamps == it->second) {
+            unsettled_.erase(name);
+            continue;
+        }
+        // Not the file's time against the clock: a truncate need not move the time.
+        Unsettled& u = unsettled_[name];
+        if (u.stamps != stamps) u = {stamps, now};
+        if (now - u.since >= settle) changes.names.push_back(name);
+        else changes.saving = true;
     }
-    return names;
+    return changes;
 }
 
 void ShaderLibrary::install(const std::string& name, ShaderAttempt attempt) {
     inputs_[name] = attempt.inputs;
+    unsettled_.erase(name);
     if (!attempt.shader) return;
     std::unique_ptr<CompiledShader>& slot = byName_[name];
     if (slot) replaced_.push_back(std::move(slot));

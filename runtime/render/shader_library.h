@@ -3,6 +3,7 @@
 // modules the renderer's stages link (runtime/render/render_stages.h).
 #pragma once
 
+#include <chrono>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -14,10 +15,12 @@
 
 namespace shadetree::render {
 
-// A file a compile read, and when it was last written then.
+// A file a compile read, when it was last written and its size then (the size too: a save that
+// truncates and then writes may do both within one tick of the file system's clock).
 struct FileStamp {
     std::string path;
     std::filesystem::file_time_type written;
+    uintmax_t size = 0;
     bool operator==(const FileStamp&) const = default;
 };
 
@@ -52,7 +55,16 @@ public:
     // this one renders); install() puts a shader that compiled in place of the one before it
     // (kept alive: frames may still point to it) and remembers a failed attempt's files, so
     // that only a later change tries again.
-    std::vector<std::string> changed() const;
+    //
+    // A change is listed once the files have stayed as they are for `settle` (until then
+    // `saving` says there is one): an editor's save may be a truncate and then writes, and a
+    // compile between them would report the errors of half a file.
+    struct Changes {
+        std::vector<std::string> names;
+        bool saving = false;
+    };
+    Changes changed(std::chrono::milliseconds settle = kSaveSettle);
+    static constexpr std::chrono::milliseconds kSaveSettle{60};
     ShaderAttempt compileAgain(const std::string& name) const { return compile(name); }
     void install(const std::string& name, ShaderAttempt attempt);
 
@@ -61,6 +73,11 @@ private:
     std::map<std::string, std::unique_ptr<CompiledShader>> byName_;
     std::map<std::string, std::vector<FileStamp>> inputs_;  // of each name's last attempt
     std::vector<std::unique_ptr<CompiledShader>> replaced_;
+    struct Unsettled {  // a change seen: the files as they were, and since when they are so
+        std::vector<FileStamp> stamps;
+        std::chrono::steady_clock::time_point since;
+    };
+    std::map<std::string, Unsettled> unsettled_;
 
     ShaderAttempt compile(const std::string& name) const;
 };

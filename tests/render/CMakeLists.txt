@@ -44,6 +44,11 @@ add_executable(disk_cache_test disk_cache_test.cpp)
 target_link_libraries(disk_cache_test PRIVATE shadetree_render GTest::gtest_main)
 gtest_discover_tests(disk_cache_test DISCOVERY_TIMEOUT 60)
 
+# The shader library's live-edit watch: CPU only.
+add_executable(shader_library_test shader_library_test.cpp)
+target_link_libraries(shader_library_test PRIVATE shadetree_render GTest::gtest_main)
+gtest_discover_tests(shader_library_test DISCOVERY_TIMEOUT 60)
+
 # Buckets against one bucket, shading sharing (docs/renderer.md).
 add_slrender_script_test(BucketsAndSharing buckets_sharing_test.py 600)
 

@@ -17,6 +17,7 @@
 #include <numbers>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "runtime/gltf/scene_files.h"
@@ -28,6 +29,7 @@
 #include "runtime/render/image_output.h"
 #include "runtime/render/renderer.h"
 #include "runtime/render/scene_steps.h"
+#include "runtime/render/shader_library.h"
 #include "runtime/render/shadow_sources.h"
 #include "runtime/rib/rib_reader.h"
 #include "runtime/scene/parameter_edit.h"
@@ -129,7 +131,7 @@ private:
     // Live editing: shaders being compiled again on another thread, and the diagnostics of those
     // that no longer compile (the last good one keeps running), by name.
     std::future<std::vector<std::pair<render::ShaderEdit, std::shared_ptr<render::ShaderAttempt>>>> compiling_;
-    std::chrono::steady_clock::time_point lastLook_{};
+    std::chrono::steady_clock::time_point nextLook_{};  // of the shader files, for live editing
     std::map<std::string, std::string> shaderProblems_;
     bool reloaded_ = false;       // a shader was put in place since the last frame shown
     bool reloadFailed_ = false;   // a changed shader did not compile since then
@@ -374,13 +376,20 @@ bool Viewer::writeScreenshot(const present::Pixels8& pixels, const std::string& 
 }
 
 // Looks for changed shader files a few times a second and compiles them again on another thread
-// (`wait`: at once, on this one, as counted frames do); puts in place those that compile.
+// (`wait`: at once, on this one, as counted frames do, after a save in progress has settled);
+// puts in place those that compile.
 bool Viewer::reloadShaders(bool wait) {
     using Compiled = std::vector<std::pair<render::ShaderEdit, std::shared_ptr<render::ShaderAttempt>>>;
     const auto now = std::chrono::steady_clock::now();
-    if (!compiling_.valid() && (wait || now - lastLook_ > std::chrono::milliseconds(150))) {
-        lastLook_ = now;
-        std::vector<render::ShaderEdit> edits = renderer_.changedShaders();
+    if (!compiling_.valid() && (wait || now >= nextLook_)) {
+        bool saving = false;
+        std::vector<render::ShaderEdit> edits = renderer_.changedShaders(saving);
+        for (int tries = 0; wait && saving && edits.empty() && tries < 20; ++tries) {
+            std::this_thread::sleep_for(render::ShaderLibrary::kSaveSettle);
+            edits = renderer_.changedShaders(saving);
+        }
+        // A save in progress is looked at again as soon as it may have settled.
+        nextLook_ = now + (saving ? render::ShaderLibrary::kSaveSettle : std::chrono::milliseconds(150));
         if (edits.empty()) return false;
         compiling_ = std::async(std::launch::async, [this, edits] {
             Compiled done;
