@@ -45,7 +45,8 @@ private:
     XXH3_state_t state_;
 };
 
-// The primitive and how it is diced, but for the camera (cameraKey adds that).
+// The primitive and how it is diced, but for the camera and the tolerances (cameraKey adds
+// them): a preview may carry a mesh diced at least as finely (servesMovedCamera).
 std::string primitiveKey(const scene::Primitive& p, const geometry::Dicing& d) {
     Hasher h;
     h.add(int(p.kind));
@@ -76,20 +77,20 @@ std::string primitiveKey(const scene::Primitive& p, const geometry::Dicing& d) {
     h.add(p.objectToWorld);
     h.add(p.attributes && p.attributes->reverseOrientation);
     h.add(std::string_view(p.origin.prefix()));
-    h.add(d.maxChordError);
-    h.add(d.maxSlideError);
     h.add(d.displaced);
-    h.add(d.shadingRate);
     h.add(d.pixelsPerEdge);
     h.add(d.minSegments);
     h.add(d.maxSegments);
     return h.key();
 }
 
-// primitiveKey's with the camera that dices it.
+// primitiveKey's with the tolerances and the camera that dices it.
 std::string cameraKey(const std::string& shape, const geometry::Dicing& d) {
     Hasher h;
     h.add(std::string_view(shape));
+    h.add(d.maxChordError);
+    h.add(d.maxSlideError);
+    h.add(d.shadingRate);
     h.add(d.objectToCamera);
     h.add(d.cameraToRaster);
     return h.key();
@@ -149,6 +150,10 @@ geometry::TessellationResult moveMesh(const geometry::TessellationResult& from, 
 // Whether `from`, diced for its camera, serves `dicing`'s camera after a rigid move (see the header).
 bool servesMovedCamera(const geometry::Dicing& from, const glm::dvec3& centre, double radius, const geometry::Dicing& dicing,
                        scene::Matrix& delta) {
+    // Diced at least as finely (a still frame's mesh serves a draft preview; not the reverse).
+    if (from.maxChordError > dicing.maxChordError || from.maxSlideError > dicing.maxSlideError ||
+        from.shadingRate > dicing.shadingRate)
+        return false;
     delta = glm::inverse(from.objectToCamera) * dicing.objectToCamera;
     const glm::dmat3 r(delta);
     const glm::dmat3 shouldBeOne = glm::transpose(r) * r;

@@ -29,10 +29,11 @@ public:
     // The mesh of `primitive` diced so, tessellated now unless an earlier frame
     // made it. Safe to call from several threads at once. `moved`: the viewer's
     // moving previews may take the mesh of an earlier camera instead, carried into
-    // this camera's space (a rigid camera move), where it was diced for a view of the
-    // primitive at most 1.25 times as large on screen as this one and at least a
-    // quarter: its chord error at most 1.25 times the tolerance. Such meshes are never
-    // the answer for a frame that is not a preview.
+    // this camera's space (a rigid camera move), where it was diced with tolerances (chord,
+    // slide, shading rate) at most this dicing's, for a view of the primitive at most 1.25
+    // times as large on screen as this one and at least a quarter: its chord error at most
+    // 1.25 times the tolerance. Such meshes are never the answer for a frame that is not a
+    // preview.
     Mesh tessellate(const scene::Primitive& primitive, const geometry::Dicing& dicing, bool moved = false);
 
     int keptThisFrame() const { return kept_; }
@@ -49,7 +50,7 @@ private:
     };
     std::mutex mutex_;
     std::map<std::string, Entry> entries_;
-    std::map<std::string, std::string> latestByShape_;  // the primitive alone -> its latest dicing's entry
+    std::map<std::string, std::string> latestByShape_;  // the primitive alone (primitiveKey) -> its latest dicing's entry
     uint64_t frame_ = 0;
     int kept_ = 0, moved_ = 0;
 };

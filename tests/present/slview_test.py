@@ -140,7 +140,7 @@ class Slview(unittest.TestCase):
         self.assertLessEqual(float(np.abs(shot - expected).max()), 1.0)
 
     def test_frames_while_the_camera_moves_are_previews(self):
-        # The frame the camera moved in: one sample per pixel at half size, each pixel shown 2x2;
+        # The frame the camera moved in: the draft preset (one sample per pixel) at half size, each pixel shown 2x2;
         # the next is at the RIB's quality, whose pixels differ within such blocks at edges.
         moving = self.parallax("--frames", "2", "--orbit", "20", "0")
         refined = self.parallax("--frames", "3", "--orbit", "20", "0")
@@ -150,8 +150,31 @@ class Slview(unittest.TestCase):
         # The moving frame carries the first frame's meshes into its camera; the still one dices anew.
         r = self.view("parallax.rib", "--frames", "3", "--orbit", "20", "0")
         self.assertEqual(r.returncode, 0, r.stderr)
-        self.assertRegex(r.stdout, r"frame 2: moving: half size, .*meshes 0 diced, 0 kept, 2 moved")
+        self.assertRegex(r.stdout, r"frame 2: moving: draft at half size, .*meshes 0 diced, 0 kept, 2 moved")
         self.assertRegex(r.stdout, r"frame 3: drawn, .*meshes 2 diced, 0 kept, 0 moved")
+
+    def test_a_moving_frame_is_the_draft_preset_at_half_size(self):
+        # quadrics (lit, checked): the frame the camera moved in, shown 2x2, against the still frame
+        # of the same camera rendered by --quality draft in a window of half the size; and against
+        # the RIB's own quality there (2x2 samples at rate 1), which the moving frame is not.
+        work = os.path.join(self.dir, "moving")
+        shutil.copytree(os.path.join(ARGS.shared, "refscenes"), work)
+        rib = os.path.join("scenes", "quadrics.rib")
+        moving = self.screenshot(rib, "--frames", "2", "--orbit", "5", "0", cwd=work)[0::2, 0::2]
+        half = ("--frames", "3", "--orbit", "5", "0", "--width", "160", "--height", "120")
+        draft = self.screenshot(rib, *half, "--quality", "draft", cwd=work)
+        own = self.screenshot(rib, *half, cwd=work)
+        self.assertEqual(moving.shape, draft.shape)
+        to_draft, to_own = np.abs(moving - draft).max(axis=2), np.abs(moving - own).max(axis=2)
+        print(f"\n  moving frame against draft: mean {to_draft.mean():.2f}, {(to_draft > 8).mean():.1%} of pixels beyond 8;"
+              f" against the RIB's quality: mean {to_own.mean():.2f}, {(to_own > 8).mean():.1%} of pixels beyond 8")
+        # The moving frame carries the first frame's meshes (diced at rate 1 for the full-size
+        # camera), the still draft frame dices its own: their triangles differ, so samples near
+        # outlines and the shading points chosen among them do (measured: 0.5 % of pixels beyond
+        # 8); the RIB's quality differs wherever shading varies (11 %).
+        self.assertLess(to_draft.mean(), 0.6)
+        self.assertLess((to_draft > 8).mean(), 0.015)
+        self.assertGreater((to_own > 8).mean(), 0.05)
 
     def test_a_parameter_change_relights_the_kept_g_buffer(self):
         # --set after the first frame: a light's intensity and plastic's Kd, which only the lighting

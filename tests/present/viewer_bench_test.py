@@ -41,9 +41,9 @@ class ViewerBench(unittest.TestCase):
 
     def test_frame_lines(self):
         out = ("slview: frame 1: drawn, 80.5 ms (0.0 ms after the frame before)\n"
-               "slview: frame 2: moving: half size, 12.0 ms (15.5 ms after the frame before)\n"
+               "slview: frame 2: moving: draft at half size, 12.0 ms (15.5 ms after the frame before)\n"
                "slview: frame 3: relit, 9.0 ms (11.0 ms after the frame before), with the shaders reloaded\n")
-        self.assertEqual(bench.frame_lines(out), [(1, "drawn", 80.5, 0.0), (2, "moving: half size", 12.0, 15.5),
+        self.assertEqual(bench.frame_lines(out), [(1, "drawn", 80.5, 0.0), (2, "moving: draft at half size", 12.0, 15.5),
                                                   (3, "relit", 9.0, 11.0)])
 
 

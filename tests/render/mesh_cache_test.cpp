@@ -75,5 +75,34 @@ TEST(MeshCache, APreviewDicesAgainWhereThePrimitiveGrewOnScreen) {
     EXPECT_EQ(cache.movedThisFrame(), 1);
 }
 
+TEST(MeshCache, APreviewCarriesOnlyAMeshDicedAtLeastAsFinely) {
+    // The viewer's still frames at the RIB's rate, its moving ones at the draft preset's rate 4.
+    MeshCache cache;
+    const scene::Primitive prim = sphere();
+    geometry::Dicing still = seenFrom(translation({0, 0, 5}));
+    cache.beginFrame();
+    cache.tessellate(prim, still, true);
+    geometry::Dicing draft = seenFrom(turn(0.2) * translation({0, 0, 5}));
+    draft.shadingRate = 4;
+    cache.beginFrame();
+    cache.tessellate(prim, draft, true);
+    EXPECT_EQ(cache.movedThisFrame(), 1);
+    // A mesh of the coarser tolerances does not serve the finer ones: a coarser chord, or rate.
+    MeshCache other;
+    geometry::Dicing coarse = still;
+    coarse.maxChordError = 1.0;
+    other.beginFrame();
+    other.tessellate(prim, coarse, true);
+    other.beginFrame();
+    other.tessellate(prim, seenFrom(turn(0.2) * translation({0, 0, 5})), true);
+    EXPECT_EQ(other.movedThisFrame(), 0);
+    MeshCache third;
+    third.beginFrame();
+    third.tessellate(prim, draft, true);
+    third.beginFrame();
+    third.tessellate(prim, seenFrom(turn(0.4) * translation({0, 0, 5})), true);
+    EXPECT_EQ(third.movedThisFrame(), 0);
+}
+
 }  // namespace
 }  // namespace shadetree::render

@@ -1,7 +1,7 @@
 // slview: the interactive viewer. Renders a RIB scene's last frame with the
 // same Renderer as slrender into a window, and re-renders it as the camera
-// orbits, pans, dollies and flies: one sample per pixel at half the window's
-// size while it moves, the RIB's own quality once it stops.
+// orbits, pans, dollies and flies: the draft preset at half the window's size
+// while it moves, the RIB's own quality (or --quality's preset) once it stops.
 #include <CLI/CLI.hpp>
 
 #include <GLFW/glfw3.h>  // key codes
@@ -44,6 +44,7 @@ constexpr int kExitErrors = 1;
 constexpr int kExitUsage = 2;
 constexpr double kOrbitPerPixel = std::numbers::pi / 360;  // half a degree
 constexpr double kRefineAfterSeconds = 0.15;               // still this long: the RIB's quality
+constexpr const char* kMovingPreset = "draft";              // the quality of frames while the camera moves
 
 struct ViewOptions {
     std::string input;
@@ -219,8 +220,10 @@ bool Viewer::render(bool preview, Shown& out, std::string& error) {
     render::FinalImageOverrides quality;
     quality.width = std::max(1, preview ? w / 2 : w);
     quality.height = std::max(1, preview ? h / 2 : h);
-    if (!preview && !options_.quality.empty()) render::qualityPreset(options_.quality, quality);
-    if (preview) quality.pixelSamples = {1, 1};
+    // Moving frames take the chart's fastest preset (docs/speed_accuracy.md); still ones the
+    // RIB's quality, or --quality's preset.
+    if (preview) render::qualityPreset(kMovingPreset, quality);
+    else if (!options_.quality.empty()) render::qualityPreset(options_.quality, quality);
     std::vector<std::string> warnings;
     render::applyOverrides(frame, quality, warnings);
     render::FrameResult r = renderer_.render(frame, scene_.baseDir, channel_, render::FrameHints{preview, true});
@@ -278,7 +281,7 @@ bool Viewer::show(const Shown& frame, present::Pixels8* readBack, std::string& e
 // What the last frame was: a preview while the camera moves, the kept G-buffer lit again, or drawn.
 // And the shadow maps made again before it.
 std::string frameKind(const Shown& s) {
-    std::string kind = s.preview ? "moving: half size" : s.stats.relit ? "relit" : "drawn";
+    std::string kind = s.preview ? std::string("moving: ") + kMovingPreset + " at half size" : s.stats.relit ? "relit" : "drawn";
     for (size_t i = 0; i < s.shadowMapsMade.size(); ++i)
         kind += (i ? ", " : " after shadow map ") + s.shadowMapsMade[i];
     if (!s.shadowMapsMade.empty()) kind += s.shadowMapsMade.size() > 1 ? " were made again" : " was made again";

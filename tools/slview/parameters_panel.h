@@ -16,7 +16,7 @@ namespace shadetree::view {
 
 // What the last frame was, for the panel's first lines.
 struct FrameReport {
-    std::string kind;  // "drawn", "relit", "moving: half size"
+    std::string kind;  // "drawn", "relit", "moving: draft at half size"
     double ms = 0;
     render::RenderStats stats;
     std::vector<std::string> problems;  // shaders that no longer compile: their diagnostics
