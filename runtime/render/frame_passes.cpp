@@ -247,18 +247,33 @@ void FrameRenderer::keepGBuffer() {
     kept.counts = electedCounts;
 }
 
-// The depth target of a bucket, and the frame's textures as sampled images.
+// The depth target of a bucket, and the frame's textures as sampled images: those of the frame
+// before kept where their files are the same reads (a viewer's frames upload none again), the
+// rest made; the frame before's that this one does not use go.
 bool FrameRenderer::createImages() {
     if (!vk::createDepthTarget(device, uint32_t(plan.width), uint32_t(plan.height), fo.depth, error)) return fail(error);
-    fo.images.reserve(textures.size());
-    for (const std::shared_ptr<const TextureFile>& file : textures) {
-        const TextureFile& t = *file;
+    std::map<uint64_t, vk::SampledImage> used;
+    bool ok = true;
+    for (size_t slot = 0; slot < textures.size() && ok; ++slot) {
+        const uint64_t id = textureReads[slot];
+        if (used.count(id)) continue;
+        if (auto it = state.sampledImages.find(id); it != state.sampledImages.end()) {
+            used.insert(state.sampledImages.extract(it));
+            ++stats.texturesKept;
+            continue;
+        }
+        ++stats.texturesMade;
+        const TextureFile& t = *textures[slot];
         std::vector<vk::ImageLevel> levels;
         for (const TextureLevel& l : t.levels) levels.push_back({uint32_t(l.width), uint32_t(l.height), l.rgba.data()});
-        fo.images.emplace_back();
-        if (!vk::createSampledImage(device, levels, addressMode(t.wrapS), addressMode(t.wrapT), fo.images.back(), error))
-            return fail(error);
+        ok = vk::createSampledImage(device, levels, addressMode(t.wrapS), addressMode(t.wrapT), used[id], error);
     }
+    // The frame before has ended (frames are rendered one at a time): its images are free to go.
+    for (auto& [id, image] : state.sampledImages) vk::destroySampledImage(device, image);
+    state.sampledImages = std::move(used);
+    if (!ok) return fail(error);
+    fo.images.clear();
+    for (size_t slot = 0; slot < textures.size(); ++slot) fo.images.push_back(&state.sampledImages.at(textureReads[slot]));
     return true;
 }
 
@@ -345,16 +360,10 @@ bool FrameRenderer::finishPipelines() {
     return ok ? createShadingSets() : fail(error);
 }
 
-std::vector<const vk::SampledImage*> FrameRenderer::sampledImages() const {
-    std::vector<const vk::SampledImage*> images;
-    for (const vk::SampledImage& im : fo.images) images.push_back(&im);
-    return images;
-}
-
 // Descriptor sets of the geometry passes (one per surface instance: its uniform block differs)
 // and one for all the sample passes.
 bool FrameRenderer::createDescriptorSets() {
-    const std::vector<const vk::SampledImage*> imagePtrs = sampledImages();
+    const std::vector<const vk::SampledImage*>& imagePtrs = fo.images;
     const vk::Buffer* sceneViews[kSceneViewCount] = {buf.objects, buf.matrices, buf.tables};  // UniformView order
     const vk::Buffer* gbufferBindings[kGBufferBindingCount] = {};  // a binding left unfilled is reported missing
     gbufferBindings[kGBufferBindVertices] = buf.vertices;
@@ -405,7 +414,7 @@ bool FrameRenderer::createDescriptorSets() {
 // Descriptor sets of the lighting passes (one per surface instance) and the screen passes (one
 // per instance), once their pipelines are made.
 bool FrameRenderer::createShadingSets() {
-    const std::vector<const vk::SampledImage*> imagePtrs = sampledImages();
+    const std::vector<const vk::SampledImage*>& imagePtrs = fo.images;
     const vk::Buffer* sceneViews[kSceneViewCount] = {buf.objects, buf.matrices, buf.tables};  // UniformView order
     const vk::Buffer* lightingViews[kLightingViewCount] = {buf.objects, buf.matrices, buf.tables, buf.lights, buf.lightParams};
     const vk::Buffer* lightingBindings[kLightingBindingCount] = {};

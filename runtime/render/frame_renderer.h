@@ -83,6 +83,9 @@ struct RendererState {
     };
     std::map<std::string, ReadTexture> textureFiles;
     uint64_t texturesRead = 0;
+    // The last frame's textures as sampled images, by ReadTexture::id (a changed file has a new
+    // one): a frame makes only those the frame before did not have (FrameRenderer::createImages).
+    std::map<uint64_t, vk::SampledImage> sampledImages;
     // The modules emitted of each compiled shader, by mode and prefix: emitted once per shader.
     std::map<std::tuple<const CompiledShader*, sl::EmitMode, std::string>, sl::EmittedShader> modules;
     std::unique_ptr<PipelineStore> pipelines;
@@ -127,6 +130,7 @@ struct RendererState {
         vk::destroyDrawCounter(device, peeledSamples);
         vk::destroyDrawCounter(device, tessellatedVertices);
         for (vk::Buffer* b : {&kept.gbuffer, &kept.surface, &kept.points}) vk::destroyBuffer(device, *b);
+        for (auto& [id, image] : sampledImages) vk::destroySampledImage(device, image);
         if (!pipelineCache) return;
         size_t size = 0;
         if (vkGetPipelineCacheData(device.device, pipelineCache, &size, nullptr) == VK_SUCCESS && size) {
@@ -270,13 +274,12 @@ struct FrameObjects {
     BufferPool& pool;
     std::deque<std::pair<BufferPool::Key, vk::Buffer>> buffers;  // a deque: pointers to them stay valid as it grows
     std::deque<vk::DescriptorSet> sets;
-    std::vector<vk::SampledImage> images;
+    std::vector<const vk::SampledImage*> images;  // by texture slot, in RendererState::sampledImages
     vk::DepthTarget depth;
     FrameObjects(const vk::Device& d, BufferPool& p) : device(d), pool(p) {}
     ~FrameObjects() {
         for (vk::DescriptorSet& s : sets) vk::destroyDescriptorSet(device, s);
         pool.endFrame(std::vector<std::pair<BufferPool::Key, vk::Buffer>>(buffers.begin(), buffers.end()));
-        for (vk::SampledImage& im : images) vk::destroySampledImage(device, im);
         vk::destroyDepthTarget(device, depth);
     }
 };
@@ -386,7 +389,6 @@ private:
     bool createDescriptorSets();
     bool finishPipelines();
     bool createShadingSets();
-    std::vector<const vk::SampledImage*> sampledImages() const;
     bool renderBuckets();
     bool renderLayer(int layer, int& layers, bool& more);
     bool drawLayer(int layer, bool& more);

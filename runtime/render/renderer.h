@@ -53,7 +53,8 @@ struct RenderStats {
     int pipelinesKept = 0;  // and those kept from earlier frames
     int meshesMade = 0, meshesKept = 0, meshesCulled = 0;  // culled: out of sight, not diced
     int meshesMoved = 0;  // a preview's meshes of an earlier camera, carried into this one's space
-    int buffersMade = 0, buffersKept = 0;  // GPU buffers made for this frame, and kept from the previous one  // primitives tessellated for this frame, and taken from earlier frames
+    int buffersMade = 0, buffersKept = 0;  // GPU buffers made for this frame, and kept from the previous one
+    int texturesMade = 0, texturesKept = 0;  // sampled images uploaded for this frame, and kept from the previous one
     int samplesX = 0, samplesY = 0;          // the sample grid
     size_t triangles = 0;
     int tessellatedPrimitives = 0;  // true displacement: through the tessellation stages

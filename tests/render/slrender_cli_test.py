@@ -1315,6 +1315,28 @@ FrameEnd
         self.assertEqual(self.run_slrender("alone.rib").returncode, 0)
         self.assertEqual(self.pixels("f2.exr"), self.pixels("alone.exr"))
 
+    def test_later_frames_keep_the_textures_whose_files_did_not_change(self):
+        # Three frames of a textured sphere; before the third a MakeTexture writes the file again
+        # (another filter): frame 2 uploads nothing, frame 3 the new file, which it shows.
+        shutil.copy(os.path.join(ARGS.shared, "refscenes", "textures", "checker.tif"), self.dir)
+        scene = SCENE.format(surface="paintedplastic").replace('"paintedplastic"', '"paintedplastic" "texturename" ["checker.tex"]')
+        frame = "FrameBegin {n}\n" + scene.replace('"out.exr"', '"f{n}.exr"') + "FrameEnd\n"
+        make = 'MakeTexture "checker.tif" "checker.tex" "periodic" "periodic" "{f}" {w} {w}\n'
+        self.write("frames.rib", make.format(f="box", w=1) + frame.format(n=1) + frame.format(n=2) +
+                   make.format(f="gaussian", w=16) + frame.format(n=3))
+        r = self.run_slrender("frames.rib", "--stats")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        textures = [l.strip() for l in r.stdout.splitlines() if l.strip().startswith("textures:")]
+        self.assertEqual(textures, ["textures: 1 made, 0 kept from the frame before",
+                                    "textures: 0 made, 1 kept from the frame before",
+                                    "textures: 1 made, 0 kept from the frame before"])
+        self.assertEqual(self.pixels("f1.exr"), self.pixels("f2.exr"))
+        self.assertNotEqual(self.pixels("f2.exr"), self.pixels("f3.exr"))
+        # What a kept texture renders is what a fresh one does: frame 2 rendered alone.
+        self.write("alone.rib", make.format(f="box", w=1) + scene.replace('"out.exr"', '"alone.exr"'))
+        self.assertEqual(self.run_slrender("alone.rib").returncode, 0)
+        self.assertEqual(self.pixels("f2.exr"), self.pixels("alone.exr"))
+
     def test_the_same_scene_gives_the_same_bytes(self):
         self.write("ok.rib", SCENE.format(surface="plastic"))
         self.assertEqual(self.run_slrender("ok.rib", "-o", "a.exr").returncode, 0)

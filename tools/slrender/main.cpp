@@ -31,6 +31,7 @@ void printStats(const shadetree::render::RenderStats& s, int frame) {
     std::printf("  meshes: %d tessellated, %d kept from earlier frames, %d out of sight\n", s.meshesMade, s.meshesKept,
                 s.meshesCulled);
     std::printf("  buffers: %d made, %d kept from the frame before\n", s.buffersMade, s.buffersKept);
+    std::printf("  textures: %d made, %d kept from the frame before\n", s.texturesMade, s.texturesKept);
     if (s.relit) std::printf("  relit: the previous frame's G-buffer, surfaces and shading points, lit again\n");
     std::printf("  depth layers: %d\n", s.layers);
     std::printf("  buckets: %d of %dx%d samples\n", s.buckets, s.bucketWidth, s.bucketHeight);
