@@ -101,6 +101,10 @@ struct EmittedShader {
     // Oi is written other than `Oi = Os` or `Oi = 1` (a glow, a fog card): the shader may make
     // its own transparency, so the renderer peels it whatever the primitive's Opacity.
     bool computesOpacity = false;
+    // Every such write is 0, Os or 1, or a choice between them (glTF's MASK): each point is
+    // either as opaque as its primitive or not there. The renderer draws it with the opaque
+    // surfaces, its depth pass discarding the points whose Oi is 0.
+    bool cutoutOpacity = false;
     bool writesAlpha = false;  // an imager: it assigns alpha
     // The module: Globals and Params structs, module-scope variables, user
     // functions and `void PREFIXshade(inout PREFIXGlobals g, inout PREFIXParams p)`.

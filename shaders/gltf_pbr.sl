@@ -5,7 +5,9 @@
    linear (sRGB ones are decoded when their texture files are made); each *TexCoord parameter
    picks (s, t) (0) or (s1, t1) (1). alphaMode: 0 OPAQUE, 1 MASK, 2 BLEND.
    gltf_pbr_opaque.sl is this shader with Oi = 1 whatever alphaMode says: a shader whose Oi can
-   be below 1 is drawn through the transparency layers, which opaque materials need not pay for. */
+   be below 1 is drawn through the transparency layers, which opaque materials need not pay for.
+   gltf_pbr_mask.sl is MASK's alone, Oi 1 or 0: a cutout, drawn with the opaque surfaces, its
+   depth pre-pass discarding the points below alphaCutoff. */
 #ifndef GLTF_PBR_NAME
 #define GLTF_PBR_NAME gltf_pbr
 #endif
@@ -93,8 +95,10 @@ surface GLTF_PBR_NAME(
         Cdirect += (f_diffuse + f_specular) * Cl * NdotL;
     }
 
-#ifdef GLTF_PBR_OPAQUE
+#if defined(GLTF_PBR_OPAQUE)
     Oi = 1;
+#elif defined(GLTF_PBR_MASK)
+    Oi = alpha >= alphaCutoff ? 1 : 0;
 #else
     if (alphaMode == 1)
         Oi = alpha >= alphaCutoff ? 1 : 0;

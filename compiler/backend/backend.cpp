@@ -130,7 +130,10 @@ nlohmann::json reflectCompiledShader(const ShaderOutput& shader) {
     j["stringCalls"] = calls;
     j["glslGlobals"] = m.globals;
     j["usesLights"] = m.usesLights;
-    if (shader.shader->shaderType == ShaderType::Surface) j["computesOpacity"] = m.computesOpacity;
+    if (shader.shader->shaderType == ShaderType::Surface) {
+        j["computesOpacity"] = m.computesOpacity;
+        j["cutoutOpacity"] = m.cutoutOpacity;
+    }
     if (shader.shader->shaderType == ShaderType::Light) j["ambient"] = !m.hasIlluminate;
     nlohmann::json stages = nlohmann::json::array();
     for (size_t i = 0; i < shader.stages.size(); ++i) {

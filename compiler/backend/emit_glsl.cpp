@@ -203,12 +203,17 @@ private:
     std::string cond(const Expr& e);  // a GLSL bool
     std::string raw(const Expr& e);   // bools stay bool
     // Where a value is written: an assignment's target or an output argument.
-    std::string lvalue(const Expr& e, bool keepsOpacity = false) {
+    // What a write does to Oi, were its target Oi (EmittedShader::computesOpacity, cutoutOpacity).
+    enum class OpacityWrite { Computed, Kept, Cutout };
+    std::string lvalue(const Expr& e, OpacityWrite write = OpacityWrite::Computed) {
         const Expr* base = &e;
         while (auto* ix = base->as<IndexExpr>()) base = ix->base.get();
-        if (auto* id = base->as<IdentifierExpr>(); id && id->symbol && !keepsOpacity) {
+        if (auto* id = base->as<IdentifierExpr>(); id && id->symbol && write != OpacityWrite::Kept) {
             const Symbol* s = id->symbol->resolved();
-            if (s->kind == SymbolKind::Global && s->name == "Oi") out_.computesOpacity = true;
+            if (s->kind == SymbolKind::Global && s->name == "Oi") {
+                out_.computesOpacity = true;
+                if (write != OpacityWrite::Cutout || base != &e) opacityNotCutout_ = true;
+            }
         }
         return raw(e);
     }
@@ -220,6 +225,19 @@ private:
         if (auto* id = x->as<IdentifierExpr>(); id && id->symbol)
             return id->symbol->resolved()->kind == SymbolKind::Global && id->symbol->resolved()->name == "Os";
         return false;
+    }
+    // 0, or isOsOrOne, or a choice between such values (`alpha >= cutoff ? 1 : 0`): a point
+    // either as opaque as its primitive or not there at all.
+    static bool isCutout(const Expr& e) {
+        const Expr* x = &e;
+        while (auto* c = x->as<ConvertExpr>()) x = c->operand.get();
+        if (auto* f = x->as<FloatLiteralExpr>(); f && f->value == 0.0) return true;
+        if (auto* t = x->as<TernaryExpr>()) return isCutout(*t->thenExpr) && isCutout(*t->elseExpr);
+        return isOsOrOne(*x);
+    }
+    static OpacityWrite opacityWrite(const AssignExpr& e) {
+        if (e.op != AssignOp::Assign) return OpacityWrite::Computed;
+        return isOsOrOne(*e.value) ? OpacityWrite::Kept : isCutout(*e.value) ? OpacityWrite::Cutout : OpacityWrite::Computed;
     }
     std::string emitBinary(const BinaryExpr& e);
     std::string emitAssign(const AssignExpr& e);
@@ -246,6 +264,7 @@ private:
     Diagnostics& diags_;
     EmitOptions options_;
     EmittedShader out_;
+    bool opacityNotCutout_ = false;  // Oi written other than as a cutout (OpacityWrite::Computed)
     std::string pfx_;
 
     std::unordered_map<std::string, int> nameCount_;
@@ -886,7 +905,7 @@ std::string Emitter::emitBinary(const BinaryExpr& e) {
 }
 
 std::string Emitter::emitAssign(const AssignExpr& e) {
-    std::string t = lvalue(*e.target, e.op == AssignOp::Assign && isOsOrOne(*e.value));
+    std::string t = lvalue(*e.target, opacityWrite(e));
     std::string v = val(*e.value);
     switch (e.op) {
         case AssignOp::Assign: return "(" + t + " = " + v + ")";
@@ -1450,6 +1469,7 @@ EmittedShader Emitter::run() {
     };
     out_.hasIlluminate = shader_.body && hasIll(*shader_.body);
     emitShaderFunction();
+    out_.cutoutOpacity = out_.computesOpacity && !opacityNotCutout_;
     return std::move(out_);
 }
 

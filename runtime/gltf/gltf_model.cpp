@@ -482,9 +482,9 @@ std::shared_ptr<const scene::Attributes> Reader::materialAttributes(int material
     if (!a->surface) {
         auto shader = std::make_shared<scene::ShaderInstance>();
         shader->kind = scene::ShaderKind::Surface;
-        // Only MASK and BLEND may make their own transparency (gltf_pbr.sl says why there are two).
-        const bool opaque = !known || (m_.materials[size_t(material)].alphaMode != "MASK" && m_.materials[size_t(material)].alphaMode != "BLEND");
-        shader->name = opaque ? "gltf_pbr_opaque" : "gltf_pbr";
+        // Only BLEND makes its own transparency, and MASK its holes (gltf_pbr.sl says why there are three).
+        const std::string mode = known ? m_.materials[size_t(material)].alphaMode : "OPAQUE";
+        shader->name = mode == "BLEND" ? "gltf_pbr" : mode == "MASK" ? "gltf_pbr_mask" : "gltf_pbr_opaque";
         shader->params = materialValues(known ? material : -1, true);
         shader->origin = {path_, 0};
         a->surface = shader;

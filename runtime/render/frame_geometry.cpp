@@ -237,8 +237,9 @@ bool FrameRenderer::buildGeometry() {
         putVertexRecords(mesh, inst, prim.attributes.get(), rec);
         const int firstIndex = int(indices.size());
         for (uint32_t idx : mesh.indices) indices.push_back(idx);
-        // Transparent: its Opacity or Os is below 1 somewhere, or its shader makes its own Oi.
-        bool transparent = program.lighting.computesOpacity ||
+        // Transparent: its Opacity or Os is below 1 somewhere, or its shader makes its own Oi (but
+        // for a cutout, which the depth pass makes opaque where it does not discard).
+        bool transparent = (program.lighting.computesOpacity && !program.lighting.cutoutOpacity) ||
                            (attr && (attr->opacity.x < 1 || attr->opacity.y < 1 || attr->opacity.z < 1));
         for (const geometry::MeshVariable& mv : mesh.variables)
             if (mv.name == "Os")

@@ -287,7 +287,8 @@ bool FrameRenderer::createPipelines() {
     std::vector<char> depthTested(programs.size(), 0);
     for (const Draw& d : draws) {
         const scene::Attributes* attr = frame.primitives[d.object].attributes.get();
-        if (anyTransparent || (attr && !attr->twoSided)) depthTested[instances[d.instance].program] = 1;
+        const int program = instances[d.instance].program;
+        if (anyTransparent || (attr && !attr->twoSided) || programs[program].gbuffer.cutoutOpacity) depthTested[program] = 1;
     }
     stats.graphicsPipelines = 0;
     for (size_t k = 0; k < programs.size(); ++k) {
@@ -507,9 +508,8 @@ void FrameRenderer::recordDraws(VkCommandBuffer cmd, bool depthOnly, int layer) 
         const scene::Attributes* attr = frame.primitives[d.object].attributes.get();
         push.oneSided = attr && !attr->twoSided ? 1 : 0;
         push.peel = layer > 0 && d.transparent ? 1 : 0;
-        const vk::GraphicsPipeline& pipe = !depthOnly                       ? *p.gbufferPipeline
-                                           : push.oneSided || push.peel ? *p.depthPipeline
-                                                                          : *p.depthOnlyPipeline;
+        const bool tested = push.oneSided || push.peel || p.gbuffer.cutoutOpacity;  // a test of the draw's own
+        const vk::GraphicsPipeline& pipe = !depthOnly ? *p.gbufferPipeline : tested ? *p.depthPipeline : *p.depthOnlyPipeline;
         bindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipe, gbufferSet[d.instance]);
         push.firstVertex = d.firstVertex;
         push.firstIndex = d.firstIndex;

@@ -211,7 +211,8 @@ struct SurfaceProgram {
     std::vector<std::pair<uint32_t, uint32_t>> gbufferUniformRanges;
     const vk::GraphicsPipeline* depthPipeline = nullptr;  // kept in the renderer's PipelineStore
     // The depth pass without a fragment stage, for the draws that need no test of their own there
-    // (two-sided, not peeled): the rasterizer tests and writes depth early.
+    // (two-sided, not peeled, not a cutout): the rasterizer tests and writes depth early.
+    // depthSpirv is rendererDepthStage's, or a cutout's rendererCutoutDepthStage.
     const vk::GraphicsPipeline* depthOnlyPipeline = nullptr;
     const vk::GraphicsPipeline* gbufferPipeline = nullptr;
     const vk::ComputePipeline* lightingPipeline = nullptr;

@@ -650,12 +650,17 @@ std::string rendererDepthStage(int vertexStride) {
            "void main()\n{\n" + std::string(kOneSidedTest) + kPeelTest + "}\n";
 }
 
-std::string rendererGBufferStage(const EmittedShader& m, const MaterialLayout& material, const GBufferLayout& layout,
+namespace {
+
+// The G-buffer stage, or (`cutoutDepth`) the depth pass's stage of a cutout surface
+// (EmittedShader::cutoutOpacity): the same code up to the shader, whose points of Oi 0 are then
+// discarded, and nothing written. That one tests late, so a discarded point leaves no depth.
+std::string surfaceFragmentStage(const EmittedShader& m, const MaterialLayout& material, const GBufferLayout& layout,
                                  const StageResources& resources, const EmittedShader* displacement,
-                                 bool displacementMovesP) {
+                                 bool displacementMovesP, bool cutoutDepth) {
     const std::string& P = m.prefix;
     std::string s = header(true);
-    s += "layout(early_fragment_tests) in;\n";
+    if (!cutoutDepth) s += "layout(early_fragment_tests) in;\n";
     s += vertexBuffers();
     s += storageBuffer(kGBufferBindGBuffer, "", "RslGBuffer", "float", "rsl_gbuffer");
     s += storageBuffer(kGBufferBindSurface, "writeonly", "RslSurface", "ivec2", "rsl_surface");
@@ -672,6 +677,7 @@ std::string rendererGBufferStage(const EmittedShader& m, const MaterialLayout& m
              "    return m > 0.0 ? normalize(v / m) : vec3(0.0);\n}\n";
     s += "void main()\n{\n";
     s += kOneSidedTest;
+    if (cutoutDepth) s += kPeelTest;
     s += recordGeometry(material, true);
     if (displacement) {
         // Displacement first (docs/renderer.md): it sets the P and N the surface sees; a
@@ -710,6 +716,12 @@ std::string rendererGBufferStage(const EmittedShader& m, const MaterialLayout& m
     }
     s += "    rsl_objectId = rsl_push.objectId;\n    rsl_spaceRow = rsl_push.stringTableBase;\n"
          "    rsl_shaderMatrix = rsl_push.shaderMatrix;\n";
+    const bool hasOi = std::find(m.globals.begin(), m.globals.end(), "Oi") != m.globals.end();
+    if (cutoutDepth) {
+        // As the lighting pass starts a shading point (rendererLightingStage): Oi opaque.
+        if (hasOi) s += "    g.Oi = vec3(1.0);\n    " + P + "shade(g, p);\n    if (all(equal(g.Oi, vec3(0.0)))) discard;\n";
+        return s + "}\n";
+    }
     s += "    " + P + "Globals before = g;\n";
     s += "    " + P + "shade(g, p);\n";
     // The record: what the lighting pass reads, as it was before shading.
@@ -747,6 +759,20 @@ std::string rendererGBufferStage(const EmittedShader& m, const MaterialLayout& m
     }
     s += "}\n";
     return s;
+}
+
+}  // namespace
+
+std::string rendererGBufferStage(const EmittedShader& m, const MaterialLayout& material, const GBufferLayout& layout,
+                                 const StageResources& resources, const EmittedShader* displacement,
+                                 bool displacementMovesP) {
+    return surfaceFragmentStage(m, material, layout, resources, displacement, displacementMovesP, false);
+}
+
+std::string rendererCutoutDepthStage(const EmittedShader& m, const MaterialLayout& material, const GBufferLayout& layout,
+                                     const StageResources& resources, const EmittedShader* displacement,
+                                     bool displacementMovesP) {
+    return surfaceFragmentStage(m, material, layout, resources, displacement, displacementMovesP, true);
 }
 
 namespace {

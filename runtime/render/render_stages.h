@@ -116,6 +116,12 @@ std::string rendererDepthStage(int vertexStride);
 std::string rendererGBufferStage(const sl::EmittedShader& gbuffer, const MaterialLayout& material,
                                  const GBufferLayout& layout, const StageResources& resources = {},
                                  const sl::EmittedShader* displacement = nullptr, bool displacementMovesP = false);
+// The depth pre-pass's fragment stage of a surface whose shader is a cutout
+// (EmittedShader::cutoutOpacity): the G-buffer stage's code up to the shader, then the points
+// of Oi 0 discarded (with the one-sided and peel tests of rendererDepthStage), nothing written.
+std::string rendererCutoutDepthStage(const sl::EmittedShader& gbuffer, const MaterialLayout& material,
+                                     const GBufferLayout& layout, const StageResources& resources = {},
+                                     const sl::EmittedShader* displacement = nullptr, bool displacementMovesP = false);
 // Where a displacement's uniform parameters start in the instance's block.
 inline uint32_t displacementUniformOffset(const sl::EmittedShader& surface) { return std::max<uint32_t>(16, surface.uniformBlockSize); }
 // The tessellation stages of displaced surfaces (displacement without derivatives).

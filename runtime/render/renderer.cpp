@@ -475,8 +475,12 @@ bool FrameRenderer::compileStages() {
         const int stride = p.layout.vertex.stride;
         if (!compileStage(rendererVertexStage(stride), sl::ShaderStage::Vertex,
                           "vertex stage of '" + p.shader->shader->name + "'", p.vertexSpirv, error, cache) ||
-            !compileStage(rendererDepthStage(stride), sl::ShaderStage::Fragment,
-                          "depth stage of '" + p.shader->shader->name + "'", p.depthSpirv, error, cache) ||
+            !compileStage(p.gbuffer.cutoutOpacity
+                              ? rendererCutoutDepthStage(p.gbuffer, p.layout, gbLayout, resources,
+                                                         p.displacement ? &p.displacementGBuffer : nullptr, p.displacementMovesP)
+                              : rendererDepthStage(stride),
+                          sl::ShaderStage::Fragment, "depth stage of '" + p.shader->shader->name + "'", p.depthSpirv, error,
+                          cache) ||
             !compileStage(rendererGBufferStage(p.gbuffer, p.layout, gbLayout, resources,
                                                    p.displacement ? &p.displacementGBuffer : nullptr, p.displacementMovesP),
                           sl::ShaderStage::Fragment, "G-buffer stage of '" + p.shader->shader->name + "'", p.gbufferSpirv,

@@ -260,6 +260,28 @@ TEST(BackEnd, ReflectionSaysWhetherAShaderComputesItsOpacity) {
     }
 }
 
+// Whether its transparency is a cutout: every write to Oi is 0, Os or 1, or a choice between them
+// (the renderer draws it with the opaque surfaces, its depth pass discarding the points of Oi 0).
+TEST(BackEnd, ReflectionSaysWhetherAShaderIsACutout) {
+    const std::pair<const char*, bool> cases[] = {
+        {"surface s() { Ci = Cs; }", false},                                  // no opacity of its own
+        {"surface s() { Oi = 1; Ci = Cs; }", false},
+        {"surface s() { Oi = Os; if (s > 0.5) Oi = 0; }", true},
+        {"surface s(float a = 1) { Oi = a >= 0.5 ? 1 : 0; Ci = Oi * Cs; }", true},  // glTF's MASK
+        {"surface s(float a = 1) { Oi = a > 0.5 ? Os : (a > 0.2 ? 1 : 0); }", true},
+        {"surface s(float a = 1) { Oi = a >= 0.5 ? 1 : 0; Oi *= 0.5; }", false},  // then scaled
+        {"surface s(float a = 1) { Oi = a >= 0.5 ? 0.5 : 0; }", false},
+        {"surface s(float a = 1) { Oi = a >= 0.5 ? 1 : 0; setcomp(Oi, 1, 0); }", false},  // a component
+        {"surface s() { Oi = Os * 0.5; }", false},
+        {"void cut(output color o) { o = 0; } surface s() { cut(Oi); }", false},  // through an output
+    };
+    for (const auto& [source, cutout] : cases) {
+        nlohmann::json j = reflection(source);
+        ASSERT_TRUE(j.contains("cutoutOpacity")) << source << "\n" << j.dump(1);
+        EXPECT_EQ(j["cutoutOpacity"].get<bool>(), cutout) << source;
+    }
+}
+
 TEST(BackEnd, StringsAreIdsAndBindTimeCallsAreListed) {
     nlohmann::json j = reflection(
         "surface s(string mode = \"a\";) { if (mode == \"b\" || match(\"x*\", mode) != 0) Ci = 1;"

@@ -103,7 +103,7 @@ class Gltf(unittest.TestCase):
                            timeout=300, env=dict(os.environ, SHADETREE_VALIDATE="1"))
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertNotIn("validation", r.stderr)
-        self.last_stderr = r.stderr
+        self.last_stderr, self.last_stdout = r.stderr, r.stdout
         return imagecompare.load_rgba(out)
 
     def sphere_pixels(self, image, model, light_dir, intensity, material):
@@ -271,7 +271,9 @@ WorldEnd
         keep = {"backdrop", "camera", "sun"}
         full = self.render("alpha.gltf")
         behind = self.render(self.variant("alpha.gltf", only(keep)))
-        mask = self.render(self.variant("alpha.gltf", only(keep | {"mask"})))
+        mask = self.render(self.variant("alpha.gltf", only(keep | {"mask"})), "--stats")
+        # MASK is a cutout (gltf_pbr_mask): cut in the depth pre-pass, drawn with the opaque surfaces.
+        self.assertIn("depth layers: 1\n", self.last_stdout)
         opaque_blend = self.render(self.variant("alpha.gltf", lambda m: (
             only(keep | {"blend"})(m), m["materials"][2].update(alphaMode="OPAQUE"))))
         one_sided = self.render(self.variant("alpha.gltf", lambda m: (

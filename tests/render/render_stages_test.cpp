@@ -65,7 +65,7 @@ TEST(RenderStages, EverySurfaceWithEveryLightCompiles) {
     ASSERT_LE(lights.size(), size_t(kMaxLightModules));  // LightingPush's room for light modules
     std::vector<const EmittedShader*> lightPtrs;
     for (const EmittedShader& l : lights) lightPtrs.push_back(&l);
-    int surfaces = 0;
+    int surfaces = 0, cutouts = 0;
     for (const auto& u : units) {
         if (u->shader->shaderType != ShaderType::Surface) continue;
         ++surfaces;
@@ -87,12 +87,18 @@ TEST(RenderStages, EverySurfaceWithEveryLightCompiles) {
         EXPECT_TRUE(gt.ok) << u->shader->name << " G-buffer stage with textures:\n" << errorsOf(gt.messages);
         SpirvResult lt = compileGlslToSpirv(rendererLightingStage(lit, material, layout, lightPtrs, large), ShaderStage::Compute);
         EXPECT_TRUE(lt.ok) << u->shader->name << " lighting stage with textures:\n" << errorsOf(lt.messages);
+        if (gbuf.cutoutOpacity) {  // gltf_pbr_mask, and the depth stage that cuts it
+            ++cutouts;
+            SpirvResult c = compileGlslToSpirv(rendererCutoutDepthStage(gbuf, material, layout, large), ShaderStage::Fragment);
+            EXPECT_TRUE(c.ok) << u->shader->name << " cutout depth stage:\n" << errorsOf(c.messages);
+        }
         // The G-buffer holds the globals the lighting pass reads, and no light-loop values.
         for (const std::string& gl : gbufferGlobals(lit)) EXPECT_NE(layout.common.find(gl), nullptr) << gl;
         EXPECT_EQ(layout.common.find("L"), nullptr);
         EXPECT_EQ(layout.common.find("Ci"), nullptr);
     }
     EXPECT_GE(surfaces, 10);
+    EXPECT_GE(cutouts, 1);
     for (int stride : {6, 12, 37}) {  // records hold P and Ng at least
         SpirvResult v = compileGlslToSpirv(rendererVertexStage(stride), ShaderStage::Vertex);
         EXPECT_TRUE(v.ok) << errorsOf(v.messages);

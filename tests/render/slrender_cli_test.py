@@ -7,12 +7,15 @@ import argparse
 import glob
 import math
 import os
+import re
 import shutil
 import subprocess
 import sys
 import tempfile
 import time
 import unittest
+
+import numpy as np
 
 ARGS = None
 
@@ -155,6 +158,132 @@ WorldEnd
         self.assertAlmostEqual(rim[3], 1.0, delta=1e-3, msg=str(rim))
         self.assertGreater(rim[2], 0.7, msg="the card shows through the rim: %s" % rim)
         self.assertGreater(rim[0], 0.3, msg="and the glow over it: %s" % rim)
+
+    HOLED_SL = ("surface holed{kind}(float radius = 0.3) {{"
+                " float d = (s - 0.5) * (s - 0.5) + (t - 0.5) * (t - 0.5);"
+                " Oi = d < radius * radius ? 0 : {outside}; Ci = Oi * Cs; }}\n")
+
+    def write_holed_shaders(self):
+        """holedcut, a card with a round hole in (s, t) (a cutout: Oi 0 or Os), and holedpeel, the same
+        with Oi = Os * 1 outside the hole, which the compiler cannot tell from a computed opacity."""
+        self.write("holedcut.sl", self.HOLED_SL.format(kind="cut", outside="Os"))
+        self.write("holedpeel.sl", self.HOLED_SL.format(kind="peel", outside="Os * 1"))
+
+    def test_a_cutout_casts_a_shadow_with_its_hole(self):
+        # A holed card 2 units above a floor, a shadowed spotlight straight above at 6: the card's
+        # shadow is 1.5 times the card, its hole's shadow lit, centred below the card. The shadow
+        # map's frame draws the cutout's depth stage too; a peeled surface's depth is drawn whole.
+        self.write_holed_shaders()
+        shutil.copy(os.path.join(ARGS.shared, "refscenes", "shaders", "shadowspot.sl"), self.dir)
+        scene = '''Option "searchpath" "string shader" [".:&"]
+FrameBegin 1
+Display "top.z" "zfile" "z"
+Format 128 128 1
+PixelSamples 1 1
+PixelFilter "box" 1 1
+Projection "perspective" "fov" [60]
+Rotate -90 1 0 0
+Translate 0 -6 0
+WorldBegin
+Polygon "P" [-6 0 -6  -6 0 6  6 0 6  6 0 -6]
+{card}
+WorldEnd
+FrameEnd
+MakeShadow "top.z" "top.shad"
+FrameBegin 2
+Display "{name}.exr" "exr" "rgba"
+Format 64 48 1
+PixelSamples 2 2
+Quantize "rgba" 0 0 0 0
+Projection "perspective" "fov" [40]
+Rotate -35 1 0 0
+Translate 0 -5 9
+WorldBegin
+LightSource "shadowspot" 1 "intensity" [60] "from" [0 6 0] "to" [0 0 0] "coneangle" [0.6]
+    "string shadowname" ["top.shad"] "float samples" [16] "float bias" [0.05]
+Surface "matte"
+Polygon "P" [-6 0 -6  -6 0 6  6 0 6  6 0 -6]
+{card}
+WorldEnd
+FrameEnd
+'''
+        card = '''AttributeBegin
+Translate 0 2 0
+Rotate 90 1 0 0
+Surface "holed{kind}"
+Polygon "P" [-1.5 -1.5 0  1.5 -1.5 0  1.5 1.5 0  -1.5 1.5 0] "st" [0 0  1 0  1 1  0 1]
+AttributeEnd'''
+        lit = {}
+        for kind in ("cut", "peel"):
+            self.write(kind + ".rib", scene.format(name=kind, card=card.format(kind=kind)))
+            r = self.run_slrender(kind + ".rib")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertNotIn("validation", r.stderr)
+            px = np.array(self.pixels(kind + ".exr")).reshape(48, 64, 4)
+            # The floor's origin (below the hole) is pixel (32, 17); (1.8, 0, 0), in the card's
+            # shadow outside the hole's, is pixel (43, 17); neither is behind the card.
+            lit[kind] = (float(px[17, 32, 0]), float(px[17, 43, 0]))
+        print(f"\n  floor below the hole, and in the card's shadow: cutout {lit['cut']}, peeled {lit['peel']}")
+        self.assertGreater(lit["cut"][0], 0.3)
+        self.assertLess(lit["cut"][1], 0.02)
+        self.assertLess(lit["peel"][0], 0.02)  # the limit the cutout lifts
+
+    def test_a_cutout_shader_is_cut_in_the_depth_pass_not_peeled(self):
+        # A card with a round hole (Oi 0 inside, Os outside: a cutout, as glTF's MASK) before a
+        # sphere on a backdrop; and the same card with Oi = Os * 1 outside, which the compiler
+        # cannot tell from a computed opacity, so it is peeled through the transparency layers.
+        # The cutout is one layer, the hole shows the sphere, and the images agree but at the
+        # hole's rim (the peeled card's shading points there blend with points of Oi 0).
+        self.write_holed_shaders()
+        scene = '''Option "searchpath" "string shader" [".:&"]
+Format 64 48 1
+PixelSamples 2 2
+Quantize "rgba" 0 0 0 0
+Display "{name}.exr" "exr" "rgba"
+Projection "perspective" "fov" 40
+Translate 0 0 5
+WorldBegin
+LightSource "ambientlight" 1 "intensity" [1]
+AttributeBegin
+Translate 0 0 3
+Color [0.2 0.4 1]
+Surface "matte"
+Polygon "P" [-6 -4 0  6 -4 0  6 4 0  -6 4 0]
+AttributeEnd
+AttributeBegin
+Translate 0 0 1.5
+Color [1 0.6 0.2]
+Surface "matte"
+Sphere 0.8 -0.8 0.8 360
+AttributeEnd
+Color [0.9 0.9 0.9]
+Surface "holed{name}"
+Polygon "P" [-1.5 1.5 0  1.5 1.5 0  1.5 -1.5 0  -1.5 -1.5 0] "st" [0 0  1 0  1 1  0 1]
+WorldEnd
+'''
+        layers = {}
+        for name in ("cut", "peel"):
+            self.write(name + ".rib", scene.format(name=name))
+            r = self.run_slrender(name + ".rib", "--stats")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertNotIn("validation", r.stderr)
+            layers[name] = re.search(r"depth layers: (\d+)", r.stdout).group(1)
+        self.assertEqual(layers, {"cut": "1", "peel": "2"})
+        cut = np.array(self.pixels("cut.exr")).reshape(48, 64, 4)
+        peel = np.array(self.pixels("peel.exr")).reshape(48, 64, 4)
+        # The hole's centre shows the sphere (orange), the card's corner is the card's grey.
+        self.assertGreater(cut[24, 32, 0], 2 * cut[24, 32, 2], msg=str(cut[24, 32]))
+        np.testing.assert_allclose(cut[8, 20, :3], [0.9, 0.9, 0.9], atol=2e-3)
+        # Pixel centres' distance from the hole's circle, in pixels (the card spans 3 units at
+        # distance 5 through a 40-degree field 48 pixels tall).
+        per_unit = 48 / (2 * 5 * math.tan(math.radians(20)))
+        ys, xs = np.mgrid[0:48, 0:64] + 0.5
+        from_rim = np.abs(np.hypot(xs - 32, ys - 24) - 0.3 * 3 * per_unit)
+        away = from_rim > 2.5
+        diff = np.abs(cut - peel).max(axis=2)
+        print(f"\n  cutout against peeled: largest difference {diff[away].max():.2g} away from the rim,"
+              f" {diff.max():.2g} at it")
+        self.assertLess(float(diff[away].max()), 1e-4)
 
     IMAGER_SCENE = '''Option "searchpath" "string shader" [".:&"]
 Format 64 48 1

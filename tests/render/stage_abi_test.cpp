@@ -273,6 +273,8 @@ TEST_F(StageAbi, GBufferPassStagesAgreeWithTheContract) {
                    rendererGBufferStage(surface, material, layout, {kTextures}, &displacement, true), ShaderStage::Fragment));
     add(checkStage(kGBufferPass, "G-buffer fragment without textures", rendererGBufferStage(surface, material, layout),
                    ShaderStage::Fragment));
+    add(checkStage(kGBufferPass, "cutout depth", rendererCutoutDepthStage(surface, material, layout, {kTextures}, &displacement, true),
+                   ShaderStage::Fragment));
     expectAllBindings(kGBufferPass, declared);
 }
 
