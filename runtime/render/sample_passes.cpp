@@ -14,7 +14,8 @@ constexpr int kPixelGroup = 8;
 // The bindings and push constants every pass declares (sample_passes.h). The frame's variant is
 // compiled in: lavapipe runs the memory reads of a branch no invocation takes.
 std::string header(int localX, int localY, SamplePassVariant variant) {
-    std::string s = "#version 450\n#define REFINE_CONTRAST " + std::to_string(kRefineContrast) + "\n";
+    std::string s = "#version 450\n#define REFINE_CONTRAST " + std::to_string(kRefineContrast) + "\n" +
+                    "#define APART_DEPTH " + std::to_string(kApartDepth) + "\n";
     s += std::string("const bool kLayered = ") + (variant.layered ? "true" : "false") + ";\n";
     s += std::string("const bool kDepthOnly = ") + (variant.depthOnly ? "true" : "false") + ";\n";
     s += std::string("const bool kDepth = ") + (variant.depth ? "true" : "false") + ";\n";
@@ -47,6 +48,12 @@ std::string header(int localX, int localY, SamplePassVariant variant) {
 int objectOf(int s) { return texelFetch(surfaceTexels, s).x; }
 ivec4 cellOfObject(int object) { return texelFetch(cellTexels, object); }
 int materialOf(int s) { int object = objectOf(s); return object < 0 ? -1 : cellOfObject(object).w; }
+// Two samples of one surface at depths apart (kApartDepth): different parts of it.
+bool apart(int a, int b)
+{
+    float za = intBitsToFloat(texelFetch(surfaceTexels, a).y), zb = intBitsToFloat(texelFetch(surfaceTexels, b).y);
+    return abs(za - zb) > APART_DEPTH * min(abs(za), abs(zb));
+}
 // A shading point found by elect or refine, for the scatters (kBindPoints; its cursor follows
 // both rounds' counts).
 void appendPoint(int i) { points[atomicAdd(counts[6 * push.materials], 1)] = i; }
@@ -227,7 +234,8 @@ void main()
             int i = at.y * push.width + at.x;
             if (objectOf(i) != object) continue;  // another surface's sample, or none
             int q = findRepresentative(cellOf(at + origin, quarter), quarter, object);
-            if (q == i && i != r) {
+            // A quarter's point, or a sample of another part of the surface than that point's.
+            if ((q == i || apart(i, q)) && i != r) {
                 refine[i] = 2;
                 appendPoint(i);
                 ++added;
@@ -262,13 +270,32 @@ bool cellSample(Cell c, int x, int y, out int i)
 void spreadQuarters(Cell c)
 {
     ivec2 quarter = max(c.shading.xy / 2, ivec2(1));
-    ivec2 origin = ivec2(push.originX, push.originY);
+    // The quarters' points, row by row, and where each lies in its quarter (as findRepresentative).
+    int points[4];
+    for (int n = 0; n < 4; ++n) points[n] = findRepresentative(c.corner + ivec2(n & 1, n >> 1) * quarter, quarter, c.object);
+    vec2 pointAt = vec2(quarter / 2) + 0.5 - vec2(1 - (quarter & 1));
     for (int y = 0; y < c.shading.y; ++y)
         for (int x = 0; x < c.shading.x; ++x) {
             int i;
             if (!cellSample(c, x, y, i)) continue;
-            ivec2 at = ivec2(i % push.width, i / push.width);
-            shaded[i] = texelFetch(colorTexels, findRepresentative(cellOf(at + origin, quarter), quarter, c.object));
+            int own = points[(x >= quarter.x ? 1 : 0) + (y >= quarter.y ? 2 : 0)];
+            // A sample of another part of the surface than its quarter's point is a point itself
+            // (refine); "constant" takes the quarter's point, as do quarters of one sample.
+            if (apart(i, own) || c.shading.z == 0 || quarter == ivec2(1)) {
+                shaded[i] = texelFetch(colorTexels, apart(i, own) ? i : own);
+                continue;
+            }
+            // "smooth": bilinear between the cell's quarter points of the sample's part of it.
+            vec2 w = clamp((vec2(x, y) + 0.5 - pointAt) / vec2(quarter), 0.0, 1.0);
+            vec4 sum = vec4(0.0);
+            float total = 0.0;
+            for (int n = 0; n < 4; ++n) {
+                if (points[n] < 0 || apart(i, points[n])) continue;
+                float weight = ((n & 1) != 0 ? w.x : 1.0 - w.x) * ((n >> 1) != 0 ? w.y : 1.0 - w.y);
+                sum += weight * texelFetch(colorTexels, points[n]);
+                total += weight;
+            }
+            shaded[i] = total > 0.0 ? sum / total : texelFetch(colorTexels, own);
         }
 }
 void spreadConstant(Cell c)

@@ -129,6 +129,10 @@ static_assert(pushMembersMatch(kSamplePassPushMembers, sizeof(SamplePassPush)), 
 // differ by more than this (the largest channel of sqrt(c / (1 + c)): about
 // perceptual, and bounded for HDR values).
 constexpr float kRefineContrast = 0.006f;
+// In a refining cell, a sample whose depth and its quarter's point's differ by more than this
+// fraction of the nearer is another part of the same surface (a torus's near tube over its far
+// one, a fold): it is shaded on its own rather than take that point's colour.
+constexpr float kApartDepth = 0.02f;
 
 enum class SamplePass { Elect, Scatter, Contrast, Refine, Spread, Composite, Resolve, ResolveRows, ResolveColumns };
 constexpr SamplePass kSamplePasses[] = {SamplePass::Elect,     SamplePass::Scatter, SamplePass::Contrast,

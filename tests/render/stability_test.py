@@ -736,7 +736,7 @@ def pole_sweep(renderer):
 
 SHARING_SIZE = (96, 72)
 SHARING_RATES = [1 / 16, 0.25, 1, 4, 16]  # 1/16: every one of the 4x4 samples shaded on its own
-SHARING_HOLDS = 1  # the coarsest rate at which the edges stay within 0.05 of every sample shaded
+SHARING_EDGE_BOUND = 0.06  # the edges' largest difference from every sample shaded, at every rate swept
 SHARING_WORLD = """  WorldBegin
     LightSource "distantlight" 1 "intensity" [1] "from" [0 0 0] "to" [1 -1 1]
     LightSource "ambientlight" 2 "intensity" [0.1]
@@ -963,10 +963,9 @@ class Stability(unittest.TestCase):
         self.assertGreater(d["edge_pixels"], 100)
         for rate, edge, inside in zip(d["rates"], d["edge_error"], d["interior_error"]):
             print(f"\n  rate {rate:g}: edges within {edge:.4f} of every sample shaded, the rest within {inside:.4f}")
-            if rate <= SHARING_HOLDS:
-                self.assertLessEqual(edge, 0.05, rate)  # the edges' samples get shading points of their own
-            else:
-                self.assertGreater(edge, max(inside, 0.1), rate)  # coarser: edges fail first
+            self.assertLessEqual(edge, SHARING_EDGE_BOUND, rate)  # the edges' samples get points of their own
+        # How sharing fails as the rate coarsens: inside the surfaces, one point for many pixels.
+        self.assertGreater(d["interior_error"][-1], max(0.1, d["edge_error"][-1]))
 
     def test_tile_borders(self):
         d = self.sweep(tile_sweep)
