@@ -247,7 +247,9 @@ void main()
 
 // One invocation per cell (its representative, from the lists), over its samples of its surface
 // (the samples with no surface keep the zeros the buffer was filled with). A refined cell's samples
-// take their quarters' points. "smooth": each sample blends the four cells around it, weighted
+// take their quarters' points: "smooth", bilinear in the four, extrapolated past them toward the
+// cell's edges and held within their range (a sample of another depth than its quarter's point has
+// its own; "constant", the quarter's point). Else "smooth": each sample blends the four cells around it, weighted
 // bilinearly by where it lies between their representatives (where a wholly covered cell has it:
 // the sample nearest its centre, the first of those); a cell the surface does not cover gives the
 // cell's own representative instead. The neighbourhood's nine cells are looked up once for all the
@@ -285,17 +287,28 @@ void spreadQuarters(Cell c)
                 shaded[i] = texelFetch(colorTexels, apart(i, own) ? i : own);
                 continue;
             }
-            // "smooth": bilinear between the cell's quarter points of the sample's part of it.
-            vec2 w = clamp((vec2(x, y) + 0.5 - pointAt) / vec2(quarter), 0.0, 1.0);
-            vec4 sum = vec4(0.0);
+            // "smooth": bilinear in the cell's quarter points of the sample's part of it; with all
+            // four, extrapolated to the cell's last samples (past the points) and held within
+            // their range, so a gradient keeps its slope to the cell's edge without overshoot.
+            vec2 w = (vec2(x, y) + 0.5 - pointAt) / vec2(quarter);
+            vec4 sum = vec4(0.0), lo = vec4(1e30), hi = vec4(-1e30);
             float total = 0.0;
+            int used = 0;
+            for (int n = 0; n < 4; ++n) {
+                if (points[n] < 0 || apart(i, points[n])) continue;
+                vec4 colour = texelFetch(colorTexels, points[n]);
+                lo = min(lo, colour);
+                hi = max(hi, colour);
+                ++used;
+            }
+            if (used < 4) w = clamp(w, 0.0, 1.0);
             for (int n = 0; n < 4; ++n) {
                 if (points[n] < 0 || apart(i, points[n])) continue;
                 float weight = ((n & 1) != 0 ? w.x : 1.0 - w.x) * ((n >> 1) != 0 ? w.y : 1.0 - w.y);
                 sum += weight * texelFetch(colorTexels, points[n]);
                 total += weight;
             }
-            shaded[i] = total > 0.0 ? sum / total : texelFetch(colorTexels, own);
+            shaded[i] = total != 0.0 ? clamp(sum / total, lo, hi) : texelFetch(colorTexels, own);
         }
 }
 void spreadConstant(Cell c)
