@@ -48,12 +48,11 @@ std::string header(int localX, int localY, SamplePassVariant variant) {
 int objectOf(int s) { return texelFetch(surfaceTexels, s).x; }
 ivec4 cellOfObject(int object) { return texelFetch(cellTexels, object); }
 int materialOf(int s) { int object = objectOf(s); return object < 0 ? -1 : cellOfObject(object).w; }
-// Two samples of one surface at depths apart (kApartDepth): different parts of it.
-bool apart(int a, int b)
-{
-    float za = intBitsToFloat(texelFetch(surfaceTexels, a).y), zb = intBitsToFloat(texelFetch(surfaceTexels, b).y);
-    return abs(za - zb) > APART_DEPTH * min(abs(za), abs(zb));
-}
+// A sample's camera-space depth, from the same compact buffer.
+float depthOf(int s) { return intBitsToFloat(texelFetch(surfaceTexels, s).y); }
+// Two depths of one surface apart (kApartDepth): different parts of it.
+bool apartDepths(float za, float zb) { return abs(za - zb) > APART_DEPTH * min(abs(za), abs(zb)); }
+bool apart(int a, int b) { return apartDepths(depthOf(a), depthOf(b)); }
 // A shading point found by elect or refine, for the scatters (kBindPoints; its cursor follows
 // both rounds' counts).
 void appendPoint(int i) { points[atomicAdd(counts[6 * push.materials], 1)] = i; }
@@ -272,43 +271,54 @@ bool cellSample(Cell c, int x, int y, out int i)
 void spreadQuarters(Cell c)
 {
     ivec2 quarter = max(c.shading.xy / 2, ivec2(1));
-    // The quarters' points, row by row, and where each lies in its quarter (as findRepresentative).
+    // The quarters' points, row by row, their colours and depths (looked up once for the cell),
+    // and where each lies in its quarter (as findRepresentative).
     int points[4];
-    for (int n = 0; n < 4; ++n) points[n] = findRepresentative(c.corner + ivec2(n & 1, n >> 1) * quarter, quarter, c.object);
+    vec4 colours[4];
+    float depths[4];
+    for (int n = 0; n < 4; ++n) {
+        points[n] = findRepresentative(c.corner + ivec2(n & 1, n >> 1) * quarter, quarter, c.object);
+        colours[n] = points[n] >= 0 ? texelFetch(colorTexels, points[n]) : vec4(0.0);
+        depths[n] = points[n] >= 0 ? depthOf(points[n]) : 0.0;
+    }
     vec2 pointAt = vec2(quarter / 2) + 0.5 - vec2(1 - (quarter & 1));
     for (int y = 0; y < c.shading.y; ++y)
         for (int x = 0; x < c.shading.x; ++x) {
             int i;
             if (!cellSample(c, x, y, i)) continue;
-            int own = points[(x >= quarter.x ? 1 : 0) + (y >= quarter.y ? 2 : 0)];
+            int own = (x >= quarter.x ? 1 : 0) + (y >= quarter.y ? 2 : 0);  // its quarter
+            float z = depthOf(i);
             // A sample of another part of the surface than its quarter's point is a point itself
             // (refine); "constant" takes the quarter's point, as do quarters of one sample.
-            if (apart(i, own) || c.shading.z == 0 || quarter == ivec2(1)) {
-                shaded[i] = texelFetch(colorTexels, apart(i, own) ? i : own);
+            bool ownPart = !apartDepths(z, depths[own]);
+            if (!ownPart || c.shading.z == 0 || quarter == ivec2(1)) {
+                shaded[i] = ownPart ? colours[own] : texelFetch(colorTexels, i);
                 continue;
             }
             // "smooth": bilinear in the cell's quarter points of the sample's part of it; with all
             // four, extrapolated to the cell's last samples (past the points) and held within
             // their range, so a gradient keeps its slope to the cell's edge without overshoot.
-            vec2 w = (vec2(x, y) + 0.5 - pointAt) / vec2(quarter);
-            vec4 sum = vec4(0.0), lo = vec4(1e30), hi = vec4(-1e30);
-            float total = 0.0;
+            bool same[4];
+            vec4 lo = vec4(1e30), hi = vec4(-1e30);
             int used = 0;
             for (int n = 0; n < 4; ++n) {
-                if (points[n] < 0 || apart(i, points[n])) continue;
-                vec4 colour = texelFetch(colorTexels, points[n]);
-                lo = min(lo, colour);
-                hi = max(hi, colour);
+                same[n] = points[n] >= 0 && !apartDepths(z, depths[n]);
+                if (!same[n]) continue;
+                lo = min(lo, colours[n]);
+                hi = max(hi, colours[n]);
                 ++used;
             }
+            vec2 w = (vec2(x, y) + 0.5 - pointAt) / vec2(quarter);
             if (used < 4) w = clamp(w, 0.0, 1.0);
+            vec4 sum = vec4(0.0);
+            float total = 0.0;
             for (int n = 0; n < 4; ++n) {
-                if (points[n] < 0 || apart(i, points[n])) continue;
+                if (!same[n]) continue;
                 float weight = ((n & 1) != 0 ? w.x : 1.0 - w.x) * ((n >> 1) != 0 ? w.y : 1.0 - w.y);
-                sum += weight * texelFetch(colorTexels, points[n]);
+                sum += weight * colours[n];
                 total += weight;
             }
-            shaded[i] = total != 0.0 ? clamp(sum / total, lo, hi) : texelFetch(colorTexels, own);
+            shaded[i] = total != 0.0 ? clamp(sum / total, lo, hi) : colours[own];
         }
 }
 void spreadConstant(Cell c)
