@@ -13,4 +13,4 @@ cmake --build build-asan
 export ASAN_OPTIONS="detect_leaks=1:detect_stack_use_after_return=0"
 export LSAN_OPTIONS="suppressions=$PWD/tools/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-ctest --test-dir build-asan --output-on-failure -j2 --timeout 900
+ctest --test-dir build-asan --output-on-failure -j2 --timeout 900 || { rc=$?; python3 tools/failure_digest.py build-asan; exit $rc; }

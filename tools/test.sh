@@ -5,6 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/build.sh
-ctest --test-dir build --output-on-failure -j2 --timeout 300
+# A failing suite ends its log with what failed (tools/failure_digest.py).
+ctest --test-dir build --output-on-failure -j2 --timeout 300 || { rc=$?; python3 tools/failure_digest.py build; exit $rc; }
 bash tools/fuzz.sh
 bash tools/sanitize.sh

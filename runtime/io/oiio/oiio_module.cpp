@@ -3,6 +3,7 @@
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
+#include <OpenImageIO/thread.h>
 
 #include <algorithm>
 #include <cmath>
@@ -163,5 +164,9 @@ const OiioModule module{kOiioModuleAbiVersion, readImage, makeTexture};
 }  // namespace shadetree::io
 
 extern "C" const shadetree::io::OiioModule* shadetree_oiio_module() {
+    // OpenImageIO starts its worker threads on first use and joins them when the process
+    // exits. Started as the module loads, they are joined after the exit handlers the
+    // loader registers next (a sanitizer build's leak check): not while that check runs.
+    OIIO::default_thread_pool();
     return &shadetree::io::module;
 }
