@@ -180,7 +180,7 @@ bool FrameRenderer::createBuffers() {
 
 // A frame of one bucket and one layer, with colours to shade: its G-buffer can be kept for the next.
 bool FrameRenderer::keepsGBuffer() const {
-    return plan.buckets.size() == 1 && !anyTransparent && !depthOnly && outputVariable.empty();
+    return plan.buckets.size() == 1 && !anyTransparent && !depthOnly;
 }
 
 // Everything the depth, G-buffer and elect passes read: the sample grid and camera, the vertex

@@ -353,7 +353,7 @@ private:
     bool findScreenPrograms();
     const CompiledShader* findShader(const std::string& name, sl::ShaderType type, const scene::Origin& origin);
     int screenProgram(const scene::ShaderInstance& si, sl::ShaderType type);
-    std::string storedOutputGlobal() const;
+    std::vector<std::string> storedOutputGlobals() const;
     bool outputVariableKnown() const;
     void layOutGBuffer();
     ViewedBuffers buffersInViews() const;

@@ -361,7 +361,7 @@ int everyGlobalFloats() {
 }
 
 MaterialLayout materialLayout(const EmittedShader& gbuffer, const EmittedShader& lighting, const EmittedShader* displacement,
-                              const std::string& alsoGlobal) {
+                              const std::vector<std::string>& alsoGlobals) {
     MaterialLayout m;
     m.vertex.add("P", 3);
     m.vertex.add("Ng", 3);  // for Sides 1 (which side faces the eye)
@@ -377,7 +377,8 @@ MaterialLayout materialLayout(const EmittedShader& gbuffer, const EmittedShader&
     for (const std::string& g : gbufferGlobals(lighting)) vertexGlobal(g);
     if (displacement)
         for (const std::string& g : displacement->globals) vertexGlobal(g);
-    if (storableGlobal(alsoGlobal)) vertexGlobal(alsoGlobal);
+    for (const std::string& g : alsoGlobals)
+        if (storableGlobal(g)) vertexGlobal(g);
     // A displaced surface's normal: the displacement's N, else the surface's.
     if (displacement) m.vertex.add("N", 3);
     // Derivatives are taken against u and v.

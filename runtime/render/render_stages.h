@@ -64,9 +64,10 @@ struct MaterialLayout {
 // G-buffer must hold for it; I and E are derived from P).
 std::vector<std::string> gbufferGlobals(const sl::EmittedShader& lighting);
 // `displacement`: the G-buffer stage's displacement module, when the surface has one.
-// `alsoGlobal`: a global the record holds though no module reads it (an output variable).
+// `alsoGlobals`: globals the record holds though no module reads them (output variables).
 MaterialLayout materialLayout(const sl::EmittedShader& gbuffer, const sl::EmittedShader& lighting,
-                              const sl::EmittedShader* displacement = nullptr, const std::string& alsoGlobal = "");
+                              const sl::EmittedShader* displacement = nullptr,
+                              const std::vector<std::string>& alsoGlobals = {});
 // Whether the G-buffer can hold global `g` for every surface (P, N, s, Cs, du, ...; not
 // the outputs, the light loop's or those derived from P).
 bool storableGlobal(const std::string& g);

@@ -393,10 +393,17 @@ bool FrameRenderer::outputVariableKnown() const {
     return false;
 }
 
-// The frame's output variable when it is a global the G-buffer can hold (render_stages.h:
-// storableGlobal), else empty (none, Ci and Oi come from shading, a parameter from the lighting pass).
-std::string FrameRenderer::storedOutputGlobal() const {
-    return storableGlobal(outputVariable) ? outputVariable : std::string();
+// The frame's output variables (this render's and those hints.outputVariables names) that are
+// globals the G-buffer can hold (render_stages.h: storableGlobal), in one order whichever of them
+// this render is for: Ci and Oi come from shading, a parameter from the lighting pass.
+std::vector<std::string> FrameRenderer::storedOutputGlobals() const {
+    std::vector<std::string> globals;
+    for (const std::string& v : hints.outputVariables)
+        if (storableGlobal(v)) globals.push_back(v);
+    if (storableGlobal(outputVariable)) globals.push_back(outputVariable);
+    std::sort(globals.begin(), globals.end());
+    globals.erase(std::unique(globals.begin(), globals.end()), globals.end());
+    return globals;
 }
 
 // Each program's modules and vertex/per-material layouts, and the frame's G-buffer: the globals some surface reads.
@@ -411,15 +418,14 @@ void FrameRenderer::layOutGBuffer() {
             p.displacementTessellation = state.module(*p.displacement, sl::EmitMode::NoDerivatives, "D_");
         }
         p.layout = materialLayout(p.gbuffer, p.lighting, p.displacement ? &p.displacementGBuffer : nullptr,
-                                  storedOutputGlobal());
+                                  storedOutputGlobals());
         maxExtras = std::max(maxExtras, p.layout.extras.stride);
         for (const std::string& g : render::gbufferGlobals(p.lighting))
             if (std::find(gbufferGlobals.begin(), gbufferGlobals.end(), g) == gbufferGlobals.end()) gbufferGlobals.push_back(g);
     }
     // An output variable that is a global some surface does not read is stored for it.
-    if (const std::string g = storedOutputGlobal();
-        !g.empty() && std::find(gbufferGlobals.begin(), gbufferGlobals.end(), g) == gbufferGlobals.end())
-        gbufferGlobals.push_back(g);
+    for (const std::string& g : storedOutputGlobals())
+        if (std::find(gbufferGlobals.begin(), gbufferGlobals.end(), g) == gbufferGlobals.end()) gbufferGlobals.push_back(g);
     // The lights see the surface normal when any light reads N.
     for (const LightProgram& lp : lightPrograms)
         if (std::find(lp.module.globals.begin(), lp.module.globals.end(), "N") != lp.module.globals.end() &&

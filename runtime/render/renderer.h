@@ -95,6 +95,10 @@ struct FrameHints {
     // Lights may be switched off between frames (the viewer): the lighting stages test Illuminate
     // even where every light is on, so that a switch relights with the stages it has.
     bool lightSwitches = false;
+    // The output variables the frame is also rendered for (its displays'): the globals among them
+    // are stored in the G-buffer of every render of it, so that those renders light one kept
+    // G-buffer again instead of drawing it each (docs/renderer.md, "Output variables").
+    std::vector<std::string> outputVariables;
 };
 
 struct RendererState;

@@ -193,7 +193,12 @@ bool runFrame(Renderer& renderer, const std::string& baseDir, const scene::Frame
         for (const std::string& w : r.warnings)
             if (said.insert(w).second) report.warning("warning: " + w);
     };
-    FrameResult r = renderer.render(frame, baseDir);
+    // Every render of the frame stores the globals its displays' variables name, so the renders
+    // of the variables light the colour's kept G-buffer again (where it is kept: keepsGBuffer).
+    FrameHints hints;
+    for (const FrameOutput& o : outputs)
+        if (const std::string variable = outputVariableOf(o.display); !variable.empty()) hints.outputVariables.push_back(variable);
+    FrameResult r = renderer.render(frame, baseDir, "", hints);
     warn(r);
     if (!r.ok) {
         error = r.error;
@@ -219,7 +224,7 @@ bool runFrame(Renderer& renderer, const std::string& baseDir, const scene::Frame
                     filtered = frame;
                     filtered->camera.filter = f;
                 }
-                it = variables.emplace(key, renderer.render(filtered ? *filtered : frame, baseDir, variable)).first;
+                it = variables.emplace(key, renderer.render(filtered ? *filtered : frame, baseDir, variable, hints)).first;
                 warn(it->second);
                 if (!it->second.outputVariableKnown)
                     report.warning("warning: " + o.display.origin.prefix() + "the output variable '" + variable +

@@ -535,6 +535,38 @@ WorldEnd
         self.assertEqual(typo, [0.0, 0.0, 0.0])
         self.assertEqual(len(self.pixels("n.exr")[0]), 3)  # R, G, B
 
+    def test_output_variables_light_the_colours_g_buffer_again(self):
+        # A frame of one bucket keeps its G-buffer: each variable's render lights it again (its
+        # depth and G-buffer passes do not run), N stored for it though the surface does not read
+        # N. The images equal those of frames drawn whole for each variable (buckets of 16 pixels:
+        # a frame of several buckets keeps nothing), to within the float rounding of a bucket's
+        # own clip space (docs/stability.md, "Tile borders").
+        self.write("aovs.sl", "surface aovs(output varying color mask = 0)\n"
+                   "{\n    mask = color(s, t, 0.25);\n    Ci = Cs * 0.5;\n}\n")
+        displays = ('Display "beauty.exr" "exr" "rgba"\nDisplay "+mask.exr" "exr" "color mask"\n'
+                    'Display "+n.exr" "exr" "normal N"\nDisplay "+s.exr" "exr" "float s"\n')
+        scene = SCENE.replace('Display "out.exr" "exr" "rgba"\n', displays).format(surface="aovs")
+        self.write("aov.rib", 'Option "searchpath" "string shader" [".:&"]\n' + scene)
+        images = ("beauty.exr", "mask.exr", "n.exr", "s.exr")
+        r = self.run_slrender("aov.rib", "--stats", "--bucket-size", "16", "16")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(r.stdout.count("relit:"), 0, r.stdout)
+        whole = {f: self.pixels(f) for f in images}
+        r = self.run_slrender("aov.rib", "--stats")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        frames = r.stdout.split("frame 0:")[1:]
+        self.assertEqual(len(frames), 4, r.stdout)
+        self.assertNotIn("relit:", frames[0])  # the colour's frame draws the G-buffer
+        for f in frames[1:]:
+            self.assertIn("relit:", f)
+            self.assertIn("G-buffer: ", f)
+            self.assertIn(" N ", f.split("G-buffer: ", 1)[1].splitlines()[0])  # stored for the variable
+        for f in images:
+            got = self.pixels(f)
+            differing = sum(1 for g, w in zip(got, whole[f]) if max(abs(a - b) for a, b in zip(g, w)) > 1e-5)
+            self.assertEqual(len(got), len(whole[f]), f)
+            self.assertEqual(differing, 0, f)
+
     def test_display_channels_name_what_a_display_writes(self):
         # DisplayChannel (PRMan's request) declares a channel; a Display whose mode names it writes
         # the channel's variable, or its "source". "exclusive" says that it is not applied; a

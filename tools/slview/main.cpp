@@ -226,7 +226,10 @@ bool Viewer::render(bool preview, Shown& out, std::string& error) {
     else if (!options_.quality.empty()) render::qualityPreset(options_.quality, quality);
     std::vector<std::string> warnings;
     render::applyOverrides(frame, quality, warnings);
-    render::FrameResult r = renderer_.render(frame, scene_.baseDir, channel_, render::FrameHints{preview, true});
+    render::FrameHints hints;
+    hints.preview = preview;
+    hints.lightSwitches = true;
+    render::FrameResult r = renderer_.render(frame, scene_.baseDir, channel_, hints);
     out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     for (const std::string& warning : r.warnings) std::cerr << "warning: " << warning << "\n";
     if (!r.ok) {
