@@ -140,7 +140,7 @@ bool FrameRenderer::createBuffers() {
     buf.lights = viewedBuffer(lightRecords);
     buf.lightParams = viewedBuffer(lightParams);
     buf.color = buffer(bucketSamples * 16, storage, nullptr);
-    buf.lists = buffer(bucketSamples * 4, storage, nullptr);
+    buf.lists = relit ? &state.kept.lists : buffer(bucketSamples * 4, storage, nullptr);
     buf.peel = buffer(bucketSamples * 4, storage, nullptr);  // the depth of the last peeled layer
     buf.shaded = buffer(bucketSamples * 16, storage, nullptr);
     buf.refine = buffer(bucketSamples * 4, storage, nullptr);
@@ -231,14 +231,14 @@ std::string FrameRenderer::gbufferKey() const {
     return std::string(reinterpret_cast<const char*>(&digest), sizeof digest);
 }
 
-// After a frame that drew its G-buffer and may keep it: its G-buffer, surfaces and shading points
-// go to the renderer (out of the buffer pool) for the next frame to light again.
+// After a frame that drew its G-buffer and may keep it: its G-buffer, surfaces, shading points and
+// round 0's lists go to the renderer (out of the buffer pool) for the next frame to light again.
 void FrameRenderer::keepGBuffer() {
     if (keptKey.empty() || relit) return;
     RendererState::KeptGBuffer& kept = state.kept;
-    for (vk::Buffer* b : {&kept.gbuffer, &kept.surface, &kept.points}) vk::destroyBuffer(device, *b);
+    for (vk::Buffer* b : {&kept.gbuffer, &kept.surface, &kept.points, &kept.lists}) vk::destroyBuffer(device, *b);
     const std::pair<vk::Buffer*, vk::Buffer*> moves[] = {
-        {buf.gbuffer, &kept.gbuffer}, {buf.surface, &kept.surface}, {buf.points, &kept.points}};
+        {buf.gbuffer, &kept.gbuffer}, {buf.surface, &kept.surface}, {buf.points, &kept.points}, {buf.lists, &kept.lists}};
     for (auto [from, to] : moves) {
         *to = *from;
         *from = vk::Buffer{};  // no longer the pool's: FrameObjects hands back only buffers that are set
@@ -798,10 +798,14 @@ bool FrameRenderer::renderLayer(int layer, int& layers, bool& more) {
         vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
     };
     if (!finishPipelines()) return false;
-    if (!submitPasses({{&stats.sharingMs, "scatter", scatter(0, 0, cellPoints)},
-                       {&stats.lightingMs, "lighting", light(ranges0)}, {&stats.sharingMs, "contrast", contrast},
-                       {&stats.sharingMs, "refine", refine}}))
-        return fail(error);
+    // A relit frame's round 0 lists are the kept frame's, as its scatter left them (the points and
+    // their materials are the kept frame's; their order in a list does not change what is lit).
+    std::vector<TimedPass> round0;
+    if (!relit) round0.push_back({&stats.sharingMs, "scatter", scatter(0, 0, cellPoints)});
+    round0.push_back({&stats.lightingMs, "lighting", light(ranges0)});
+    round0.push_back({&stats.sharingMs, "contrast", contrast});
+    round0.push_back({&stats.sharingMs, "refine", refine});
+    if (!submitPasses(round0)) return fail(error);
     lists(1);
     stats.refinedPoints += size_t(total - cellPoints);
     stats.shadingPoints += size_t(total);

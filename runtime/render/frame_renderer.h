@@ -100,6 +100,7 @@ struct RendererState {
     struct KeptGBuffer {
         std::string key;  // empty: none kept
         vk::Buffer gbuffer, surface, points;
+        vk::Buffer lists;             // round 0's pixel lists (its first points): scatter's, kept as they are
         std::vector<int32_t> counts;  // the counts buffer as elect left it
     } kept;
 
@@ -129,7 +130,7 @@ struct RendererState {
         vk::destroyGpuTimer(device, gpuTimer);
         vk::destroyDrawCounter(device, peeledSamples);
         vk::destroyDrawCounter(device, tessellatedVertices);
-        for (vk::Buffer* b : {&kept.gbuffer, &kept.surface, &kept.points}) vk::destroyBuffer(device, *b);
+        for (vk::Buffer* b : {&kept.gbuffer, &kept.surface, &kept.points, &kept.lists}) vk::destroyBuffer(device, *b);
         for (auto& [id, image] : sampledImages) vk::destroySampledImage(device, image);
         if (!pipelineCache) return;
         size_t size = 0;
