@@ -34,6 +34,9 @@ void RecordLayout::add(const std::string& name, int n) {
 
 namespace {
 
+// Whether module `m` reads (or writes) global `g`.
+bool readsGlobal(const EmittedShader& m, const char* g) { return std::find(m.globals.begin(), m.globals.end(), g) != m.globals.end(); }
+
 // Globals the G-buffer never stores: the light loop's, the outputs, and
 // those derived from P or constant per frame.
 bool derivedOrLightLoop(const std::string& g) {
@@ -529,12 +532,12 @@ std::string runDisplacement(const EmittedShader& d, const EmittedShader& surface
     s += "        rsl_objectId = rsl_push.objectId;\n        rsl_spaceRow = rsl_push.displacementTableBase;\n"
          "        rsl_shaderMatrix = rsl_push.displacementMatrix;\n";
     s += "        " + D + "shade(g, p);\n";
-    if (std::find(d.globals.begin(), d.globals.end(), "P") != d.globals.end())
+    if (readsGlobal(d, "P"))
         s += "        vec3 moved = g.P - rsl_P;\n        float len = length(moved);\n"
              "        if (rsl_push.displacementBound > 0.0 && len > rsl_push.displacementBound)\n"
              "            moved *= rsl_push.displacementBound / len;\n"
              "        rsl_P += moved;\n";
-    if (std::find(d.globals.begin(), d.globals.end(), "N") != d.globals.end()) s += "        rsl_N = g.N;\n";
+    if (readsGlobal(d, "N")) s += "        rsl_N = g.N;\n";
     return s + "    }\n";
 }
 
@@ -717,10 +720,9 @@ std::string surfaceFragmentStage(const EmittedShader& m, const MaterialLayout& m
     }
     s += "    rsl_objectId = rsl_push.objectId;\n    rsl_spaceRow = rsl_push.stringTableBase;\n"
          "    rsl_shaderMatrix = rsl_push.shaderMatrix;\n";
-    const bool hasOi = std::find(m.globals.begin(), m.globals.end(), "Oi") != m.globals.end();
     if (cutoutDepth) {
         // As the lighting pass starts a shading point (rendererLightingStage): Oi opaque.
-        if (hasOi) s += "    g.Oi = vec3(1.0);\n    " + P + "shade(g, p);\n    if (all(equal(g.Oi, vec3(0.0)))) discard;\n";
+        if (readsGlobal(m, "Oi")) s += "    g.Oi = vec3(1.0);\n    " + P + "shade(g, p);\n    if (all(equal(g.Oi, vec3(0.0)))) discard;\n";
         return s + "}\n";
     }
     s += "    " + P + "Globals before = g;\n";
@@ -728,7 +730,7 @@ std::string surfaceFragmentStage(const EmittedShader& m, const MaterialLayout& m
     // The record: what the lighting pass reads, as it was before shading.
     // The object and the depth (P.z, as the record holds it) in their compact buffer too: the passes
     // after look at many samples' objects, and the resolve at their depths.
-    const bool shadedP = std::find(m.globals.begin(), m.globals.end(), "P") != m.globals.end();
+    const bool shadedP = readsGlobal(m, "P");
     const std::string depth = (shadedP ? std::string("before.P") : "(" + globalValue("P", 3) + ")") + ".z";
     s += "    int rsl_at = int(gl_FragCoord.y) * rsl_push.width + int(gl_FragCoord.x);\n";
     s += "    rsl_surface[rsl_at] = ivec2(rsl_push.objectId, floatBitsToInt(" + depth + "));\n";
@@ -955,8 +957,8 @@ std::string rendererLightingStage(const EmittedShader& m, const MaterialLayout& 
     s += "    rsl_objectId = int(rsl_gbufferAt(base + " + std::to_string(layout.common.find("object")->offset) + "));\n    rsl_spaceRow = rsl_push.stringTableBase;\n"
          "    rsl_shaderMatrix = rsl_push.shaderMatrix;\n";
     s += "    " + P + "shade(g, p);\n";
-    const bool hasCi = std::find(m.globals.begin(), m.globals.end(), "Ci") != m.globals.end();
-    const bool hasOi = std::find(m.globals.begin(), m.globals.end(), "Oi") != m.globals.end();
+    const bool hasCi = readsGlobal(m, "Ci");
+    const bool hasOi = readsGlobal(m, "Oi");
     s += std::string("    vec3 Ci = ") + (hasCi ? "g.Ci" : "vec3(0.0)") + ";\n";
     s += std::string("    vec3 Oi = ") + (hasOi ? "g.Oi" : "vec3(1.0)") + ";\n";
     if (!resources.outputVariable.empty() && resources.outputVariable != "Ci")
@@ -985,8 +987,6 @@ std::string setGlobals(const EmittedShader& m, const std::vector<std::pair<std::
     for (const ParamMember& pm : m.params) s += "    p." + pm.glslName + " = " + m.prefix + "u." + pm.glslName + ";\n";
     return s;
 }
-
-bool readsGlobal(const EmittedShader& m, const char* g) { return std::find(m.globals.begin(), m.globals.end(), g) != m.globals.end(); }
 
 }  // namespace
 

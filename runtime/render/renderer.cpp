@@ -408,6 +408,7 @@ std::vector<std::string> FrameRenderer::storedOutputGlobals() const {
 
 // Each program's modules and vertex/per-material layouts, and the frame's G-buffer: the globals some surface reads.
 void FrameRenderer::layOutGBuffer() {
+    const std::vector<std::string> storedOutputs = storedOutputGlobals();
     std::vector<std::string> gbufferGlobals;
     int maxExtras = 0;
     for (SurfaceProgram& p : programs) {
@@ -418,13 +419,13 @@ void FrameRenderer::layOutGBuffer() {
             p.displacementTessellation = state.module(*p.displacement, sl::EmitMode::NoDerivatives, "D_");
         }
         p.layout = materialLayout(p.gbuffer, p.lighting, p.displacement ? &p.displacementGBuffer : nullptr,
-                                  storedOutputGlobals());
+                                  storedOutputs);
         maxExtras = std::max(maxExtras, p.layout.extras.stride);
         for (const std::string& g : render::gbufferGlobals(p.lighting))
             if (std::find(gbufferGlobals.begin(), gbufferGlobals.end(), g) == gbufferGlobals.end()) gbufferGlobals.push_back(g);
     }
     // An output variable that is a global some surface does not read is stored for it.
-    for (const std::string& g : storedOutputGlobals())
+    for (const std::string& g : storedOutputs)
         if (std::find(gbufferGlobals.begin(), gbufferGlobals.end(), g) == gbufferGlobals.end()) gbufferGlobals.push_back(g);
     // The lights see the surface normal when any light reads N.
     for (const LightProgram& lp : lightPrograms)
@@ -479,16 +480,16 @@ bool FrameRenderer::compileStages() {
                                    knobs.shadowSamples};
     for (SurfaceProgram& p : programs) {
         const int stride = p.layout.vertex.stride;
+        const sl::EmittedShader* displacement = p.displacement ? &p.displacementGBuffer : nullptr;
+        const std::string depthStage = p.gbuffer.cutoutOpacity
+                                           ? rendererCutoutDepthStage(p.gbuffer, p.layout, gbLayout, resources, displacement,
+                                                                      p.displacementMovesP)
+                                           : rendererDepthStage(stride);
         if (!compileStage(rendererVertexStage(stride), sl::ShaderStage::Vertex,
                           "vertex stage of '" + p.shader->shader->name + "'", p.vertexSpirv, error, cache) ||
-            !compileStage(p.gbuffer.cutoutOpacity
-                              ? rendererCutoutDepthStage(p.gbuffer, p.layout, gbLayout, resources,
-                                                         p.displacement ? &p.displacementGBuffer : nullptr, p.displacementMovesP)
-                              : rendererDepthStage(stride),
-                          sl::ShaderStage::Fragment, "depth stage of '" + p.shader->shader->name + "'", p.depthSpirv, error,
-                          cache) ||
-            !compileStage(rendererGBufferStage(p.gbuffer, p.layout, gbLayout, resources,
-                                                   p.displacement ? &p.displacementGBuffer : nullptr, p.displacementMovesP),
+            !compileStage(depthStage, sl::ShaderStage::Fragment, "depth stage of '" + p.shader->shader->name + "'",
+                          p.depthSpirv, error, cache) ||
+            !compileStage(rendererGBufferStage(p.gbuffer, p.layout, gbLayout, resources, displacement, p.displacementMovesP),
                           sl::ShaderStage::Fragment, "G-buffer stage of '" + p.shader->shader->name + "'", p.gbufferSpirv,
                           error, cache) ||
             !compileStage(rendererLightingStage(p.lighting, p.layout, gbLayout, lightModules, resources),

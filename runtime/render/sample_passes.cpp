@@ -93,6 +93,8 @@ int findRepresentative(ivec2 cell, ivec2 size, int object)
         }
     return best;
 }
+// Where in a wholly covered cell of `size` its representative lies: the centre of sample (size - 1) / 2.
+vec2 representativeCentre(ivec2 size) { return vec2((size - 1) / 2) + 0.5; }
 // The bucket coordinates of the first sample of the cell holding sample `g` (frame coordinates).
 ivec2 cellOf(ivec2 g, ivec2 size)
 {
@@ -261,6 +263,8 @@ struct Cell {
     ivec4 shading;  // cellOfObject
     ivec2 corner;   // its first sample, bucket coordinates
 };
+// The bilinear weight at `w` (0 to 1 across, then down) of corner n of four, row by row.
+float cornerWeight(vec2 w, int n) { return ((n & 1) != 0 ? w.x : 1.0 - w.x) * ((n >> 1) != 0 ? w.y : 1.0 - w.y); }
 // Sample (x, y) of the cell, where it is in the bucket and the cell's surface covers it.
 bool cellSample(Cell c, int x, int y, out int i)
 {
@@ -281,7 +285,7 @@ void spreadQuarters(Cell c)
         colours[n] = points[n] >= 0 ? texelFetch(colorTexels, points[n]) : vec4(0.0);
         depths[n] = points[n] >= 0 ? depthOf(points[n]) : 0.0;
     }
-    vec2 pointAt = vec2(quarter / 2) + 0.5 - vec2(1 - (quarter & 1));
+    vec2 pointAt = representativeCentre(quarter);
     for (int y = 0; y < c.shading.y; ++y)
         for (int x = 0; x < c.shading.x; ++x) {
             int i;
@@ -314,7 +318,7 @@ void spreadQuarters(Cell c)
             float total = 0.0;
             for (int n = 0; n < 4; ++n) {
                 if (!same[n]) continue;
-                float weight = ((n & 1) != 0 ? w.x : 1.0 - w.x) * ((n >> 1) != 0 ? w.y : 1.0 - w.y);
+                float weight = cornerWeight(w, n);
                 sum += weight * colours[n];
                 total += weight;
             }
@@ -342,7 +346,7 @@ void spreadSmooth(Cell c)
         int q = d == ivec2(0) ? c.r : findRepresentative(c.corner + d * size, size, c.object);
         near[n] = texelFetch(colorTexels, q >= 0 ? q : c.r);
     }
-    vec2 representativeAt = vec2(size / 2) + 0.5 - vec2(1 - (size & 1));
+    vec2 representativeAt = representativeCentre(size);
     for (int y = 0; y < size.y; ++y)
         for (int x = 0; x < size.x; ++x) {
             int i;
@@ -362,8 +366,7 @@ void spreadSmooth(Cell c)
             }
             vec4 sum = vec4(0.0);
             for (int n = 0; n < 4; ++n) {
-                float weight = ((n & 1) != 0 ? w.x : 1.0 - w.x) * ((n >> 1) != 0 ? w.y : 1.0 - w.y);
-                sum += weight * corners[n];
+                sum += cornerWeight(w, n) * corners[n];
             }
             shaded[i] = sum;
         }
