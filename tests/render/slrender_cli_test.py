@@ -33,6 +33,10 @@ WorldEnd
 """
 
 
+# A surface with an output variable (mask: s, t and a constant) and a flat colour.
+AOVS_SL = "surface aovs(output varying color mask = 0)\n{\n    mask = color(s, t, 0.25);\n    Ci = Cs * 0.5;\n}\n"
+
+
 class Cli(unittest.TestCase):
     def setUp(self):
         self.dir = tempfile.mkdtemp(prefix="slrender_cli_")
@@ -513,8 +517,7 @@ WorldEnd
     def test_output_variables_write_their_values_through_the_pixel_filter(self):
         # Display "+name" with a mode naming a value: an output parameter of the surface, a
         # global it reads (s) and one it does not (N), each an image of its own beside the colour.
-        self.write("aovs.sl", "surface aovs(output varying color mask = 0)\n"
-                   "{\n    mask = color(s, t, 0.25);\n    Ci = Cs * 0.5;\n}\n")
+        self.write("aovs.sl", AOVS_SL)
         displays = ('Display "beauty.exr" "exr" "rgba"\nDisplay "+mask.exr" "exr" "color mask"\n'
                     'Display "+n.exr" "exr" "normal N"\nDisplay "+s.exr" "exr" "float s"\n'
                     'Display "+typo.exr" "exr" "float mask2"\n')
@@ -541,8 +544,7 @@ WorldEnd
         # N. The images equal those of frames drawn whole for each variable (buckets of 16 pixels:
         # a frame of several buckets keeps nothing), to within the float rounding of a bucket's
         # own clip space (docs/stability.md, "Tile borders").
-        self.write("aovs.sl", "surface aovs(output varying color mask = 0)\n"
-                   "{\n    mask = color(s, t, 0.25);\n    Ci = Cs * 0.5;\n}\n")
+        self.write("aovs.sl", AOVS_SL)
         displays = ('Display "beauty.exr" "exr" "rgba"\nDisplay "+mask.exr" "exr" "color mask"\n'
                     'Display "+n.exr" "exr" "normal N"\nDisplay "+s.exr" "exr" "float s"\n')
         scene = SCENE.replace('Display "out.exr" "exr" "rgba"\n', displays).format(surface="aovs")
@@ -571,8 +573,7 @@ WorldEnd
         # DisplayChannel (PRMan's request) declares a channel; a Display whose mode names it writes
         # the channel's variable, or its "source". "exclusive" says that it is not applied; a
         # declaration without a type is a located error.
-        self.write("aovs.sl", "surface aovs(output varying color mask = 0)\n"
-                   "{\n    mask = color(s, t, 0.25);\n    Ci = Cs * 0.5;\n}\n")
+        self.write("aovs.sl", AOVS_SL)
         channels = ('DisplayChannel "color m" "string source" ["color mask"]\n'
                     'DisplayChannel "normal N" "int exclusive" [1]\n')
         displays = ('Display "beauty.exr" "exr" "rgba"\nDisplay "+m.exr" "exr" "m"\n'

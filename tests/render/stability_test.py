@@ -737,6 +737,7 @@ def pole_sweep(renderer):
 SHARING_SIZE = (96, 72)
 SHARING_RATES = [1 / 16, 0.25, 1, 4, 16]  # 1/16: every one of the 4x4 samples shaded on its own
 SHARING_EDGE_BOUND = 0.06  # the edges' largest difference from every sample shaded, at every rate swept
+SHARING_FINE_RATE, SHARING_FINE_BOUND = 1, 0.05  # and at rates up to 1, the tighter bound they have held since the sweep began
 SHARING_WORLD = """  WorldBegin
     LightSource "distantlight" 1 "intensity" [1] "from" [0 0 0] "to" [1 -1 1]
     LightSource "ambientlight" 2 "intensity" [0.1]
@@ -963,7 +964,8 @@ class Stability(unittest.TestCase):
         self.assertGreater(d["edge_pixels"], 100)
         for rate, edge, inside in zip(d["rates"], d["edge_error"], d["interior_error"]):
             print(f"\n  rate {rate:g}: edges within {edge:.4f} of every sample shaded, the rest within {inside:.4f}")
-            self.assertLessEqual(edge, SHARING_EDGE_BOUND, rate)  # the edges' samples get points of their own
+            bound = SHARING_FINE_BOUND if rate <= SHARING_FINE_RATE else SHARING_EDGE_BOUND
+            self.assertLessEqual(edge, bound, rate)  # the edges' samples get points of their own
         # How sharing fails as the rate coarsens: inside the surfaces, one point for many pixels.
         self.assertGreater(d["interior_error"][-1], max(0.1, d["edge_error"][-1]))
 
