@@ -443,11 +443,12 @@ bool FrameRenderer::createShadingSets() {
         const vk::Buffer* atmosphereBindings[kScreenBindingCount];
         std::fill(std::begin(atmosphereBindings), std::end(atmosphereBindings), buf.gbuffer);
         atmosphereBindings[kAtmosphereBindGBuffer] = buf.gbuffer;
-        atmosphereBindings[kAtmosphereBindColor] = buf.shaded;
+        atmosphereBindings[kAtmosphereBindColor] = buf.color;
         atmosphereBindings[kAtmosphereBindSurface] = buf.surface;
         atmosphereBindings[kAtmosphereBindObjects] = buf.objects;
         atmosphereBindings[kAtmosphereBindMatrices] = buf.matrices;
         atmosphereBindings[kAtmosphereBindTables] = buf.tables;
+        atmosphereBindings[kAtmosphereBindPoints] = buf.lists;
         const vk::Buffer* imagerBindings[kScreenBindingCount];
         std::fill(std::begin(imagerBindings), std::end(imagerBindings), buf.pixels);
         imagerBindings[kImagerBindPixels] = buf.pixels;
@@ -739,8 +740,8 @@ void FrameRenderer::setSampleRegion(int layer) {
     sp.regionHeight = std::max(0, iy1 - iy0);
 }
 
-// A layer: drawn; its shading points (the cells' representatives, then the refinement's) lit; every
-// sample's colour and atmosphere; composited into the layers. In a frame of one layer the bucket's
+// A layer: drawn; its shading points (the cells' representatives, then the refinement's) lit and
+// their atmosphere applied; every sample's colour; composited into the layers. In a frame of one layer the bucket's
 // resolve joins the last submission. `more`: false when the layer holds nothing (no more to peel).
 bool FrameRenderer::renderLayer(int layer, int& layers, bool& more) {
     sp.layer = layer;
@@ -813,12 +814,24 @@ bool FrameRenderer::renderLayer(int layer, int& layers, bool& more) {
     stats.refinedPoints += size_t(total - cellPoints);
     stats.shadingPoints += size_t(total);
 
-    // ---- the refinement's points, every sample's colour, each object's atmosphere over it, then into the layers
+    // ---- the refinement's points, each object's atmosphere at the points, every sample's colour, then into the layers
     std::vector<TimedPass> passes;
     if (total > cellPoints) {
         passes.push_back({&stats.sharingMs, "scatter", scatter(1, cellPoints, total - cellPoints)});
         passes.push_back({&stats.lightingMs, "lighting", light(listRange)});
     }
+    // Each object's atmosphere at its shading points (both rounds' lists), after the contrast chose
+    // the refinement from the surfaces' own colours, so the same points are shaded with or without one.
+    if (!atmospheres.empty())
+        passes.push_back({&stats.atmosphereMs, "atmosphere", [&, total](VkCommandBuffer cmd) {
+                              for (size_t k = 0; k < atmospheres.size(); ++k) {
+                                  const ScreenInstance& si = atmospheres[k];
+                                  VolumePush vp{total, objectAtmosphereBase, int(k), si.bound.tableBase,
+                                                si.bound.shaderMatrix};
+                                  screenPass(cmd, si, &vp, sizeof vp, uint32_t((vp.count + 63) / 64), 1);
+                                  computeToCompute(cmd);
+                              }
+                          }});
     passes.push_back({&stats.sharingMs, "spread", [&](VkCommandBuffer cmd) {
                           // Spread writes the samples of surfaces; those with none stay 0.
                           vkCmdFillBuffer(cmd, buf.shaded->buffer, 0, VK_WHOLE_SIZE, 0);
@@ -826,16 +839,6 @@ bool FrameRenderer::renderLayer(int layer, int& layers, bool& more) {
                           sp.listCount = cellPoints;
                           samplePass(cmd, SamplePass::Spread);
                       }});
-    if (!atmospheres.empty())
-        passes.push_back({&stats.atmosphereMs, "atmosphere", [&](VkCommandBuffer cmd) {
-                              for (size_t k = 0; k < atmospheres.size(); ++k) {
-                                  const ScreenInstance& si = atmospheres[k];
-                                  VolumePush vp{plan.width * plan.height, objectAtmosphereBase, int(k),
-                                                    si.bound.tableBase, si.bound.shaderMatrix};
-                                  screenPass(cmd, si, &vp, sizeof vp, uint32_t((vp.count + 63) / 64), 1);
-                                  computeToCompute(cmd);
-                              }
-                          }});
     if (anyTransparent)
         passes.push_back({&stats.resolveMs, "composite", [&](VkCommandBuffer cmd) { samplePass(cmd, SamplePass::Composite); }});
     else

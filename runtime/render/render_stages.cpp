@@ -1096,15 +1096,17 @@ std::string rendererVolumeStage(const EmittedShader& m, const GBufferLayout& lay
     s += storageBuffer(kAtmosphereBindGBuffer, "readonly", "RslGBuffer", "float", "rsl_gbuffer");
     s += storageBuffer(kAtmosphereBindColor, "", "RslColor", "vec4", "rsl_color");
     s += storageBuffer(kAtmosphereBindSurface, "readonly", "RslSurface", "ivec2", "rsl_surfaceIds");
+    s += storageBuffer(kAtmosphereBindPoints, "readonly", "RslPoints", "uint", "rsl_points");
     s += pushConstantBlockGlsl(kVolumePushMembers);
     s += screenPassCommon(m, resources);
     const RecordField* P = layout.common.find("P");
     const std::string at = P ? gbufferRead(layout, *P, "rsl_gbuffer[", "base") : "vec3(0.0)";
-    s += "void main()\n{\n    int i = int(gl_GlobalInvocationID.x);\n    if (i >= rsl_push.count) return;\n";
+    // One invocation per shading point, before the spread (as REYES shades the atmosphere on the
+    // grid after the surface): samples take the fogged colour of their shading points.
+    s += "void main()\n{\n    int k = int(gl_GlobalInvocationID.x);\n    if (k >= rsl_push.count) return;\n";
+    s += "    int i = int(rsl_points[k]);\n";
     s += "    int base = i * " + std::to_string(layout.stride()) + ";\n";
-    // Samples with no surface keep their colour: the atmosphere lies between the eye and a surface.
     s += "    rsl_objectId = rsl_surfaceIds[i].x;\n";
-    s += "    if (rsl_objectId < 0) return;\n";
     s += "    if (rsl_table(rsl_push.objectTableBase + rsl_objectId) != rsl_push.instance) return;\n";
     s += "    rsl_spaceRow = rsl_push.stringTableBase;\n    rsl_shaderMatrix = rsl_push.shaderMatrix;\n";
     s += "    vec4 c = rsl_color[i];\n    vec3 surfaceP = " + at + ";\n";

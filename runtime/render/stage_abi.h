@@ -113,19 +113,20 @@ static_assert(std::size(kLightingTexelViews) == kLightingTexelViewCount, "a row 
 // leaves unused still gets a buffer.
 enum AtmosphereBinding : int {
     kAtmosphereBindGBuffer = 0,
-    kAtmosphereBindColor = 1,  // vec4 per sample, read and written
+    kAtmosphereBindColor = 1,  // vec4 per sample: the lit colour (at the shading points), read and written
     kAtmosphereBindSurface = 2,  // ivec2 per sample: its object, -1 where none, and depth (kGBufferBindSurface)
     kAtmosphereBindObjects = kSceneBindObjects,
     kAtmosphereBindMatrices = kSceneBindMatrices,
     kAtmosphereBindTables = kSceneBindTables,
-    kAtmosphereBindingCount = 6,
+    kAtmosphereBindPoints = 6,  // uint per shading point: its sample (the lighting passes' lists, both rounds)
+    kAtmosphereBindingCount = 7,
 };
 enum ImagerBinding : int {
     kImagerBindPixels = 0,  // vec4 per filtered pixel (a bucket's), premultiplied, read and written
     kImagerBindObjects = kSceneBindObjects,
     kImagerBindMatrices = kSceneBindMatrices,
     kImagerBindTables = kSceneBindTables,
-    kImagerBindingCount = 6,
+    kImagerBindingCount = 7,
 };
 static_assert(int(kAtmosphereBindingCount) == int(kImagerBindingCount), "the screen passes share one pipeline layout");
 inline constexpr int kScreenBindingCount = kAtmosphereBindingCount;
@@ -137,8 +138,9 @@ inline constexpr int kGBufferBindings[] = {kGBufferBindVertices, kGBufferBindInd
 inline constexpr int kLightingBindings[] = {kLightingBindGBuffer, kLightingBindLists,  kLightingBindColor,
                                             kLightingBindObjects, kLightingBindMatrices, kLightingBindTables,
                                             kLightingBindLights,  kLightingBindLightParams};
-inline constexpr int kAtmosphereBindings[] = {kAtmosphereBindGBuffer, kAtmosphereBindColor, kAtmosphereBindSurface,
-                                              kAtmosphereBindObjects, kAtmosphereBindMatrices, kAtmosphereBindTables};
+inline constexpr int kAtmosphereBindings[] = {kAtmosphereBindGBuffer, kAtmosphereBindColor,    kAtmosphereBindSurface,
+                                              kAtmosphereBindObjects, kAtmosphereBindMatrices, kAtmosphereBindTables,
+                                              kAtmosphereBindPoints};
 inline constexpr int kImagerBindings[] = {kImagerBindPixels, kImagerBindObjects, kImagerBindMatrices, kImagerBindTables};
 
 // The first rows of the matrices buffer: each fixed space to current, then
@@ -273,7 +275,7 @@ static_assert(pushMembersMatch(kLightingPushMembers, sizeof(LightingPush)), "Lig
 
 // Push constants of the atmosphere pass.
 struct VolumePush {
-    int count;            // samples
+    int count;            // shading points (kAtmosphereBindPoints' entries)
     int objectTableBase;  // per object: its atmosphere instance (-1: none)
     int instance;
     int stringTableBase;

@@ -514,6 +514,29 @@ WorldEnd
             for got in centre[:3]:
                 self.assertAlmostEqual(got, want, delta=1e-3, msg="%s: %s" % (name, centre))
 
+    def test_the_atmosphere_runs_at_the_shading_points(self):
+        # As REYES shades the atmosphere on the grid after the surface, the volume shader runs at the
+        # shading points and the samples take their points' colours. A plane filling the frame, one
+        # sample a pixel, a box filter, cells of 4x4 pixels (ShadingRate 16) and "constant"
+        # interpolation; the volume's colour follows camera-space x. Per shading point a row of 32
+        # pixels holds at most 9 colours (cells at least 4 pixels across, one cut by the edge); run
+        # per sample it would hold 32. The surface is constant, so no cell refines.
+        self.write("xfog.sl", "volume xfog() { Ci = color(0.5 + 0.1 * xcomp(P), 0.5 + 0.1 * ycomp(P), 0.5); }\n")
+        scene = ('Option "searchpath" "string shader" [".:&"]\nFormat 32 24 1\nPixelSamples 1 1\n'
+                 'PixelFilter "box" 1 1\nQuantize "rgba" 0 0 0 0\nDisplay "fog.exr" "exr" "rgba"\n'
+                 'Projection "perspective" "fov" [40]\nShadingRate 16\nShadingInterpolation "constant"\n'
+                 'Translate 0 0 4\nWorldBegin\n  Atmosphere "xfog"\n  Surface "constant"\n'
+                 '  Polygon "P" [-4 -4 0  4 -4 0  4 4 0  -4 4 0]\nWorldEnd\n')
+        self.write("fog.rib", scene)
+        r = self.run_slrender("fog.rib", "--stats")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("(0 where cells refined)", r.stdout + r.stderr)
+        px = self.pixels("fog.exr")
+        for y in range(24):
+            row = [px[y * 32 + x][0] for x in range(32)]
+            self.assertLessEqual(len(set(row)), 9, "row %d: %s" % (y, row))
+            self.assertGreater(row[31] - row[0], 0.05, "row %d: the colour follows x" % y)
+
     def test_displacement_and_volume_outputs_start_as_what_they_are_given(self):
         # P and N of a displacement start as the surface's, and Ci and Oi of a volume as the lit
         # colour it is given (RISpec 3.2, Aqsis): shaders that write them back unchanged change
