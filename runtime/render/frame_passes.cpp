@@ -326,16 +326,23 @@ bool FrameRenderer::createPipelines() {
             continue;
         if (depthOnly && pass != SamplePass::Resolve && !separablePass) continue;
         if (pass == SamplePass::Composite && !anyTransparent) continue;  // one layer: nothing to composite
-        samplePassSpirv.emplace_back();
-        const SamplePassVariant variant{anyTransparent, depthOnly, scene::writesDepth(frame)};
-        if (!compileStage(samplePassGlsl(pass, variant), sl::ShaderStage::Compute, std::string(samplePassName(pass)) + " pass",
-                          samplePassSpirv.back(), error, state.cache))
-            return fail(error);
-        samplePipelines[pass] = {store.compute(samplePassSpirv.back(), sampleResources), 0};
+        auto make = [&](bool layered) {
+            samplePassSpirv.emplace_back();
+            const SamplePassVariant variant{layered, depthOnly, scene::writesDepth(frame)};
+            if (!compileStage(samplePassGlsl(pass, variant), sl::ShaderStage::Compute,
+                              std::string(samplePassName(pass)) + " pass", samplePassSpirv.back(), error, state.cache))
+                return false;
+            (layered == anyTransparent ? samplePipelines : oneLayerResolvePipelines)[pass] = {
+                store.compute(samplePassSpirv.back(), sampleResources), 0};
+            return true;
+        };
+        if (!make(anyTransparent)) return fail(error);
+        const bool resolvePass = pass == SamplePass::Resolve || separablePass;
+        if (anyTransparent && resolvePass && !make(false)) return fail(error);
     }
     if (!store.makeRequested(error)) return fail(error);
     if (depthOnly) {  // nothing is shaded: no lighting or screen pipelines
-        stats.computePipelines = int(samplePipelines.size());
+        stats.computePipelines = int(samplePipelines.size() + oneLayerResolvePipelines.size());
         stats.pipelinesMade = store.madeThisFrame();
         stats.pipelinesKept = store.usedThisFrame() - store.madeThisFrame();
         return true;
@@ -344,7 +351,8 @@ bool FrameRenderer::createPipelines() {
     for (ScreenProgram& program : screenPrograms) program.pipeline = store.compute(program.spirv, screenResources(textureCount));
     store.makeRequestedInBackground();
     pipelinesPending = true;
-    stats.computePipelines = int(programs.size() + screenPrograms.size() + samplePipelines.size());
+    stats.computePipelines =
+        int(programs.size() + screenPrograms.size() + samplePipelines.size() + oneLayerResolvePipelines.size());
     return true;
 }
 
@@ -402,13 +410,14 @@ bool FrameRenderer::createDescriptorSets() {
     sampleBindings[kBindRowDepths] = buf.rowDepths;
     sampleBindings[kBindPoints] = buf.points;
     const std::vector<vk::TexelView> sampleTexels = texelViews(kSampleTexelViews, sampleBindings);
-    for (auto& [pass, pipeAndSet] : samplePipelines) {
-        fo.sets.emplace_back();
-        if (!vk::createStorageBufferSet(device, *pipeAndSet.first, sampleBindings, fo.sets.back(), error, nullptr, {}, {},
-                                        sampleTexels))
-            return fail(error);
-        pipeAndSet.second = fo.sets.size() - 1;
-    }
+    for (auto* pipelines : {&samplePipelines, &oneLayerResolvePipelines})
+        for (auto& [pass, pipeAndSet] : *pipelines) {
+            fo.sets.emplace_back();
+            if (!vk::createStorageBufferSet(device, *pipeAndSet.first, sampleBindings, fo.sets.back(), error, nullptr, {},
+                                            {}, sampleTexels))
+                return fail(error);
+            pipeAndSet.second = fo.sets.size() - 1;
+        }
     return true;
 }
 
@@ -531,7 +540,8 @@ void FrameRenderer::recordDraws(VkCommandBuffer cmd, bool depthOnly, int layer) 
 }
 
 void FrameRenderer::samplePass(VkCommandBuffer cmd, SamplePass pass) {
-    const auto& [pipe, set] = samplePipelines[pass];
+    const bool oneLayer = anyTransparent && !bucketLayered && oneLayerResolvePipelines.count(pass);
+    const auto& [pipe, set] = (oneLayer ? oneLayerResolvePipelines : samplePipelines)[pass];
     bindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, *pipe, set);
     vkCmdPushConstants(cmd, pipe->layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof sp, &sp);
     unsigned groups[3];
@@ -643,8 +653,13 @@ bool FrameRenderer::renderBuckets() {
         sp.pixelY0 = b.pixelY0;
         sp.pixelsWide = b.pixelsWide;
         sp.pixelsHigh = b.pixelsHigh;
+        bucketLayered = anyTransparent && std::any_of(draws.begin(), draws.end(), [&](const Draw& d) {
+                            return d.transparent && d.bounds.overlaps(b.originX, b.originY, b.originX + plan.width,
+                                                                      b.originY + plan.height);
+                        });
+        stats.layeredBuckets += bucketLayered ? 1 : 0;
         int layers = 0;
-        for (int layer = 0; layer <= (anyTransparent ? kMaxTransparentLayers : 0); ++layer) {
+        for (int layer = 0; layer <= (bucketLayered ? kMaxTransparentLayers : 0); ++layer) {
             bool more = true;
             if (!renderLayer(layer, layers, more)) return false;
             if (!more) break;
@@ -669,7 +684,7 @@ bool FrameRenderer::drawLayer(int layer, bool& more) {
     }
     std::memset(buf.counts->mapped, 0, countBytes);
     auto depth = [&](VkCommandBuffer cmd) {
-        if (layer == 0 && anyTransparent) {
+        if (layer == 0 && bucketLayered) {
             // Reversed depth lies in [0, 1]: nothing is peeled yet.
             vkCmdFillBuffer(cmd, buf.peel->buffer, 0, VK_WHOLE_SIZE, bits(2.0f));
             vkCmdFillBuffer(cmd, buf.nearestZ->buffer, 0, VK_WHOLE_SIZE, bits(std::numeric_limits<float>::infinity()));
@@ -679,7 +694,7 @@ bool FrameRenderer::drawLayer(int layer, bool& more) {
                                 VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
         }
         recordDraws(cmd, true, layer);
-        if (layer == 0 && anyTransparent) vk::copyDepthToBuffer(cmd, fo.depth, *buf.opaqueDepth);
+        if (layer == 0 && bucketLayered) vk::copyDepthToBuffer(cmd, fo.depth, *buf.opaqueDepth);
     };
     auto gbuffer = [&](VkCommandBuffer cmd) {
         // Every sample starts as "no surface" (object -1); the records of the others are written.
@@ -833,13 +848,16 @@ bool FrameRenderer::renderLayer(int layer, int& layers, bool& more) {
                               }
                           }});
     passes.push_back({&stats.sharingMs, "spread", [&](VkCommandBuffer cmd) {
-                          // Spread writes the samples of surfaces; those with none stay 0.
-                          vkCmdFillBuffer(cmd, buf.shaded->buffer, 0, VK_WHOLE_SIZE, 0);
-                          vk::writesToShaders(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+                          // Spread writes the samples of surfaces; those with none stay 0 for the
+                          // resolve (the composite reads no sample without a surface).
+                          if (!bucketLayered) {
+                              vkCmdFillBuffer(cmd, buf.shaded->buffer, 0, VK_WHOLE_SIZE, 0);
+                              vk::writesToShaders(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+                          }
                           sp.listCount = cellPoints;
                           samplePass(cmd, SamplePass::Spread);
                       }});
-    if (anyTransparent)
+    if (bucketLayered)
         passes.push_back({&stats.resolveMs, "composite", [&](VkCommandBuffer cmd) { samplePass(cmd, SamplePass::Composite); }});
     else
         resolvePasses(*bucket, passes);
@@ -874,7 +892,7 @@ void FrameRenderer::resolvePasses(const Bucket& b, std::vector<TimedPass>& passe
 
 // The bucket's filtered pixels into the image (resolved first when the frame has layers to composite).
 bool FrameRenderer::resolveBucket(const Bucket& b) {
-    if (anyTransparent) {
+    if (bucketLayered) {
         std::vector<TimedPass> passes;
         resolvePasses(b, passes);
         if (!submitPasses(passes)) return fail(error);

@@ -482,6 +482,10 @@ private:
     FrameBuffers buf;
     std::vector<size_t> gbufferSet, lightingSet;  // per instance, in fo.sets
     std::map<SamplePass, std::pair<const vk::ComputePipeline*, size_t>> samplePipelines;  // pipeline, set
+    // In a frame with layers, the resolve passes of one layer, for the buckets that no transparent
+    // surface reaches (bucketLayered false): they resolve the spread colours as a frame of one layer.
+    std::map<SamplePass, std::pair<const vk::ComputePipeline*, size_t>> oneLayerResolvePipelines;
+    bool bucketLayered = false;  // the bucket peels layers: a transparent surface reaches it
     std::deque<std::vector<uint32_t>> samplePassSpirv;
     bool pipelinesPending = false;  // the lighting and screen pipelines are being made in the background
     std::string keptKey;  // gbufferKey() where the frame may keep its G-buffer (keepsGBuffer), else empty

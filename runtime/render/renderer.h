@@ -66,6 +66,7 @@ struct RenderStats {
     bool relit = false;  // the previous frame's G-buffer lit again (only lights or lighting changed)
     int layers = 0;  // depth layers drawn: 1 (opaque) plus the peeled transparent ones (the most of any bucket)
     int buckets = 0, bucketWidth = 0, bucketHeight = 0;  // how many, and each one's sample grid
+    int layeredBuckets = 0;  // of them, those a transparent surface reaches (the rest draw one layer)
     size_t shadingPoints = 0;  // samples the lighting pass shaded (the rest share their shading)
     size_t refinedPoints = 0;  // of them, those where cells refined (the shading changes fast there)
     std::vector<std::string> screenPasses;  // "atmosphere 'fog'", "imager 'background'"

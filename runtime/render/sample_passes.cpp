@@ -395,10 +395,13 @@ void main()
     if (!regionSample(at)) return;
     int i = at.y * push.width + at.x;
     if (materialOf(i) < 0) return;
-    nearestZ[i] = min(nearestZ[i], intBitsToFloat(texelFetch(surfaceTexels, i).y));
+    nearestZ[i] = min(texelFetch(nearestZTexels, i).x, intBitsToFloat(texelFetch(surfaceTexels, i).y));
     vec4 c = texelFetch(shadedTexels, i);
     if (push.layer == 0) opaque[i] = c;
-    else accum[i] += (1.0 - accum[i].a) * c;
+    else {
+        vec4 a = texelFetch(accumTexels, i);
+        accum[i] = a + (1.0 - a.a) * c;
+    }
 }
 )";
 
@@ -470,8 +473,10 @@ void main()
     int table = tableSize();
     vec4 sum = vec4(0.0);
     float z = 1.0 / 0.0;
+    // The weights through their texel view: lavapipe reads a storage buffer per invocation, with
+    // its bounds checks, even at an index every invocation shares (the pass took 2.5 times as long).
     if (!kDepthOnly)
-        for (int t = 0; t < taps; ++t) sum += weights[table + t] * layered(s0 + t);
+        for (int t = 0; t < taps; ++t) sum += texelFetch(weightTexels, table + t).x * layered(s0 + t);
     if (kDepth)
         for (int t = push.reachX; t < push.reachX + push.samplesX; ++t) z = min(z, nearestDepth(s0 + t));
     rows[p.y * push.pixelsWide + p.x] = sum;

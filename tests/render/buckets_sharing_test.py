@@ -81,10 +81,16 @@ class Buckets(unittest.TestCase):
         self.assertGreaterEqual(close, MOST_PIXELS)
         self.assertLessEqual(float(diff.max()), WORST)
         self.assertGreater(float(whole[:, :, 3].mean()), 0.1)  # something was drawn
+        return s1, s2
 
     def test_imager_scene_in_buckets(self):
-        # Transparency (peeled layers), the imager per bucket, Exposure.
-        self.compare("imager")
+        # Transparency (peeled layers), the imager per bucket, Exposure. Tiled, the buckets that the
+        # transparent sphere does not reach draw and resolve one layer; the others peel.
+        whole, tiled = self.compare("imager")
+        self.assertEqual(stat(whole, r"samples \((\d+) with transparent layers"), 1, whole)
+        layered, buckets = stat(tiled, r"samples \((\d+) with transparent layers"), stat(tiled, r"buckets: (\d+) of")
+        self.assertGreater(layered, 0, tiled)
+        self.assertLess(layered, buckets / 2, tiled)
 
     def test_a_wide_filter_reaches_across_bucket_borders(self):
         # A sinc 6 pixels wide, negative lobes and all, reaches 3 pixels into the neighbouring buckets.
