@@ -328,7 +328,11 @@ bool FrameRenderer::createPipelines() {
         if (pass == SamplePass::Composite && !anyTransparent) continue;  // one layer: nothing to composite
         auto make = [&](bool layered) {
             samplePassSpirv.emplace_back();
-            const SamplePassVariant variant{layered, depthOnly, scene::writesDepth(frame)};
+            SamplePassVariant variant{layered, depthOnly, scene::writesDepth(frame)};
+            if (separablePass) {
+                variant.across = normalisedWeights(filterTable.across);
+                variant.down = normalisedWeights(filterTable.down);
+            }
             if (!compileStage(samplePassGlsl(pass, variant), sl::ShaderStage::Compute,
                               std::string(samplePassName(pass)) + " pass", samplePassSpirv.back(), error, state.cache))
                 return false;

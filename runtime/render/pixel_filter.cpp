@@ -182,12 +182,19 @@ FilterTable makeFilterTable(const scene::PixelFilter& f, int samplesX, int sampl
     return t;
 }
 
+std::vector<float> normalisedWeights(const std::vector<float>& part) {
+    double sum = 0.0;
+    for (float w : part) sum += w;
+    std::vector<float> out;
+    for (float w : part) out.push_back(sum > 0.0 ? float(w / sum) : 0.0f);
+    return out;
+}
+
 std::vector<float> resolveWeights(const FilterTable& table) {
     std::vector<float> out;
     for (const std::vector<float>* part : {&table.weights, &table.across, &table.down}) {
-        double sum = 0.0;
-        for (float w : *part) sum += w;
-        for (float w : *part) out.push_back(sum > 0.0 ? float(w / sum) : 0.0f);
+        const std::vector<float> normalised = normalisedWeights(*part);
+        out.insert(out.end(), normalised.begin(), normalised.end());
     }
     return out;
 }

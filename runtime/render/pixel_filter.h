@@ -61,5 +61,7 @@ FilterTable makeFilterTable(const scene::PixelFilter& f, int samplesX, int sampl
 // 1 and divide nothing (a sum of colours near float's largest then stays finite). A part whose
 // weights do not sum above 0 is zeros: its pixels are 0.
 std::vector<float> resolveWeights(const FilterTable& table);
+// One part of it (the table, or the across or down factors) divided by its sum.
+std::vector<float> normalisedWeights(const std::vector<float>& part);
 
 }  // namespace shadetree::render

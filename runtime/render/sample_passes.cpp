@@ -1,6 +1,7 @@
 #include "sample_passes.h"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace shadetree::render {
@@ -11,15 +12,30 @@ namespace {
 constexpr int kSampleGroup = 64;
 constexpr int kPixelGroup = 8;
 
+// `name`: a const float array of the weights (exact: nine significant digits), and its length
+// `name`Taps; none when there are none.
+std::string constantWeights(const char* name, const std::vector<float>& weights) {
+    if (weights.empty()) return {};
+    const std::string n = std::to_string(weights.size());
+    std::string s = "const int " + std::string(name) + "Taps = " + n + ";\nconst float " + name + "[" + n + "] = float[" + n + "](";
+    for (size_t k = 0; k < weights.size(); ++k) {
+        char literal[32];
+        std::snprintf(literal, sizeof literal, "%.9e", double(weights[k]));
+        s += (k ? ", " : "") + std::string(literal);
+    }
+    return s + ");\n";
+}
+
 // The bindings and push constants every pass declares (sample_passes.h). The frame's variant is
 // compiled in: lavapipe runs the memory reads of a branch no invocation takes.
-std::string header(int localX, int localY, SamplePassVariant variant) {
+std::string header(int localX, int localY, const SamplePassVariant& variant) {
     std::string s = "#version 450\n#define REFINE_CONTRAST " + std::to_string(kRefineContrast) + "\n" +
                     "#define APART_DEPTH " + std::to_string(kApartDepth) + "\n";
     s += std::string("const bool kLayered = ") + (variant.layered ? "true" : "false") + ";\n";
     s += std::string("const bool kDepthOnly = ") + (variant.depthOnly ? "true" : "false") + ";\n";
     s += std::string("const bool kDepth = ") + (variant.depth ? "true" : "false") + ";\n";
     s += "const int kCellSmooth = " + std::to_string(kCellSmooth) + ", kCellMatte = " + std::to_string(kCellMatte) + ";\n";
+    s += constantWeights("kAcross", variant.across) + constantWeights("kDown", variant.down);
     s += "layout(local_size_x = " + std::to_string(localX) + ", local_size_y = " + std::to_string(localY) + ") in;\n";
     auto buffer = [&](SampleBinding b, const char* type, const char* name) {
         s += "layout(std430, set = 0, binding = " + std::to_string(int(b)) + ") buffer B" + name + " { " + type + " " +
@@ -468,15 +484,12 @@ void main()
 {
     ivec2 p = ivec2(gl_GlobalInvocationID.xy);  // (pixel column, sample row), bucket coordinates
     if (p.x >= push.pixelsWide || p.y >= push.height) return;
-    int taps = push.samplesX + 2 * push.reachX;
     int s0 = p.y * push.width + (p.x + push.pixelX0) * push.samplesX - push.reachX - push.originX;  // first tap
-    int table = tableSize();
     vec4 sum = vec4(0.0);
     float z = 1.0 / 0.0;
-    // The weights through their texel view: lavapipe reads a storage buffer per invocation, with
-    // its bounds checks, even at an index every invocation shares (the pass took 2.5 times as long).
+    // The across factors are the frame's constants (SamplePassVariant): the loop unrolls.
     if (!kDepthOnly)
-        for (int t = 0; t < taps; ++t) sum += texelFetch(weightTexels, table + t).x * layered(s0 + t);
+        for (int t = 0; t < kAcrossTaps; ++t) sum += kAcross[t] * layered(s0 + t);
     if (kDepth)
         for (int t = push.reachX; t < push.reachX + push.samplesX; ++t) z = min(z, nearestDepth(s0 + t));
     rows[p.y * push.pixelsWide + p.x] = sum;
@@ -490,14 +503,13 @@ void main()
     ivec2 p = ivec2(gl_GlobalInvocationID.xy);
     if (p.x >= push.pixelsWide || p.y >= push.pixelsHigh) return;
     int pixelRow = p.y + push.pixelY0;
-    int down = tableSize() + push.samplesX + 2 * push.reachX;
     vec4 sum = vec4(0.0);
     float z = 1.0 / 0.0;
-    for (int dj = -push.reachY; dj < push.samplesY + push.reachY; ++dj) {
+    for (int t = 0; t < kDownTaps; ++t) {
+        int dj = t - push.reachY;
         int gj = pixelRow * push.samplesY + dj;
         int r = (gj - push.originY) * push.pixelsWide + p.x;
-        float w = texelFetch(weightTexels, down + dj + push.reachY).x;
-        if (!kDepthOnly) sum += w * texelFetch(rowTexels, r);
+        if (!kDepthOnly) sum += kDown[t] * texelFetch(rowTexels, r);
         if (kDepth && dj >= 0 && dj < push.samplesY) z = min(z, texelFetch(rowDepthTexels, r).x);
     }
     int o = p.y * push.pixelsWide + p.x;
@@ -523,7 +535,7 @@ const char* samplePassName(SamplePass pass) {
     return "?";
 }
 
-std::string samplePassGlsl(SamplePass pass, SamplePassVariant variant) {
+std::string samplePassGlsl(SamplePass pass, const SamplePassVariant& variant) {
     switch (pass) {
         case SamplePass::Elect: return header(kPixelGroup, kPixelGroup, variant) + kFindRepresentative + kElect;
         case SamplePass::Scatter: return header(kSampleGroup, 1, variant) + kScatter;

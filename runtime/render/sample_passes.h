@@ -36,6 +36,7 @@
 #include <cstddef>
 #include <iterator>
 #include <string>
+#include <vector>
 
 #include "runtime/render/stage_abi.h"
 
@@ -152,8 +153,11 @@ struct SamplePassVariant {
     bool layered = false;
     bool depthOnly = false;  // a depth-only frame (nothing shaded): the resolve writes the nearest depths, colour 0
     bool depth = true;       // false: no display needs depth, and the resolve leaves every pixel's at infinity
+    // A separable filter's across and down factors, normalised (normalisedWeights): the rows and
+    // columns passes take them as constants, so their loops unroll and read only the samples.
+    std::vector<float> across, down;
 };
-std::string samplePassGlsl(SamplePass pass, SamplePassVariant variant);
+std::string samplePassGlsl(SamplePass pass, const SamplePassVariant& variant);
 // Work groups of a pass over a bucket.
 void samplePassGroups(SamplePass pass, const SamplePassPush& push, unsigned groups[3]);
 

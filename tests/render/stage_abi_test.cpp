@@ -304,9 +304,13 @@ TEST_F(StageAbi, ScreenPassesAgreeWithTheContract) {
 // SamplePassPush, member for member. (They share one header of every buffer and view, so the
 // pass-by-pass union the other passes are held to does not apply.)
 TEST(StageAbiSamplePasses, AgreeWithTheContract) {
+    // The separable resolve's passes take its factors as constants (those of a gaussian 2 at 2x2).
+    const std::vector<float> factors = {0.05f, 0.2f, 0.5f, 0.2f, 0.05f};
     for (SamplePass pass : kSamplePasses)
-        for (SamplePassVariant variant : {SamplePassVariant{false, false}, SamplePassVariant{true, false}, SamplePassVariant{false, true}})
+        for (SamplePassVariant variant : {SamplePassVariant{false, false}, SamplePassVariant{true, false}, SamplePassVariant{false, true}}) {
+            variant.across = variant.down = factors;
             checkStage(kSamplePass, samplePassName(pass), samplePassGlsl(pass, variant), ShaderStage::Compute);
+        }
 }
 
 // The reader above finds what it should: a hand-written module with known
