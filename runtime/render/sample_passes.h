@@ -52,7 +52,8 @@ enum SampleBinding : int {
     kBindAccum = 4,      // vec4 per sample: the transparent layers composited so far
     kBindOpaque = 5,     // vec4 per sample: the opaque layer
     kBindNearestZ = 6,   // float per sample: the nearest surface's camera-space z
-    kBindWeights = 7,    // float: the pixel filter table, then its across and down factors, each normalised (resolveWeights)
+    kBindWeights = 7,    // float: the pixel filter table, then its across and down factors, each normalised (resolveWeights;
+                         // the separable passes take the factors as constants, SamplePassVariant)
     kBindPixels = 8,     // vec4 per output pixel of the bucket
     kBindPixelZ = 9,     // float per output pixel of the bucket
     kBindShaded = 10,    // vec4 per sample: every sample's colour after the spread
