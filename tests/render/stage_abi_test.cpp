@@ -14,6 +14,7 @@
 #include <set>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "compiler/compiler.h"
@@ -307,7 +308,10 @@ TEST(StageAbiSamplePasses, AgreeWithTheContract) {
     // The separable resolve's passes take its factors as constants (those of a gaussian 2 at 2x2).
     const std::vector<float> factors = {0.05f, 0.2f, 0.5f, 0.2f, 0.05f};
     for (SamplePass pass : kSamplePasses)
-        for (SamplePassVariant variant : {SamplePassVariant{false, false}, SamplePassVariant{true, false}, SamplePassVariant{false, true}}) {
+        for (auto [layered, depthOnly] : {std::pair{false, false}, std::pair{true, false}, std::pair{false, true}}) {
+            SamplePassVariant variant;
+            variant.layered = layered;
+            variant.depthOnly = depthOnly;
             variant.across = variant.down = factors;
             checkStage(kSamplePass, samplePassName(pass), samplePassGlsl(pass, variant), ShaderStage::Compute);
         }
