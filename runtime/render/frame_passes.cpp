@@ -326,7 +326,7 @@ bool FrameRenderer::createPipelines() {
             continue;
         if (depthOnly && pass != SamplePass::Resolve && !separablePass) continue;
         if (pass == SamplePass::Composite && !anyTransparent) continue;  // one layer: nothing to composite
-        auto make = [&](bool layered) {
+        auto make = [&](bool layered, std::map<SamplePass, std::pair<const vk::ComputePipeline*, size_t>>& into) {
             samplePassSpirv.emplace_back();
             SamplePassVariant variant{layered, depthOnly, scene::writesDepth(frame)};
             if (separablePass) {
@@ -336,13 +336,12 @@ bool FrameRenderer::createPipelines() {
             if (!compileStage(samplePassGlsl(pass, variant), sl::ShaderStage::Compute,
                               std::string(samplePassName(pass)) + " pass", samplePassSpirv.back(), error, state.cache))
                 return false;
-            (layered == anyTransparent ? samplePipelines : oneLayerResolvePipelines)[pass] = {
-                store.compute(samplePassSpirv.back(), sampleResources), 0};
+            into[pass] = {store.compute(samplePassSpirv.back(), sampleResources), 0};
             return true;
         };
-        if (!make(anyTransparent)) return fail(error);
+        if (!make(anyTransparent, samplePipelines)) return fail(error);
         const bool resolvePass = pass == SamplePass::Resolve || separablePass;
-        if (anyTransparent && resolvePass && !make(false)) return fail(error);
+        if (anyTransparent && resolvePass && !make(false, oneLayerResolvePipelines)) return fail(error);
     }
     if (!store.makeRequested(error)) return fail(error);
     if (depthOnly) {  // nothing is shaded: no lighting or screen pipelines
@@ -515,8 +514,7 @@ void FrameRenderer::recordDraws(VkCommandBuffer cmd, bool depthOnly, int layer) 
         // Transparent layers draw the transparent surfaces peeled against the layer before, over
         // the opaque surfaces' depths (so nothing behind them is peeled).
         if (layer == 0 ? d.transparent : !d.transparent) continue;
-        if (!d.bounds.overlaps(bucket->originX, bucket->originY, bucket->originX + plan.width, bucket->originY + plan.height))
-            continue;
+        if (!reachesBucket(d)) continue;
         const SurfaceInstance& inst = instances[d.instance];
         const SurfaceProgram& p = programs[inst.program];
         const scene::Attributes* attr = frame.primitives[d.object].attributes.get();
@@ -544,7 +542,7 @@ void FrameRenderer::recordDraws(VkCommandBuffer cmd, bool depthOnly, int layer) 
 }
 
 void FrameRenderer::samplePass(VkCommandBuffer cmd, SamplePass pass) {
-    const bool oneLayer = anyTransparent && !bucketLayered && oneLayerResolvePipelines.count(pass);
+    const bool oneLayer = !bucketLayered && oneLayerResolvePipelines.count(pass);
     const auto& [pipe, set] = (oneLayer ? oneLayerResolvePipelines : samplePipelines)[pass];
     bindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, *pipe, set);
     vkCmdPushConstants(cmd, pipe->layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof sp, &sp);
@@ -657,10 +655,8 @@ bool FrameRenderer::renderBuckets() {
         sp.pixelY0 = b.pixelY0;
         sp.pixelsWide = b.pixelsWide;
         sp.pixelsHigh = b.pixelsHigh;
-        bucketLayered = anyTransparent && std::any_of(draws.begin(), draws.end(), [&](const Draw& d) {
-                            return d.transparent && d.bounds.overlaps(b.originX, b.originY, b.originX + plan.width,
-                                                                      b.originY + plan.height);
-                        });
+        bucketLayered = anyTransparent && std::any_of(draws.begin(), draws.end(),
+                                                      [&](const Draw& d) { return d.transparent && reachesBucket(d); });
         stats.layeredBuckets += bucketLayered ? 1 : 0;
         int layers = 0;
         for (int layer = 0; layer <= (bucketLayered ? kMaxTransparentLayers : 0); ++layer) {
@@ -742,7 +738,7 @@ void FrameRenderer::setSampleRegion(int layer) {
     const double bx0 = bucket->originX, by0 = bucket->originY, bx1 = bx0 + plan.width, by1 = by0 + plan.height;
     double x0 = bx1, y0 = by1, x1 = bx0, y1 = by0;
     for (const Draw& d : draws) {
-        if (!d.transparent || !d.bounds.overlaps(bx0, by0, bx1, by1)) continue;
+        if (!d.transparent || !reachesBucket(d)) continue;
         x0 = std::min(x0, d.bounds.x0);
         y0 = std::min(y0, d.bounds.y0);
         x1 = std::max(x1, d.bounds.x1);

@@ -395,6 +395,10 @@ private:
     bool renderLayer(int layer, int& layers, bool& more);
     bool drawLayer(int layer, bool& more);
     void setSampleRegion(int layer);
+    // The draw's bounds reach the current bucket's samples.
+    bool reachesBucket(const Draw& d) const {
+        return d.bounds.overlaps(bucket->originX, bucket->originY, bucket->originX + plan.width, bucket->originY + plan.height);
+    }
     bool resolveBucket(const Bucket& b);
     void resolvePasses(const Bucket& b, std::vector<TimedPass>& passes);
     // A separable filter: rows, then columns; else the one pass.

@@ -808,7 +808,7 @@ std::string surfaceFragmentStage(const EmittedShader& m, const MaterialLayout& m
     s += "    for (int k = 0; k < " + std::to_string(words) + "; ++k) " + kGBufferRecord + "[k] = 0.0;\n";
     s += "    " + std::string(kGBufferRecord) + "[" + std::to_string(layout.common.find("object")->offset) +
          "] = float(rsl_push.objectId);\n";
-    s += "    if (rsl_push.peel != 0) rsl_peel[int(gl_FragCoord.y) * rsl_push.width + int(gl_FragCoord.x)] = gl_FragCoord.z;\n";
+    s += "    if (rsl_push.peel != 0) rsl_peel[rsl_at] = gl_FragCoord.z;\n";
     for (const RecordField& f : layout.common.fields) {
         if (f.name == "object") continue;
         std::string value;
