@@ -253,7 +253,7 @@ bool FrameRenderer::buildGeometry() {
         // Displaced triangles move within their displacementbound; without one, anywhere.
         // A displaced mesh's chunks are one draw of patches each: every bucket tessellates
         // and displaces what it draws, so tight bounds save most of that work.
-        const int chunk = program.displacementMovesP ? kPatchesPerDraw : kTrianglesPerChunk;
+        const int chunk = program.displacementMovesP ? kPatchesPerChunk : kTrianglesPerChunk;
         for (int first = 0; first < int(mesh.triangleCount()); first += chunk) {
             const int count = std::min(chunk, int(mesh.triangleCount()) - first);
             const bool unbounded = program.displacementMovesP && displacementBound[i] <= 0;

@@ -510,13 +510,20 @@ void FrameRenderer::recordDraws(VkCommandBuffer cmd, bool depthOnly, int layer) 
     begin.pClearValues = &clear;
     vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
     if (counted) vk::beginDrawCount(cmd, *counter);
-    for (const Draw& d : draws) {
-        // Transparent layers draw the transparent surfaces peeled against the layer before, over
-        // the opaque surfaces' depths (so nothing behind them is peeled).
-        if (layer == 0 ? d.transparent : !d.transparent) continue;
-        if (!reachesBucket(d)) continue;
+    // Transparent layers draw the transparent surfaces peeled against the layer before, over
+    // the opaque surfaces' depths (so nothing behind them is peeled).
+    auto drawn = [&](const Draw& d) { return (layer == 0) != d.transparent && reachesBucket(d); };
+    for (size_t k = 0; k < draws.size(); ++k) {
+        const Draw& d = draws[k];
+        if (!drawn(d)) continue;
         const SurfaceInstance& inst = instances[d.instance];
         const SurfaceProgram& p = programs[inst.program];
+        // The chunks after it that this bucket draws too, as one draw (kPatchesPerDraw).
+        int triangles = d.triangles;
+        while (k + 1 < draws.size() && draws[k + 1].object == d.object &&
+               draws[k + 1].firstIndex == d.firstIndex + 3 * triangles && drawn(draws[k + 1]) &&
+               (!p.displacementMovesP || triangles + draws[k + 1].triangles <= kPatchesPerDraw))
+            triangles += draws[++k].triangles;
         const scene::Attributes* attr = frame.primitives[d.object].attributes.get();
         push.oneSided = attr && !attr->twoSided ? 1 : 0;
         push.peel = layer > 0 && d.transparent ? 1 : 0;
@@ -534,8 +541,7 @@ void FrameRenderer::recordDraws(VkCommandBuffer cmd, bool depthOnly, int layer) 
         push.displacementMatrix = inst.displacementMatrix;
         push.displacementTableBase = inst.displacementTableBase;
         vkCmdPushConstants(cmd, pipe.layout, pipe.stages, 0, sizeof push, &push);
-        // A displaced mesh's draws hold kPatchesPerDraw patches at most (buildGeometry's chunks).
-        vkCmdDraw(cmd, uint32_t(3 * d.triangles), 1, 0, 0);
+        vkCmdDraw(cmd, uint32_t(3 * triangles), 1, 0, 0);
     }
     if (counted) vk::endDrawCount(cmd, *counter);
     vkCmdEndRenderPass(cmd);

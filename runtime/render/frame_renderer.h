@@ -53,9 +53,14 @@ inline double msSince(Clock::time_point t) { return std::chrono::duration<double
 constexpr int kMaxPixelSamples = 16;
 // Transparent surfaces behind each other that a sample composites (depth peeling).
 constexpr int kMaxTransparentLayers = 8;
-// Tessellated patches per draw: lavapipe silently drops the patches of a draw beyond its
-// budget of generated vertices (seen with 850 patches at level 16, and 8 at level 64).
-constexpr int kPatchesPerDraw = 16;
+// Tessellated patches per chunk: a displaced mesh's chunks are culled against each bucket by
+// their bounds, so small chunks keep every bucket from tessellating what misses it.
+constexpr int kPatchesPerChunk = 16;
+// Tessellated patches per draw: lavapipe silently drops the patches of a draw beyond its budget
+// of generated vertices (seen at 512 patches of level 16, the highest level the control stage
+// sets; 256 drew whole). Consecutive chunks that reach a bucket are drawn as one draw up to this:
+// each draw of patches costs lavapipe about a quarter of a millisecond of setup.
+constexpr int kPatchesPerDraw = 128;
 // Triangles per draw: a mesh's chunks are culled against each bucket by their bounds.
 constexpr int kTrianglesPerChunk = 4096;
 // What a bucket's per-sample buffers may take together (docs/renderer.md, "Buckets").
