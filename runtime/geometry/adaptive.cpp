@@ -380,6 +380,25 @@ private:
 
 }  // namespace
 
+std::pair<int, int> segmentsForError(const Dicing& dicing, const std::function<dvec3(double, double)>& pCam) {
+    Samples s;
+    double wMax = 0.0;
+    for (int j = 0; j <= kSamples; ++j)
+        for (int i = 0; i <= kSamples; ++i) {
+            const dvec3 p = pCam(double(i) / kSamples, double(j) / kSamples);
+            const double qw = (dvec4(p, 1.0) * dicing.cameraToRaster).w;
+            if (!std::isfinite(p.x + p.y + p.z) || !std::isfinite(qw)) s.finite = false;
+            else wMax = std::max(wMax, std::abs(qw));
+            s.P[Samples::at(i, j)] = p;
+        }
+    const int most = std::max(dicing.maxSegments, 1);
+    if (!s.finite || !(wMax > 0.0)) return {most, most};
+    const double wFloor = std::max(wMax * 1e-3, 1e-300);
+    for (size_t k = 0; k < s.P.size(); ++k) s.footprint[k] = pixelFootprint(dicing, s.P[k], wFloor);
+    return segmentsForCurvature(s.over(0, kSamples, 0, kSamples), kErrorAim * dicing.maxChordError,
+                                kErrorAim * dicing.maxSlideError, 1, 1, most, most);
+}
+
 void diceByError(MeshBuilder& builder, const Dicing& dicing, const PieceDomain& domain,
                  const std::function<SurfacePoint(double, double)>& eval, const PieceWeights& weights) {
     ErrorDicer(builder, dicing, domain, eval, weights).run();

@@ -50,7 +50,7 @@ int segmentsForLength(const Dicing& dicing, double rasterLength) {
     int lo = std::max(1, dicing.minSegments);
     int hi = std::max(lo, dicing.maxSegments);
     double rate = dicing.shadingRate > 0.0 && std::isfinite(dicing.shadingRate) ? dicing.shadingRate : 1.0;
-    double edge = dicing.pixelsPerEdge > 0.0 && std::isfinite(dicing.pixelsPerEdge) ? dicing.pixelsPerEdge : 4.0;
+    double edge = dicing.pixelsPerEdge > 0.0 && std::isfinite(dicing.pixelsPerEdge) ? dicing.pixelsPerEdge : 16.0;
     double target = edge * std::sqrt(rate);
     if (!std::isfinite(rasterLength)) return hi;
     double n = std::ceil(rasterLength / target);
@@ -138,12 +138,20 @@ void dicePieces(MeshBuilder& builder, const Dicing& dicing, const PieceDomain& d
     }
     // Segment counts per piece column and row.
     const Frame& frame = builder.frame();
+    Dicing halved = dicing;
+    halved.maxChordError *= 0.5;
+    halved.maxSlideError *= 0.5;
     std::vector<int> su(size_t(domain.piecesU), 1), sv(size_t(domain.piecesV), 1);
     for (int pj = 0; pj < domain.piecesV; ++pj)
         for (int pi = 0; pi < domain.piecesU; ++pi) {
-            auto [a, b] = diceSurface(dicing, [&](double x, double y) { return frame.point(eval(pi + x, pj + y).P); });
-            su[size_t(pi)] = std::max(su[size_t(pi)], a);
-            sv[size_t(pj)] = std::max(sv[size_t(pj)], b);
+            auto pCam = [&](double x, double y) { return frame.point(eval(pi + x, pj + y).P); };
+            auto [a, b] = diceSurface(dicing, pCam);
+            // The flat triangles also stay within half the chord error of the undisplaced surface:
+            // the tessellation stages interpolate P over them and displace from there, within the
+            // other half (rendererTessControlStage).
+            auto [ea, eb] = segmentsForError(halved, pCam);
+            su[size_t(pi)] = std::max({su[size_t(pi)], a, std::min(ea, dicing.maxSegments)});
+            sv[size_t(pj)] = std::max({sv[size_t(pj)], b, std::min(eb, dicing.maxSegments)});
         }
     for (int pj = 0; pj < domain.piecesV; ++pj)
         for (int pi = 0; pi < domain.piecesU; ++pi)

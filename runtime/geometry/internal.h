@@ -183,6 +183,11 @@ struct Curvature {
 std::pair<int, int> segmentsForCurvature(const std::vector<Curvature>& places, double maxChordError,
                                          double maxSlideError, int minU, int minV, int maxU, int maxV);
 
+// The fewest-triangle uniform grid (nu, nv) of a whole piece, given as camera-space P(u, v) on
+// [0,1]^2, within the dicing's chord and slide errors (segmentsForCurvature over the piece's
+// samples); non-finite places get maxSegments.
+std::pair<int, int> segmentsForError(const Dicing& dicing, const std::function<dvec3(double, double)>& pCam);
+
 // A point of a parametric surface with its partial derivatives.
 struct SurfacePoint {
     dvec3 P, dPdu, dPdv;

@@ -53,8 +53,9 @@ struct Mesh {
 // maxSlideError of where (u, v) puts it, each part diced by its own curvature
 // and projected size (docs/renderer.md, "Geometry").
 // A displaced surface (its displacement shader moves P) is diced by length
-// instead, as the tessellation stages that cut it further expect: edges of
-// about pixelsPerEdge * sqrt(shadingRate) pixels.
+// instead, as the tessellation stages that cut it further (at most 16 times an
+// edge) expect: edges of about pixelsPerEdge * sqrt(shadingRate) pixels, and
+// no coarser than the error bounds of the undisplaced surface allow.
 struct Dicing {
     scene::Matrix objectToCamera{1.0};
     scene::Matrix cameraToRaster{1.0};  // projective: includes the perspective divide's matrix
@@ -62,7 +63,7 @@ struct Dicing {
     double maxSlideError = 0.5;  // pixels that interpolated P, s, t may slide along the surface
     bool displaced = false;             // dice by length (the rule below), not by error
     double shadingRate = 1.0;           // pixels of area per micropolygon
-    double pixelsPerEdge = 4.0;
+    double pixelsPerEdge = 16.0;
     int minSegments = 4;    // per parametric direction of a displaced surface piece
     int maxSegments = 512;  // per parametric direction of a surface piece, either rule
 };

@@ -9,7 +9,7 @@
 //
 // Dicing: uniform refinement to the level at which the flat refined faces
 // stay within Dicing::maxChordError of the limit surface (levelForError),
-// or, displaced, to a level L such that the longest control edge, projected
+// and, displaced, at least to a level L such that the longest control edge, projected
 // to raster space (near-plane safe, see dicing.cpp), is at most
 // 2^L * pixelsPerEdge * sqrt(shadingRate) pixels; either way with 2^L at most
 // maxSegments and the refined face count within 1 million.
@@ -259,12 +259,16 @@ TessellationResult tessellateSubdivision(const scene::Primitive& prim, const Dic
         }
         int segments = segmentsForLength(dicing, longest);
         while ((1 << level) < segments && level < 10) ++level;
-    } else if (double(nfaces) * 16.0 > kMaxRefinedFaces) {
-        level = 1;  // the face budget allows no more: spare the pilot
+    }
+    // By error (a displaced mesh's flat faces too: the tessellation stages displace from them).
+    if (double(nfaces) * 16.0 > kMaxRefinedFaces) {
+        level = std::max(level, 1);  // the face budget allows no more: spare the pilot
     } else {
         std::unique_ptr<Far::TopologyRefiner> pilot(Far::TopologyRefinerFactory<Far::TopologyDescriptor>::Create(desc, fopts));
         if (!pilot) fail("OpenSubdiv rejected the topology");
-        level = levelForError(*pilot, scheme, pts, frame, dicing, projects ? floorW : -1.0);
+        Dicing byError = dicing;  // displaced: half the error, the tessellation stages take the rest
+        if (dicing.displaced) byError.maxChordError *= 0.5;
+        level = std::max(level, levelForError(*pilot, scheme, pts, frame, byError, projects ? floorW : -1.0));
     }
     while (level > 1 && (1 << level) > std::max(dicing.maxSegments, 1)) --level;
     while (level > 1 && double(nfaces) * std::pow(4.0, level) > kMaxRefinedFaces) --level;

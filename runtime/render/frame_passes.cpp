@@ -655,6 +655,8 @@ bool FrameRenderer::renderBuckets() {
         // A perspective Clipping's far plane (RI_INFINITY, 1e30, by default: none); an orthographic
         // depth ends at it already.
         push.farClip = cam.perspective && cam.farClip < 1e30 ? float(cam.farClip) : 0.0f;
+        // The tessellation stages' half of the displaced chord error (the CPU's dice has the other), in samples.
+        push.chordError = float(0.5 * knobs.chordError * sx);
         sp.originX = b.originX;
         sp.originY = b.originY;
         sp.pixelX0 = b.pixelX0;

@@ -635,49 +635,70 @@ std::string recordGeometry(const MaterialLayout& material, bool derivatives) {
 
 }  // namespace
 
-// Tessellation of displaced surfaces: each edge is cut into pieces of about
-// sqrt(ShadingRate) pixels (rsl_push.tessellationScale: 1 / (samples per
-// pixel * sqrt(ShadingRate))) where the surface turns away from the eye, and
-// of twice that where it faces it, at most 16: the CPU dices displaced
-// surfaces finely enough for that, and small patches keep each draw within
-// what lavapipe generates (docs/renderer.md). An edge's level depends on its
-// two end points only (their P and N), so the triangles on both sides of it
-// cut it alike.
-std::string rendererTessControlStage(const MaterialLayout& material) {
+// Tessellation of displaced surfaces by their displaced chord error: the
+// control stage runs the displacement at each edge's ends and at a quarter,
+// half and three quarters along it, and cuts the edge into as many pieces as
+// keep the straight pieces within rsl_push.chordError samples of the
+// displaced surface (the error of n pieces is about that of the whole edge
+// over n^2), measured as if it faced the eye (an error along the view ray
+// counts too: P's depth, where surfaces meet); and into pieces of at most
+// four shading steps, so that a displacement finer than the points sampled
+// still gets some; at most 16 (rsl_push.tessellationScale: 1 / (samples per
+// pixel * sqrt(ShadingRate))). The inside follows its edges and the centre's
+// own error. An edge's level depends on its two end records only, the same
+// points taken from either end, so the triangles on both sides of it cut it
+// alike (no cracks).
+std::string rendererTessControlStage(const EmittedShader& displacement, const EmittedShader& surface,
+                                     const MaterialLayout& material, const StageResources& resources) {
     const std::string n = std::to_string(attributeVectors(material.vertex.stride));
-    // N of control point i (none: the finest pieces everywhere).
-    std::string normal = "vec3(0.0)";
-    if (const RecordField* f = material.vertex.find("N")) {
-        auto c = [&](int k) { return "rsl_in[i][" + std::to_string((f->offset + k) / 4) + "]." + "xyzw"[(f->offset + k) % 4]; };
-        normal = "vec3(" + c(0) + ", " + c(1) + ", " + c(2) + ")";
+    std::string s = header(false);
+    s += "#extension GL_EXT_control_flow_attributes : require\nlayout(vertices = 3) out;\n";
+    s += sceneBuffers(resources.viewed);
+    s += gbufferPushBlock();
+    s += "layout(location = 0) in vec4 rsl_in[][" + n + "];\n";
+    s += "layout(location = 0) out vec4 rsl_out[][" + n + "];\n";
+    s += modulesWithoutLights({&displacement}, resources);
+    s += uniformBlock(surface, &displacement);
+    s += "vec4 rsl_attr[" + n + "];\n";
+    s += "// P displaced at the record in rsl_attr (as the evaluation stage does it).\nvec3 rsl_displaced()\n{\n";
+    s += recordGeometry(material, false);
+    s += runDisplacement(displacement, surface, material, false);
+    s += "    return rsl_P;\n}\n";
+    s += R"(// Samples spanned by a camera-space length at p, as if it faced the eye.
+float rsl_span(vec3 p, float len)
+{
+    vec4 a = rsl_push.cameraToClip * vec4(p, 1.0), b = rsl_push.cameraToClip * vec4(p + vec3(len, 0.0, 0.0), 1.0);
+    return length(b.xy / max(b.w, 1e-6) - a.xy / max(a.w, 1e-6)) * 0.5 * float(rsl_push.width);
+}
+// Pieces for an error of `worst` samples over the whole, and at least `least`.
+float rsl_pieces(float worst, float least)
+{
+    return clamp(ceil(max(least, sqrt(worst / max(rsl_push.chordError, 1e-6)))), 1.0, 16.0);
+}
+// Where the displacement runs, by the control points' weights: the corners;
+// a quarter, half and three quarters along edge e (from corner e + 1 to e + 2,
+// as gl_TessLevelOuter[e] names it); the centre. Weights of 0 add nothing, so a
+// point of an edge comes out the same from both triangles.
+const vec3 rsl_weights[13] = vec3[13](
+    vec3(1.0, 0.0, 0.0), vec3(0.0, 1.0, 0.0), vec3(0.0, 0.0, 1.0),
+    vec3(0.0, 0.75, 0.25), vec3(0.0, 0.5, 0.5), vec3(0.0, 0.25, 0.75),
+    vec3(0.25, 0.0, 0.75), vec3(0.5, 0.0, 0.5), vec3(0.75, 0.0, 0.25),
+    vec3(0.75, 0.25, 0.0), vec3(0.5, 0.5, 0.0), vec3(0.25, 0.75, 0.0),
+    vec3(1.0 / 3.0));
+vec3 rsl_moved[13];
+float rsl_level(int e)
+{
+    int a = (e + 1) % 3, b = (e + 2) % 3;
+    vec3 A = rsl_in[a][0].xyz, B = rsl_in[b][0].xyz;  // P leads the record
+    if (A.z <= 0.0 || B.z <= 0.0 || rsl_moved[a].z <= 0.0 || rsl_moved[b].z <= 0.0) return 16.0;  // clipped
+    float worst = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+        float t = 0.25 * float(k + 1);
+        precise vec3 chord = (1.0 - t) * rsl_moved[a] + t * rsl_moved[b];
+        worst = max(worst, rsl_span(chord, length(rsl_moved[3 + 3 * e + k] - chord)));
     }
-    return "#version 450\nlayout(vertices = 3) out;\n" + gbufferPushBlock() +
-           "layout(location = 0) in vec4 rsl_in[][" + n + "];\n"
-           "layout(location = 0) out vec4 rsl_out[][" + n + "];\n"
-           "vec3 rsl_normalOf(int i) { return " + normal + "; }\n" +
-           R"(// An edge's level from its length as if it faced the eye: foreshortened
-// edges (towards a silhouette) still get cut finely enough for what
-// displacement moves sideways. The fragment stage displaces every sample
-// exactly; what the triangles miss (the chord) lies along N, which shows on
-// screen toward the silhouette and hardly where N faces the eye: there the
-// pieces grow to two shading steps.
-vec2 rsl_toSamples(vec3 p)
-{
-    vec4 c = rsl_push.cameraToClip * vec4(p, 1.0);
-    return c.xy / max(c.w, 1e-6) * 0.5 * vec2(rsl_push.width, rsl_push.height);
-}
-float rsl_facing(vec3 p, vec3 n)
-{
-    float l = length(p) * length(n);
-    return l > 0.0 ? abs(dot(p, n)) / l : 0.0;
-}
-float rsl_level(vec3 a, vec3 na, vec3 b, vec3 nb)
-{
-    if (a.z <= 0.0 || b.z <= 0.0) return 16.0;  // at or behind the eye plane: clipped, a moderate level
-    vec3 m = 0.5 * (a + b);
-    float len = length(rsl_toSamples(m + vec3(length(a - b), 0.0, 0.0)) - rsl_toSamples(m));
-    float steps = 1.0 + clamp((min(rsl_facing(a, na), rsl_facing(b, nb)) - 0.1) / 0.4, 0.0, 1.0);
-    return clamp(len * rsl_push.tessellationScale / steps, 1.0, 16.0);
+    return rsl_pieces(worst, rsl_span(0.5 * (A + B), length(A - B)) * rsl_push.tessellationScale / 4.0);
 }
 void main()
 {
@@ -685,15 +706,26 @@ void main()
     gl_out[gl_InvocationID].gl_Position = gl_in[gl_InvocationID].gl_Position;
     if (gl_InvocationID == 0)
     {
-        vec3 p0 = rsl_in[0][0].xyz, p1 = rsl_in[1][0].xyz, p2 = rsl_in[2][0].xyz;  // P leads the record
-        vec3 n0 = rsl_normalOf(0), n1 = rsl_normalOf(1), n2 = rsl_normalOf(2);
-        gl_TessLevelOuter[0] = rsl_level(p1, n1, p2, n2);
-        gl_TessLevelOuter[1] = rsl_level(p2, n2, p0, n0);
-        gl_TessLevelOuter[2] = rsl_level(p0, n0, p1, n1);
-        gl_TessLevelInner[0] = max(gl_TessLevelOuter[0], max(gl_TessLevelOuter[1], gl_TessLevelOuter[2]));
+        // One copy of the displacement, run at every point (not unrolled: pipelines build sooner).
+        [[dont_unroll]] for (int k = 0; k < 13; ++k)
+        {
+            vec3 w = rsl_weights[k];
+            for (int i = 0; i < )" + n + R"(; ++i)
+            {
+                precise vec4 x = w.x * rsl_in[0][i] + w.y * rsl_in[1][i] + w.z * rsl_in[2][i];
+                rsl_attr[i] = x;
+            }
+            rsl_moved[k] = rsl_displaced();
+        }
+        for (int e = 0; e < 3; ++e) gl_TessLevelOuter[e] = rsl_level(e);
+        float inner = max(gl_TessLevelOuter[0], max(gl_TessLevelOuter[1], gl_TessLevelOuter[2]));
+        vec3 centre = (rsl_moved[0] + rsl_moved[1] + rsl_moved[2]) / 3.0;
+        if (centre.z > 0.0) inner = max(inner, rsl_pieces(rsl_span(centre, length(rsl_moved[12] - centre)), 1.0));
+        gl_TessLevelInner[0] = inner;
     }
 }
 )";
+    return s;
 }
 
 // Interpolates the record at the generated point (`precise`: a point on an

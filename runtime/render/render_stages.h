@@ -138,7 +138,8 @@ std::string rendererCutoutDepthStage(const sl::EmittedShader& gbuffer, const Mat
 // Where a displacement's uniform parameters start in the instance's block.
 inline uint32_t displacementUniformOffset(const sl::EmittedShader& surface) { return std::max<uint32_t>(16, surface.uniformBlockSize); }
 // The tessellation stages of displaced surfaces (displacement without derivatives).
-std::string rendererTessControlStage(const MaterialLayout& material);
+std::string rendererTessControlStage(const sl::EmittedShader& displacement, const sl::EmittedShader& surface,
+                                     const MaterialLayout& material, const StageResources& resources = {});
 std::string rendererTessEvaluationStage(const sl::EmittedShader& displacement, const sl::EmittedShader& surface,
                                         const MaterialLayout& material, const StageResources& resources = {});
 // A surface's lighting pass with the scene's light shaders linked in;

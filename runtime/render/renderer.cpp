@@ -498,7 +498,7 @@ bool FrameRenderer::compileStages() {
                           "lighting stage of '" + p.shader->shader->name + "'", p.lightingSpirv, error, cache))
             return fail(error);
         if (p.displacementMovesP &&
-            (!compileStage(rendererTessControlStage(p.layout), sl::ShaderStage::TessControl,
+            (!compileStage(rendererTessControlStage(p.displacementTessellation, p.lighting, p.layout, resources), sl::ShaderStage::TessControl,
                            "tessellation control stage of '" + p.displacement->shader->name + "'", p.tessControlSpirv, error, cache) ||
              !compileStage(rendererTessEvaluationStage(p.displacementTessellation, p.lighting, p.layout, resources),
                            sl::ShaderStage::TessEvaluation, "tessellation evaluation stage of '" + p.displacement->shader->name + "'",
@@ -506,7 +506,7 @@ bool FrameRenderer::compileStages() {
             return fail(error);
     }
 
-    for (SurfaceProgram& p : programs) p.gbufferUniformRanges = uniformRangesRead({&p.gbufferSpirv, &p.tessEvaluationSpirv});
+    for (SurfaceProgram& p : programs) p.gbufferUniformRanges = uniformRangesRead({&p.gbufferSpirv, &p.tessControlSpirv, &p.tessEvaluationSpirv});
 
     for (ScreenProgram& sp : screenPrograms) {
         const bool volume = sp.shader->shader->shaderType == sl::ShaderType::Volume;

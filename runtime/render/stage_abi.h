@@ -221,6 +221,7 @@ struct GBufferPush {
     int displacementTableBase;  // its rows in the tables buffer
     int peel;                // a transparent layer: draw only behind the depth in the peel buffer, and write it
     float farClip;           // camera-space z past which nothing is drawn (a perspective Clipping's far); 0: none
+    float chordError;        // samples a displaced surface's tessellation may lie from it
 };
 inline constexpr PushMember kGBufferPushMembers[] = {
     {"mat4", "cameraToClip", 0, offsetof(GBufferPush, cameraToClip)},
@@ -239,6 +240,7 @@ inline constexpr PushMember kGBufferPushMembers[] = {
     {"int", "displacementTableBase", 0, offsetof(GBufferPush, displacementTableBase)},
     {"int", "peel", 0, offsetof(GBufferPush, peel)},
     {"float", "farClip", 0, offsetof(GBufferPush, farClip)},
+    {"float", "chordError", 0, offsetof(GBufferPush, chordError)},
 };
 static_assert(sizeof(GBufferPush) <= 128, "GBufferPush outgrows the push constants every device has");
 static_assert(pushMembersMatch(kGBufferPushMembers, sizeof(GBufferPush)), "GBufferPush and kGBufferPushMembers differ");

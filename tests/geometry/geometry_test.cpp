@@ -998,22 +998,31 @@ TEST(Dicing, DisplacedSurfacesKeepTheLengthRule) {
     Dicing d = dicingAt(dvec3(0, 0, 1000));
     d.displaced = true;
     auto r = tessellate(quadric(K::Sphere, {1, -1, 1, 360}), d);
-    EXPECT_EQ(r.mesh.vertexCount(), size_t((d.minSegments + 1) * (d.minSegments + 1)));
+    // A sphere of a pixel or so: the least grid, or little more where its curvature asks.
+    EXPECT_GE(r.mesh.vertexCount(), size_t((d.minSegments + 1) * (d.minSegments + 1)));
+    EXPECT_LE(r.mesh.vertexCount(), size_t(2 * (d.minSegments + 1) * (d.minSegments + 1)));
     d = dicingAt(dvec3(0, 0, 1.5));
     d.displaced = true;
     d.maxSegments = 20;
     r = tessellate(quadric(K::Sphere, {1, -1, 1, 360}), d);
     EXPECT_EQ(r.mesh.vertexCount(), 21u * 21u);
-    // Finer shading rate, more segments; a flat patch is diced too (the
-    // tessellation stages cut its triangles no further than 16 per edge).
+    // Finer shading rate, more segments; a flat patch (no curvature: the length rule
+    // alone) is diced too, since the tessellation stages cut an edge at most 16 times.
     d = dicingAt(dvec3(0, 0, 10));
     d.displaced = true;
-    auto coarse = tessellate(quadric(K::Torus, {1, 0.3, 0, 360, 360}), d);
+    const auto square = patch(false, {-1, -1, 0, 1, -1, 0, -1, 1, 0, 1, 1, 0});
+    auto coarse = tessellate(square, d);
     d.shadingRate = 0.25;
-    auto fine = tessellate(quadric(K::Torus, {1, 0.3, 0, 360, 360}), d);
-    EXPECT_GT(fine.mesh.vertexCount(), coarse.mesh.vertexCount());
-    auto flat = tessellate(patch(false, {-1, -1, 0, 1, -1, 0, -1, 1, 0, 1, 1, 0}), d);
-    EXPECT_GE(flat.mesh.triangleCount(), 2u * 16u * 16u);
+    auto fine = tessellate(square, d);
+    EXPECT_GT(coarse.mesh.triangleCount(), 2u * 4u * 4u);
+    EXPECT_GT(fine.mesh.triangleCount(), 3 * coarse.mesh.triangleCount());
+    // And never coarser than the undisplaced surface's own error allows (half of it): with
+    // edges of any length allowed, a sphere still gets the segments its curvature needs.
+    d = dicingAt(dvec3(0, 0, 3));
+    d.displaced = true;
+    d.pixelsPerEdge = 1e9;
+    auto curved = tessellate(quadric(K::Sphere, {1, -1, 1, 360}), d);
+    EXPECT_GT(curved.mesh.vertexCount(), size_t(4 * (d.minSegments + 1) * (d.minSegments + 1)));
 }
 
 namespace {

@@ -354,15 +354,16 @@ class Cracks(unittest.TestCase):
 
 
 
-class TessellationFollowsFacing(unittest.TestCase):
-    """The tessellation stages cut a displaced surface into pieces of two
-    shading steps where its N faces the eye and of one where N turns away
-    (towards a silhouette, where what the triangles miss shows on screen).
-    The same square, diced alike, once with N towards the eye and once with
-    N at a grazing 84 degrees to the line of sight (cos 0.1, given as "N"):
-    the facing one gets about a quarter of the vertices (edge levels halved);
-    with one rule for both (the length as if facing the eye) the two are the
-    same."""
+class TessellationFollowsTheDisplacement(unittest.TestCase):
+    """The tessellation control stage cuts a displaced surface's edges by what
+    the displacement does to them (docs/renderer.md, Displacement): it runs the
+    displacement along each edge and cuts it into as many pieces as keep the
+    straight pieces within the chord error of the displaced surface, not by
+    the shading rate alone. The same square, diced alike, displaced along N by
+    the crack test's wave (tests/render/data/shaders/inflate.sl): at frequency
+    0 the wave is a constant lift, a flat surface, which needs only the least
+    pieces (four shading steps); a wave of the same height needs more, and a
+    wave twice as high more still (the chord error of n pieces falls as n^2)."""
 
     RIB = """Option "searchpath" "string shader" ["shaders:&"]
 Format 200 200 1
@@ -372,19 +373,19 @@ Display "square.exr" "exr" "rgba"
 Projection "perspective" "fov" [40]
 Translate 0 0 6
 WorldBegin
-  Attribute "displacementbound" "sphere" [0.1]
-  Displacement "inflate" "float Km" [0.05]
+  Attribute "displacementbound" "sphere" [1]
+  Displacement "inflate" "float Km" [KM] "float freq" [FREQ]
   Surface "constant"
-  Patch "bilinear" "P" [-1 -1 0  1 -1 0  -1 1 0  1 1 0] "N" [NORMALS]
+  Patch "bilinear" "P" [-1 -1 0  1 -1 0  -1 1 0  1 1 0] "N" [0 0 -1  0 0 -1  0 0 -1  0 0 -1]
 WorldEnd
 """
 
-    def tessellation(self, normal):
+    def tessellation(self, km, freq):
         src = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data")
-        work = os.path.join(WORKSPACE.dir, "facing_" + "_".join(normal))
+        work = os.path.join(WORKSPACE.dir, f"follows_{km}_{freq}")
         shutil.copytree(src, work)
         with open(os.path.join(work, "square.rib"), "w") as f:
-            f.write(self.RIB.replace("NORMALS", "  ".join([" ".join(normal)] * 4)))
+            f.write(self.RIB.replace("KM", str(km)).replace("FREQ", str(freq)))
         env = dict(os.environ, SHADETREE_VALIDATE="1")
         r = subprocess.run([ARGS.slrender, "square.rib", "--stats"], cwd=work, env=env, capture_output=True, text=True,
                            timeout=300)
@@ -394,13 +395,17 @@ WorldEnd
         self.assertIsNotNone(m, r.stdout)
         return int(m.group(1)), int(m.group(2))
 
-    def test_pieces_grow_where_the_surface_faces_the_eye(self):
-        facing_patches, facing = self.tessellation(["0", "0", "-1"])
-        grazing_patches, grazing = self.tessellation(["0", "0.995", "-0.1"])
-        print(f"\n  {facing_patches} patches into {facing} vertices facing the eye, {grazing} at a grazing N")
-        self.assertEqual(facing_patches, grazing_patches)  # diced alike
-        self.assertGreaterEqual(facing, 3 * facing_patches)  # at least every patch's corners
-        self.assertLess(facing / grazing, 0.6)
+    def test_pieces_follow_what_the_displacement_bends(self):
+        flat_patches, flat = self.tessellation(0.4, 0)
+        wave_patches, wave = self.tessellation(0.4, 3)
+        high_patches, high = self.tessellation(0.8, 3)
+        print(f"\n  {flat_patches} patches into {flat} vertices lifted flat, {wave} under a wave, {high} under one twice as high")
+        self.assertEqual(flat_patches, wave_patches)  # diced alike
+        self.assertEqual(flat_patches, high_patches)
+        self.assertGreaterEqual(flat, 3 * flat_patches)  # at least every patch's corners
+        self.assertLess(flat / wave, 0.6)
+        self.assertGreater(high / wave, 1.5)
+
 
 if __name__ == "__main__":
     parser = argparse.ArgumentParser()

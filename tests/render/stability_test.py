@@ -337,8 +337,8 @@ def displacement_sweep(renderer):
     runs round the outline, at shading rates 0.25 to 16: the outline's largest distance in
     pixels from the analytic one, the ripple's amplitude in the outline against the analytic
     amplitude and against the finest rate's, and the pixels well inside the outline that are
-    not wholly covered (cracks). At the outline the mesh's vertices are a shading step,
-    sqrt(ShadingRate) pixels, apart: `steps_per_wave` is the ripple's wavelength in steps."""
+    not wholly covered (cracks). `steps_per_wave` is the ripple's wavelength in shading steps,
+    sqrt(ShadingRate) pixels."""
     renderer.shader("ripple", RIPPLE_SHADER)
     cases = [(rate, f) for f in RIPPLE_FREQUENCIES for rate in SHADING_RATES]
     images = renderer.frames([ripple_frame(rate, f) for rate, f in cases], "ripple")
@@ -922,10 +922,16 @@ class Stability(unittest.TestCase):
                       f"ripple {amplitude:.3f} of the analytic, {finest:.3f} of the finest rate's")
                 if steps >= 4:
                     self.assertGreaterEqual(finest, 0.9, (f, rate))
-                if steps < 2:
-                    self.assertLess(finest, 0.5, (f, rate))  # aliased: the ripple is gone from the outline
+                # The tessellation follows the displacement, not the shading rate: the ripple stays
+                # at the coarsest rate too (it aliased below 2 shading steps a wave when the pieces
+                # were shading steps).
+                self.assertGreaterEqual(finest, 0.95, (f, rate))
                 if rate <= 1 and f <= 16:
                     self.assertLessEqual(error, 0.25, (f, rate))
+            # Where it fails: a wave of 4.8 pixels (freq 64) is shorter than the control stage's
+            # points along a diced edge see, and the outline is off by more than twice the bound.
+            if f == max(d["frequencies"]):
+                self.assertGreater(min(row["outline_error"]), 0.5, f)
 
     def test_displaced_sphere_has_no_cracks(self):
         d = self.sweep(displacement_sweep)

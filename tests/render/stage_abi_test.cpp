@@ -267,7 +267,7 @@ TEST_F(StageAbi, GBufferPassStagesAgreeWithTheContract) {
     auto add = [&](const std::set<int>& s) { declared.insert(s.begin(), s.end()); };
     add(checkStage(kGBufferPass, "vertex", rendererVertexStage(stride), ShaderStage::Vertex));
     add(checkStage(kGBufferPass, "depth", rendererDepthStage(stride), ShaderStage::Fragment));
-    add(checkStage(kGBufferPass, "tessellation control", rendererTessControlStage(material), ShaderStage::TessControl));
+    add(checkStage(kGBufferPass, "tessellation control", rendererTessControlStage(tessellated, lighting, material, {kTextures}), ShaderStage::TessControl));
     add(checkStage(kGBufferPass, "tessellation evaluation",
                    rendererTessEvaluationStage(tessellated, lighting, material, {kTextures}), ShaderStage::TessEvaluation));
     add(checkStage(kGBufferPass, "G-buffer fragment",

@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
     app.add_option("--shadow-samples", overrides.shadowSamples, "every shadow() lookup's \"samples\" (the shaders' own otherwise)")
         ->check(CLI::Range(1, 256));
     app.add_option("--tessellation-error", overrides.tessellationError,
-                   "pixels the mesh of an undisplaced surface may lie from it (default 0.2)")
+                   "pixels the mesh of a surface may lie from it (default 0.2; a displaced one half by its dice, half by its tessellation)")
         ->check(kPositiveFinite);
     app.add_option("--gbuffer-precision", overrides.gbufferPrecision,
                    "32, or 16: normals and colours as 16-bit floats in the G-buffer (default 32)")
