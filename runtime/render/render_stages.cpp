@@ -675,52 +675,60 @@ float rsl_pieces(float worst, float least)
 {
     return clamp(ceil(max(least, sqrt(worst / max(rsl_push.chordError, 1e-6)))), 1.0, 16.0);
 }
-// Where the displacement runs, by the control points' weights: the corners;
-// a quarter, half and three quarters along edge e (from corner e + 1 to e + 2,
-// as gl_TessLevelOuter[e] names it); the centre. Weights of 0 add nothing, so a
-// point of an edge comes out the same from both triangles.
-const vec3 rsl_weights[13] = vec3[13](
-    vec3(1.0, 0.0, 0.0), vec3(0.0, 1.0, 0.0), vec3(0.0, 0.0, 1.0),
-    vec3(0.0, 0.75, 0.25), vec3(0.0, 0.5, 0.5), vec3(0.0, 0.25, 0.75),
-    vec3(0.25, 0.0, 0.75), vec3(0.5, 0.0, 0.5), vec3(0.75, 0.0, 0.25),
-    vec3(0.75, 0.25, 0.0), vec3(0.5, 0.5, 0.0), vec3(0.25, 0.75, 0.0),
-    vec3(1.0 / 3.0));
-vec3 rsl_moved[13];
-float rsl_level(int e)
+// Invocation e runs the displacement at the ends of edge e (from corner e + 1
+// to e + 2, as gl_TessLevelOuter[e] names it) and at a quarter, half and three
+// quarters along it; the first also at corner 0 and the centre, for the
+// inside. The points' records are weights of the control points' records,
+// where 0 adds nothing, so a point of an edge comes out the same from both
+// triangles.
+vec3 rsl_weights(int k, int e)
 {
-    int a = (e + 1) % 3, b = (e + 2) % 3;
-    vec3 A = rsl_in[a][0].xyz, B = rsl_in[b][0].xyz;  // P leads the record
-    if (A.z <= 0.0 || B.z <= 0.0 || rsl_moved[a].z <= 0.0 || rsl_moved[b].z <= 0.0) return 16.0;  // clipped
+    vec3 w = vec3(0.0);
+    if (k == 0) w[(e + 1) % 3] = 1.0;
+    else if (k == 1) w[(e + 2) % 3] = 1.0;
+    else if (k < 5) w[(e + 1) % 3] = 1.0 - 0.25 * float(k - 1), w[(e + 2) % 3] = 0.25 * float(k - 1);
+    else if (k == 5) w.x = 1.0;
+    else w = vec3(1.0 / 3.0);
+    return w;
+}
+float rsl_level(int e, vec3 moved[7])
+{
+    vec3 A = rsl_in[(e + 1) % 3][0].xyz, B = rsl_in[(e + 2) % 3][0].xyz;  // P leads the record
+    if (A.z <= 0.0 || B.z <= 0.0 || moved[0].z <= 0.0 || moved[1].z <= 0.0) return 16.0;  // clipped
     float worst = 0.0;
     for (int k = 0; k < 3; ++k)
     {
         float t = 0.25 * float(k + 1);
-        precise vec3 chord = (1.0 - t) * rsl_moved[a] + t * rsl_moved[b];
-        worst = max(worst, rsl_span(chord, length(rsl_moved[3 + 3 * e + k] - chord)));
+        precise vec3 chord = (1.0 - t) * moved[0] + t * moved[1];
+        worst = max(worst, rsl_span(chord, length(moved[2 + k] - chord)));
     }
     return rsl_pieces(worst, rsl_span(0.5 * (A + B), length(A - B)) * rsl_push.tessellationScale / 4.0);
 }
 void main()
 {
+    int e = gl_InvocationID;
     rsl_out[gl_InvocationID] = rsl_in[gl_InvocationID];
     gl_out[gl_InvocationID].gl_Position = gl_in[gl_InvocationID].gl_Position;
-    if (gl_InvocationID == 0)
+    vec3 moved[7];
+    // One copy of the displacement, run at every point (not unrolled: pipelines build sooner).
+    [[dont_unroll]] for (int k = 0; k < (e == 0 ? 7 : 5); ++k)
     {
-        // One copy of the displacement, run at every point (not unrolled: pipelines build sooner).
-        [[dont_unroll]] for (int k = 0; k < 13; ++k)
+        vec3 w = rsl_weights(k, e);
+        for (int i = 0; i < )" + n + R"(; ++i)
         {
-            vec3 w = rsl_weights[k];
-            for (int i = 0; i < )" + n + R"(; ++i)
-            {
-                precise vec4 x = w.x * rsl_in[0][i] + w.y * rsl_in[1][i] + w.z * rsl_in[2][i];
-                rsl_attr[i] = x;
-            }
-            rsl_moved[k] = rsl_displaced();
+            precise vec4 x = w.x * rsl_in[0][i] + w.y * rsl_in[1][i] + w.z * rsl_in[2][i];
+            rsl_attr[i] = x;
         }
-        for (int e = 0; e < 3; ++e) gl_TessLevelOuter[e] = rsl_level(e);
+        moved[k] = rsl_displaced();
+    }
+    gl_TessLevelOuter[e] = rsl_level(e, moved);
+    barrier();
+    if (e == 0)
+    {
+        // Invocation 0's edge runs from corner 1 to 2; corner 0 is its sixth point.
         float inner = max(gl_TessLevelOuter[0], max(gl_TessLevelOuter[1], gl_TessLevelOuter[2]));
-        vec3 centre = (rsl_moved[0] + rsl_moved[1] + rsl_moved[2]) / 3.0;
-        if (centre.z > 0.0) inner = max(inner, rsl_pieces(rsl_span(centre, length(rsl_moved[12] - centre)), 1.0));
+        vec3 plane = (moved[5] + moved[0] + moved[1]) / 3.0;
+        if (plane.z > 0.0) inner = max(inner, rsl_pieces(rsl_span(plane, length(moved[6] - plane)), 1.0));
         gl_TessLevelInner[0] = inner;
     }
 }
