@@ -61,8 +61,10 @@ constexpr int kPatchesPerChunk = 16;
 // sets; 256 drew whole). Consecutive chunks that reach a bucket are drawn as one draw up to this:
 // each draw of patches costs lavapipe about a quarter of a millisecond of setup.
 constexpr int kPatchesPerDraw = 128;
-// Triangles per draw: a mesh's chunks are culled against each bucket by their bounds.
-constexpr int kTrianglesPerChunk = 4096;
+// Triangles per chunk: a mesh's chunks are culled against each bucket by their bounds, and the
+// consecutive chunks a bucket draws are one draw (at 1920x1080 and 8x8 samples, quadrics' depth
+// and G-buffer passes took 327 + 1004 ms in chunks of 4096, 292 + 931 in chunks of 1024).
+constexpr int kTrianglesPerChunk = 1024;
 // What a bucket's per-sample buffers may take together (docs/renderer.md, "Buckets").
 constexpr size_t kBucketBudgetBytes = size_t(256) << 20;
 // The most passes a submission times (the GPU timer's marks, less one).
