@@ -316,10 +316,13 @@ bool FrameRenderer::createPipelines() {
         stats.graphicsPipelines += depthTested[k] ? 3 : 2;
     }
     // The sample passes (sample_passes.h); of the resolve passes only those of the frame's filter,
-    // the composite only where there are layers, and in a depth-only frame only the resolve.
+    // the composite only where there are layers, and in a depth-only frame only the resolve. The
+    // first submission (the draws and elect) needs the graphics pipelines and elect's: they are
+    // made now, the rest in the background while it runs (a frame that shades anything).
     vk::ComputeLayout sampleResources(kSampleBindingCount);
     sampleResources.pushConstantSize = sizeof(SamplePassPush);
     sampleResources.texelViewCount = kSampleTexelViewCount;
+    const bool electFirst = !depthOnly;
     for (SamplePass pass : kSamplePasses) {
         const bool separablePass = pass == SamplePass::ResolveRows || pass == SamplePass::ResolveColumns;
         if ((pass == SamplePass::Resolve && resolvesInRowsAndColumns()) || (separablePass && !resolvesInRowsAndColumns()))
@@ -342,9 +345,10 @@ bool FrameRenderer::createPipelines() {
         if (!make(anyTransparent, samplePipelines)) return fail(error);
         const bool resolvePass = pass == SamplePass::Resolve || separablePass;
         if (anyTransparent && resolvePass && !make(false, oneLayerResolvePipelines)) return fail(error);
+        if (electFirst && pass == SamplePass::Elect && !store.makeRequested(error)) return fail(error);
     }
-    if (!store.makeRequested(error)) return fail(error);
     if (depthOnly) {  // nothing is shaded: no lighting or screen pipelines
+        if (!store.makeRequested(error)) return fail(error);
         stats.computePipelines = int(samplePipelines.size() + oneLayerResolvePipelines.size());
         stats.pipelinesMade = store.madeThisFrame();
         stats.pipelinesKept = store.usedThisFrame() - store.madeThisFrame();
@@ -395,6 +399,12 @@ bool FrameRenderer::createDescriptorSets() {
             return fail(error);
         gbufferSet[k] = fo.sets.size() - 1;
     }
+    return createSampleSets(true);
+}
+
+// Descriptor sets of the sample passes: those made with the graphics pipelines (`madeFirst`:
+// elect's, or in a depth-only frame all), or the rest once made (createPipelines).
+bool FrameRenderer::createSampleSets(bool madeFirst) {
     const vk::Buffer* sampleBindings[kSampleBindingCount];
     sampleBindings[kBindColor] = buf.color;
     sampleBindings[kBindCounts] = buf.counts;
@@ -415,6 +425,7 @@ bool FrameRenderer::createDescriptorSets() {
     const std::vector<vk::TexelView> sampleTexels = texelViews(kSampleTexelViews, sampleBindings);
     for (auto* pipelines : {&samplePipelines, &oneLayerResolvePipelines})
         for (auto& [pass, pipeAndSet] : *pipelines) {
+            if ((depthOnly || pass == SamplePass::Elect) != madeFirst) continue;
             fo.sets.emplace_back();
             if (!vk::createStorageBufferSet(device, *pipeAndSet.first, sampleBindings, fo.sets.back(), error, nullptr, {},
                                             {}, sampleTexels))
@@ -427,6 +438,7 @@ bool FrameRenderer::createDescriptorSets() {
 // Descriptor sets of the lighting passes (one per surface instance) and the screen passes (one
 // per instance), once their pipelines are made.
 bool FrameRenderer::createShadingSets() {
+    if (!createSampleSets(false)) return false;
     const std::vector<const vk::SampledImage*>& imagePtrs = fo.images;
     const vk::Buffer* sceneViews[kSceneViewCount] = {buf.objects, buf.matrices, buf.tables};  // UniformView order
     const vk::Buffer* lightingViews[kLightingViewCount] = {buf.objects, buf.matrices, buf.tables, buf.lights, buf.lightParams};

@@ -396,6 +396,7 @@ private:
     bool createImages();
     bool createPipelines();
     bool createDescriptorSets();
+    bool createSampleSets(bool madeFirst);
     bool finishPipelines();
     bool createShadingSets();
     bool renderBuckets();
