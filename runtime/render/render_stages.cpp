@@ -635,6 +635,22 @@ std::string recordGeometry(const MaterialLayout& material, bool derivatives) {
 
 }  // namespace
 
+namespace {
+
+// The head both tessellation stages share: the stage's own layout line, the scene's buffers, the
+// push constants, the control points' records, the stage's outputs, the displacement module and
+// the instance's uniform block.
+std::string tessellationHead(const std::string& layout, const std::string& outputs, const EmittedShader& displacement,
+                             const EmittedShader& surface, const MaterialLayout& material, const StageResources& resources) {
+    std::string s = header(false) + layout + sceneBuffers(resources.viewed) + gbufferPushBlock();
+    s += "layout(location = 0) in vec4 rsl_in[][" + std::to_string(attributeVectors(material.vertex.stride)) + "];\n";
+    s += outputs;
+    s += modulesWithoutLights({&displacement}, resources);
+    return s + uniformBlock(surface, &displacement);
+}
+
+}  // namespace
+
 // Tessellation of displaced surfaces by their displaced chord error: the
 // control stage runs the displacement at each edge's ends and at a quarter,
 // half and three quarters along it, and cuts the edge into as many pieces as
@@ -651,14 +667,9 @@ std::string recordGeometry(const MaterialLayout& material, bool derivatives) {
 std::string rendererTessControlStage(const EmittedShader& displacement, const EmittedShader& surface,
                                      const MaterialLayout& material, const StageResources& resources) {
     const std::string n = std::to_string(attributeVectors(material.vertex.stride));
-    std::string s = header(false);
-    s += "#extension GL_EXT_control_flow_attributes : require\nlayout(vertices = 3) out;\n";
-    s += sceneBuffers(resources.viewed);
-    s += gbufferPushBlock();
-    s += "layout(location = 0) in vec4 rsl_in[][" + n + "];\n";
-    s += "layout(location = 0) out vec4 rsl_out[][" + n + "];\n";
-    s += modulesWithoutLights({&displacement}, resources);
-    s += uniformBlock(surface, &displacement);
+    std::string s = tessellationHead("#extension GL_EXT_control_flow_attributes : require\nlayout(vertices = 3) out;\n",
+                                     "layout(location = 0) out vec4 rsl_out[][" + n + "];\n", displacement, surface,
+                                     material, resources);
     s += "vec4 rsl_attr[" + n + "];\n";
     s += "// P displaced at the record in rsl_attr (as the evaluation stage does it).\nvec3 rsl_displaced()\n{\n";
     s += recordGeometry(material, false);
@@ -743,15 +754,10 @@ void main()
 std::string rendererTessEvaluationStage(const EmittedShader& displacement, const EmittedShader& surface,
                                         const MaterialLayout& material, const StageResources& resources) {
     const std::string n = std::to_string(attributeVectors(material.vertex.stride));
-    std::string s = header(false);
-    s += "layout(triangles, equal_spacing, ccw) in;\n";
-    s += sceneBuffers(resources.viewed);
-    s += gbufferPushBlock();
-    s += "layout(location = 0) in vec4 rsl_in[][" + n + "];\n";
-    s += "layout(location = 0) out vec4 rsl_attrOut[" + n + "];\n";
-    if (resources.clipsFar) s += "out float gl_ClipDistance[1];\n";
-    s += modulesWithoutLights({&displacement}, resources);
-    s += uniformBlock(surface, &displacement);
+    std::string s = tessellationHead("layout(triangles, equal_spacing, ccw) in;\n",
+                                     "layout(location = 0) out vec4 rsl_attrOut[" + n + "];\n" +
+                                         (resources.clipsFar ? "out float gl_ClipDistance[1];\n" : ""),
+                                     displacement, surface, material, resources);
     s += "void main()\n{\n    vec3 b = gl_TessCoord;\n    vec4 rsl_attr[" + n + "];\n";
     s += "    for (int i = 0; i < " + n + "; ++i)\n    {\n"
          "        precise vec4 x = b.x * rsl_in[0][i] + b.y * rsl_in[1][i] + b.z * rsl_in[2][i];\n"
