@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "runtime/geometry/mesh.h"
 #include "runtime/render/frame_renderer.h"
@@ -198,12 +199,13 @@ bool FrameRenderer::buildGeometry() {
         dicing.shadingRate = prim.attributes ? prim.attributes->shadingRate : 1.0;
         dicing.maxChordError = knobs.chordError;
         dicing.maxSlideError = knobs.chordError * (defaults.maxSlideError / defaults.maxChordError);
-        // A displaced primitive is diced by length (geometry::Dicing says why); the
-        // tessellation stages cut its triangles to micropolygons of the shading rate.
+        // A displaced primitive is diced by length and within half the error bounds
+        // (geometry::Dicing says why); the tessellation stages cut its triangles further.
         dicing.displaced = programs[instances[primitiveInstance[i]].program].displacementMovesP;
-        if (knobs.uniformDice && !dicing.displaced) {  // by length, into edges of sqrt(ShadingRate) pixels
+        if (knobs.uniformDice && !dicing.displaced) {  // by length alone, into edges of sqrt(ShadingRate) pixels
             dicing.displaced = true;
             dicing.pixelsPerEdge = 1.0;
+            dicing.maxChordError = dicing.maxSlideError = std::numeric_limits<double>::infinity();
         }
         meshes[i] = state.meshes.tessellate(prim, dicing, hints.preview);
     });
