@@ -138,18 +138,15 @@ void dicePieces(MeshBuilder& builder, const Dicing& dicing, const PieceDomain& d
     }
     // Segment counts per piece column and row.
     const Frame& frame = builder.frame();
-    Dicing halved = dicing;
-    halved.maxChordError *= 0.5;
-    halved.maxSlideError *= 0.5;
+    const Dicing bounds = displacedDiceBounds(dicing);
     std::vector<int> su(size_t(domain.piecesU), 1), sv(size_t(domain.piecesV), 1);
     for (int pj = 0; pj < domain.piecesV; ++pj)
         for (int pi = 0; pi < domain.piecesU; ++pi) {
             auto pCam = [&](double x, double y) { return frame.point(eval(pi + x, pj + y).P); };
             auto [a, b] = diceSurface(dicing, pCam);
-            // The flat triangles also stay within half the chord error of the undisplaced surface:
-            // the tessellation stages interpolate P over them and displace from there, within the
-            // other half (rendererTessControlStage).
-            auto [ea, eb] = segmentsForError(halved, pCam);
+            // The flat triangles also stay within their share of the undisplaced surface's error
+            // bounds: the tessellation stages interpolate P over them and displace from there.
+            auto [ea, eb] = segmentsForError(bounds, pCam);
             su[size_t(pi)] = std::max({su[size_t(pi)], a, std::min(ea, dicing.maxSegments)});
             sv[size_t(pj)] = std::max({sv[size_t(pj)], b, std::min(eb, dicing.maxSegments)});
         }

@@ -188,6 +188,13 @@ std::pair<int, int> segmentsForCurvature(const std::vector<Curvature>& places, d
 // samples); non-finite places get maxSegments.
 std::pair<int, int> segmentsForError(const Dicing& dicing, const std::function<dvec3(double, double)>& pCam);
 
+// The bounds a displaced surface's dice keeps to: its share of them (kDisplacedDiceShare).
+inline Dicing displacedDiceBounds(Dicing d) {
+    d.maxChordError *= kDisplacedDiceShare;
+    d.maxSlideError *= kDisplacedDiceShare;
+    return d;
+}
+
 // A point of a parametric surface with its partial derivatives.
 struct SurfacePoint {
     dvec3 P, dPdu, dPdv;

@@ -68,6 +68,11 @@ struct Dicing {
     int maxSegments = 512;  // per parametric direction of a surface piece, either rule
 };
 
+// A displaced surface's error bounds are shared: this part for the CPU's dice of the undisplaced
+// surface (its flat triangles, which the tessellation stages interpolate and displace from), the
+// rest for the tessellation stages' pieces of the displaced one.
+constexpr double kDisplacedDiceShare = 0.5;
+
 // Each message starts with where the primitive was asked for (messageLocation) and its kind:
 // "scene.rib:12: PointsPolygons: ...".
 struct TessellationResult {

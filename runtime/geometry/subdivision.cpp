@@ -266,9 +266,8 @@ TessellationResult tessellateSubdivision(const scene::Primitive& prim, const Dic
     } else {
         std::unique_ptr<Far::TopologyRefiner> pilot(Far::TopologyRefinerFactory<Far::TopologyDescriptor>::Create(desc, fopts));
         if (!pilot) fail("OpenSubdiv rejected the topology");
-        Dicing byError = dicing;  // displaced: half the error, the tessellation stages take the rest
-        if (dicing.displaced) byError.maxChordError *= 0.5;
-        level = std::max(level, levelForError(*pilot, scheme, pts, frame, byError, projects ? floorW : -1.0));
+        const Dicing bounds = dicing.displaced ? displacedDiceBounds(dicing) : dicing;
+        level = std::max(level, levelForError(*pilot, scheme, pts, frame, bounds, projects ? floorW : -1.0));
     }
     while (level > 1 && (1 << level) > std::max(dicing.maxSegments, 1)) --level;
     while (level > 1 && double(nfaces) * std::pow(4.0, level) > kMaxRefinedFaces) --level;

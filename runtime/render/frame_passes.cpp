@@ -322,7 +322,6 @@ bool FrameRenderer::createPipelines() {
     vk::ComputeLayout sampleResources(kSampleBindingCount);
     sampleResources.pushConstantSize = sizeof(SamplePassPush);
     sampleResources.texelViewCount = kSampleTexelViewCount;
-    const bool electFirst = !depthOnly;
     for (SamplePass pass : kSamplePasses) {
         const bool separablePass = pass == SamplePass::ResolveRows || pass == SamplePass::ResolveColumns;
         if ((pass == SamplePass::Resolve && resolvesInRowsAndColumns()) || (separablePass && !resolvesInRowsAndColumns()))
@@ -345,7 +344,7 @@ bool FrameRenderer::createPipelines() {
         if (!make(anyTransparent, samplePipelines)) return fail(error);
         const bool resolvePass = pass == SamplePass::Resolve || separablePass;
         if (anyTransparent && resolvePass && !make(false, oneLayerResolvePipelines)) return fail(error);
-        if (electFirst && pass == SamplePass::Elect && !store.makeRequested(error)) return fail(error);
+        if (!depthOnly && madeBeforeDraws(pass) && !store.makeRequested(error)) return fail(error);
     }
     if (depthOnly) {  // nothing is shaded: no lighting or screen pipelines
         if (!store.makeRequested(error)) return fail(error);
@@ -425,7 +424,7 @@ bool FrameRenderer::createSampleSets(bool madeFirst) {
     const std::vector<vk::TexelView> sampleTexels = texelViews(kSampleTexelViews, sampleBindings);
     for (auto* pipelines : {&samplePipelines, &oneLayerResolvePipelines})
         for (auto& [pass, pipeAndSet] : *pipelines) {
-            if ((depthOnly || pass == SamplePass::Elect) != madeFirst) continue;
+            if (madeBeforeDraws(pass) != madeFirst) continue;
             fo.sets.emplace_back();
             if (!vk::createStorageBufferSet(device, *pipeAndSet.first, sampleBindings, fo.sets.back(), error, nullptr, {},
                                             {}, sampleTexels))
@@ -667,8 +666,9 @@ bool FrameRenderer::renderBuckets() {
         // A perspective Clipping's far plane (RI_INFINITY, 1e30, by default: none); an orthographic
         // depth ends at it already.
         push.farClip = cam.perspective && cam.farClip < 1e30 ? float(cam.farClip) : 0.0f;
-        // The tessellation stages' half of the displaced chord error (the CPU's dice has the other), in samples.
-        push.chordError = float(0.5 * knobs.chordError * sx);
+        // The tessellation stages' share of a displaced surface's chord error (the CPU's dice has
+        // kDisplacedDiceShare), in samples.
+        push.chordError = float((1.0 - geometry::kDisplacedDiceShare) * knobs.chordError * sx);
         sp.originX = b.originX;
         sp.originY = b.originY;
         sp.pixelX0 = b.pixelX0;

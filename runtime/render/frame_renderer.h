@@ -397,6 +397,9 @@ private:
     bool createPipelines();
     bool createDescriptorSets();
     bool createSampleSets(bool madeFirst);
+    // The sample passes whose pipelines are made with the geometry passes' (the first submission
+    // runs elect; a depth-only frame makes all of them at once), not in the background.
+    bool madeBeforeDraws(SamplePass pass) const { return depthOnly || pass == SamplePass::Elect; }
     bool finishPipelines();
     bool createShadingSets();
     bool renderBuckets();

@@ -633,10 +633,6 @@ std::string recordGeometry(const MaterialLayout& material, bool derivatives) {
     return s;
 }
 
-}  // namespace
-
-namespace {
-
 // The head both tessellation stages share: the stage's own layout line, the scene's buffers, the
 // push constants, the control points' records, the stage's outputs, the displacement module and
 // the instance's uniform block.

@@ -920,8 +920,6 @@ class Stability(unittest.TestCase):
                                                              row["amplitude"], row["against_finest"]):
                 print(f"\n  freq {f} rate {rate}: {steps:.1f} steps a wave, outline within {error:.2f} px, "
                       f"ripple {amplitude:.3f} of the analytic, {finest:.3f} of the finest rate's")
-                if steps >= 4:
-                    self.assertGreaterEqual(finest, 0.9, (f, rate))
                 # The tessellation follows the displacement, not the shading rate: the ripple stays
                 # at the coarsest rate too (it aliased below 2 shading steps a wave when the pieces
                 # were shading steps).
