@@ -725,6 +725,8 @@ bool FrameRenderer::drawLayer(int layer, bool& more) {
         recordDraws(cmd, false, layer);
     };
     auto elect = [&](VkCommandBuffer cmd) {
+        stats.electSamples += size_t(sp.regionWidth) * size_t(sp.regionHeight);
+        stats.electOf += size_t(plan.width) * size_t(plan.height);
         samplePass(cmd, SamplePass::Elect);
         vk::shaderWritesToHost(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
     };
@@ -747,18 +749,15 @@ bool FrameRenderer::drawLayer(int layer, bool& more) {
     return true;
 }
 
-// The samples elect and composite visit in `layer` of the bucket: all of them in the opaque
-// layer; in a peeled one, the rectangle its transparent draws' bounds reach (no other sample has
-// a surface there, and those passes leave a sample without one as the layer before left it).
+// The samples elect and composite visit in `layer` of the bucket: the rectangle the bounds of the
+// layer's draws reach (the opaque ones in the first layer, the transparent ones in a peeled one).
+// No other sample has a surface there, and those passes leave a sample without one as the layer
+// before left it: a bucket's background costs elect nothing.
 void FrameRenderer::setSampleRegion(int layer) {
-    sp.regionX0 = sp.regionY0 = 0;
-    sp.regionWidth = plan.width;
-    sp.regionHeight = plan.height;
-    if (layer == 0) return;
     const double bx0 = bucket->originX, by0 = bucket->originY, bx1 = bx0 + plan.width, by1 = by0 + plan.height;
     double x0 = bx1, y0 = by1, x1 = bx0, y1 = by0;
     for (const Draw& d : draws) {
-        if (!d.transparent || !reachesBucket(d)) continue;
+        if ((layer == 0) == d.transparent || !reachesBucket(d)) continue;
         x0 = std::min(x0, d.bounds.x0);
         y0 = std::min(y0, d.bounds.y0);
         x1 = std::max(x1, d.bounds.x1);

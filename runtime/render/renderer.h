@@ -69,6 +69,8 @@ struct RenderStats {
     int layeredBuckets = 0;  // of them, those a transparent surface reaches (the rest draw one layer)
     size_t shadingPoints = 0;  // samples the lighting pass shaded (the rest share their shading)
     size_t refinedPoints = 0;  // of them, those where cells refined (the shading changes fast there)
+    // The samples elect looked at (the rectangles the layers' draws reach), of the buckets' samples in those layers.
+    size_t electSamples = 0, electOf = 0;
     std::vector<std::string> screenPasses;  // "atmosphere 'fog'", "imager 'background'"
     std::vector<std::string> shadowMaps;     // what shadow() looks up: "spot.shad (light 'shadowspot')"
 };

@@ -96,6 +96,16 @@ class Buckets(unittest.TestCase):
         # A sinc 6 pixels wide, negative lobes and all, reaches 3 pixels into the neighbouring buckets.
         self.compare("quadrics", 'PixelFilter "sinc" 6 6\n')
 
+    def test_elect_visits_only_where_the_draws_reach(self):
+        # Elect looks at the samples of the rectangle a layer's draws reach in the bucket, not at the
+        # whole bucket: quadrics' background buckets (16 x 16 samples) cost it nothing, and the
+        # image still equals the one-bucket render (compare).
+        _, tiled = self.compare("quadrics")
+        visited, total = stat(tiled, r"elect: (\d+) of"), stat(tiled, r"elect: \d+ of (\d+)")
+        print(f"  elect visited {visited} of {total} samples")
+        self.assertGreater(visited, 0, tiled)
+        self.assertLess(visited, total / 2, tiled)
+
     def test_textures_and_a_shadow_map_in_buckets(self):
         self.compare("spot_shadow")
 

@@ -37,6 +37,7 @@ void printStats(const shadetree::render::RenderStats& s, int frame) {
     std::printf("  buckets: %d of %dx%d samples (%d with transparent layers)\n", s.buckets, s.bucketWidth, s.bucketHeight,
                 s.layeredBuckets);
     std::printf("  shading points: %zu (%zu where cells refined)\n", s.shadingPoints, s.refinedPoints);
+    std::printf("  elect: %zu of %zu samples (where the draws reach)\n", s.electSamples, s.electOf);
     std::printf("  displacement: %d primitives tessellated (%zu patches", s.tessellatedPrimitives, s.tessellatedPatches);
     if (s.tessellatedVertices >= 0) std::printf(" into %lld vertices", static_cast<long long>(s.tessellatedVertices));
     std::printf("), %d bump only\n", s.bumpedPrimitives);
