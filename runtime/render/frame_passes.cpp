@@ -718,8 +718,8 @@ bool FrameRenderer::drawLayer(int layer, bool& more) {
     };
     auto gbuffer = [&](VkCommandBuffer cmd) {
         // Every sample starts as "no surface" (object -1); the records of the others are written.
-        vkCmdFillBuffer(cmd, buf.surface->buffer, 0, VK_WHOLE_SIZE, 0xFFFFFFFFu);
-        vkCmdFillBuffer(cmd, buf.refine->buffer, 0, VK_WHOLE_SIZE, 0);
+        // (The refine flags need no fill: contrast sets every shading cell's before it is read.)
+        refill(cmd, *buf.surface, 8, 0xFFFFFFFFu, surfaceRows);
         vk::writesToShaders(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT,
                             VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
         recordDraws(cmd, false, layer);
@@ -772,6 +772,14 @@ void FrameRenderer::setSampleRegion(int layer) {
     sp.regionY0 = iy0;
     sp.regionWidth = std::max(0, ix1 - ix0);
     sp.regionHeight = std::max(0, iy1 - iy0);
+}
+
+void FrameRenderer::refill(VkCommandBuffer cmd, const vk::Buffer& b, size_t bytesPerSample, uint32_t value,
+                           WrittenRows& rows) const {
+    const int first = std::max(rows.first, 0), last = std::min(rows.last, plan.height);
+    const VkDeviceSize rowBytes = VkDeviceSize(plan.width) * bytesPerSample;
+    if (last > first) vkCmdFillBuffer(cmd, b.buffer, VkDeviceSize(first) * rowBytes, VkDeviceSize(last - first) * rowBytes, value);
+    rows = {sp.regionY0, sp.regionY0 + sp.regionHeight};
 }
 
 // A layer: drawn; its shading points (the cells' representatives, then the refinement's) lit and
@@ -870,8 +878,11 @@ bool FrameRenderer::renderLayer(int layer, int& layers, bool& more) {
                           // Spread writes the samples of surfaces; those with none stay 0 for the
                           // resolve (the composite reads no sample without a surface).
                           if (!bucketLayered) {
-                              vkCmdFillBuffer(cmd, buf.shaded->buffer, 0, VK_WHOLE_SIZE, 0);
+                              refill(cmd, *buf.shaded, 16, 0, shadedRows);
                               vk::writesToShaders(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
+                          } else {  // written where the layer has surfaces, and not filled
+                              shadedRows.first = std::min(shadedRows.first, sp.regionY0);
+                              shadedRows.last = std::max(shadedRows.last, sp.regionY0 + sp.regionHeight);
                           }
                           sp.listCount = cellPoints;
                           samplePass(cmd, SamplePass::Spread);

@@ -17,6 +17,7 @@
 #include <deque>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -406,6 +407,15 @@ private:
     bool renderLayer(int layer, int& layers, bool& more);
     bool drawLayer(int layer, bool& more);
     void setSampleRegion(int layer);
+    // The rows of a per-sample buffer that may hold other than its fill value: the rows of the
+    // sample regions written since its last fill (a layer writes only there), all of them at first
+    // (a buffer from the pool holds anything).
+    struct WrittenRows {
+        int first = 0, last = std::numeric_limits<int>::max();
+    };
+    // Fills those rows of `b` (`bytesPerSample` a sample) with `value`, as the whole buffer would be:
+    // the rest already holds it. The region's rows are the next to be written.
+    void refill(VkCommandBuffer cmd, const vk::Buffer& b, size_t bytesPerSample, uint32_t value, WrittenRows& rows) const;
     // The draw's bounds reach the current bucket's samples.
     bool reachesBucket(const Draw& d) const {
         return d.bounds.overlaps(bucket->originX, bucket->originY, bucket->originX + plan.width, bucket->originY + plan.height);
@@ -501,6 +511,7 @@ private:
     // surface reaches (bucketLayered false): they resolve the spread colours as a frame of one layer.
     std::map<SamplePass, std::pair<const vk::ComputePipeline*, size_t>> oneLayerResolvePipelines;
     bool bucketLayered = false;  // the bucket peels layers: a transparent surface reaches it
+    WrittenRows surfaceRows, shadedRows;  // of buf.surface and buf.shaded
     std::deque<std::vector<uint32_t>> samplePassSpirv;
     bool pipelinesPending = false;  // the lighting and screen pipelines are being made in the background
     std::string keptKey;  // gbufferKey() where the frame may keep its G-buffer (keepsGBuffer), else empty

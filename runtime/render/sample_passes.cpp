@@ -493,7 +493,7 @@ void main()
     if (kDepth)
         for (int t = push.reachX; t < push.reachX + push.samplesX; ++t) z = min(z, nearestDepth(s0 + t));
     rows[p.y * push.pixelsWide + p.x] = sum;
-    rowDepths[p.y * push.pixelsWide + p.x] = z;
+    if (kDepth) rowDepths[p.y * push.pixelsWide + p.x] = z;  // the columns read it only then
 }
 )";
 
