@@ -286,7 +286,7 @@ bool FrameRenderer::planFrameBuckets() {
     if (!filterTable.warning.empty()) result.warnings.push_back(filterTable.warning);
     int largestCell = 1;
     sp.electCellX = sp.electCellY = kMaxShadingCell;
-    bool anySmooth = false;
+    anySmooth = false;
     for (size_t i = 0; i < frame.primitives.size(); ++i) {
         const scene::Primitive& prim = frame.primitives[i];
         const ShadingCell c = shadingCell(sx, sy, prim.attributes ? prim.attributes->shadingRate : 1.0);
@@ -300,8 +300,8 @@ bool FrameRenderer::planFrameBuckets() {
     }
     const size_t gbufferBytesPerSample = size_t(gbLayout.stride()) * 4;
     // G-buffer, colour, shaded, accumulated, opaque, list, peel, refine, surface (object and depth),
-    // nearest z, points, depth.
-    const size_t bytesPerSample = gbufferBytesPerSample + 4 * 16 + 8 * 4;
+    // nearest z, points, refined cells, depth.
+    const size_t bytesPerSample = gbufferBytesPerSample + 4 * 16 + 9 * 4;
     const VkPhysicalDeviceLimits& limits = device.properties.limits;
     BucketPlanInput bucketInput;
     bucketInput.xres = xres;

@@ -145,7 +145,8 @@ bool FrameRenderer::createBuffers() {
     buf.shaded = buffer(bucketSamples * 16, storage, nullptr);
     buf.refine = buffer(bucketSamples * 4, storage, nullptr);
     buf.surface = relit ? &state.kept.surface : buffer(bucketSamples * 8, storage, nullptr);  // per sample: its object and depth
-    buf.counts = buffer((instances.size() * 6 + 1) * 4, storage, nullptr);  // two rounds, the points' cursor
+    buf.counts = buffer(countsBytes(int(instances.size())), storage, nullptr);
+    buf.refinedCells = buffer(bucketSamples * 4, storage, nullptr);
     buf.points = relit ? &state.kept.points : buffer(bucketSamples * 4, storage, nullptr);
     buf.cells = buffer(cells.size() * 4, storage, cells.data());
     buf.accum = buffer(bucketSamples * 16, storage, nullptr);
@@ -162,7 +163,7 @@ bool FrameRenderer::createBuffers() {
     for (vk::Buffer* b : {buf.vertices, buf.indices, buf.gbuffer, buf.objects, buf.matrices, buf.tables, buf.lights,
                           buf.lightParams, buf.color, buf.lists, buf.peel, buf.shaded, buf.refine,
                           buf.surface, buf.counts, buf.cells, buf.accum, buf.opaque, buf.nearestZ, buf.weights, buf.rows,
-                          buf.rowDepths, buf.pixels, buf.pixelZ, buf.points, buf.opaqueDepth})
+                          buf.rowDepths, buf.pixels, buf.pixelZ, buf.points, buf.refinedCells, buf.opaqueDepth})
         if (!b) return fail(error);
     for (SurfaceInstance& inst : instances) {
         vk::Buffer* u = buffer(inst.uniforms.size(), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, inst.uniforms.data());
@@ -331,6 +332,7 @@ bool FrameRenderer::createPipelines() {
         auto make = [&](bool layered, std::map<SamplePass, std::pair<const vk::ComputePipeline*, size_t>>& into) {
             samplePassSpirv.emplace_back();
             SamplePassVariant variant{layered, depthOnly, scene::writesDepth(frame)};
+            variant.smooth = anySmooth;
             if (separablePass) {
                 variant.across = normalisedWeights(filterTable.across);
                 variant.down = normalisedWeights(filterTable.down);
@@ -421,6 +423,7 @@ bool FrameRenderer::createSampleSets(bool madeFirst) {
     sampleBindings[kBindRows] = buf.rows;
     sampleBindings[kBindRowDepths] = buf.rowDepths;
     sampleBindings[kBindPoints] = buf.points;
+    sampleBindings[kBindRefinedCells] = buf.refinedCells;
     const std::vector<vk::TexelView> sampleTexels = texelViews(kSampleTexelViews, sampleBindings);
     for (auto* pipelines : {&samplePipelines, &oneLayerResolvePipelines})
         for (auto& [pass, pipeAndSet] : *pipelines) {
@@ -695,7 +698,7 @@ bool FrameRenderer::renderBuckets() {
 // depth is a submission of its own, whose count of samples drawn says whether there is more to
 // peel (`more`: false, and nothing else drawn, when there is not).
 bool FrameRenderer::drawLayer(int layer, bool& more) {
-    const size_t countBytes = (instances.size() * 6 + 1) * 4;
+    const size_t countBytes = countsBytes(int(instances.size()));
     if (relit) {
         // The kept frame's surfaces and shading points, as its elect left them; no refinement yet.
         std::memcpy(buf.counts->mapped, state.kept.counts.data(), countBytes);
@@ -853,6 +856,7 @@ bool FrameRenderer::renderLayer(int layer, int& layers, bool& more) {
     round0.push_back({&stats.sharingMs, "refine", refine});
     if (!submitPasses(round0)) return fail(error);
     lists(1);
+    const int refinedCells = counts[refinedCellsCursor(materialCount)];
     stats.refinedPoints += size_t(total - cellPoints);
     stats.shadingPoints += size_t(total);
 
@@ -886,6 +890,9 @@ bool FrameRenderer::renderLayer(int layer, int& layers, bool& more) {
                           }
                           sp.listCount = cellPoints;
                           samplePass(cmd, SamplePass::Spread);
+                          if (refinedCells == 0) return;
+                          sp.listCount = refinedCells;
+                          samplePass(cmd, SamplePass::SpreadRefined);
                       }});
     if (bucketLayered)
         passes.push_back({&stats.resolveMs, "composite", [&](VkCommandBuffer cmd) { samplePass(cmd, SamplePass::Composite); }});

@@ -326,7 +326,7 @@ struct FrameBuffers {
                *tables = nullptr, *lights = nullptr, *lightParams = nullptr;
     // Per bucket sample (sample_passes.h names each).
     vk::Buffer *color = nullptr, *lists = nullptr, *peel = nullptr, *shaded = nullptr,
-               *refine = nullptr, *surface = nullptr, *counts = nullptr, *cells = nullptr, *accum = nullptr,
+               *refine = nullptr, *refinedCells = nullptr, *surface = nullptr, *counts = nullptr, *cells = nullptr, *accum = nullptr,
                *opaque = nullptr, *nearestZ = nullptr, *weights = nullptr, *rows = nullptr, *rowDepths = nullptr,
                *pixels = nullptr, *pixelZ = nullptr, *points = nullptr;
     vk::Buffer* opaqueDepth = nullptr;  // the opaque layer's depth image, restored for each peeled layer
@@ -499,6 +499,7 @@ private:
     std::vector<float> displacementBound;  // per object, in camera space
     FilterTable filterTable;
     std::vector<int32_t> cells;  // per object: shading cell width, height, smooth, its material
+    bool anySmooth = false;      // an object's ShadingInterpolation is "smooth"
     BucketPlan plan;
     size_t bucketSamples = 0, bucketPixelColumns = 0, bucketPixels = 0;
 

@@ -34,6 +34,7 @@ std::string header(int localX, int localY, const SamplePassVariant& variant) {
     s += std::string("const bool kLayered = ") + (variant.layered ? "true" : "false") + ";\n";
     s += std::string("const bool kDepthOnly = ") + (variant.depthOnly ? "true" : "false") + ";\n";
     s += std::string("const bool kDepth = ") + (variant.depth ? "true" : "false") + ";\n";
+    s += std::string("const bool kSmooth = ") + (variant.smooth ? "true" : "false") + ";\n";
     s += "const int kCellSmooth = " + std::to_string(kCellSmooth) + ", kCellMatte = " + std::to_string(kCellMatte) + ";\n";
     s += constantWeights("kAcross", variant.across) + constantWeights("kDown", variant.down);
     s += "layout(local_size_x = " + std::to_string(localX) + ", local_size_y = " + std::to_string(localY) + ") in;\n";
@@ -57,6 +58,7 @@ std::string header(int localX, int localY, const SamplePassVariant& variant) {
     buffer(kBindRows, "vec4", "rows");
     buffer(kBindRowDepths, "float", "rowDepths");
     buffer(kBindPoints, "int", "points");
+    buffer(kBindRefinedCells, "int", "refinedCells");
     for (int v = 0; v < kSampleTexelViewCount; ++v) s += texelViewGlsl(kSampleBindingCount + v, kSampleTexelViews[v]);
     s += pushConstantBlockGlsl(kSamplePassPushMembers, "push");
     s += R"(
@@ -238,6 +240,7 @@ void main()
     if (k >= push.listCount) return;
     int r = int(texelFetch(listTexels, k).x);
     if (refine[r] != 1) return;
+    refinedCells[atomicAdd(counts[6 * push.materials + 1], 1)] = r;  // for spread refined
     int object = objectOf(r);
     ivec4 shading = cellOfObject(object);  // its shading cells' size, and its material
     int material = shading.w;
@@ -312,7 +315,7 @@ void spreadQuarters(Cell c)
             // A sample of another part of the surface than its quarter's point is a point itself
             // (refine); "constant" takes the quarter's point, as do quarters of one sample.
             bool ownPart = !apartDepths(z, depths[own]);
-            if (!ownPart || (c.shading.z & kCellSmooth) == 0 || quarter == ivec2(1)) {
+            if (!ownPart || !kSmooth || (c.shading.z & kCellSmooth) == 0 || quarter == ivec2(1)) {
                 shaded[i] = ownPart ? colours[own] : texelFetch(colorTexels, i);
                 continue;
             }
@@ -388,19 +391,39 @@ void spreadSmooth(Cell c)
             shaded[i] = sum;
         }
 }
+Cell cellOfEntry(int r)
+{
+    Cell c;
+    c.r = r;
+    c.object = objectOf(c.r);
+    c.shading = cellOfObject(c.object);
+    c.corner = cellOf(ivec2(c.r % push.width, c.r / push.width) + ivec2(push.originX, push.originY), c.shading.xy);
+    return c;
+}
+)";
+
+// Spread: the cells that do not refine (those that do are spread refined's), and holdouts.
+constexpr const char* kSpreadMain = R"(
 void main()
 {
     int k = int(gl_GlobalInvocationID.x);
     if (k >= push.listCount) return;
-    Cell c;
-    c.r = int(texelFetch(listTexels, k).x);
-    c.object = objectOf(c.r);
-    c.shading = cellOfObject(c.object);
-    c.corner = cellOf(ivec2(c.r % push.width, c.r / push.width) + ivec2(push.originX, push.originY), c.shading.xy);
-    if ((c.shading.z & kCellMatte) != 0) spreadConstant(c);  // a holdout: transparent black
-    else if (refine[c.r] == 1) spreadQuarters(c);
-    else if ((c.shading.z & kCellSmooth) == 0) spreadConstant(c);
+    Cell c = cellOfEntry(int(texelFetch(listTexels, k).x));
+    bool matte = (c.shading.z & kCellMatte) != 0;  // a holdout: transparent black, refining or not
+    if (!matte && refine[c.r] == 1) return;
+    if (matte || !kSmooth || (c.shading.z & kCellSmooth) == 0) spreadConstant(c);
     else spreadSmooth(c);
+}
+)";
+
+// Spread refined: the cells refine listed, their samples from their quarters' points.
+constexpr const char* kSpreadRefinedMain = R"(
+void main()
+{
+    int k = int(gl_GlobalInvocationID.x);
+    if (k >= push.listCount) return;
+    Cell c = cellOfEntry(texelFetch(refinedCellTexels, k).x);
+    if ((c.shading.z & kCellMatte) == 0) spreadQuarters(c);
 }
 )";
 
@@ -527,6 +550,7 @@ const char* samplePassName(SamplePass pass) {
         case SamplePass::Contrast: return "contrast";
         case SamplePass::Refine: return "refine";
         case SamplePass::Spread: return "spread";
+        case SamplePass::SpreadRefined: return "spread refined";
         case SamplePass::Composite: return "composite";
         case SamplePass::Resolve: return "resolve";
         case SamplePass::ResolveRows: return "resolve rows";
@@ -541,7 +565,9 @@ std::string samplePassGlsl(SamplePass pass, const SamplePassVariant& variant) {
         case SamplePass::Scatter: return header(kSampleGroup, 1, variant) + kScatter;
         case SamplePass::Contrast: return header(kSampleGroup, 1, variant) + kFindRepresentative + kContrast;
         case SamplePass::Refine: return header(kSampleGroup, 1, variant) + kFindRepresentative + kRefine;
-        case SamplePass::Spread: return header(kSampleGroup, 1, variant) + kFindRepresentative + kSpread;
+        case SamplePass::Spread: return header(kSampleGroup, 1, variant) + kFindRepresentative + kSpread + kSpreadMain;
+        case SamplePass::SpreadRefined:
+            return header(kSampleGroup, 1, variant) + kFindRepresentative + kSpread + kSpreadRefinedMain;
         case SamplePass::Composite: return header(kSampleGroup, 1, variant) + kRegionSample + kComposite;
         case SamplePass::Resolve: return header(kPixelGroup, kPixelGroup, variant) + kLayered + kResolve;
         case SamplePass::ResolveRows: return header(kPixelGroup, kPixelGroup, variant) + kLayered + kResolveRows;
@@ -570,7 +596,7 @@ void samplePassGroups(SamplePass pass, const SamplePassPush& push, unsigned grou
         return;
     }
     if (pass == SamplePass::Contrast || pass == SamplePass::Refine || pass == SamplePass::Spread ||
-        pass == SamplePass::Scatter) {  // per list entry or point
+        pass == SamplePass::SpreadRefined || pass == SamplePass::Scatter) {  // per list entry, point or cell
         groups[0] = unsigned(push.listCount + kSampleGroup - 1) / kSampleGroup;
         groups[1] = 1;
         return;

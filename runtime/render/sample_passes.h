@@ -19,7 +19,11 @@
 //              fast, texture and pattern edges, get more shading points)
 //   spread     (per list entry) every sample takes its representative's colour (or, for
 //              ShadingInterpolation "smooth", the bilinear blend of the
-//              neighbouring cells' representatives), into kBindShaded
+//              neighbouring cells' representatives), into kBindShaded; the
+//              refining cells in a dispatch of their own ("spread refined",
+//              over the cells refine lists), their samples from their quarters'
+//              points: lavapipe runs a branch for every SIMD row that one
+//              invocation of takes, so one pass of both took half as long again
 //   composite  a layer's colours into the frame's layers: the opaque layer
 //              kept, transparent ones accumulated front to back; the nearest depth
 //              (only in frames with transparent layers: else the resolve reads
@@ -45,7 +49,7 @@ namespace shadetree::render {
 enum SampleBinding : int {
     kBindColor = 0,      // vec4 per sample: the lit colour (premultiplied Ci, alpha)
     // ints, per round (of 3 * materials): per material its count, then its cursor, then its list
-    // offset; then, after both rounds, the cursor of kBindPoints
+    // offset; then, after both rounds, the cursors of kBindPoints and kBindRefinedCells (countsBytes)
     kBindCounts = 1,
     kBindLists = 2,      // uint: the samples each material's lighting pass shades
     kBindCells = 3,      // ivec4 per object: shading cell width, height (samples), kCell flags, its material
@@ -65,8 +69,15 @@ enum SampleBinding : int {
     // int per shading point, as elect and refine find them: the cells' representatives, then the
     // refinement's points (what the scatters put into the lists, without a pass over every sample)
     kBindPoints = 15,
-    kSampleBindingCount = 16,
+    // int per refining cell: its representative, as refine finds them (the cursor follows the points'
+    // in kBindCounts): spread's refined cells, which it spreads in a dispatch of their own
+    kBindRefinedCells = 16,
+    kSampleBindingCount = 17,
 };
+
+// kBindCounts' cursors of the points and of the refining cells, after both rounds' counts, and its size.
+constexpr int refinedCellsCursor(int materials) { return 6 * materials + 1; }
+constexpr size_t countsBytes(int materials) { return size_t(6 * materials + 2) * 4; }
 
 // The flags of an object's cells (kBindCells' third int): ShadingInterpolation "smooth", and a
 // Matte holdout, whose samples spread transparent black (drawn, so they hide what is behind).
@@ -81,6 +92,7 @@ constexpr TexelViewRow kSampleTexelViews[] = {
     {kBindWeights, 1, 'f', "weightTexels"},    {kBindShaded, 4, 'f', "shadedTexels"},
     {kBindSurface, 2, 'i', "surfaceTexels"},   {kBindRows, 4, 'f', "rowTexels"},
     {kBindRowDepths, 1, 'f', "rowDepthTexels"}, {kBindPoints, 1, 'i', "pointTexels"},
+    {kBindRefinedCells, 1, 'i', "refinedCellTexels"},
 };
 constexpr int kSampleTexelViewCount = int(std::size(kSampleTexelViews));
 
@@ -95,7 +107,7 @@ struct SamplePassPush {
     int pixelsWide, pixelsHigh;   // its output pixels
     int round;                    // scatter: 0 the cells' representatives, 1 the refinement's
     // contrast, refine, spread: the cells' representatives, the lists' first entries (round 0);
-    // scatter: the points of its round
+    // scatter: the points of its round; spread refined: the refining cells (kBindRefinedCells)
     int listCount;
     int pointBase;  // scatter: its round's first point in kBindPoints
     // elect, composite: the samples they visit (bucket coordinates): the whole bucket in the
@@ -140,10 +152,11 @@ constexpr float kRefineContrast = 0.006f;
 // one, a fold): it is shaded on its own rather than take that point's colour.
 constexpr float kApartDepth = 0.02f;
 
-enum class SamplePass { Elect, Scatter, Contrast, Refine, Spread, Composite, Resolve, ResolveRows, ResolveColumns };
-constexpr SamplePass kSamplePasses[] = {SamplePass::Elect,     SamplePass::Scatter, SamplePass::Contrast,
-                                        SamplePass::Refine,    SamplePass::Spread,  SamplePass::Composite,
-                                        SamplePass::Resolve,   SamplePass::ResolveRows, SamplePass::ResolveColumns};
+enum class SamplePass { Elect, Scatter, Contrast, Refine, Spread, SpreadRefined, Composite, Resolve, ResolveRows, ResolveColumns };
+constexpr SamplePass kSamplePasses[] = {SamplePass::Elect,     SamplePass::Scatter,       SamplePass::Contrast,
+                                        SamplePass::Refine,    SamplePass::Spread,        SamplePass::SpreadRefined,
+                                        SamplePass::Composite, SamplePass::Resolve,       SamplePass::ResolveRows,
+                                        SamplePass::ResolveColumns};
 
 const char* samplePassName(SamplePass pass);
 // GLSL 4.50 compute source of a pass.
@@ -154,6 +167,9 @@ struct SamplePassVariant {
     bool layered = false;
     bool depthOnly = false;  // a depth-only frame (nothing shaded): the resolve writes the nearest depths, colour 0
     bool depth = true;       // false: no display needs depth, and the resolve leaves every pixel's at infinity
+    // false: no surface of the frame has ShadingInterpolation "smooth", and spread has no code for it
+    // (lavapipe runs a branch that no invocation takes for every SIMD row: spread took five times as long)
+    bool smooth = true;
     // A separable filter's across and down factors, normalised (normalisedWeights): the rows and
     // columns passes take them as constants, so their loops unroll and read only the samples.
     std::vector<float> across, down;

@@ -156,7 +156,7 @@ const Pass kImagerPass{"imager", kImagerBindings, kScreenBindingCount, kSceneVie
                        sizeof(ImagerPush)};
 constexpr int kSampleBindings[] = {kBindColor,   kBindCounts, kBindLists,  kBindCells,  kBindAccum,     kBindOpaque,
                                    kBindNearestZ, kBindWeights, kBindPixels, kBindPixelZ, kBindShaded,    kBindRefine,
-                                   kBindSurface, kBindRows,    kBindRowDepths, kBindPoints};
+                                   kBindSurface, kBindRows,    kBindRowDepths, kBindPoints, kBindRefinedCells};
 const Pass kSamplePass{"sample",          kSampleBindings,       kSampleBindingCount, 0, kSampleTexelViewCount,
                        kSampleTexelViews, kSamplePassPushMembers, sizeof(SamplePassPush)};
 const Pass* const kPasses[] = {&kGBufferPass, &kLightingPass, &kAtmospherePass, &kImagerPass, &kSamplePass};
