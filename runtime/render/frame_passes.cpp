@@ -291,6 +291,9 @@ bool FrameRenderer::createPipelines() {
         const int program = instances[d.instance].program;
         if (anyTransparent || (attr && !attr->twoSided) || programs[program].gbuffer.cutoutOpacity) depthTested[program] = 1;
     }
+    // The G-buffer pipelines of the buckets with a pre-pass, and of those without.
+    const bool anyOnePass = std::any_of(plan.buckets.begin(), plan.buckets.end(), [&](const Bucket& b) { return drawsInOnePass(b); });
+    const bool anyPrepass = std::any_of(plan.buckets.begin(), plan.buckets.end(), [&](const Bucket& b) { return !drawsInOnePass(b); });
     stats.graphicsPipelines = 0;
     for (size_t k = 0; k < programs.size(); ++k) {
         SurfaceProgram& p = programs[k];
@@ -309,12 +312,17 @@ bool FrameRenderer::createPipelines() {
         d.renderPass = fo.depth.loadPass;
         d.depthWrite = false;
         d.depthCompare = VK_COMPARE_OP_EQUAL;  // only the visible surface writes its record
-        p.depthPipeline = depthTested[k] ? store.graphics(z) : nullptr;
+        vk::GraphicsPipelineDesc one = d;  // the same G-buffer stage, nearest so far (last drawn of equals, as EQUAL)
+        one.renderPass = fo.depth.clearPass;
+        one.depthWrite = true;
+        one.depthCompare = VK_COMPARE_OP_GREATER_OR_EQUAL;
+        p.depthPipeline = anyPrepass && depthTested[k] ? store.graphics(z) : nullptr;
         vk::GraphicsPipelineDesc plain = z;
         plain.fragment = {};
-        p.depthOnlyPipeline = store.graphics(plain);
-        p.gbufferPipeline = store.graphics(d);
-        stats.graphicsPipelines += depthTested[k] ? 3 : 2;
+        p.depthOnlyPipeline = anyPrepass ? store.graphics(plain) : nullptr;
+        p.gbufferPipeline = anyPrepass ? store.graphics(d) : nullptr;
+        p.gbufferOnePassPipeline = anyOnePass ? store.graphics(one) : nullptr;
+        stats.graphicsPipelines += (anyPrepass ? (depthTested[k] ? 3 : 2) : 0) + (anyOnePass ? 1 : 0);
     }
     // The sample passes (sample_passes.h); of the resolve passes only those of the frame's filter,
     // the composite only where there are layers, and in a depth-only frame only the resolve. The
@@ -395,7 +403,9 @@ bool FrameRenderer::createDescriptorSets() {
     for (size_t k = 0; k < instances.size(); ++k) {
         const SurfaceProgram& p = programs[instances[k].program];
         fo.sets.emplace_back();
-        if (!vk::createStorageBufferSet(device, *p.gbufferPipeline, gbufferBindings, fo.sets.back(), error, &instances[k].ubo,
+        // (Every geometry pipeline of a program has the same layout: the set serves all of them.)
+        const vk::GraphicsPipeline& any = p.gbufferPipeline ? *p.gbufferPipeline : *p.gbufferOnePassPipeline;
+        if (!vk::createStorageBufferSet(device, any, gbufferBindings, fo.sets.back(), error, &instances[k].ubo,
                                         imagePtrs, sceneViews))
             return fail(error);
         gbufferSet[k] = fo.sets.size() - 1;
@@ -502,12 +512,13 @@ void FrameRenderer::bindPipeline(VkCommandBuffer cmd, VkPipelineBindPoint point,
 }
 
 // The draws of one bucket's layer: its depth (depthOnly) or its G-buffer records.
-void FrameRenderer::recordDraws(VkCommandBuffer cmd, bool depthOnly, int layer) {
+void FrameRenderer::recordDraws(VkCommandBuffer cmd, bool depthOnly, int layer, bool onePass) {
     // A peeled layer's depth pass starts from the opaque layer's depths (kept after it) and draws
     // only the transparent surfaces; the opaque layer's starts cleared.
-    const bool cleared = depthOnly && layer == 0;
+    const bool cleared = (depthOnly || onePass) && layer == 0;
     // What the pass counts: a peeled layer's samples, or the opaque layer's tessellated vertices.
-    const vk::DrawCounter* counter = !depthOnly ? nullptr
+    const vk::DrawCounter* counter = onePass ? (stats.tessellatedPrimitives ? &state.tessellatedVertices : nullptr)
+                                     : !depthOnly ? nullptr
                                      : layer > 0 ? &state.peeledSamples
                                      : stats.tessellatedPrimitives ? &state.tessellatedVertices
                                                                    : nullptr;
@@ -542,7 +553,10 @@ void FrameRenderer::recordDraws(VkCommandBuffer cmd, bool depthOnly, int layer) 
         push.oneSided = attr && !attr->twoSided ? 1 : 0;
         push.peel = layer > 0 && d.transparent ? 1 : 0;
         const bool tested = push.oneSided || push.peel || p.gbuffer.cutoutOpacity;  // a test of the draw's own
-        const vk::GraphicsPipeline& pipe = !depthOnly ? *p.gbufferPipeline : tested ? *p.depthPipeline : *p.depthOnlyPipeline;
+        const vk::GraphicsPipeline& pipe = onePass      ? *p.gbufferOnePassPipeline
+                                           : !depthOnly ? *p.gbufferPipeline
+                                           : tested     ? *p.depthPipeline
+                                                        : *p.depthOnlyPipeline;
         bindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipe, gbufferSet[d.instance]);
         push.firstVertex = d.firstVertex;
         push.firstIndex = d.firstIndex;
@@ -681,6 +695,8 @@ bool FrameRenderer::renderBuckets() {
         bucketLayered = anyTransparent && std::any_of(draws.begin(), draws.end(),
                                                       [&](const Draw& d) { return d.transparent && reachesBucket(d); });
         stats.layeredBuckets += bucketLayered ? 1 : 0;
+        bucketOnePass = drawsInOnePass(b);
+        stats.onePassBuckets += bucketOnePass ? 1 : 0;
         int layers = 0;
         for (int layer = 0; layer <= (bucketLayered ? kMaxTransparentLayers : 0); ++layer) {
             bool more = true;
@@ -706,6 +722,7 @@ bool FrameRenderer::drawLayer(int layer, bool& more) {
         return true;
     }
     std::memset(buf.counts->mapped, 0, countBytes);
+    const bool onePass = layer == 0 && bucketOnePass;  // no pre-pass: the G-buffer pass tests and writes the depth
     auto depth = [&](VkCommandBuffer cmd) {
         if (layer == 0 && bucketLayered) {
             // Reversed depth lies in [0, 1]: nothing is peeled yet.
@@ -725,7 +742,7 @@ bool FrameRenderer::drawLayer(int layer, bool& more) {
         refill(cmd, *buf.surface, 8, 0xFFFFFFFFu, surfaceRows);
         vk::writesToShaders(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT,
                             VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT);
-        recordDraws(cmd, false, layer);
+        recordDraws(cmd, false, layer, onePass);
     };
     auto elect = [&](VkCommandBuffer cmd) {
         stats.electSamples += size_t(sp.regionWidth) * size_t(sp.regionHeight);
@@ -740,8 +757,9 @@ bool FrameRenderer::drawLayer(int layer, bool& more) {
         if (!more) return true;
         return submitPasses({{&stats.gbufferMs, "G-buffer", gbuffer}, {&stats.sharingMs, "elect", elect}}) || fail(error);
     }
-    if (!submitPasses({{&stats.depthMs, "depth", depth}, {&stats.gbufferMs, "G-buffer", gbuffer},
-                       {&stats.sharingMs, "elect", elect}}))
+    if (onePass ? !submitPasses({{&stats.gbufferMs, "G-buffer", gbuffer}, {&stats.sharingMs, "elect", elect}})
+                : !submitPasses({{&stats.depthMs, "depth", depth}, {&stats.gbufferMs, "G-buffer", gbuffer},
+                                 {&stats.sharingMs, "elect", elect}}))
         return fail(error);
     if (!keptKey.empty()) {
         const auto* counts = static_cast<const int32_t*>(buf.counts->mapped);
@@ -750,6 +768,21 @@ bool FrameRenderer::drawLayer(int layer, bool& more) {
     if (stats.tessellatedPrimitives && state.tessellatedVertices.available())
         stats.tessellatedVertices = std::max<int64_t>(stats.tessellatedVertices, 0) + int64_t(vk::drawCount(device, state.tessellatedVertices));
     return true;
+}
+
+bool FrameRenderer::drawsInOnePass(const Bucket& b) const {
+    if (knobs.depthPrepass || depthOnly) return false;
+    const double bx0 = b.originX, by0 = b.originY, bx1 = bx0 + plan.width, by1 = by0 + plan.height;
+    double covered = 0;  // the bounds' areas within the bucket, samples
+    for (const Draw& d : draws) {
+        if (!d.bounds.overlaps(bx0, by0, bx1, by1)) continue;
+        const scene::Attributes* attr = frame.primitives[d.object].attributes.get();
+        if (d.transparent || (attr && !attr->twoSided) || programs[instances[d.instance].program].gbuffer.cutoutOpacity)
+            return false;
+        covered += std::max(0.0, std::min(d.bounds.x1, bx1) - std::max(d.bounds.x0, bx0)) *
+                   std::max(0.0, std::min(d.bounds.y1, by1) - std::max(d.bounds.y0, by0));
+    }
+    return covered <= kOnePassOverdraw * double(plan.width) * plan.height;
 }
 
 // The samples elect and composite visit in `layer` of the bucket: the rectangle the bounds of the

@@ -54,6 +54,10 @@ inline double msSince(Clock::time_point t) { return std::chrono::duration<double
 constexpr int kMaxPixelSamples = 16;
 // Transparent surfaces behind each other that a sample composites (depth peeling).
 constexpr int kMaxTransparentLayers = 8;
+// A bucket whose draws' bounds cover it at most this many times over is drawn without a depth
+// pre-pass (FrameRenderer::drawsInOnePass): the bounds are rectangles, so a surface's own cover is
+// less; records written and then hidden cost less there than rasterising everything twice.
+constexpr double kOnePassOverdraw = 2.0;
 // Tessellated patches per chunk: a displaced mesh's chunks are culled against each bucket by
 // their bounds, so small chunks keep every bucket from tessellating what misses it.
 constexpr int kPatchesPerChunk = 16;
@@ -224,6 +228,7 @@ struct SurfaceProgram {
     // depthSpirv is rendererDepthStage's, or a cutout's rendererCutoutDepthStage.
     const vk::GraphicsPipeline* depthOnlyPipeline = nullptr;
     const vk::GraphicsPipeline* gbufferPipeline = nullptr;
+    const vk::GraphicsPipeline* gbufferOnePassPipeline = nullptr;  // depth tested and written: no pre-pass
     const vk::ComputePipeline* lightingPipeline = nullptr;
 };
 
@@ -339,6 +344,7 @@ struct FrameKnobs {
     double chordError = geometry::Dicing{}.maxChordError;
     bool uniformDice = false;
     int gbufferPrecision = 32;
+    bool depthPrepass = false;  // every bucket's opaque layer gets a depth pre-pass
 };
 FrameKnobs frameKnobs(const scene::Frame& frame, std::vector<std::string>& warnings);
 
@@ -425,7 +431,14 @@ private:
     // A separable filter: rows, then columns; else the one pass.
     bool resolvesInRowsAndColumns() const { return filterTable.separable; }
     void bindPipeline(VkCommandBuffer cmd, VkPipelineBindPoint point, const vk::ComputePipeline& pipe, size_t set);
-    void recordDraws(VkCommandBuffer cmd, bool depthOnly, int layer);
+    // `depthOnly`: the depth pre-pass (or a peeled layer's depth); `onePass`: the G-buffer pass of a
+    // bucket with no pre-pass, which clears, tests and writes the depth itself.
+    void recordDraws(VkCommandBuffer cmd, bool depthOnly, int layer, bool onePass = false);
+    // The bucket's opaque layer needs no depth pre-pass: nothing reaching it is transparent, one-sided
+    // or a cutout (their fragments are tested in the depth pass), and the bounds of its draws cover
+    // it no more than kOnePassOverdraw times over (so the records written and then hidden cost less
+    // than drawing its surfaces twice).
+    bool drawsInOnePass(const Bucket& b) const;
     void samplePass(VkCommandBuffer cmd, SamplePass pass);
     void screenPass(VkCommandBuffer cmd, const ScreenInstance& si, const void* pushData, uint32_t pushSize, uint32_t groupsX,
                     uint32_t groupsY);
@@ -512,6 +525,7 @@ private:
     // surface reaches (bucketLayered false): they resolve the spread colours as a frame of one layer.
     std::map<SamplePass, std::pair<const vk::ComputePipeline*, size_t>> oneLayerResolvePipelines;
     bool bucketLayered = false;  // the bucket peels layers: a transparent surface reaches it
+    bool bucketOnePass = false;  // its opaque layer is drawn in one pass (drawsInOnePass)
     WrittenRows surfaceRows, shadedRows;  // of buf.surface and buf.shaded
     std::deque<std::vector<uint32_t>> samplePassSpirv;
     bool pipelinesPending = false;  // the lighting and screen pipelines are being made in the background

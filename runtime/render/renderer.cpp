@@ -172,6 +172,7 @@ FrameKnobs frameKnobs(const scene::Frame& frame, std::vector<std::string>& warni
     k.chordError = number(kOptionTessellationError, [](double x) { return x > 0; }, k.chordError, "above 0 pixels");
     k.uniformDice = number(kOptionUniformDice, [](double x) { return x == 0 || x == 1; }, 0, "0 or 1") != 0;
     k.gbufferPrecision = int(number(kOptionGBufferPrecision, [](double x) { return x == 16 || x == 32; }, 32, "16 or 32"));
+    k.depthPrepass = number(kOptionDepthPrepass, [](double x) { return x == 0 || x == 1; }, 0, "0 or 1") != 0;
     return k;
 }
 

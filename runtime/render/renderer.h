@@ -28,6 +28,9 @@ inline constexpr const char* kOptionGBufferPrecision = "shadetree:gbufferprecisi
 // 1: undisplaced surfaces diced as Reyes dices, into micropolygons of the shading rate, not by
 // geometric error (a comparison of what the error rule saves).
 inline constexpr const char* kOptionUniformDice = "shadetree:uniformdice";
+// 1: every bucket's opaque layer gets a depth pre-pass, even where one pass would draw the same
+// (docs/renderer.md, "The depth pre-pass").
+inline constexpr const char* kOptionDepthPrepass = "shadetree:depthprepass";
 
 struct RenderOptions {
     std::vector<std::string> includeDirs;   // -I for shaders' #include
@@ -67,6 +70,7 @@ struct RenderStats {
     int layers = 0;  // depth layers drawn: 1 (opaque) plus the peeled transparent ones (the most of any bucket)
     int buckets = 0, bucketWidth = 0, bucketHeight = 0;  // how many, and each one's sample grid
     int layeredBuckets = 0;  // of them, those a transparent surface reaches (the rest draw one layer)
+    int onePassBuckets = 0;  // of them, those whose depth and records are drawn in one pass, without a pre-pass
     size_t shadingPoints = 0;  // samples the lighting pass shaded (the rest share their shading)
     size_t refinedPoints = 0;  // of them, those where cells refined (the shading changes fast there)
     // The samples elect looked at (the rectangles the layers' draws reach), of the buckets' samples in those layers.

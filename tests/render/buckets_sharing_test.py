@@ -117,6 +117,41 @@ class Buckets(unittest.TestCase):
                                             ('"float Km" [0.08] "float sfreq"', '"float Km" [0.32] "float sfreq"')])
 
 
+class DepthPrepass(unittest.TestCase):
+    # A bucket of opaque two-sided surfaces whose draws' bounds cover it at most twice over is drawn
+    # without a depth pre-pass (docs/renderer.md, "Passes"): its G-buffer pass tests and writes the
+    # depth itself. The image must be the pre-pass's to the bit (the same nearest surface, the last
+    # drawn of equal depths); a one-sided surface keeps the pre-pass (its back faces are discarded
+    # in the depth pass's fragment stage).
+    def render(self, scene, extra=""):
+        refscenes = os.path.join(ARGS.shared, "refscenes")
+        with open(os.path.join(refscenes, "scenes", scene + ".rib")) as f:
+            text = f.read()
+        work = tempfile.mkdtemp(prefix="prepass_")
+        try:
+            cwd = os.path.join(work, "refscenes")
+            shutil.copytree(refscenes, cwd, ignore=shutil.ignore_patterns("ref"))
+            return render(extra + text, "frame", cwd)
+        finally:
+            shutil.rmtree(work, ignore_errors=True)
+
+    def test_one_pass_draws_what_the_prepass_draws(self):
+        tiles = 'Option "limits" "bucketsize" [32 32]\n'
+        one, s1 = self.render("quadrics", tiles)
+        two, s2 = self.render("quadrics", tiles + 'Option "shadetree" "int depthprepass" [1]\n')
+        buckets = stat(s1, r"buckets: (\d+) of")
+        self.assertGreater(buckets, 10, s1)
+        self.assertEqual(stat(s1, r"(\d+) drawn without a depth pre-pass"), buckets, s1)
+        self.assertEqual(stat(s2, r"(\d+) drawn without a depth pre-pass"), 0, s2)
+        self.assertEqual(float(np.abs(one - two).max()), 0.0)
+        self.assertGreater(float(one[:, :, 3].mean()), 0.1)  # something was drawn
+
+    def test_one_sided_surfaces_keep_the_prepass(self):
+        image, stdout = self.render("quadrics", "Sides 1\n")
+        self.assertEqual(stat(stdout, r"(\d+) drawn without a depth pre-pass"), 0, stdout)
+        self.assertGreater(float(image[:, :, 3].mean()), 0.05)
+
+
 class ImageEdge(unittest.TestCase):
     # The pixel filter of an edge pixel reads the samples beyond the image, as RenderMan renderers
     # render them: an image equals the middle of a larger one whose screen window is grown by the

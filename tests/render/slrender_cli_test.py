@@ -1682,7 +1682,8 @@ WorldEnd
         self.assertEqual(self.leftovers(), [])
 
     def test_stats_time_the_passes_with_gpu_timestamps(self):
-        self.write("ok.rib", SCENE.format(surface="plastic"))
+        # With the depth pre-pass kept (one sphere would be drawn without it): every pass runs.
+        self.write("ok.rib", 'Option "shadetree" "int depthprepass" [1]\n' + SCENE.format(surface="plastic"))
         started = time.monotonic()
         r = self.run_slrender("ok.rib", "--stats")
         wall_ms = (time.monotonic() - started) * 1000
@@ -1730,8 +1731,11 @@ FrameEnd
         # The same frame again, and one whose parameters differ (they are uniforms, not code): nothing made.
         self.assertTrue(made[1].startswith("0 made"), made)
         self.assertTrue(made[2].startswith("0 made"), made)
-        # Another image width: the geometry passes' viewport differs, so their two pipelines are made again.
-        self.assertTrue(made[3].startswith("2 made"), made)
+        # Another image width: the geometry passes' viewport differs, so their pipelines are made again
+        # (one: a sphere's bucket is drawn without a depth pre-pass).
+        graphics = [int(l.split("pipelines:")[1].split()[0]) for l in r.stdout.splitlines() if "pipelines:" in l]
+        self.assertEqual(graphics[3], 1, r.stdout)
+        self.assertTrue(made[3].startswith("1 made"), made)
         self.assertEqual(self.pixels("f1.exr"), self.pixels("f2.exr"))
         self.assertNotEqual(self.pixels("f2.exr"), self.pixels("f3.exr"))
         # A kept pipeline renders what a new one does: frame 3 against the same frame rendered alone.

@@ -34,8 +34,8 @@ void printStats(const shadetree::render::RenderStats& s, int frame) {
     std::printf("  textures: %d made, %d kept from the frame before\n", s.texturesMade, s.texturesKept);
     if (s.relit) std::printf("  relit: the previous frame's G-buffer, surfaces and shading points, lit again\n");
     std::printf("  depth layers: %d\n", s.layers);
-    std::printf("  buckets: %d of %dx%d samples (%d with transparent layers)\n", s.buckets, s.bucketWidth, s.bucketHeight,
-                s.layeredBuckets);
+    std::printf("  buckets: %d of %dx%d samples (%d with transparent layers, %d drawn without a depth pre-pass)\n", s.buckets,
+                s.bucketWidth, s.bucketHeight, s.layeredBuckets, s.onePassBuckets);
     std::printf("  shading points: %zu (%zu where cells refined)\n", s.shadingPoints, s.refinedPoints);
     std::printf("  elect: %zu of %zu samples (where the draws reach)\n", s.electSamples, s.electOf);
     std::printf("  displacement: %d primitives tessellated (%zu patches", s.tessellatedPrimitives, s.tessellatedPatches);
