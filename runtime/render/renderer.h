@@ -29,7 +29,7 @@ inline constexpr const char* kOptionGBufferPrecision = "shadetree:gbufferprecisi
 // geometric error (a comparison of what the error rule saves).
 inline constexpr const char* kOptionUniformDice = "shadetree:uniformdice";
 // 1: every bucket's opaque layer gets a depth pre-pass, even where one pass would draw the same
-// (docs/renderer.md, "The depth pre-pass").
+// (docs/renderer.md, "Passes").
 inline constexpr const char* kOptionDepthPrepass = "shadetree:depthprepass";
 
 struct RenderOptions {
