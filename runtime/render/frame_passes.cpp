@@ -292,8 +292,10 @@ bool FrameRenderer::createPipelines() {
         if (anyTransparent || (attr && !attr->twoSided) || programs[program].gbuffer.cutoutOpacity) depthTested[program] = 1;
     }
     // The G-buffer pipelines of the buckets with a pre-pass, and of those without.
-    const bool anyOnePass = std::any_of(plan.buckets.begin(), plan.buckets.end(), [&](const Bucket& b) { return drawsInOnePass(b); });
-    const bool anyPrepass = std::any_of(plan.buckets.begin(), plan.buckets.end(), [&](const Bucket& b) { return !drawsInOnePass(b); });
+    bucketsInOnePass.clear();
+    for (const Bucket& b : plan.buckets) bucketsInOnePass.push_back(drawsInOnePass(b) ? 1 : 0);
+    const bool anyOnePass = std::count(bucketsInOnePass.begin(), bucketsInOnePass.end(), 1) > 0;
+    const bool anyPrepass = std::count(bucketsInOnePass.begin(), bucketsInOnePass.end(), 0) > 0;
     stats.graphicsPipelines = 0;
     for (size_t k = 0; k < programs.size(); ++k) {
         SurfaceProgram& p = programs[k];
@@ -695,7 +697,7 @@ bool FrameRenderer::renderBuckets() {
         bucketLayered = anyTransparent && std::any_of(draws.begin(), draws.end(),
                                                       [&](const Draw& d) { return d.transparent && reachesBucket(d); });
         stats.layeredBuckets += bucketLayered ? 1 : 0;
-        bucketOnePass = drawsInOnePass(b);
+        bucketOnePass = bucketsInOnePass[size_t(&b - plan.buckets.data())] != 0;
         stats.onePassBuckets += bucketOnePass ? 1 : 0;
         int layers = 0;
         for (int layer = 0; layer <= (bucketLayered ? kMaxTransparentLayers : 0); ++layer) {

@@ -525,7 +525,8 @@ private:
     // surface reaches (bucketLayered false): they resolve the spread colours as a frame of one layer.
     std::map<SamplePass, std::pair<const vk::ComputePipeline*, size_t>> oneLayerResolvePipelines;
     bool bucketLayered = false;  // the bucket peels layers: a transparent surface reaches it
-    bool bucketOnePass = false;  // its opaque layer is drawn in one pass (drawsInOnePass)
+    std::vector<char> bucketsInOnePass;  // per bucket of the plan: drawsInOnePass, decided once (createPipelines)
+    bool bucketOnePass = false;  // the current bucket's
     WrittenRows surfaceRows, shadedRows;  // of buf.surface and buf.shaded
     std::deque<std::vector<uint32_t>> samplePassSpirv;
     bool pipelinesPending = false;  // the lighting and screen pipelines are being made in the background

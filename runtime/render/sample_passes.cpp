@@ -35,6 +35,8 @@ std::string header(int localX, int localY, const SamplePassVariant& variant) {
     s += std::string("const bool kDepthOnly = ") + (variant.depthOnly ? "true" : "false") + ";\n";
     s += std::string("const bool kDepth = ") + (variant.depth ? "true" : "false") + ";\n";
     s += std::string("const bool kSmooth = ") + (variant.smooth ? "true" : "false") + ";\n";
+    s += "#define POINTS_CURSOR (" + std::to_string(pointsCursor(1)) + " * push.materials)\n";
+    s += "#define REFINED_CELLS_CURSOR (POINTS_CURSOR + " + std::to_string(refinedCellsCursor(0) - pointsCursor(0)) + ")\n";
     s += "const int kCellSmooth = " + std::to_string(kCellSmooth) + ", kCellMatte = " + std::to_string(kCellMatte) + ";\n";
     s += constantWeights("kAcross", variant.across) + constantWeights("kDown", variant.down);
     s += "layout(local_size_x = " + std::to_string(localX) + ", local_size_y = " + std::to_string(localY) + ") in;\n";
@@ -74,7 +76,7 @@ bool apartDepths(float za, float zb) { return abs(za - zb) > APART_DEPTH * min(a
 bool apart(int a, int b) { return apartDepths(depthOf(a), depthOf(b)); }
 // A shading point found by elect or refine, for the scatters (kBindPoints; its cursor follows
 // both rounds' counts).
-void appendPoint(int i) { points[atomicAdd(counts[6 * push.materials], 1)] = i; }
+void appendPoint(int i) { points[atomicAdd(counts[POINTS_CURSOR], 1)] = i; }
 )";
     return s;
 }
@@ -240,7 +242,7 @@ void main()
     if (k >= push.listCount) return;
     int r = int(texelFetch(listTexels, k).x);
     if (refine[r] != 1) return;
-    refinedCells[atomicAdd(counts[6 * push.materials + 1], 1)] = r;  // for spread refined
+    refinedCells[atomicAdd(counts[REFINED_CELLS_CURSOR], 1)] = r;  // for spread refined
     int object = objectOf(r);
     ivec4 shading = cellOfObject(object);  // its shading cells' size, and its material
     int material = shading.w;

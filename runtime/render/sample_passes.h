@@ -75,9 +75,12 @@ enum SampleBinding : int {
     kSampleBindingCount = 17,
 };
 
-// kBindCounts' cursors of the points and of the refining cells, after both rounds' counts, and its size.
-constexpr int refinedCellsCursor(int materials) { return 6 * materials + 1; }
-constexpr size_t countsBytes(int materials) { return size_t(6 * materials + 2) * 4; }
+// kBindCounts' cursors of the points and of the refining cells, after both rounds' counts, and its
+// size; the passes' GLSL has the same two (POINTS_CURSOR, REFINED_CELLS_CURSOR) from these.
+constexpr int kRoundsCounts = 6;  // ints per material: 3 a round
+constexpr int pointsCursor(int materials) { return kRoundsCounts * materials; }
+constexpr int refinedCellsCursor(int materials) { return pointsCursor(materials) + 1; }
+constexpr size_t countsBytes(int materials) { return size_t(refinedCellsCursor(materials) + 1) * 4; }
 
 // The flags of an object's cells (kBindCells' third int): ShadingInterpolation "smooth", and a
 // Matte holdout, whose samples spread transparent black (drawn, so they hide what is behind).
